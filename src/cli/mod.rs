@@ -1,0 +1,1 @@
+//! The radcol command line.

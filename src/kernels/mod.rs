@@ -1,0 +1,218 @@
+//! The H functions of the paper (Definition 4.1, eq. 49) on the standard integral domain
+//! Δ = {(ξ, η): 0 ≤ ξ ≤ a, 0 ≤ η ≤ (b/a) ξ}, the right triangle (0,0), (a,0), (a,b):
+//!
+//! ```text
+//! H_{m,n,p}(x, y, z) = ∫∫_Δ ξ^m η^n / ((x−ξ)² + (y−η)² + z²)^{p/2} dξ dη
+//! ```
+//!
+//! Two forms are implemented, both generic over [`Real`]:
+//! - [`Form::Stable`] (default): the edge decomposition of [`stable`] with the subtended angle
+//!   taken exactly and no O(1/z²) terms that cancel; in f64, points far from Δ (or from a thin
+//!   Δ) switch to the Gauss rule of [`farfield`] where the closed form would cancel.
+//! - [`Form::Paper`]: the textbook route of §4.1 (H_{0,0} as a sum of arctangents with 1/z²
+//!   factors, H_{1,0} = x·H_{0,0} − (56), H_{0,1} by the paper's printed formula, H_{1,1} from
+//!   (61)–(62)), kept for comparison: it cancels catastrophically as z → 0 and far away.
+
+pub mod edges;
+pub mod farfield;
+pub mod paper;
+pub mod stable;
+
+use crate::precision::Real;
+use std::fmt;
+
+/// Which formula evaluates an H function.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum Form {
+    /// Stable closed form (with the far-field Gauss switch in f64).
+    #[default]
+    Stable,
+    /// The paper's direct route, for comparison.
+    Paper,
+}
+
+impl std::str::FromStr for Form {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, String> {
+        match s {
+            "stable" => Ok(Form::Stable),
+            "paper" => Ok(Form::Paper),
+            other => Err(format!(
+                "unknown form '{other}' (expected 'stable' or 'paper')"
+            )),
+        }
+    }
+}
+
+/// Why an H function has no value for the given input.
+#[derive(Clone, Debug, PartialEq)]
+pub enum HError {
+    /// An input was NaN or infinite.
+    NonFinite { name: &'static str },
+    /// a or b was not strictly positive.
+    BadTriangle { a: f64, b: f64 },
+    /// z < 0 (z is a distance above the plane of Δ; use |z|).
+    NegativeZ { z: f64 },
+    /// z = 0 with (x, y) in the closed triangle: the integral diverges.
+    Singular { x: f64, y: f64 },
+    /// The (m, n, p) combination is not implemented.
+    Unsupported { m: u32, n: u32, p: u32 },
+    /// The paper form divides by z² and has no value at z = 0.
+    PaperAtZeroZ,
+}
+
+impl fmt::Display for HError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            HError::NonFinite { name } => write!(f, "input '{name}' is not a finite number"),
+            HError::BadTriangle { a, b } => write!(
+                f,
+                "the standard triangle needs legs a > 0 and b > 0 (got a = {a}, b = {b})"
+            ),
+            HError::NegativeZ { z } => write!(
+                f,
+                "z = {z} is negative: z is the height of the point above the triangle's plane (use |z|)"
+            ),
+            HError::Singular { x, y } => write!(
+                f,
+                "the integral diverges: z = 0 and (x, y) = ({x}, {y}) lies in the closed triangle"
+            ),
+            HError::Unsupported { m, n, p } => {
+                write!(
+                    f,
+                    "H_{{{m},{n},{p}}} is not implemented (supported: p = 4, m, n ∈ {{0, 1}})"
+                )
+            }
+            HError::PaperAtZeroZ => write!(
+                f,
+                "the paper form divides by z² and has no value at z = 0 (use --form stable)"
+            ),
+        }
+    }
+}
+
+impl std::error::Error for HError {}
+
+/// A point (x, y, z) in the local frame of the standard triangle with legs a, b.
+#[derive(Clone, Debug)]
+pub struct Query<R> {
+    pub a: R,
+    pub b: R,
+    pub x: R,
+    pub y: R,
+    pub z: R,
+}
+
+impl<R: Real> Query<R> {
+    pub fn new(a: R, b: R, x: R, y: R, z: R) -> Self {
+        Query { a, b, x, y, z }
+    }
+
+    /// Check the input: finite, a, b > 0, z ≥ 0, and not (z = 0 with (x, y) in Δ).
+    pub fn validate(&self) -> Result<(), HError> {
+        for (name, v) in [
+            ("a", &self.a),
+            ("b", &self.b),
+            ("x", &self.x),
+            ("y", &self.y),
+            ("z", &self.z),
+        ] {
+            if !v.is_finite() {
+                return Err(HError::NonFinite { name });
+            }
+        }
+        if self.a <= R::zero() || self.b <= R::zero() {
+            return Err(HError::BadTriangle {
+                a: self.a.to_f64(),
+                b: self.b.to_f64(),
+            });
+        }
+        if self.z < R::zero() {
+            return Err(HError::NegativeZ { z: self.z.to_f64() });
+        }
+        if self.z.is_zero() && self.in_closed_triangle() {
+            return Err(HError::Singular {
+                x: self.x.to_f64(),
+                y: self.y.to_f64(),
+            });
+        }
+        Ok(())
+    }
+
+    /// (x, y) ∈ closed Δ, decided exactly from the signs the edge decomposition uses.
+    pub fn in_closed_triangle(&self) -> bool {
+        let e = edges::Edges::new(self);
+        e.edges.iter().all(|ed| ed.h >= R::zero())
+    }
+}
+
+/// The moments radcol evaluates for p = 4 with m, n ∈ {0, 1}.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Moments<R> {
+    pub h00: R,
+    pub h10: R,
+    pub h01: R,
+    pub h11: R,
+}
+
+impl<R: Real> Moments<R> {
+    pub fn get(&self, m: u32, n: u32) -> Option<&R> {
+        match (m, n) {
+            (0, 0) => Some(&self.h00),
+            (1, 0) => Some(&self.h10),
+            (0, 1) => Some(&self.h01),
+            (1, 1) => Some(&self.h11),
+            _ => None,
+        }
+    }
+}
+
+/// H_{0,0,4}, H_{1,0,4}, H_{0,1,4}, H_{1,1,4} at one point, sharing the edge geometry.
+pub fn moments<R: Real>(q: &Query<R>, form: Form) -> Result<Moments<R>, HError> {
+    q.validate()?;
+    match form {
+        Form::Stable => {
+            if let Some(m) = farfield::moments_if_far(q) {
+                return Ok(m);
+            }
+            Ok(stable::moments(q))
+        }
+        Form::Paper => {
+            if q.z.is_zero() {
+                return Err(HError::PaperAtZeroZ);
+            }
+            Ok(paper::moments(q))
+        }
+    }
+}
+
+/// H_{0,0,4} alone (the degree-0 collocation kernel): the cheapest entry point.
+pub fn h00<R: Real>(q: &Query<R>, form: Form) -> Result<R, HError> {
+    q.validate()?;
+    match form {
+        Form::Stable => {
+            if let Some(m) = farfield::h00_if_far(q) {
+                return Ok(m);
+            }
+            Ok(stable::h00(&edges::Edges::new(q), q))
+        }
+        Form::Paper => {
+            if q.z.is_zero() {
+                return Err(HError::PaperAtZeroZ);
+            }
+            Ok(paper::h00(&edges::Edges::new(q), q))
+        }
+    }
+}
+
+/// H_{m,n,p}(x, y, z) on the standard triangle with legs a, b.
+pub fn h<R: Real>(m: u32, n: u32, p: u32, q: &Query<R>, form: Form) -> Result<R, HError> {
+    if p != 4 || m > 1 || n > 1 {
+        return Err(HError::Unsupported { m, n, p });
+    }
+    if (m, n) == (0, 0) {
+        return h00(q, form);
+    }
+    let all = moments(q, form)?;
+    Ok(all.get(m, n).cloned().expect("m, n checked above"))
+}

@@ -1,0 +1,142 @@
+//! Stable closed forms of H_{0,0}, H_{1,0}, H_{0,1}, H_{1,1} (p = 4), the default.
+//!
+//! With (u, v) = (ξ − x, η − y) and D = u² + v² + z², the divergence theorem turns eq. (49)
+//! into sums over the edges of [`super::edges`]:
+//!
+//! - H_{0,0}: div((u,v)/D) = 2z²/D², so H_{0,0} = Σ_e h_e/(2z²) ∫_e dt/(s²+t²). Written this
+//!   way (the paper's route) every edge term is O(1/z²) and they cancel for points off the
+//!   triangle. Here each term is split exactly as
+//!   `h/(z²s)·atan(t/s) = [1/z² − 1/(s(s+h))]·atan(t/h) − (h/s)·w·atanc(z²w)`,
+//!   `w = t/((s+h)(hs+t²))`, so that the only 1/z² term is Ω/(2z²) with Ω the subtended angle,
+//!   taken exactly (2π, π, a vertex angle, or 0) rather than as a sum of arctangents.
+//! - J_{1,0} = ∫∫ u/D² = −½ ∮ ν_u/D dl and J_{0,1} = −½ ∮ ν_v/D dl (no 1/z² at all);
+//!   J_{1,1} = ∫∫ uv/D² = −½ ∮ v ν_u/D dl.
+//! - H_{1,0} = x H_{0,0} + J_{1,0}, H_{0,1} = y H_{0,0} + J_{0,1} (eq. 55 read the other way),
+//!   H_{1,1} = xy H_{0,0} + x J_{0,1} + y J_{1,0} + J_{1,1} (eqs. 61–62).
+//!
+//! Line integrals along an edge use `atan2` of the whole difference and ln1p (see
+//! [`super::edges::line_a`], [`super::edges::line_b`]), never a difference of two arctangents.
+
+use super::edges::{Edge, Edges, atanc, line_a, line_b};
+use super::{Moments, Query};
+use crate::precision::Real;
+
+/// H_{0,0,4} by the stable edge decomposition (input already validated).
+///
+/// P in the closed triangle: every edge term h_e·A_e/(2z²) is ≥ 0, so their sum (the
+/// paper's own form) cannot cancel and is used as it is. P outside: Ω = 0 and
+/// H_{0,0} = −½ Σ_e sgn(h_e)·E_e with E_e = |h| ∫_e dt / ((h²+t²)(s²+t²)) ≥ 0 (see [`edge_e`]).
+pub fn h00<R: Real>(edges: &Edges<R>, q: &Query<R>) -> R {
+    let z2 = q.z.sqr();
+    let inside = edges.edges.iter().all(|e| e.h >= R::zero());
+    let mut sum = R::zero();
+    if inside {
+        for e in &edges.edges {
+            if !e.h.is_zero() {
+                let s = (e.h.sqr() + &z2).sqrt();
+                sum += e.h.clone() * line_a(&s, e);
+            }
+        }
+        return sum / z2.ldexp(1);
+    }
+    for e in &edges.edges {
+        if e.h.is_zero() {
+            continue; // P on this edge's line: the sub-triangle (P, edge) is degenerate
+        }
+        let term = edge_e(e, &q.z, &z2);
+        if e.h > R::zero() {
+            sum -= term;
+        } else {
+            sum += term;
+        }
+    }
+    sum.ldexp(-1)
+}
+
+/// E = |h| ∫_{t₁}^{t₂} dt / ((h²+t²)(s²+t²)), the part of an edge's sub-triangle integral left
+/// after its subtended angle's Δφ/(2z²) is taken out, by whichever of three forms does not
+/// cancel:
+/// - the foot of the perpendicular off the edge and s ≤ min|t|/4: the series
+///   Σ_n (−1)^n e_n ∫ t^{−4−2n}, e_n = Σ_j h^{2j} s^{2(n−j)};
+/// - z ≥ |h|: (Δφ − |h| A_s)/z², with A_s = ∫ dt/(s²+t²);
+/// - z < |h|: A_s·s/(s(s+|h|))… written as θ_s/(s(s+|h|)) + [W(t)], where θ_s = s·A_s,
+///   W(t) = w·atanc(z²w), w = t/((s+|h|)(|h|s+t²)) (the exact split
+///   atan(t/|h|) − atan(t/s) = atan(z²w)).
+pub fn edge_e<R: Real>(e: &Edge<R>, z: &R, z2: &R) -> R {
+    let ha = e.h.abs();
+    let s2 = ha.sqr() + z2;
+    let s = s2.sqrt();
+    let tmin = e.t1.abs().min(e.t2.abs());
+    let foot_off = e.t1.clone() * &e.t2 > R::zero();
+    if foot_off && s.clone() * R::from_f64(4.0) <= tmin {
+        let eps = R::epsilon();
+        let h2 = ha.sqr();
+        let (i1, i2) = (R::one() / &e.t1, R::one() / &e.t2);
+        let (i1s, i2s) = (i1.sqr(), i2.sqr());
+        let mut p1 = i1 * &i1s; // t^{−3−2n}
+        let mut p2 = i2 * &i2s;
+        let mut en = R::one();
+        let mut h2n = R::one();
+        let mut sum = R::zero();
+        for n in 0..4000i64 {
+            let term = en.clone() * (p1.clone() - &p2) / R::from_i64(3 + 2 * n);
+            if n % 2 == 0 {
+                sum += &term
+            } else {
+                sum -= &term
+            }
+            if term.abs() <= eps.clone() * sum.abs() {
+                break;
+            }
+            h2n *= &h2;
+            en = en * &s2 + &h2n;
+            p1 *= &i1s;
+            p2 *= &i2s;
+        }
+        return ha * sum;
+    }
+    let theta_s = (s.clone() * &e.len).atan2(&(s2.clone() + e.t1.clone() * &e.t2));
+    if *z >= ha {
+        let dphi = (ha.clone() * &e.len).atan2(&(ha.sqr() + e.t1.clone() * &e.t2));
+        return (dphi - ha * theta_s / &s) / z2;
+    }
+    let sph = s.clone() + &ha;
+    let hs = ha * &s;
+    let wt = |t: &R| {
+        let w = t.clone() / (sph.clone() * (hs.clone() + t.sqr()));
+        let zw = z2.clone() * &w;
+        w * atanc(&zw)
+    };
+    theta_s / (s * &sph) + (wt(&e.t2) - wt(&e.t1))
+}
+
+/// J_{1,0}, J_{0,1}, J_{1,1}: the moments about P, as line integrals (see the module comment).
+pub fn moments_about_p<R: Real>(edges: &Edges<R>, q: &Query<R>) -> (R, R, R) {
+    let z2 = q.z.sqr();
+    let mut j10 = R::zero();
+    let mut j01 = R::zero();
+    let mut j11 = R::zero();
+    for e in &edges.edges {
+        let s2 = e.h.sqr() + &z2;
+        let s = s2.sqrt();
+        let a = line_a(&s, e);
+        j10 -= e.nu_u.clone() * &a;
+        j01 -= e.nu_v.clone() * &a;
+        if !e.nu_u.is_zero() {
+            let v_int = e.h.clone() * &e.nu_v * &a + e.tau_v.clone() * line_b(&s2, e).ldexp(-1);
+            j11 -= e.nu_u.clone() * v_int;
+        }
+    }
+    (j10.ldexp(-1), j01.ldexp(-1), j11.ldexp(-1))
+}
+
+/// All four moments by the stable closed form (input already validated).
+pub fn moments<R: Real>(q: &Query<R>) -> Moments<R> {
+    let edges = Edges::new(q);
+    let h00 = h00(&edges, q);
+    let (j10, j01, j11) = moments_about_p(&edges, q);
+    let h10 = q.x.clone() * &h00 + &j10;
+    let h01 = q.y.clone() * &h00 + &j01;
+    let h11 = q.x.clone() * &q.y * &h00 + q.x.clone() * &j01 + q.y.clone() * &j10 + j11;
+    Moments { h00, h10, h01, h11 }
+}

@@ -1,0 +1,16 @@
+//! radcol: analytic collocation integrals of the radiosity equation (Seol & Atkinson), each
+//! value checked by an independent route.
+//!
+//! Layout, bottom-up:
+//! - [`precision`]: the `Real` trait (f64, rug::Float at run-time precision) and `Complex`.
+//! - [`kernels`]: the H functions of eq. (49), stable and paper forms (§4.1).
+//! - [`quadrature`]: Gauss–Legendre at any precision, adaptive quadrature, and the quadrature
+//!   routes that check the kernels.
+//! - [`verify`]: reference data (`reference/`), error measures, sweeps.
+//! - [`cli`]: the `radcol` command line.
+
+pub mod cli;
+pub mod kernels;
+pub mod precision;
+pub mod quadrature;
+pub mod verify;

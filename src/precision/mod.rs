@@ -1,0 +1,274 @@
+//! Precision layer: the [`Real`] trait that every formula in radcol is written against, its two
+//! implementations (`f64`, and `rug::Float` at a precision chosen at run time, see [`mp`]), and a
+//! complex type over it ([`Complex`]).
+//!
+//! Writing each formula once, generic over `Real`, is what lets radcol check an f64 result by
+//! recomputing it at 256 or 512 bits with the *same* code path (the mpmath way), and it keeps the
+//! stable and the paper forms of the H functions comparable term by term.
+//!
+//! Constants (`from_f64`, `pi`, …) of a multiple-precision `Real` are created at the precision
+//! set for the current thread (see [`mp::Precision`]); f64 ignores it.
+
+pub mod complex;
+pub mod mp;
+
+pub use complex::Complex;
+pub use mp::Precision;
+
+use std::fmt::{Debug, Display};
+use std::ops::{Add, AddAssign, Div, DivAssign, Mul, MulAssign, Neg, Sub, SubAssign};
+
+/// A real number type radcol can compute with: `f64`, or `rug::Float` (MPFR).
+///
+/// Operations are by value (cloning is free for f64); the `&Self` right-hand sides avoid clones
+/// in multiple precision.
+pub trait Real:
+    Clone
+    + Debug
+    + Display
+    + PartialOrd
+    + PartialEq
+    + Send
+    + Sync
+    + 'static
+    + Add<Output = Self>
+    + Sub<Output = Self>
+    + Mul<Output = Self>
+    + Div<Output = Self>
+    + Neg<Output = Self>
+    + for<'a> Add<&'a Self, Output = Self>
+    + for<'a> Sub<&'a Self, Output = Self>
+    + for<'a> Mul<&'a Self, Output = Self>
+    + for<'a> Div<&'a Self, Output = Self>
+    + AddAssign
+    + SubAssign
+    + MulAssign
+    + DivAssign
+    + for<'a> AddAssign<&'a Self>
+    + for<'a> SubAssign<&'a Self>
+    + for<'a> MulAssign<&'a Self>
+    + for<'a> DivAssign<&'a Self>
+{
+    /// The value `v`, exactly (every f64 is representable at ≥ 53 bits).
+    fn from_f64(v: f64) -> Self;
+    /// The integer `v`, exactly for |v| < 2^53.
+    fn from_i64(v: i64) -> Self {
+        Self::from_f64(v as f64)
+    }
+    /// Nearest f64.
+    fn to_f64(&self) -> f64;
+    /// Parse a decimal string at the current precision (correctly rounded for rug).
+    fn parse_decimal(s: &str) -> Option<Self>;
+    /// All the digits this precision carries, as a decimal string that parses back exactly.
+    fn to_decimal(&self) -> String;
+    /// Mantissa bits of this type at the current precision (53 for f64).
+    fn precision_bits() -> u32;
+    /// Unit roundoff 2^(1−p).
+    fn epsilon() -> Self {
+        let p = Self::precision_bits() as i32;
+        Self::one().ldexp(1 - p)
+    }
+
+    fn zero() -> Self {
+        Self::from_f64(0.0)
+    }
+    fn one() -> Self {
+        Self::from_f64(1.0)
+    }
+    fn pi() -> Self;
+
+    fn sqrt(&self) -> Self;
+    fn abs(&self) -> Self;
+    fn ln(&self) -> Self;
+    /// ln(1 + self), accurate for small self.
+    fn ln_1p(&self) -> Self;
+    fn exp(&self) -> Self;
+    fn sin(&self) -> Self;
+    fn cos(&self) -> Self;
+    fn atan(&self) -> Self;
+    /// atan2(self, x): the angle of (x, self), in (−π, π].
+    fn atan2(&self, x: &Self) -> Self;
+    /// self · 2^e, exactly.
+    fn ldexp(&self, e: i32) -> Self;
+    fn powi(&self, n: i32) -> Self {
+        let mut base = self.clone();
+        let mut k = n.unsigned_abs();
+        let mut acc = Self::one();
+        while k > 0 {
+            if k & 1 == 1 {
+                acc *= &base;
+            }
+            base = base.clone() * &base;
+            k >>= 1;
+        }
+        if n < 0 { Self::one() / acc } else { acc }
+    }
+    fn is_finite(&self) -> bool;
+    /// a·b − c·d with one rounding's worth of error where the products nearly cancel
+    /// (Kahan's fused-multiply-add algorithm in f64; plain arithmetic at higher precision,
+    /// where the extra bits already cover it).
+    fn mul_sub(a: &Self, b: &Self, c: &Self, d: &Self) -> Self {
+        a.clone() * b - c.clone() * d
+    }
+    fn is_zero(&self) -> bool {
+        *self == Self::zero()
+    }
+    fn max(self, other: Self) -> Self {
+        if other > self { other } else { self }
+    }
+    fn min(self, other: Self) -> Self {
+        if other < self { other } else { self }
+    }
+    fn sqr(&self) -> Self {
+        self.clone() * self
+    }
+    fn hypot(&self, other: &Self) -> Self {
+        (self.sqr() + other.sqr()).sqrt()
+    }
+    /// 1, 0 or −1.
+    fn signum0(&self) -> Self {
+        if *self > Self::zero() {
+            Self::one()
+        } else if *self < Self::zero() {
+            -Self::one()
+        } else {
+            Self::zero()
+        }
+    }
+}
+
+impl Real for f64 {
+    #[inline]
+    fn from_f64(v: f64) -> Self {
+        v
+    }
+    #[inline]
+    fn from_i64(v: i64) -> Self {
+        v as f64
+    }
+    #[inline]
+    fn to_f64(&self) -> f64 {
+        *self
+    }
+    fn parse_decimal(s: &str) -> Option<Self> {
+        s.trim().parse().ok()
+    }
+    fn to_decimal(&self) -> String {
+        format!("{:e}", self)
+    }
+    #[inline]
+    fn precision_bits() -> u32 {
+        53
+    }
+    #[inline]
+    fn epsilon() -> Self {
+        f64::EPSILON
+    }
+    #[inline]
+    fn zero() -> Self {
+        0.0
+    }
+    #[inline]
+    fn one() -> Self {
+        1.0
+    }
+    #[inline]
+    fn pi() -> Self {
+        std::f64::consts::PI
+    }
+    #[inline]
+    fn sqrt(&self) -> Self {
+        f64::sqrt(*self)
+    }
+    #[inline]
+    fn abs(&self) -> Self {
+        f64::abs(*self)
+    }
+    #[inline]
+    fn ln(&self) -> Self {
+        f64::ln(*self)
+    }
+    #[inline]
+    fn ln_1p(&self) -> Self {
+        f64::ln_1p(*self)
+    }
+    #[inline]
+    fn exp(&self) -> Self {
+        f64::exp(*self)
+    }
+    #[inline]
+    fn sin(&self) -> Self {
+        f64::sin(*self)
+    }
+    #[inline]
+    fn cos(&self) -> Self {
+        f64::cos(*self)
+    }
+    #[inline]
+    fn atan(&self) -> Self {
+        f64::atan(*self)
+    }
+    #[inline]
+    fn atan2(&self, x: &Self) -> Self {
+        f64::atan2(*self, *x)
+    }
+    #[inline]
+    fn ldexp(&self, e: i32) -> Self {
+        self * 2f64.powi(e)
+    }
+    #[inline]
+    fn powi(&self, n: i32) -> Self {
+        f64::powi(*self, n)
+    }
+    #[inline]
+    fn is_finite(&self) -> bool {
+        f64::is_finite(*self)
+    }
+    #[inline]
+    fn mul_sub(a: &Self, b: &Self, c: &Self, d: &Self) -> Self {
+        let w = c * d;
+        let e = (-c).mul_add(*d, w); // c·d − w exactly
+        let f = a.mul_add(*b, -w); // a·b − w exactly
+        f + e
+    }
+    #[inline]
+    fn max(self, other: Self) -> Self {
+        f64::max(self, other)
+    }
+    #[inline]
+    fn min(self, other: Self) -> Self {
+        f64::min(self, other)
+    }
+    #[inline]
+    fn hypot(&self, other: &Self) -> Self {
+        f64::hypot(*self, *other)
+    }
+}
+
+/// Relative error |got − want| / |want| computed in the precision of `want` (absolute when
+/// want = 0), returned as f64.
+pub fn rel_err<R: Real>(got: &R, want: &R) -> f64 {
+    let d = (got.clone() - want).abs();
+    if want.is_zero() {
+        d.to_f64()
+    } else {
+        (d / want.abs()).to_f64()
+    }
+}
+
+/// Error of an f64 result in units in the last place of the (high-precision) true value:
+/// |got − want| / ulp(want), with ulp(w) = 2^(exponent(w) − 52).
+pub fn ulp_err(got: f64, want: &rug::Float) -> f64 {
+    if want.is_zero() {
+        return if got == 0.0 { 0.0 } else { f64::INFINITY };
+    }
+    let w = want.to_f64();
+    let ulp = if w == 0.0 {
+        f64::MIN_POSITIVE * f64::EPSILON
+    } else {
+        let e = w.abs().log2().floor() as i32;
+        2f64.powi(e - 52).max(f64::MIN_POSITIVE * f64::EPSILON)
+    };
+    let d = rug::Float::with_val(want.prec(), got) - want;
+    (d.abs().to_f64()) / ulp
+}

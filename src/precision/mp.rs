@@ -1,0 +1,146 @@
+//! Multiple precision: `rug::Float` (MPFR, correctly rounded) as a [`Real`], at a precision
+//! chosen at run time.
+//!
+//! The precision of newly created constants is a per-thread setting, changed with the guard
+//! [`Precision::set`]; arithmetic on existing values keeps the precision of its left operand,
+//! as MPFR does. Code that starts a computation at a given precision should hold the guard for
+//! its whole duration.
+
+use super::Real;
+use rug::Float;
+use rug::float::Constant;
+use rug::ops::Pow;
+use std::cell::Cell;
+
+/// Default precision of a thread that never set one (bits).
+pub const DEFAULT_BITS: u32 = 256;
+
+thread_local! {
+    static BITS: Cell<u32> = const { Cell::new(DEFAULT_BITS) };
+}
+
+/// The current thread's multiple-precision working precision, in bits.
+pub fn bits() -> u32 {
+    BITS.with(|b| b.get())
+}
+
+/// A guard that sets the thread's working precision and restores the previous one on drop.
+#[must_use = "the precision is restored when the guard is dropped"]
+pub struct Precision {
+    previous: u32,
+}
+
+impl Precision {
+    /// Set the working precision to `bits` (at least 2, at most 1<<20) until the guard drops.
+    pub fn set(bits: u32) -> Precision {
+        let bits = bits.clamp(2, 1 << 20);
+        let previous = BITS.with(|b| b.replace(bits));
+        Precision { previous }
+    }
+}
+
+impl Drop for Precision {
+    fn drop(&mut self) {
+        BITS.with(|b| b.set(self.previous));
+    }
+}
+
+/// Decimal digits that carry information at `bits` of binary precision (plus one guard digit).
+pub fn decimal_digits(bits: u32) -> usize {
+    ((bits as f64) * std::f64::consts::LOG10_2).ceil() as usize + 1
+}
+
+impl Real for Float {
+    fn from_f64(v: f64) -> Self {
+        Float::with_val(bits().max(53), v)
+    }
+    fn from_i64(v: i64) -> Self {
+        Float::with_val(bits().max(64), v)
+    }
+    fn to_f64(&self) -> f64 {
+        Float::to_f64(self)
+    }
+    fn parse_decimal(s: &str) -> Option<Self> {
+        let parsed = Float::parse(s.trim()).ok()?;
+        Some(Float::with_val(bits(), parsed))
+    }
+    fn to_decimal(&self) -> String {
+        self.to_string_radix(10, Some(decimal_digits(self.prec())))
+    }
+    fn precision_bits() -> u32 {
+        bits()
+    }
+    fn pi() -> Self {
+        Float::with_val(bits(), Constant::Pi)
+    }
+    fn sqrt(&self) -> Self {
+        self.clone().sqrt()
+    }
+    fn abs(&self) -> Self {
+        self.clone().abs()
+    }
+    fn ln(&self) -> Self {
+        self.clone().ln()
+    }
+    fn ln_1p(&self) -> Self {
+        self.clone().ln_1p()
+    }
+    fn exp(&self) -> Self {
+        self.clone().exp()
+    }
+    fn sin(&self) -> Self {
+        self.clone().sin()
+    }
+    fn cos(&self) -> Self {
+        self.clone().cos()
+    }
+    fn atan(&self) -> Self {
+        self.clone().atan()
+    }
+    fn atan2(&self, x: &Self) -> Self {
+        self.clone().atan2(x)
+    }
+    fn ldexp(&self, e: i32) -> Self {
+        self.clone() << e
+    }
+    fn powi(&self, n: i32) -> Self {
+        self.clone().pow(n)
+    }
+    fn is_finite(&self) -> bool {
+        Float::is_finite(self)
+    }
+    fn is_zero(&self) -> bool {
+        Float::is_zero(self)
+    }
+    fn hypot(&self, other: &Self) -> Self {
+        self.clone().hypot(other)
+    }
+    fn sqr(&self) -> Self {
+        self.clone().square()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn guard_sets_and_restores() {
+        let outer = bits();
+        {
+            let _g = Precision::set(512);
+            assert_eq!(bits(), 512);
+            assert_eq!(<Float as Real>::pi().prec(), 512);
+        }
+        assert_eq!(bits(), outer);
+    }
+
+    #[test]
+    fn pi_digits_match_known_value() {
+        // π to 60 digits, from the OEIS entry A000796 (independent of MPFR).
+        let _g = Precision::set(256);
+        let want = "3.14159265358979323846264338327950288419716939937510582097494";
+        let got = <Float as Real>::pi().to_decimal();
+        assert!(got.starts_with(&want[..60]), "{got}");
+    }
+}

@@ -1,0 +1,4 @@
+//! Verification: reference data and error measurement.
+
+pub mod rng;
+pub mod sweep;

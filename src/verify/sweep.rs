@@ -1,0 +1,201 @@
+//! Accuracy sweeps of the H functions: f64 (stable and paper forms) against the 256-bit
+//! closed form, over random points in every region the kernels must handle.
+//!
+//! Regions ([`Region`]): inside Δ, on an edge, at a vertex, on an edge's extension, near
+//! outside, far outside, thin triangles; z log-uniform from 1e-12·a to 1e3·a (and z = 0 off
+//! the closed triangle). Errors are relative and in ulps of the true value; the worst case is
+//! kept with its input so that it can be rerun.
+
+use super::rng::SplitMix64;
+use crate::kernels::{self, Form, Query};
+use crate::precision::{Precision, Real, ulp_err};
+use rug::Float;
+use serde::Serialize;
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Region {
+    Inside,
+    OnEdge,
+    Vertex,
+    EdgeExtension,
+    NearOutside,
+    FarOutside,
+    Thin,
+}
+
+pub const REGIONS: [Region; 7] = [
+    Region::Inside,
+    Region::OnEdge,
+    Region::Vertex,
+    Region::EdgeExtension,
+    Region::NearOutside,
+    Region::FarOutside,
+    Region::Thin,
+];
+
+/// One sampled input (a, b, x, y, z).
+#[derive(Clone, Copy, Debug, Serialize, PartialEq)]
+pub struct Case {
+    pub a: f64,
+    pub b: f64,
+    pub x: f64,
+    pub y: f64,
+    pub z: f64,
+}
+
+impl Case {
+    pub fn query(&self) -> Query<f64> {
+        Query::new(self.a, self.b, self.x, self.y, self.z)
+    }
+    pub fn query_mp(&self) -> Query<Float> {
+        let f = |v: f64| <Float as Real>::from_f64(v);
+        Query::new(f(self.a), f(self.b), f(self.x), f(self.y), f(self.z))
+    }
+}
+
+/// Draw a case in `region`.
+pub fn sample(region: Region, rng: &mut SplitMix64) -> Case {
+    let a = rng.log_range(0.1, 10.0);
+    let ratio = if region == Region::Thin {
+        rng.log_range(1e-6, 1e-2)
+    } else {
+        rng.log_range(0.05, 20.0)
+    };
+    let b = a * ratio;
+    let l = a.hypot(b);
+    let z_small = || 0.0;
+    let _ = z_small;
+    let mut z = a * rng.log_range(1e-12, 1e3);
+    let (x, y) = match region {
+        Region::Inside | Region::Thin => {
+            // uniform in Δ: ξ = a·max(r1, r2), η = (b/a)ξ·min/max
+            let (r1, r2) = (rng.uniform(), rng.uniform());
+            let (hi, lo) = if r1 > r2 { (r1, r2) } else { (r2, r1) };
+            if region == Region::Thin && rng.below(2) == 0 {
+                // thin triangle seen from anywhere around it
+                let ang = rng.range(0.0, std::f64::consts::TAU);
+                let d = l * rng.log_range(1e-4, 1e3);
+                (a * 0.5 + d * ang.cos(), b * 0.5 + d * ang.sin())
+            } else {
+                (a * hi, b * hi * (lo / hi.max(1e-300)))
+            }
+        }
+        Region::OnEdge => match rng.below(3) {
+            0 => (a * rng.uniform(), 0.0),
+            1 => (a, b * rng.uniform()),
+            _ => {
+                let t = rng.uniform();
+                (a * t, b * t)
+            }
+        },
+        Region::Vertex => [(0.0, 0.0), (a, 0.0), (a, b)][rng.below(3)],
+        Region::EdgeExtension => {
+            let t = if rng.below(2) == 0 {
+                -rng.log_range(1e-6, 1e2)
+            } else {
+                1.0 + rng.log_range(1e-6, 1e2)
+            };
+            match rng.below(3) {
+                0 => (a * t, 0.0),
+                1 => (a, b * t),
+                _ => (a * t, b * t),
+            }
+        }
+        Region::NearOutside | Region::FarOutside => {
+            let d = if region == Region::NearOutside {
+                l * rng.log_range(1e-6, 2.0)
+            } else {
+                l * rng.log_range(2.0, 1e4)
+            };
+            // outward from a random boundary point
+            let k = rng.below(3);
+            let t = rng.uniform();
+            let (px, py, nx, ny) = match k {
+                0 => (a * t, 0.0, 0.0, -1.0),
+                1 => (a, b * t, 1.0, 0.0),
+                _ => (a * t, b * t, -b / l, a / l),
+            };
+            (px + d * nx, py + d * ny)
+        }
+    };
+    if matches!(
+        region,
+        Region::EdgeExtension | Region::NearOutside | Region::FarOutside
+    ) && rng.below(8) == 0
+    {
+        z = 0.0;
+    }
+    Case { a, b, x, y, z }
+}
+
+/// Error statistics of one (kernel, method) over a set of cases.
+#[derive(Clone, Debug, Serialize)]
+pub struct Stats {
+    pub kernel: String,
+    pub method: String,
+    pub cases: usize,
+    pub worst_rel_err: f64,
+    pub worst_ulps: f64,
+    pub worst_case: Option<Case>,
+    pub worst_region: Option<Region>,
+    pub median_rel_err: f64,
+    /// Inputs for which the method returned an error or a non-finite number.
+    pub failures: usize,
+}
+
+pub const KERNELS: [(u32, u32); 4] = [(0, 0), (1, 0), (0, 1), (1, 1)];
+
+pub fn kernel_name(m: u32, n: u32) -> String {
+    format!("H_{m}_{n}_4")
+}
+
+/// Sweep `per_region` random cases in each region; f64 stable and paper forms vs 256 bits.
+pub fn sweep(per_region: usize, seed: u64, regions: &[Region]) -> Vec<Stats> {
+    let _g = Precision::set(256);
+    let mut rng = SplitMix64::new(seed);
+    // errs[form][kernel] = (rel, ulps, case, region)
+    let mut errs: Vec<Vec<Vec<(f64, f64, Case, Region)>>> = vec![vec![Vec::new(); 4]; 2];
+    let mut failures = [[0usize; 4]; 2];
+    for &region in regions {
+        for _ in 0..per_region {
+            let case = sample(region, &mut rng);
+            let Ok(want) = kernels::moments(&case.query_mp(), Form::Stable) else {
+                continue;
+            };
+            for (fi, form) in [Form::Stable, Form::Paper].into_iter().enumerate() {
+                let got = kernels::moments(&case.query(), form);
+                for (ki, &(m, n)) in KERNELS.iter().enumerate() {
+                    let w = want.get(m, n).expect("kernel");
+                    match got.as_ref().ok().and_then(|g| g.get(m, n).copied()) {
+                        Some(g) if g.is_finite() => {
+                            let rel = crate::precision::rel_err(&<Float as Real>::from_f64(g), w);
+                            errs[fi][ki].push((rel, ulp_err(g, w), case, region));
+                        }
+                        _ => failures[fi][ki] += 1,
+                    }
+                }
+            }
+        }
+    }
+    let mut out = Vec::new();
+    for (fi, method) in ["stable-f64", "paper-f64"].iter().enumerate() {
+        for (ki, &(m, n)) in KERNELS.iter().enumerate() {
+            let v = &mut errs[fi][ki];
+            v.sort_by(|p, q| p.0.total_cmp(&q.0));
+            let worst = v.last().copied();
+            out.push(Stats {
+                kernel: kernel_name(m, n),
+                method: method.to_string(),
+                cases: v.len() + failures[fi][ki],
+                worst_rel_err: worst.map_or(0.0, |w| w.0),
+                worst_ulps: v.iter().map(|e| e.1).fold(0.0, f64::max),
+                worst_case: worst.map(|w| w.2),
+                worst_region: worst.map(|w| w.3),
+                median_rel_err: if v.is_empty() { 0.0 } else { v[v.len() / 2].0 },
+                failures: failures[fi][ki],
+            });
+        }
+    }
+    out
+}

@@ -1,1 +1,6 @@
-fn main() {}
+use clap::Parser;
+
+fn main() {
+    let cli = radcol::cli::Cli::parse();
+    std::process::exit(radcol::cli::run(cli));
+}

@@ -13,7 +13,7 @@
 
 use super::{Moments, Query};
 use crate::precision::Real;
-use crate::quadrature::gauss::triangle_nodes;
+use crate::quadrature::gauss::gauss_legendre;
 
 /// Distance ratio δ/diam at and above which a piece is integrated by the Gauss rule.
 const FAR_RATIO: f64 = 1.0;
@@ -120,39 +120,77 @@ fn relative<R: Real>(q: &Query<R>) -> Tri<R> {
     ]
 }
 
-/// Accumulate ∫ ξ^m η^n / D² over `tri` for (m, n) = (0,0), (1,0), (0,1), (1,1) (only the
-/// first when `all` is false), bisecting until every piece is far from P.
-fn accumulate<R: Real>(tri: &Tri<R>, q: &Query<R>, all: bool, depth: u32, acc: &mut [R; 4]) {
-    let (diam, _) = diam_width(tri);
-    let delta = plane_distance(tri, &R::zero(), &R::zero()).hypot(&q.z);
+/// A piece of the triangle in unit coordinates (α, β): the point (ξ, η) = (αa, βb). Pieces come
+/// from bisection, so their (α, β) are dyadic and exact: the tiling has no gaps, and a vertex
+/// relative to P, (fma(α, a, −x), fma(β, b, −y)), is correctly rounded — accurate to eps·|vertex − P|,
+/// not eps·|x|, which is what a thin triangle seen from close by needs.
+type Piece<R> = Tri<R>;
+
+fn midpoint<R: Real>(p: &(R, R), q: &(R, R)) -> (R, R) {
+    (
+        (p.0.clone() + &q.0).ldexp(-1),
+        (p.1.clone() + &q.1).ldexp(-1),
+    )
+}
+
+/// The piece's vertices relative to P.
+fn rel_vertices<R: Real>(piece: &Piece<R>, q: &Query<R>) -> Tri<R> {
+    let (mx, my) = (-q.x.clone(), -q.y.clone());
+    let f = |(al, be): &(R, R)| (R::mul_add(al, &q.a, &mx), R::mul_add(be, &q.b, &my));
+    [f(&piece[0]), f(&piece[1]), f(&piece[2])]
+}
+
+/// Accumulate ∫ ξ^m η^n / D² over the piece for (m, n) = (0,0), (1,0), (0,1), (1,1) (only the
+/// first when `all` is false), bisecting until every piece is far from P. Each piece's sums
+/// are formed on their own before they are added (12 800 terms summed in one running sum
+/// lose ~1e-13 in f64).
+fn accumulate<R: Real>(piece: &Piece<R>, q: &Query<R>, all: bool, depth: u32, acc: &mut [R; 4]) {
+    let rel = rel_vertices(piece, q);
+    let (diam, _) = diam_width(&rel);
+    let delta = plane_distance(&rel, &R::zero(), &R::zero()).hypot(&q.z);
     let ratio = (delta.clone() / &diam).to_f64();
     if ratio >= PIECE_RATIO || depth >= 48 {
         let z2 = q.z.sqr();
-        // moments about P on this piece, then shifted: ξ = x + u, η = y + v
+        let [(u0, v0), _, _] = &rel;
+        // edge vectors from exact differences of dyadic unit coordinates
+        let [(a0, b0), (a1, b1), (a2, b2)] = piece;
+        let (au, av) = ((a1.clone() - a0) * &q.a, (b1.clone() - b0) * &q.b);
+        let (bu, bv) = ((a2.clone() - a1) * &q.a, (b2.clone() - b1) * &q.b);
+        let (x0, y0) = (a0.clone() * &q.a, b0.clone() * &q.b);
+        let jac = R::mul_sub(&au, &bv, &av, &bu).abs().ldexp(-2);
+        let rule = gauss_legendre::<R>(order_for_ratio(ratio));
         let mut p = [R::zero(), R::zero(), R::zero(), R::zero()];
-        triangle_nodes(tri, order_for_ratio(ratio), |u, v, w| {
-            let d = u.sqr() + v.sqr() + &z2;
-            let k = w.clone() / d.sqr();
-            if all {
-                p[1] += k.clone() * u;
-                p[2] += k.clone() * v;
-                p[3] += k.clone() * u * v;
+        for (xs, ws) in rule {
+            let s = (R::one() + xs).ldexp(-1);
+            let ws = ws.clone() * &s * &jac;
+            for (xt, wt) in rule {
+                let t = (R::one() + xt).ldexp(-1);
+                let st = s.clone() * &t;
+                let (du, dv) = (
+                    s.clone() * &au + st.clone() * &bu,
+                    s.clone() * &av + st.clone() * &bv,
+                );
+                let (u, v) = (u0.clone() + &du, v0.clone() + &dv);
+                let d = u.sqr() + v.sqr() + &z2;
+                let k = ws.clone() * wt / d.sqr();
+                if all {
+                    let (xi, eta) = (x0.clone() + du, y0.clone() + dv);
+                    p[1] += k.clone() * &xi;
+                    p[2] += k.clone() * &eta;
+                    p[3] += k.clone() * xi * eta;
+                }
+                p[0] += k;
             }
-            p[0] += k;
-        });
-        if all {
-            acc[3] +=
-                q.x.clone() * &q.y * &p[0] + q.x.clone() * &p[2] + q.y.clone() * &p[1] + &p[3];
-            acc[1] += q.x.clone() * &p[0] + &p[1];
-            acc[2] += q.y.clone() * &p[0] + &p[2];
         }
-        acc[0] += &p[0];
+        for (a, v) in acc.iter_mut().zip(p) {
+            *a += v;
+        }
         return;
     }
-    // bisect the longest edge
+    // bisect the longest edge (measured in the plane)
     let len = |i: usize| {
-        let (ax, ay) = &tri[i];
-        let (bx, by) = &tri[(i + 1) % 3];
+        let (ax, ay) = &rel[i];
+        let (bx, by) = &rel[(i + 1) % 3];
         (bx.clone() - ax).hypot(&(by.clone() - ay))
     };
     let (l0, l1, l2) = (len(0), len(1), len(2));
@@ -163,20 +201,32 @@ fn accumulate<R: Real>(tri: &Tri<R>, q: &Query<R>, all: bool, depth: u32, acc: &
     } else {
         2
     };
-    let a = tri[i].clone();
-    let b = tri[(i + 1) % 3].clone();
-    let c = tri[(i + 2) % 3].clone();
-    let m = (
-        (a.0.clone() + &b.0).ldexp(-1),
-        (a.1.clone() + &b.1).ldexp(-1),
+    let (j, k) = ((i + 1) % 3, (i + 2) % 3);
+    let m = midpoint(&piece[i], &piece[j]);
+    accumulate(
+        &[piece[i].clone(), m.clone(), piece[k].clone()],
+        q,
+        all,
+        depth + 1,
+        acc,
     );
-    accumulate(&[a, m.clone(), c.clone()], q, all, depth + 1, acc);
-    accumulate(&[m, b, c], q, all, depth + 1, acc);
+    accumulate(
+        &[m, piece[j].clone(), piece[k].clone()],
+        q,
+        all,
+        depth + 1,
+        acc,
+    );
 }
 
 fn integrate<R: Real>(q: &Query<R>, all: bool) -> [R; 4] {
     let mut acc = [R::zero(), R::zero(), R::zero(), R::zero()];
-    accumulate(&relative(q), q, all, 0, &mut acc);
+    let unit = [
+        (R::zero(), R::zero()),
+        (R::one(), R::zero()),
+        (R::one(), R::one()),
+    ];
+    accumulate(&unit, q, all, 0, &mut acc);
     acc
 }
 

@@ -110,6 +110,10 @@ pub trait Real:
     fn mul_sub(a: &Self, b: &Self, c: &Self, d: &Self) -> Self {
         a.clone() * b - c.clone() * d
     }
+    /// a·b + c with a single rounding (fused multiply-add).
+    fn mul_add(a: &Self, b: &Self, c: &Self) -> Self {
+        a.clone() * b + c
+    }
     fn is_zero(&self) -> bool {
         *self == Self::zero()
     }
@@ -223,6 +227,10 @@ impl Real for f64 {
     #[inline]
     fn is_finite(&self) -> bool {
         f64::is_finite(*self)
+    }
+    #[inline]
+    fn mul_add(a: &Self, b: &Self, c: &Self) -> Self {
+        f64::mul_add(*a, *b, *c)
     }
     #[inline]
     fn mul_sub(a: &Self, b: &Self, c: &Self, d: &Self) -> Self {

@@ -118,6 +118,9 @@ impl Real for Float {
     fn sqr(&self) -> Self {
         self.clone().square()
     }
+    fn mul_add(a: &Self, b: &Self, c: &Self) -> Self {
+        a.clone().mul_add(b, c)
+    }
 }
 
 #[cfg(test)]

@@ -56,10 +56,10 @@ pub struct EvalArgs {
     #[arg(long)]
     pub batch: bool,
     /// Working precision in bits (MPFR); without it, f64.
-    #[arg(long, value_name = "BITS", value_parser = clap::value_parser!(u32).range(16..=1_000_000))]
+    #[arg(long, global = true, value_name = "BITS", value_parser = clap::value_parser!(u32).range(16..=1_000_000))]
     pub prec: Option<u32>,
     /// Formula: stable (default) or paper (the textbook route, for comparison).
-    #[arg(long, default_value = "stable", value_parser = parse_form)]
+    #[arg(long, global = true, default_value = "stable", value_parser = parse_form)]
     pub form: Form,
     #[command(subcommand)]
     pub what: Option<EvalWhat>,

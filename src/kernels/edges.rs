@@ -35,6 +35,7 @@ impl<R: Real> Edges<R> {
     pub fn new(q: &Query<R>) -> Self {
         let (a, b, x, y) = (&q.a, &q.b, &q.x, &q.y);
         let l = a.hypot(b);
+        let il = R::one() / &l;
         let bottom = Edge {
             nu_u: R::zero(),
             nu_v: -R::one(),
@@ -56,13 +57,13 @@ impl<R: Real> Edges<R> {
             len: b.clone(),
         };
         let hyp = Edge {
-            nu_u: -(b.clone() / &l),
-            nu_v: a.clone() / &l,
-            tau_u: -(a.clone() / &l),
-            tau_v: -(b.clone() / &l),
-            h: R::mul_sub(b, x, a, y) / &l,
-            t1: -((a.clone() * (a.clone() - x) + b.clone() * (b.clone() - y)) / &l),
-            t2: (a.clone() * x + b.clone() * y) / &l,
+            nu_u: -(b.clone() * &il),
+            nu_v: a.clone() * &il,
+            tau_u: -(a.clone() * &il),
+            tau_v: -(b.clone() * &il),
+            h: R::mul_sub(b, x, a, y) * &il,
+            t1: -((a.clone() * (a.clone() - x) + b.clone() * (b.clone() - y)) * &il),
+            t2: (a.clone() * x + b.clone() * y) * il,
             len: l,
         };
         Edges {
@@ -121,7 +122,11 @@ pub fn line_a<R: Real>(s: &R, e: &Edge<R>) -> R {
     let c = s.sqr() + e.t1.clone() * &e.t2;
     if c > R::zero() {
         let w = s.clone() * &e.len / &c;
-        e.len.clone() / c * atanc(&w)
+        if w.sqr() < R::from_f64(0.01) {
+            e.len.clone() / c * atanc(&w)
+        } else {
+            w.atan() / s
+        }
     } else {
         // the foot of the perpendicular lies on the edge: s > 0 here (validated input)
         let ang = R::pi() - (s.clone() * &e.len).atan2(&(-c));

@@ -93,19 +93,53 @@ pub fn route<R: Real>(q: &Query<R>) -> Route {
     if R::precision_bits() > 64 {
         return Route::ClosedForm;
     }
+    geometric_route(q)
+}
+
+/// δ (distance from P to Δ in R³), diam and width (2·area/diam) of the triangle.
+fn shape<R: Real>(q: &Query<R>) -> (f64, f64, f64) {
     let tri = relative(q);
     let (diam, width) = diam_width(&tri);
-    let dp = plane_distance(&tri, &R::zero(), &R::zero());
-    let delta = dp.hypot(&q.z);
-    if delta >= diam.clone() * R::from_f64(FAR_RATIO) {
-        Route::Far
-    } else if diam.clone() > width.clone() * R::from_f64(THIN_ASPECT)
-        && delta >= width * R::from_f64(THIN_RATIO)
-    {
-        Route::ThinFar
-    } else {
-        Route::ClosedForm
+    let delta = plane_distance(&tri, &R::zero(), &R::zero()).hypot(&q.z);
+    (delta.to_f64(), diam.to_f64(), width.to_f64())
+}
+
+/// Bits the closed form is expected to lose to cancellation at this point: far away the
+/// edge terms cancel like (δ/diam)^k, k ≤ 4 (H_{1,1}), and a thin triangle's long edges to
+/// within width/min(δ, diam). Multiple precision adds these as guard bits (the mpmath way:
+/// recompute at higher precision rather than trust the working precision).
+pub fn cancellation_bits<R: Real>(q: &Query<R>) -> u32 {
+    let (delta, diam, width) = shape(q);
+    let far = (delta / diam).max(1.0).log2();
+    let thin = (delta.min(diam) / width).max(1.0).log2();
+    (4.0 * far + 2.0 * thin).ceil().min(2048.0) as u32
+}
+
+/// The route by geometry alone (what f64 takes). "Far" is decided on the distance from P to
+/// the triangle's bounding box [0,a]×[0,b] (within `width` of the true distance, and cheap:
+/// this test runs on every evaluation); the thin-triangle test, rarer, uses the true distance.
+pub fn geometric_route<R: Real>(q: &Query<R>) -> Route {
+    let (a, b, x, y, z) = (
+        q.a.to_f64(),
+        q.b.to_f64(),
+        q.x.to_f64(),
+        q.y.to_f64(),
+        q.z.to_f64(),
+    );
+    let diam2 = a * a + b * b;
+    let dx = (-x).max(x - a).max(0.0);
+    let dy = (-y).max(y - b).max(0.0);
+    if dx * dx + dy * dy + z * z >= diam2 * (FAR_RATIO * FAR_RATIO) {
+        return Route::Far;
     }
+    // thin: diam/width = (a² + b²)/(ab) > THIN_ASPECT
+    if diam2 > THIN_ASPECT * a * b {
+        let (delta, _, width) = shape(q);
+        if delta >= width * THIN_RATIO {
+            return Route::ThinFar;
+        }
+    }
+    Route::ClosedForm
 }
 
 /// The standard triangle in coordinates relative to P: (u, v) = (ξ − x, η − y). Gauss nodes

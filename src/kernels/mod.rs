@@ -18,7 +18,7 @@ pub mod farfield;
 pub mod paper;
 pub mod stable;
 
-use crate::precision::Real;
+use crate::precision::{Precision, Real};
 use std::fmt;
 
 /// Which formula evaluates an H function.
@@ -167,6 +167,23 @@ impl<R: Real> Moments<R> {
     }
 }
 
+/// Run `f` on `q` with `extra` guard bits (multiple precision only), rounding the result back.
+fn with_guard_bits<R: Real, T, F, B>(q: &Query<R>, extra: u32, f: F, back: B) -> T
+where
+    F: FnOnce(&Query<R>) -> T,
+    B: FnOnce(T) -> T,
+{
+    if extra == 0 || R::precision_bits() <= 64 {
+        return f(q);
+    }
+    let wide = {
+        let _g = Precision::set(R::precision_bits() + extra + 16);
+        let w = |v: &R| v.to_current_precision();
+        f(&Query::new(w(&q.a), w(&q.b), w(&q.x), w(&q.y), w(&q.z)))
+    };
+    back(wide)
+}
+
 /// H_{0,0,4}, H_{1,0,4}, H_{0,1,4}, H_{1,1,4} at one point, sharing the edge geometry.
 pub fn moments<R: Real>(q: &Query<R>, form: Form) -> Result<Moments<R>, HError> {
     q.validate()?;
@@ -175,7 +192,17 @@ pub fn moments<R: Real>(q: &Query<R>, form: Form) -> Result<Moments<R>, HError> 
             if let Some(m) = farfield::moments_if_far(q) {
                 return Ok(m);
             }
-            Ok(stable::moments(q))
+            let extra = if R::precision_bits() > 64 {
+                farfield::cancellation_bits(q)
+            } else {
+                0
+            };
+            Ok(with_guard_bits(q, extra, stable::moments, |m| Moments {
+                h00: m.h00.to_current_precision(),
+                h10: m.h10.to_current_precision(),
+                h01: m.h01.to_current_precision(),
+                h11: m.h11.to_current_precision(),
+            }))
         }
         Form::Paper => {
             if q.z.is_zero() {
@@ -194,7 +221,17 @@ pub fn h00<R: Real>(q: &Query<R>, form: Form) -> Result<R, HError> {
             if let Some(m) = farfield::h00_if_far(q) {
                 return Ok(m);
             }
-            Ok(stable::h00(&edges::Edges::new(q), q))
+            let extra = if R::precision_bits() > 64 {
+                farfield::cancellation_bits(q)
+            } else {
+                0
+            };
+            Ok(with_guard_bits(
+                q,
+                extra,
+                |q| stable::h00(&edges::Edges::new(q), q),
+                |v| v.to_current_precision(),
+            ))
         }
         Form::Paper => {
             if q.z.is_zero() {

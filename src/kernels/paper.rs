@@ -5,9 +5,9 @@
 //!   O(1/z²) and cancel to an O(1) value).
 //! - H_{1,0} = x·H_{0,0} − (56), with (56) = ∫∫ (x−ξ)/D² = ½ Σ_e ν_ξ [atan(t/s)]/s (eqs. 57–60).
 //! - H_{0,1}: the printed formula after eq. (60),
-//!   `y·H_{0,0} − a/(2√(α+a²z²))·[atan((ax+by)/√·) − atan((ax+by−a²−b²)/√·)]
-//!    + 1/(2√(y²+z²))·[atan(x/√(y²+z²)) − atan((x−a)/√(y²+z²))]`.
-//!   Read with α = (bx − ay)² + b²z², so that √(α + a²z²) = √((bx−ay)² + (a²+b²)z²), the
+//!   `y·H_{0,0} − a/(2√(α+a²z²))·[atan((ax+by)/√·) − atan((ax+by−a²−b²)/√·)] +
+//!   1/(2√(y²+z²))·[atan(x/√(y²+z²)) − atan((x−a)/√(y²+z²))]`,
+//!   read with α = (bx − ay)² + b²z², so that √(α + a²z²) = √((bx−ay)² + (a²+b²)z²), the
 //!   distance form that quadrature confirms; with α = (bx − ay)² the printed formula is wrong.
 //! - H_{1,1} from (61)–(62): H_{1,1} = (61) − xy H_{0,0} + x H_{0,1} + y H_{1,0}.
 

@@ -61,6 +61,10 @@ pub trait Real:
     fn parse_decimal(s: &str) -> Option<Self>;
     /// All the digits this precision carries, as a decimal string that parses back exactly.
     fn to_decimal(&self) -> String;
+    /// This value rounded to the current working precision (identity for f64).
+    fn to_current_precision(&self) -> Self {
+        self.clone()
+    }
     /// Mantissa bits of this type at the current precision (53 for f64).
     fn precision_bits() -> u32;
     /// Unit roundoff 2^(1−p).
@@ -249,7 +253,15 @@ impl Real for f64 {
     }
     #[inline]
     fn hypot(&self, other: &Self) -> Self {
-        f64::hypot(*self, *other)
+        // f64::hypot is slow; the plain formula is as accurate (≤ 1 ulp) while the squares
+        // neither overflow nor underflow
+        let (a, b) = (self.abs(), other.abs());
+        let m = a.max(b);
+        if m < 1e150 && m > 1e-150 {
+            (a * a + b * b).sqrt()
+        } else {
+            f64::hypot(a, b)
+        }
     }
 }
 

@@ -70,6 +70,9 @@ impl Real for Float {
     fn precision_bits() -> u32 {
         bits()
     }
+    fn to_current_precision(&self) -> Self {
+        Float::with_val(bits(), self)
+    }
     fn pi() -> Self {
         Float::with_val(bits(), Constant::Pi)
     }

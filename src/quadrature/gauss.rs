@@ -27,8 +27,9 @@ pub fn gauss_legendre<R: Real>(n: usize) -> &'static [(R, R)] {
                 .collect()
         });
         let nodes: &'static [(f64, f64)] = table[n];
-        return *(&nodes as &dyn Any)
+        return (&nodes as &dyn Any)
             .downcast_ref::<&'static [(R, R)]>()
+            .copied()
             .expect("R is f64 here");
     }
     type Cache = Mutex<HashMap<(TypeId, u32, usize), Box<dyn Any + Send + Sync>>>;
@@ -41,8 +42,9 @@ pub fn gauss_legendre<R: Real>(n: usize) -> &'static [(R, R)] {
     let entry = cache
         .entry(key)
         .or_insert_with(|| Box::new(&*Box::leak(compute::<R>(n).into_boxed_slice())));
-    *entry
+    entry
         .downcast_ref::<&'static [(R, R)]>()
+        .copied()
         .expect("keyed by type")
 }
 

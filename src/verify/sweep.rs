@@ -144,6 +144,9 @@ pub struct Stats {
     pub failures: usize,
 }
 
+/// (relative error, ulps, input, region) of one evaluation.
+type Sample = (f64, f64, Case, Region);
+
 pub const KERNELS: [(u32, u32); 4] = [(0, 0), (1, 0), (0, 1), (1, 1)];
 
 pub fn kernel_name(m: u32, n: u32) -> String {
@@ -155,7 +158,7 @@ pub fn sweep(per_region: usize, seed: u64, regions: &[Region]) -> Vec<Stats> {
     let _g = Precision::set(256);
     let mut rng = SplitMix64::new(seed);
     // errs[form][kernel] = (rel, ulps, case, region)
-    let mut errs: Vec<Vec<Vec<(f64, f64, Case, Region)>>> = vec![vec![Vec::new(); 4]; 2];
+    let mut errs: Vec<Vec<Vec<Sample>>> = vec![vec![Vec::new(); 4]; 2];
     let mut failures = [[0usize; 4]; 2];
     for &region in regions {
         for _ in 0..per_region {

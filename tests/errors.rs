@@ -2,6 +2,7 @@
 
 use radcol::kernels::{self, Form, HError, Query};
 
+#[allow(clippy::too_many_arguments)] // mirrors the CLI: m, n, p, a, b, x, y, z and the form
 fn h(
     m: u32,
     n: u32,

@@ -37,6 +37,15 @@ pub enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Regenerate the accuracy pages in docs/ (Markdown + SVG plots).
+    Report {
+        /// Directory to write into.
+        #[arg(long, default_value = "docs")]
+        out: PathBuf,
+        /// Random points per region in the sweep.
+        #[arg(long, default_value_t = 20000)]
+        points: usize,
+    },
     /// Regenerate the reference table (512-bit closed form, confirmed by 512-bit quadrature).
     Reference {
         /// Where to write the table.
@@ -104,6 +113,7 @@ pub fn run(cli: Cli) -> i32 {
         Command::Eval(args) => run_eval(args),
         Command::Verify { points, json } => verify::run(points, json),
         Command::Reference { out, prec } => verify::write_reference(&out, prec),
+        Command::Report { out, points } => verify::write_report(&out, points),
     }
 }
 

@@ -168,3 +168,29 @@ pub fn run(points: usize, json: bool) -> i32 {
     println!("({:.1} s)", t.elapsed().as_secs_f64());
     0
 }
+
+pub fn write_report(out: &Path, points: usize) -> i32 {
+    let steps = [
+        "reference table",
+        "random sweep",
+        "error against z",
+        "thin triangles",
+        "cost",
+    ];
+    let pb = bar(steps.len() as u64, "report");
+    let r = crate::verify::report::write(out, points, |step| {
+        pb.set_message(step.to_string());
+        pb.inc(1);
+    });
+    pb.finish_and_clear();
+    match r {
+        Ok(()) => {
+            eprintln!("wrote {}", out.join("accuracy.md").display());
+            0
+        }
+        Err(e) => {
+            eprintln!("radcol: {e}");
+            1
+        }
+    }
+}

@@ -92,25 +92,13 @@ impl<R: Real> Edges<R> {
     }
 }
 
-/// atan(w)/w, with its series where w is small (no 0/0 at w = 0).
+/// atan(w)/w without 0/0: atan is accurate to a few ulps *relative* for every w, so the
+/// quotient is too; only where w² is below the unit roundoff is the series 1 − w²/3 used
+/// (its next term, w⁴/5, is then below eps²).
 pub fn atanc<R: Real>(w: &R) -> R {
     let w2 = w.sqr();
-    if w2 < R::from_f64(0.01) {
-        // 1 − w²/3 + w⁴/5 − …, summed until the terms fall below the unit roundoff.
-        let eps = R::epsilon();
-        let mut sum = R::one();
-        let mut pow = R::one();
-        let mut k = 1i64;
-        loop {
-            pow = -(pow * &w2);
-            let term = pow.clone() / R::from_i64(2 * k + 1);
-            sum += &term;
-            if term.abs() <= eps.clone() * R::from_f64(0.5) {
-                break;
-            }
-            k += 1;
-        }
-        sum
+    if w2 < R::epsilon() {
+        R::one() - w2 / R::from_f64(3.0)
     } else {
         w.atan() / w
     }
@@ -122,11 +110,7 @@ pub fn line_a<R: Real>(s: &R, e: &Edge<R>) -> R {
     let c = s.sqr() + e.t1.clone() * &e.t2;
     if c > R::zero() {
         let w = s.clone() * &e.len / &c;
-        if w.sqr() < R::from_f64(0.01) {
-            e.len.clone() / c * atanc(&w)
-        } else {
-            w.atan() / s
-        }
+        e.len.clone() / c * atanc(&w)
     } else {
         // the foot of the perpendicular lies on the edge: s > 0 here (validated input)
         let ang = R::pi() - (s.clone() * &e.len).atan2(&(-c));

@@ -115,6 +115,22 @@ pub fn cancellation_bits<R: Real>(q: &Query<R>) -> u32 {
     (4.0 * far + 2.0 * thin).ceil().min(2048.0) as u32
 }
 
+/// δ_box/diam when the point is far by the bounding-box test, else None.
+fn far_ratio<R: Real>(q: &Query<R>) -> Option<f64> {
+    let (a, b, x, y, z) = (
+        q.a.to_f64(),
+        q.b.to_f64(),
+        q.x.to_f64(),
+        q.y.to_f64(),
+        q.z.to_f64(),
+    );
+    let diam2 = a * a + b * b;
+    let dx = (-x).max(x - a).max(0.0);
+    let dy = (-y).max(y - b).max(0.0);
+    let d2 = dx * dx + dy * dy + z * z;
+    (d2 >= diam2 * (FAR_RATIO * FAR_RATIO)).then(|| (d2 / diam2).sqrt())
+}
+
 /// The route by geometry alone (what f64 takes). "Far" is decided on the distance from P to
 /// the triangle's bounding box [0,a]×[0,b] (within `width` of the true distance, and cheap:
 /// this test runs on every evaluation); the thin-triangle test, rarer, uses the true distance.
@@ -184,15 +200,32 @@ fn accumulate<R: Real>(piece: &Piece<R>, q: &Query<R>, all: bool, depth: u32, ac
     let delta = plane_distance(&rel, &R::zero(), &R::zero()).hypot(&q.z);
     let ratio = (delta.clone() / &diam).to_f64();
     if ratio >= PIECE_RATIO || depth >= 48 {
+        rule(piece, &rel, ratio, q, all, acc);
+        return;
+    }
+    bisect(piece, &rel, q, all, depth, acc);
+}
+
+/// The collapsed Gauss product rule on one piece, of the order its distance ratio needs.
+fn rule<R: Real>(
+    piece: &Piece<R>,
+    rel: &Tri<R>,
+    ratio: f64,
+    q: &Query<R>,
+    all: bool,
+    acc: &mut [R; 4],
+) {
+    {
         let z2 = q.z.sqr();
-        let [(u0, v0), _, _] = &rel;
+        let [(u0, v0), _, _] = rel;
         // edge vectors from exact differences of dyadic unit coordinates
         let [(a0, b0), (a1, b1), (a2, b2)] = piece;
         let (au, av) = ((a1.clone() - a0) * &q.a, (b1.clone() - b0) * &q.b);
         let (bu, bv) = ((a2.clone() - a1) * &q.a, (b2.clone() - b1) * &q.b);
         let (x0, y0) = (a0.clone() * &q.a, b0.clone() * &q.b);
         let jac = R::mul_sub(&au, &bv, &av, &bu).abs().ldexp(-2);
-        let rule = gauss_legendre::<R>(order_for_ratio(ratio));
+        // the weights ξ^m η^n (degree ≤ 2) take two more nodes per direction
+        let rule = gauss_legendre::<R>(order_for_ratio(ratio) + if all { 2 } else { 0 });
         let mut p = [R::zero(), R::zero(), R::zero(), R::zero()];
         for (xs, ws) in rule {
             let s = (R::one() + xs).ldexp(-1);
@@ -219,9 +252,18 @@ fn accumulate<R: Real>(piece: &Piece<R>, q: &Query<R>, all: bool, depth: u32, ac
         for (a, v) in acc.iter_mut().zip(p) {
             *a += v;
         }
-        return;
     }
-    // bisect the longest edge (measured in the plane)
+}
+
+/// Split the piece at the midpoint of its longest edge (measured in the plane) and recurse.
+fn bisect<R: Real>(
+    piece: &Piece<R>,
+    rel: &Tri<R>,
+    q: &Query<R>,
+    all: bool,
+    depth: u32,
+    acc: &mut [R; 4],
+) {
     let len = |i: usize| {
         let (ax, ay) = &rel[i];
         let (bx, by) = &rel[(i + 1) % 3];
@@ -260,7 +302,12 @@ fn integrate<R: Real>(q: &Query<R>, all: bool) -> [R; 4] {
         (R::one(), R::zero()),
         (R::one(), R::one()),
     ];
-    accumulate(&unit, q, all, 0, &mut acc);
+    if let Some(ratio) = far_ratio(q) {
+        // one piece, no bisection: the order from the bounding-box distance (≤ the true one)
+        rule(&unit, &rel_vertices(&unit, q), ratio, q, all, &mut acc);
+    } else {
+        accumulate(&unit, q, all, 0, &mut acc);
+    }
     acc
 }
 

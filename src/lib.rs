@@ -13,4 +13,5 @@ pub mod cli;
 pub mod kernels;
 pub mod precision;
 pub mod quadrature;
+pub mod special;
 pub mod verify;

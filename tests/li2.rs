@@ -562,6 +562,19 @@ fn special_values() {
     for th in [0.1, 1.0, 2.5, 3.1, 10.0] {
         assert_eq!(cl2(&-th), -cl2(&th));
     }
+    // extreme magnitudes (|z|² overflows or underflows; f64 vs 256 bits)
+    for (x, y) in [
+        (1e300, 1e300),
+        (-1e300, 3e299),
+        (1e-300, 1e-300),
+        (-2e-310, 5e-320),
+        (1e200, -1e-200),
+    ] {
+        let zf = c64(x, y);
+        let g = li2(&zf);
+        assert!(g.is_finite(), "{zf:?}: {g:?}");
+        assert!(ulp_norm(&g, &li2_mp(&zf, 256)) <= 4.0, "{zf:?}: {g:?}");
+    }
     // non-finite input
     assert!(li2(&c64(f64::NAN, 0.0)).re.is_nan());
     assert!(li2(&c64(f64::INFINITY, 1.0)).im.is_nan());

@@ -49,8 +49,13 @@
 //!
 //! In multiple precision the evaluation runs [`coeffs::GUARD_BITS`] = 32 bits above the
 //! thread's precision on copies of the inputs rounded to that precision, and the result is
-//! rounded back: the result is then accurate to about an ulp at the thread's precision. f64 runs
-//! directly (measured worst errors in `tests/li2.rs`). Non-finite inputs give NaN.
+//! rounded back: the result is then accurate to about an ulp at the thread's precision
+//! (measured against mpmath: 5e−20 relative at 64 bits, 3e−39 at 128). f64 runs directly;
+//! measured against 256-bit values (`tests/li2.rs`), normwise |error|/ulp(|Li₂|): ≤ 2.8 ulp on
+//! the test grid (|z| ≤ 1e3, unit circle, real axis near 1, region borders), ≤ 3.6 ulp over
+//! 10⁶ random points (worst in B, near the real axis at z ≈ 0.74, where π²/6 cancels against
+//! Li₂ ≈ 0.9); Cl₂ ≤ 3.1 ulp. A component much smaller than |Li₂| (Re Li₂ crosses zero along
+//! curves) is only accurate relative to |Li₂|. Non-finite inputs give NaN.
 
 pub mod clausen;
 pub mod coeffs;

@@ -282,13 +282,31 @@ pub fn ulp_err(got: f64, want: &rug::Float) -> f64 {
     if want.is_zero() {
         return if got == 0.0 { 0.0 } else { f64::INFINITY };
     }
-    let w = want.to_f64();
-    let ulp = if w == 0.0 {
-        f64::MIN_POSITIVE * f64::EPSILON
-    } else {
-        let e = w.abs().log2().floor() as i32;
-        2f64.powi(e - 52).max(f64::MIN_POSITIVE * f64::EPSILON)
-    };
     let d = rug::Float::with_val(want.prec(), got) - want;
-    (d.abs().to_f64()) / ulp
+    d.abs().to_f64() / ulp_of(want.to_f64())
+}
+
+/// ulp(w) = 2^(exponent(w) − 52), down to the smallest subnormal 2^−1074 (built from bits,
+/// since 2.0.powi(k) underflows to 0 for k < −1022).
+pub fn ulp_of(w: f64) -> f64 {
+    let w = w.abs();
+    if w == 0.0 || !w.is_finite() {
+        return f64::from_bits(1);
+    }
+    let e = if w >= f64::MIN_POSITIVE { ((w.to_bits() >> 52) as i64) - 1023 } else { -1022 };
+    let k = e - 52;
+    if k >= -1022 { f64::from_bits(((k + 1023) as u64) << 52) } else { f64::from_bits(1u64 << (k + 1074)) }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::ulp_of;
+
+    #[test]
+    fn ulp_matches_the_spacing_of_doubles() {
+        for w in [1.0f64, 1.5, 3.0, 1e-300, 1e300, 5e-324, 2.2250738585072014e-308, 0.1] {
+            let next = f64::from_bits(w.to_bits() + 1);
+            assert_eq!(ulp_of(w), next - w, "{w:e}");
+        }
+    }
 }

@@ -145,3 +145,37 @@ proptest! {
         }
     }
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 64, .. ProptestConfig::default() })]
+
+    /// The moments about P (what the collocation integral uses) against the H functions at
+    /// 256 bits: J10 = H10 − x H00, J01 = H01 − y H00, J11 = H11 − x H01 − y H10 + xy H00
+    /// (eqs. 55, 61–62); and the f64 J's against the 256-bit ones, including far points where
+    /// forming them from the f64 H's would cancel.
+    #[test]
+    fn moments_about_p_match_the_h_functions((a, b, x, y, z) in config(), far in 0.0f64..4.0) {
+        let (x, y) = (x * 10f64.powf(far), y * 10f64.powf(far));
+        let _g = Precision::set(256);
+        let q = qmp(a, b, x, y, z);
+        let h = kernels::moments(&q, Form::Stable).unwrap();
+        let j = kernels::about_p(&q).unwrap();
+        let (xm, ym) = (mp(x), mp(y));
+        let want = [
+            h.h00.clone(),
+            h.h10.clone() - xm.clone() * &h.h00,
+            h.h01.clone() - ym.clone() * &h.h00,
+            h.h11.clone() - xm.clone() * &h.h01 - ym.clone() * &h.h10 + xm * ym * &h.h00,
+        ];
+        let got = [j.h00.clone(), j.h10.clone(), j.h01.clone(), j.h11.clone()];
+        for (k, (g, w)) in got.iter().zip(&want).enumerate() {
+            // at 256 bits the J's formed from the H's keep ≥ 60 digits even 1e4 sizes away
+            prop_assert!(rel_err(g, w) < 1e-50, "J{}: {:e}", k, rel_err(g, w));
+        }
+        let jf = kernels::about_p(&Query::new(a, b, x, y, z)).unwrap();
+        for (k, (g, w)) in [jf.h00, jf.h10, jf.h01, jf.h11].iter().zip(&got).enumerate() {
+            let e = rel_err(&mp(*g), w);
+            prop_assert!(e < 1e-13, "f64 J{}: {:e}", k, e);
+        }
+    }
+}

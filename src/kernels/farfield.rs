@@ -26,6 +26,17 @@ const THIN_RATIO: f64 = 4.0;
 
 type Tri<R> = [(R, R); 3];
 
+/// Which moments a Gauss evaluation accumulates.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Weights {
+    /// H_{0,0} only.
+    H00,
+    /// ξ, η, ξη (the H functions).
+    Absolute,
+    /// u = ξ − x, v = η − y, uv (moments about P, as the collocation integral needs them).
+    AboutP,
+}
+
 /// Distance from (x, y) to the closed triangle (0 inside).
 fn plane_distance<R: Real>(t: &Tri<R>, x: &R, y: &R) -> R {
     let mut inside = true;
@@ -194,16 +205,16 @@ fn rel_vertices<R: Real>(piece: &Piece<R>, q: &Query<R>) -> Tri<R> {
 /// first when `all` is false), bisecting until every piece is far from P. Each piece's sums
 /// are formed on their own before they are added (12 800 terms summed in one running sum
 /// lose ~1e-13 in f64).
-fn accumulate<R: Real>(piece: &Piece<R>, q: &Query<R>, all: bool, depth: u32, acc: &mut [R; 4]) {
+fn accumulate<R: Real>(piece: &Piece<R>, q: &Query<R>, w: Weights, depth: u32, acc: &mut [R; 4]) {
     let rel = rel_vertices(piece, q);
     let (diam, _) = diam_width(&rel);
     let delta = plane_distance(&rel, &R::zero(), &R::zero()).hypot(&q.z);
     let ratio = (delta.clone() / &diam).to_f64();
     if ratio >= PIECE_RATIO || depth >= 48 {
-        rule(piece, &rel, ratio, q, all, acc);
+        rule(piece, &rel, ratio, q, w, acc);
         return;
     }
-    bisect(piece, &rel, q, all, depth, acc);
+    bisect(piece, &rel, q, w, depth, acc);
 }
 
 /// The collapsed Gauss product rule on one piece, of the order its distance ratio needs.
@@ -212,7 +223,7 @@ fn rule<R: Real>(
     rel: &Tri<R>,
     ratio: f64,
     q: &Query<R>,
-    all: bool,
+    w: Weights,
     acc: &mut [R; 4],
 ) {
     {
@@ -225,7 +236,8 @@ fn rule<R: Real>(
         let (x0, y0) = (a0.clone() * &q.a, b0.clone() * &q.b);
         let jac = R::mul_sub(&au, &bv, &av, &bu).abs().ldexp(-2);
         // the weights ξ^m η^n (degree ≤ 2) take two more nodes per direction
-        let rule = gauss_legendre::<R>(order_for_ratio(ratio) + if all { 2 } else { 0 });
+        let rule =
+            gauss_legendre::<R>(order_for_ratio(ratio) + if w == Weights::H00 { 0 } else { 2 });
         let mut p = [R::zero(), R::zero(), R::zero(), R::zero()];
         for (xs, ws) in rule {
             let s = (R::one() + xs).ldexp(-1);
@@ -240,7 +252,11 @@ fn rule<R: Real>(
                 let (u, v) = (u0.clone() + &du, v0.clone() + &dv);
                 let d = u.sqr() + v.sqr() + &z2;
                 let k = ws.clone() * wt / d.sqr();
-                if all {
+                if w == Weights::AboutP {
+                    p[1] += k.clone() * &u;
+                    p[2] += k.clone() * &v;
+                    p[3] += k.clone() * &u * &v;
+                } else if w == Weights::Absolute {
                     let (xi, eta) = (x0.clone() + du, y0.clone() + dv);
                     p[1] += k.clone() * &xi;
                     p[2] += k.clone() * &eta;
@@ -260,7 +276,7 @@ fn bisect<R: Real>(
     piece: &Piece<R>,
     rel: &Tri<R>,
     q: &Query<R>,
-    all: bool,
+    w: Weights,
     depth: u32,
     acc: &mut [R; 4],
 ) {
@@ -282,20 +298,20 @@ fn bisect<R: Real>(
     accumulate(
         &[piece[i].clone(), m.clone(), piece[k].clone()],
         q,
-        all,
+        w,
         depth + 1,
         acc,
     );
     accumulate(
         &[m, piece[j].clone(), piece[k].clone()],
         q,
-        all,
+        w,
         depth + 1,
         acc,
     );
 }
 
-fn integrate<R: Real>(q: &Query<R>, all: bool) -> [R; 4] {
+fn integrate<R: Real>(q: &Query<R>, w: Weights) -> [R; 4] {
     let mut acc = [R::zero(), R::zero(), R::zero(), R::zero()];
     let unit = [
         (R::zero(), R::zero()),
@@ -304,9 +320,9 @@ fn integrate<R: Real>(q: &Query<R>, all: bool) -> [R; 4] {
     ];
     if let Some(ratio) = far_ratio(q) {
         // one piece, no bisection: the order from the bounding-box distance (≤ the true one)
-        rule(&unit, &rel_vertices(&unit, q), ratio, q, all, &mut acc);
+        rule(&unit, &rel_vertices(&unit, q), ratio, q, w, &mut acc);
     } else {
-        accumulate(&unit, q, all, 0, &mut acc);
+        accumulate(&unit, q, w, 0, &mut acc);
     }
     acc
 }
@@ -316,7 +332,7 @@ pub fn moments_if_far<R: Real>(q: &Query<R>) -> Option<Moments<R>> {
     if route(q) == Route::ClosedForm {
         return None;
     }
-    let [h00, h10, h01, h11] = integrate(q, true);
+    let [h00, h10, h01, h11] = integrate(q, Weights::Absolute);
     Some(Moments { h00, h10, h01, h11 })
 }
 
@@ -325,8 +341,18 @@ pub fn h00_if_far<R: Real>(q: &Query<R>) -> Option<R> {
     if route(q) == Route::ClosedForm {
         return None;
     }
-    let [h00, ..] = integrate(q, false);
+    let [h00, ..] = integrate(q, Weights::H00);
     Some(h00)
+}
+
+/// J_{0,0}, J_{1,0}, J_{0,1}, J_{1,1} (moments of u = ξ − x, v = η − y) by the Gauss route,
+/// if the stable form takes it for this query.
+pub fn about_p_if_far<R: Real>(q: &Query<R>) -> Option<Moments<R>> {
+    if route(q) == Route::ClosedForm {
+        return None;
+    }
+    let [h00, h10, h01, h11] = integrate(q, Weights::AboutP);
+    Some(Moments { h00, h10, h01, h11 })
 }
 
 /// The Gauss route at any precision, for the tests that check it; `None` unless the f64
@@ -342,6 +368,6 @@ pub fn moments_gauss<R: Real>(q: &Query<R>) -> Option<Moments<R>> {
     if route(&qf) == Route::ClosedForm {
         return None;
     }
-    let [h00, h10, h01, h11] = integrate(q, true);
+    let [h00, h10, h01, h11] = integrate(q, Weights::Absolute);
     Some(Moments { h00, h10, h01, h11 })
 }

@@ -213,6 +213,44 @@ pub fn moments<R: Real>(q: &Query<R>, form: Form) -> Result<Moments<R>, HError> 
     }
 }
 
+/// The moments about P, J_{i,j} = ∫∫_Δ (ξ−x)^i (η−y)^j / D² (i, j ≤ 1), stored in a
+/// [`Moments`] as (h00, h10, h01, h11) = (J00, J10, J01, J11). This is what the collocation
+/// integral of SPEC §2 needs, and it is computed directly (edge line integrals, or the Gauss
+/// rule with relative weights far away) rather than as H_{1,0} − x·H_{0,0}, which cancels
+/// when P is far from Δ. Stable form only.
+pub fn about_p<R: Real>(q: &Query<R>) -> Result<Moments<R>, HError> {
+    q.validate()?;
+    if let Some(m) = farfield::about_p_if_far(q) {
+        return Ok(m);
+    }
+    let extra = if R::precision_bits() > 64 {
+        farfield::cancellation_bits(q)
+    } else {
+        0
+    };
+    Ok(with_guard_bits(
+        q,
+        extra,
+        |q| {
+            let e = edges::Edges::new(q);
+            let h00 = stable::h00(&e, q);
+            let (j10, j01, j11) = stable::moments_about_p(&e, q);
+            Moments {
+                h00,
+                h10: j10,
+                h01: j01,
+                h11: j11,
+            }
+        },
+        |m| Moments {
+            h00: m.h00.to_current_precision(),
+            h10: m.h10.to_current_precision(),
+            h01: m.h01.to_current_precision(),
+            h11: m.h11.to_current_precision(),
+        },
+    ))
+}
+
 /// H_{0,0,4} alone (the degree-0 collocation kernel): the cheapest entry point.
 pub fn h00<R: Real>(q: &Query<R>, form: Form) -> Result<R, HError> {
     q.validate()?;

@@ -293,9 +293,17 @@ pub fn ulp_of(w: f64) -> f64 {
     if w == 0.0 || !w.is_finite() {
         return f64::from_bits(1);
     }
-    let e = if w >= f64::MIN_POSITIVE { ((w.to_bits() >> 52) as i64) - 1023 } else { -1022 };
+    let e = if w >= f64::MIN_POSITIVE {
+        ((w.to_bits() >> 52) as i64) - 1023
+    } else {
+        -1022
+    };
     let k = e - 52;
-    if k >= -1022 { f64::from_bits(((k + 1023) as u64) << 52) } else { f64::from_bits(1u64 << (k + 1074)) }
+    if k >= -1022 {
+        f64::from_bits(((k + 1023) as u64) << 52)
+    } else {
+        f64::from_bits(1u64 << (k + 1074))
+    }
 }
 
 #[cfg(test)]
@@ -304,7 +312,16 @@ mod tests {
 
     #[test]
     fn ulp_matches_the_spacing_of_doubles() {
-        for w in [1.0f64, 1.5, 3.0, 1e-300, 1e300, 5e-324, 2.2250738585072014e-308, 0.1] {
+        for w in [
+            1.0f64,
+            1.5,
+            3.0,
+            1e-300,
+            1e300,
+            5e-324,
+            2.2250738585072014e-308,
+            0.1,
+        ] {
             let next = f64::from_bits(w.to_bits() + 1);
             assert_eq!(ulp_of(w), next - w, "{w:e}");
         }

@@ -22,7 +22,7 @@ const PIECE_RATIO: f64 = 2.0;
 /// A triangle counts as thin when diam/width exceeds this; it then takes the Gauss route once
 /// δ ≥ THIN_RATIO·width.
 const THIN_ASPECT: f64 = 4.0;
-const THIN_RATIO: f64 = 4.0;
+const THIN_RATIO: f64 = 2.0;
 
 type Tri<R> = [(R, R); 3];
 

@@ -21,7 +21,7 @@ pub fn gauss_legendre<R: Real>(n: usize) -> &'static [(R, R)] {
                     if k == 0 {
                         &[][..]
                     } else {
-                        &*Box::leak(compute::<f64>(k).into_boxed_slice())
+                        &*Box::leak(f64_nodes(k).into_boxed_slice())
                     }
                 })
                 .collect()
@@ -46,6 +46,13 @@ pub fn gauss_legendre<R: Real>(n: usize) -> &'static [(R, R)] {
         .downcast_ref::<&'static [(R, R)]>()
         .copied()
         .expect("keyed by type")
+}
+
+/// The f64 rule, computed at 128 bits and rounded: Newton in f64 leaves nodes and weights a
+/// few ulps off, and that error is systematic (every panel uses the same rule).
+fn f64_nodes(n: usize) -> Vec<(f64, f64)> {
+    let _g = crate::precision::Precision::set(128);
+    compute::<rug::Float>(n).into_iter().map(|(x, w)| (x.to_f64(), w.to_f64())).collect()
 }
 
 /// P_n(x) and P_n'(x) by the three-term recurrence.

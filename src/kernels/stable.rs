@@ -10,14 +10,15 @@
 //!   `w = t/((s+h)(hs+t²))`, so that the only 1/z² term is Ω/(2z²) with Ω the subtended angle,
 //!   taken exactly (2π, π, a vertex angle, or 0) rather than as a sum of arctangents.
 //! - J_{1,0} = ∫∫ u/D² = −½ ∮ ν_u/D dl and J_{0,1} = −½ ∮ ν_v/D dl (no 1/z² at all);
-//!   J_{1,1} = ∫∫ uv/D² = −½ ∮ v ν_u/D dl.
+//!   J_{1,1} = ∫∫ uv/D² = −½ ∮ v ν_u/D dl. Where two edges meet at a small angle the terms of
+//!   the two long edges nearly cancel; [`moments_about_p`] combines them analytically there.
 //! - H_{1,0} = x H_{0,0} + J_{1,0}, H_{0,1} = y H_{0,0} + J_{0,1} (eq. 55 read the other way),
 //!   H_{1,1} = xy H_{0,0} + x J_{0,1} + y J_{1,0} + J_{1,1} (eqs. 61–62).
 //!
 //! Line integrals along an edge use `atan2` of the whole difference and ln1p (see
 //! [`super::edges::line_a`], [`super::edges::line_b`]), never a difference of two arctangents.
 
-use super::edges::{Edge, Edges, atanc, line_a, line_b};
+use super::edges::{Edge, Edges, WedgePair, atanc, line_a, line_b};
 use super::{Moments, Query};
 use crate::precision::Real;
 
@@ -111,23 +112,63 @@ pub fn edge_e<R: Real>(e: &Edge<R>, z: &R, z2: &R) -> R {
 }
 
 /// J_{1,0}, J_{0,1}, J_{1,1}: the moments about P, as line integrals (see the module comment).
+///
+/// J_{0,1} = ½(A_bottom − (a/L)·A_hyp) and J_{1,0} = −½(A_vertical − (b/L)·A_hyp), A_e the
+/// edge integrals of [`line_a`]. Seen from near the vertex where the two edges meet at a small
+/// angle θ (V0 of a flat triangle, V2 of a tall one) the two A are nearly equal and their
+/// difference is smaller by up to ~θ². Wherever that difference loses more than two bits and
+/// the pair's regrouping applies ([`WedgePair::applies`]), it is formed instead as
+/// (A_p − A_hyp) + (1 − cos θ)·A_hyp, with A_p − A_hyp from [`WedgePair::difference`] and
+/// 1 − a/L = b²/(L(L+a)), 1 − b/L = a²/(L(L+b)).
+///
+/// J_{1,1} = −¼(B_vertical + (b/L)²·B_hyp) + (ab/(2L²))·h_hyp·A_hyp, B_e = [`line_b`] the
+/// logarithms ln(D(end)/D(start)). Since they sum to 0 around the triangle, the B part is also
+/// ¼(B_bottom + (a/L)²·B_hyp); of the two, the one with the smaller terms is taken (near V2 of
+/// a tall triangle the first cancels in ln D(V2), near V0 of a flat one the second in ln D(V0)).
 pub fn moments_about_p<R: Real>(edges: &Edges<R>, q: &Query<R>) -> (R, R, R) {
     let z2 = q.z.sqr();
-    let mut j10 = R::zero();
-    let mut j01 = R::zero();
-    let mut j11 = R::zero();
-    for e in &edges.edges {
-        let s2 = e.h.sqr() + &z2;
-        let s = s2.sqrt();
-        let a = line_a(&s, e);
-        j10 -= e.nu_u.clone() * &a;
-        j01 -= e.nu_v.clone() * &a;
-        if !e.nu_u.is_zero() {
-            let v_int = e.h.clone() * &e.nu_v * &a + e.tau_v.clone() * line_b(&s2, e).ldexp(-1);
-            j11 -= e.nu_u.clone() * v_int;
+    let [bottom, vertical, hyp] = &edges.edges;
+    let a_of = |e: &Edge<R>| line_a(&(e.h.sqr() + &z2).sqrt(), e);
+    let b_of = |e: &Edge<R>| line_b(&(e.h.sqr() + &z2), e);
+    let (a_bot, a_vert, a_hyp) = (a_of(bottom), a_of(vertical), a_of(hyp));
+    let l = &hyp.len;
+
+    // A_p − cos θ·A_hyp, regrouped where the plain difference loses more than two bits
+    let pair_sum = |a_p: &R, cos: &R, one_minus_cos: R, pair: &dyn Fn() -> WedgePair<R>| {
+        let plain = a_p.clone() - cos.clone() * &a_hyp;
+        if plain.abs().ldexp(2) < a_p.abs() {
+            let pair = pair();
+            if pair.applies() {
+                return pair.difference() + one_minus_cos * &a_hyp;
+            }
         }
-    }
-    (j10.ldexp(-1), j01.ldexp(-1), j11.ldexp(-1))
+        plain
+    };
+    let j01 = pair_sum(
+        &a_bot,
+        &hyp.nu_v, // a/L
+        q.b.sqr() / (l.clone() * (l.clone() + &q.a)),
+        &|| edges.pair_at_v0(q),
+    );
+    let j10 = -pair_sum(
+        &a_vert,
+        &(-hyp.nu_u.clone()), // b/L
+        q.a.sqr() / (l.clone() * (l.clone() + &q.b)),
+        &|| edges.pair_at_v2(q),
+    );
+
+    let (b_bot, b_vert, b_hyp) = (b_of(bottom), b_of(vertical), b_of(hyp));
+    let l2 = l.sqr();
+    let (a2, b2) = (q.a.sqr() / &l2, q.b.sqr() / &l2);
+    let via_vertical = b_vert.abs() + b2.clone() * b_hyp.abs();
+    let via_bottom = b_bot.abs() + a2.clone() * b_hyp.abs();
+    let b_part = if via_bottom < via_vertical {
+        b_bot + a2 * &b_hyp
+    } else {
+        -(b_vert + b2 * &b_hyp)
+    };
+    let j11 = b_part.ldexp(-2) + q.a.clone() * &q.b / &l2 * &hyp.h * &a_hyp.ldexp(-1);
+    (j10.ldexp(-1), j01.ldexp(-1), j11)
 }
 
 /// All four moments by the stable closed form (input already validated).

@@ -39,7 +39,7 @@ enum Weights {
 
 /// Distance from (x, y) to the closed triangle (0 inside).
 fn plane_distance<R: Real>(t: &Tri<R>, x: &R, y: &R) -> R {
-    let mut inside = true;
+    let (mut pos, mut neg) = (false, false);
     let mut best: Option<R> = None;
     for i in 0..3 {
         let (ax, ay) = &t[i];
@@ -48,7 +48,9 @@ fn plane_distance<R: Real>(t: &Tri<R>, x: &R, y: &R) -> R {
         let (px, py) = (x.clone() - ax, y.clone() - ay);
         let cross = ex.clone() * &py - ey.clone() * &px;
         if cross < R::zero() {
-            inside = false;
+            neg = true;
+        } else if cross > R::zero() {
+            pos = true;
         }
         let l2 = ex.sqr() + ey.sqr();
         let tt = ((ex.clone() * &px + ey.clone() * &py) / &l2)
@@ -60,8 +62,8 @@ fn plane_distance<R: Real>(t: &Tri<R>, x: &R, y: &R) -> R {
             None => d,
         });
     }
-    if inside {
-        R::zero()
+    if !(pos && neg) {
+        R::zero() // inside or on the boundary, whatever the orientation
     } else {
         best.expect("three edges")
     }
@@ -181,40 +183,15 @@ fn relative<R: Real>(q: &Query<R>) -> Tri<R> {
     ]
 }
 
-/// A piece of the triangle in unit coordinates (α, β): the point (ξ, η) = (αa, βb). Pieces come
-/// from bisection, so their (α, β) are dyadic and exact: the tiling has no gaps, and a vertex
-/// relative to P, (fma(α, a, −x), fma(β, b, −y)), is correctly rounded — accurate to eps·|vertex − P|,
-/// not eps·|x|, which is what a thin triangle seen from close by needs.
+/// A triangle in unit coordinates (α, β): the point (ξ, η) = (αa, βb). Its vertices relative
+/// to P, (fma(α, a, −x), fma(β, b, −y)), are correctly rounded.
 type Piece<R> = Tri<R>;
-
-fn midpoint<R: Real>(p: &(R, R), q: &(R, R)) -> (R, R) {
-    (
-        (p.0.clone() + &q.0).ldexp(-1),
-        (p.1.clone() + &q.1).ldexp(-1),
-    )
-}
 
 /// The piece's vertices relative to P.
 fn rel_vertices<R: Real>(piece: &Piece<R>, q: &Query<R>) -> Tri<R> {
     let (mx, my) = (-q.x.clone(), -q.y.clone());
     let f = |(al, be): &(R, R)| (R::mul_add(al, &q.a, &mx), R::mul_add(be, &q.b, &my));
     [f(&piece[0]), f(&piece[1]), f(&piece[2])]
-}
-
-/// Accumulate ∫ ξ^m η^n / D² over the piece for (m, n) = (0,0), (1,0), (0,1), (1,1) (only the
-/// first when `all` is false), bisecting until every piece is far from P. Each piece's sums
-/// are formed on their own before they are added (12 800 terms summed in one running sum
-/// lose ~1e-13 in f64).
-fn accumulate<R: Real>(piece: &Piece<R>, q: &Query<R>, w: Weights, depth: u32, acc: &mut [R; 4]) {
-    let rel = rel_vertices(piece, q);
-    let (diam, _) = diam_width(&rel);
-    let delta = plane_distance(&rel, &R::zero(), &R::zero()).hypot(&q.z);
-    let ratio = (delta.clone() / &diam).to_f64();
-    if ratio >= PIECE_RATIO || depth >= 48 {
-        rule(piece, &rel, ratio, q, w, acc);
-        return;
-    }
-    bisect(piece, &rel, q, w, depth, acc);
 }
 
 /// The collapsed Gauss product rule on one piece, of the order its distance ratio needs.
@@ -271,44 +248,141 @@ fn rule<R: Real>(
     }
 }
 
-/// Split the piece at the midpoint of its longest edge (measured in the plane) and recurse.
-fn bisect<R: Real>(
-    piece: &Piece<R>,
-    rel: &Tri<R>,
+/// Thin route. The triangle is a needle from its apex A (V0 = (0,0) when b ≤ a, V2 = (a,b)
+/// when a < b) over its short base B₁B₂: q = A + r·[E₁ + t·E₂], E₁ = B₁ − A, E₂ = B₂ − B₁,
+/// r, t ∈ [0, 1], dS = r·|E₁ × E₂| dr dt. Panels [r₀, r₁] (dyadic, so exact) are halved until
+/// each is at least PIECE_RATIO times its size away from P: about 2·log₂(diam/δ) panels.
+/// Nodes are placed relative to P from the panel's start, fma(r₀, E₁, A − P), plus offsets of
+/// the panel's size, so a node near P is known to eps·|node − P|.
+///
+/// (An earlier version bisected triangles: longest-edge bisection keeps a needle's aspect at
+/// every scale, so covering the patch of size z around P took ~10⁵ pieces for b/a = 1e-6 —
+/// 35 ms per call and 2e-14 of accumulated rounding.)
+fn thin_integrate<R: Real>(q: &Query<R>, w: Weights) -> [R; 4] {
+    let (zero, one) = (R::zero(), R::one());
+    let tall = q.a < q.b;
+    let (apex, e1, e2) = if tall {
+        (
+            (q.a.clone(), q.b.clone()),
+            (-q.a.clone(), -q.b.clone()),
+            (q.a.clone(), zero.clone()),
+        )
+    } else {
+        (
+            (zero.clone(), zero.clone()),
+            (q.a.clone(), zero.clone()),
+            (zero.clone(), q.b.clone()),
+        )
+    };
+    let apex_rel = (apex.0.clone() - &q.x, apex.1.clone() - &q.y);
+    let ctx = Needle {
+        apex,
+        apex_rel,
+        e1,
+        e2,
+    };
+    let mut acc = [zero.clone(), zero.clone(), zero.clone(), zero.clone()];
+    panel(&ctx, q, w, &zero, &one, 0, &mut acc);
+    acc
+}
+
+struct Needle<R> {
+    apex: (R, R),
+    apex_rel: (R, R),
+    e1: (R, R),
+    e2: (R, R),
+}
+
+impl<R: Real> Needle<R> {
+    /// The point at (r, t) relative to P, formed as fma(r, E₁, A − P) + r·t·E₂.
+    fn rel(&self, r: &R, t: &R) -> (R, R) {
+        let rt = r.clone() * t;
+        (
+            R::mul_add(r, &self.e1.0, &self.apex_rel.0) + rt.clone() * &self.e2.0,
+            R::mul_add(r, &self.e1.1, &self.apex_rel.1) + rt * &self.e2.1,
+        )
+    }
+}
+
+fn panel<R: Real>(
+    n: &Needle<R>,
     q: &Query<R>,
     w: Weights,
+    r0: &R,
+    r1: &R,
     depth: u32,
     acc: &mut [R; 4],
 ) {
-    let len = |i: usize| {
-        let (ax, ay) = &rel[i];
-        let (bx, by) = &rel[(i + 1) % 3];
-        (bx.clone() - ax).hypot(&(by.clone() - ay))
-    };
-    let (l0, l1, l2) = (len(0), len(1), len(2));
-    let i = if l0 >= l1 && l0 >= l2 {
-        0
-    } else if l1 >= l2 {
-        1
-    } else {
-        2
-    };
-    let (j, k) = ((i + 1) % 3, (i + 2) % 3);
-    let m = midpoint(&piece[i], &piece[j]);
-    accumulate(
-        &[piece[i].clone(), m.clone(), piece[k].clone()],
-        q,
-        w,
-        depth + 1,
-        acc,
+    let (zero, one) = (R::zero(), R::one());
+    let c = [
+        n.rel(r0, &zero),
+        n.rel(r0, &one),
+        n.rel(r1, &zero),
+        n.rel(r1, &one),
+    ];
+    let t1 = [c[0].clone(), c[2].clone(), c[3].clone()];
+    let t2 = [c[0].clone(), c[3].clone(), c[1].clone()];
+    let dist = |t: &Tri<R>| plane_distance(t, &zero, &zero);
+    let delta = dist(&t1).min(dist(&t2)).hypot(&q.z);
+    // the panel's length along the needle decides; across it the panel is at most the base
+    // wide, and the route was taken only where δ ≥ THIN_RATIO·width (n_t below covers that)
+    let len = (r1.clone() - r0) * n.e1.0.hypot(&n.e1.1);
+    let ratio = (delta.clone() / &len).to_f64();
+    if ratio < PIECE_RATIO && depth < 56 {
+        let mid = (r0.clone() + r1).ldexp(-1);
+        panel(n, q, w, r0, &mid, depth + 1, acc);
+        panel(n, q, w, &mid, r1, depth + 1, acc);
+        return;
+    }
+    // across the needle the panel is only r₁|E₂| wide: fewer nodes suffice there
+    let base = n.e2.0.hypot(&n.e2.1) * r1;
+    let extra = if w == Weights::H00 { 0 } else { 2 };
+    let nr = order_for_ratio(ratio) + extra;
+    let nt = order_for_ratio(ratio.max((delta / base).to_f64())) + extra;
+    let (rule_r, rule_t) = (gauss_legendre::<R>(nr), gauss_legendre::<R>(nt));
+    let z2 = q.z.sqr();
+    let dr = r1.clone() - r0;
+    let cross = R::mul_sub(&n.e1.0, &n.e2.1, &n.e1.1, &n.e2.0).abs();
+    let start = (
+        R::mul_add(r0, &n.e1.0, &n.apex_rel.0),
+        R::mul_add(r0, &n.e1.1, &n.apex_rel.1),
     );
-    accumulate(
-        &[m, piece[j].clone(), piece[k].clone()],
-        q,
-        w,
-        depth + 1,
-        acc,
-    );
+    let mut p = [zero.clone(), zero.clone(), zero.clone(), zero];
+    for (xs, ws) in rule_r {
+        let sig = (R::one() + xs).ldexp(-1);
+        let off = dr.clone() * &sig; // r − r₀
+        let r = r0.clone() + &off;
+        let wr = ws.clone() * &r * &dr * &cross;
+        let base_u = start.0.clone() + off.clone() * &n.e1.0;
+        let base_v = start.1.clone() + off * &n.e1.1;
+        for (xt, wt) in rule_t {
+            let t = (R::one() + xt).ldexp(-1);
+            let rt = r.clone() * &t;
+            let u = base_u.clone() + rt.clone() * &n.e2.0;
+            let v = base_v.clone() + rt.clone() * &n.e2.1;
+            let d = u.sqr() + v.sqr() + &z2;
+            let k = (wr.clone() * wt).ldexp(-2) / d.sqr();
+            match w {
+                Weights::AboutP => {
+                    p[1] += k.clone() * &u;
+                    p[2] += k.clone() * &v;
+                    p[3] += k.clone() * &u * &v;
+                }
+                Weights::Absolute => {
+                    let xi = n.apex.0.clone() + r.clone() * &n.e1.0 + rt.clone() * &n.e2.0;
+                    let eta = n.apex.1.clone() + r.clone() * &n.e1.1 + rt * &n.e2.1;
+                    p[1] += k.clone() * &xi;
+                    p[2] += k.clone() * &eta;
+                    p[3] += k.clone() * xi * eta;
+                }
+                Weights::H00 => {}
+            }
+            p[0] += k;
+        }
+    }
+    for (a, v) in acc.iter_mut().zip(p) {
+        *a += v;
+    }
 }
 
 fn integrate<R: Real>(q: &Query<R>, w: Weights) -> [R; 4] {
@@ -322,7 +396,7 @@ fn integrate<R: Real>(q: &Query<R>, w: Weights) -> [R; 4] {
         // one piece, no bisection: the order from the bounding-box distance (≤ the true one)
         rule(&unit, &rel_vertices(&unit, q), ratio, q, w, &mut acc);
     } else {
-        accumulate(&unit, q, w, 0, &mut acc);
+        return thin_integrate(q, w);
     }
     acc
 }

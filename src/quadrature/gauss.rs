@@ -14,19 +14,11 @@ const F64_TABLE: usize = 64;
 pub fn gauss_legendre<R: Real>(n: usize) -> &'static [(R, R)] {
     assert!(n >= 1, "a Gauss rule needs at least one node");
     if TypeId::of::<R>() == TypeId::of::<f64>() && n <= F64_TABLE {
-        static TABLE: OnceLock<Vec<&'static [(f64, f64)]>> = OnceLock::new();
-        let table = TABLE.get_or_init(|| {
-            (0..=F64_TABLE)
-                .map(|k| {
-                    if k == 0 {
-                        &[][..]
-                    } else {
-                        &*Box::leak(f64_nodes(k).into_boxed_slice())
-                    }
-                })
-                .collect()
-        });
-        let nodes: &'static [(f64, f64)] = table[n];
+        // one lazily built rule per order: building all 64 at 128 bits up front costs ~0.1 s
+        static TABLE: [OnceLock<&'static [(f64, f64)]>; F64_TABLE + 1] =
+            [const { OnceLock::new() }; F64_TABLE + 1];
+        let nodes: &'static [(f64, f64)] =
+            TABLE[n].get_or_init(|| Box::leak(f64_nodes(n).into_boxed_slice()));
         return (&nodes as &dyn Any)
             .downcast_ref::<&'static [(R, R)]>()
             .copied()
@@ -52,7 +44,10 @@ pub fn gauss_legendre<R: Real>(n: usize) -> &'static [(R, R)] {
 /// few ulps off, and that error is systematic (every panel uses the same rule).
 fn f64_nodes(n: usize) -> Vec<(f64, f64)> {
     let _g = crate::precision::Precision::set(128);
-    compute::<rug::Float>(n).into_iter().map(|(x, w)| (x.to_f64(), w.to_f64())).collect()
+    compute::<rug::Float>(n)
+        .into_iter()
+        .map(|(x, w)| (x.to_f64(), w.to_f64()))
+        .collect()
 }
 
 /// P_n(x) and P_n'(x) by the three-term recurrence.

@@ -385,6 +385,109 @@ fn panel<R: Real>(
     }
 }
 
+/// Gauss by longest-edge bisection of a round triangle (aspect ≤ THIN_ASPECT) until every
+/// piece is PIECE_RATIO of its size from P. Used where the closed form's moments are formed by
+/// an ill-conditioned shift (see [`refine_shifted`]); P is then outside Δ, and the number of
+/// pieces grows like log(diam/δ).
+/// Returns false (and stops) if a piece would need more than 24 levels: P is then so close
+/// that the closed form's moments are kept.
+fn bisect_round<R: Real>(
+    piece: &Piece<R>,
+    q: &Query<R>,
+    w: Weights,
+    depth: u32,
+    acc: &mut [R; 4],
+) -> bool {
+    let rel = rel_vertices(piece, q);
+    let (diam, _) = diam_width(&rel);
+    let delta = plane_distance(&rel, &R::zero(), &R::zero()).hypot(&q.z);
+    let ratio = (delta / &diam).to_f64();
+    if ratio >= PIECE_RATIO {
+        rule(piece, &rel, ratio, q, w, acc);
+        return true;
+    }
+    if depth >= 24 {
+        return false;
+    }
+    let len = |i: usize| {
+        let (ax, ay) = &rel[i];
+        let (bx, by) = &rel[(i + 1) % 3];
+        (bx.clone() - ax).hypot(&(by.clone() - ay))
+    };
+    let l = [len(0), len(1), len(2)];
+    let i = if l[0] >= l[1] && l[0] >= l[2] {
+        0
+    } else if l[1] >= l[2] {
+        1
+    } else {
+        2
+    };
+    let (j, k) = ((i + 1) % 3, (i + 2) % 3);
+    let m = (
+        (piece[i].0.clone() + &piece[j].0).ldexp(-1),
+        (piece[i].1.clone() + &piece[j].1).ldexp(-1),
+    );
+    bisect_round(
+        &[piece[i].clone(), m.clone(), piece[k].clone()],
+        q,
+        w,
+        depth + 1,
+        acc,
+    ) && bisect_round(
+        &[m, piece[j].clone(), piece[k].clone()],
+        q,
+        w,
+        depth + 1,
+        acc,
+    )
+}
+
+/// Condition number above which a shifted moment (H_{1,0} = x·H_{0,0} + J_{1,0}, and the like)
+/// is recomputed by Gauss.
+const SHIFT_KAPPA: f64 = 2.0;
+
+/// The closed form builds H_{1,0} = x·H_{0,0} + J_{1,0}, H_{0,1} = y·H_{0,0} + J_{0,1} and
+/// H_{1,1} from them (eqs. 55, 61–62). Off the triangle these sums can cancel: their condition
+/// number κ = (|x·H00| + |J10|)/|H10| reaches 10–100 beside small-angle vertices and half a
+/// diameter or more away. In f64, where κ > SHIFT_KAPPA for any of the three and the triangle
+/// is round, the moments are recomputed by Gauss with the weights ξ, η themselves (no shift);
+/// otherwise they are returned as they are. `j` are the moments about P from the closed form.
+pub fn refine_shifted<R: Real>(q: &Query<R>, h: Moments<R>, j: &Moments<R>) -> Moments<R> {
+    if R::precision_bits() > 64 {
+        return h;
+    }
+    let f = |v: &R| v.to_f64().abs();
+    let (x, y, h0) = (f(&q.x), f(&q.y), f(&h.h00));
+    let k10 = (x * h0 + f(&j.h10)) / f(&h.h10);
+    let k01 = (y * h0 + f(&j.h01)) / f(&h.h01);
+    let k11 = (x * y * h0 + x * f(&j.h01) + y * f(&j.h10) + f(&j.h11)) / f(&h.h11);
+    // NaN κ (a zero moment) does not trigger the fallback
+    if !(k10 > SHIFT_KAPPA || k01 > SHIFT_KAPPA || k11 > SHIFT_KAPPA) {
+        return h;
+    }
+    let (a, b) = (q.a.to_f64(), q.b.to_f64());
+    if a * a + b * b > THIN_ASPECT * a * b {
+        return h; // thin: bisection would not terminate quickly (see thin_integrate)
+    }
+    let unit = [
+        (R::zero(), R::zero()),
+        (R::one(), R::zero()),
+        (R::one(), R::one()),
+    ];
+    let mut acc = [R::zero(), R::zero(), R::zero(), R::zero()];
+    if !bisect_round(&unit, q, Weights::Absolute, 0, &mut acc) {
+        return h;
+    }
+    let [_, h10, h01, h11] = acc;
+    // H_{0,0} needs no shift: the closed form's value stays
+    Moments {
+        h00: h.h00,
+        h10,
+        h01,
+        h11,
+    }
+}
+
 fn integrate<R: Real>(q: &Query<R>, w: Weights) -> [R; 4] {
     let mut acc = [R::zero(), R::zero(), R::zero(), R::zero()];
     let unit = [

@@ -192,11 +192,11 @@ pub fn moments<R: Real>(q: &Query<R>, form: Form) -> Result<Moments<R>, HError> 
             if let Some(m) = farfield::moments_if_far(q) {
                 return Ok(m);
             }
-            let extra = if R::precision_bits() > 64 {
-                farfield::cancellation_bits(q)
-            } else {
-                0
-            };
+            if R::precision_bits() <= 64 {
+                let (h, j) = stable::moments_and_about_p(q);
+                return Ok(farfield::refine_shifted(q, h, &j));
+            }
+            let extra = farfield::cancellation_bits(q);
             Ok(with_guard_bits(q, extra, stable::moments, |m| Moments {
                 h00: m.h00.to_current_precision(),
                 h10: m.h10.to_current_precision(),

@@ -173,11 +173,23 @@ pub fn moments_about_p<R: Real>(edges: &Edges<R>, q: &Query<R>) -> (R, R, R) {
 
 /// All four moments by the stable closed form (input already validated).
 pub fn moments<R: Real>(q: &Query<R>) -> Moments<R> {
+    moments_and_about_p(q).0
+}
+
+/// The four H moments and the four moments about P (J00 = H00, J10, J01, J11), sharing the
+/// edge geometry.
+pub fn moments_and_about_p<R: Real>(q: &Query<R>) -> (Moments<R>, Moments<R>) {
     let edges = Edges::new(q);
     let h00 = h00(&edges, q);
     let (j10, j01, j11) = moments_about_p(&edges, q);
     let h10 = q.x.clone() * &h00 + &j10;
     let h01 = q.y.clone() * &h00 + &j01;
-    let h11 = q.x.clone() * &q.y * &h00 + q.x.clone() * &j01 + q.y.clone() * &j10 + j11;
-    Moments { h00, h10, h01, h11 }
+    let h11 = q.x.clone() * &q.y * &h00 + q.x.clone() * &j01 + q.y.clone() * &j10 + &j11;
+    let j = Moments {
+        h00: h00.clone(),
+        h10: j10,
+        h01: j01,
+        h11: j11,
+    };
+    (Moments { h00, h10, h01, h11 }, j)
 }

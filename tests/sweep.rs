@@ -30,6 +30,9 @@ fn kappa(m: u32, n: u32, x: &Float, y: &Float, h: &Moments<Float>, j: &Moments<F
     }
 }
 
+/// (region index, kernel index, relative error, shift condition κ, in the documented region)
+type Sample = (usize, usize, f64, f64, bool);
+
 /// The documented region: a thin-ish triangle (diam/width > 3.5) and P within two widths of
 /// its bounding box [0,a]×[0,b].
 fn near_thin(a: f64, b: f64, x: f64, y: f64) -> bool {
@@ -41,8 +44,7 @@ fn near_thin(a: f64, b: f64, x: f64, y: f64) -> bool {
 #[test]
 fn stable_f64_within_1e14_over_105k_random_points() {
     let per_region = 15_000;
-    // (region, kernel, err, kappa, in the documented region)
-    let results: Vec<Vec<(usize, usize, f64, f64, bool)>> = REGIONS
+    let results: Vec<Vec<Sample>> = REGIONS
         .par_iter()
         .enumerate()
         .map(|(ri, r)| {

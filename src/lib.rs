@@ -10,8 +10,11 @@
 //! - [`cli`]: the `radcol` command line.
 
 pub mod cli;
+pub mod collocation;
+pub mod geometry;
 pub mod kernels;
 pub mod precision;
 pub mod quadrature;
+pub mod radiosity;
 pub mod special;
 pub mod verify;

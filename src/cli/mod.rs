@@ -2,7 +2,10 @@
 //!
 //! Output contracts that scripts rely on are documented on each subcommand and kept stable.
 
+pub mod assemble;
+pub mod collocate;
 pub mod eval;
+pub mod tables;
 pub mod verify;
 
 use crate::kernels::Form;
@@ -46,6 +49,49 @@ pub enum Command {
         #[arg(long, default_value_t = 20000)]
         points: usize,
     },
+    /// The paper's Tables 1–2 (matrix set-up time and E_n, analytic vs 7-point μ = 3, 5)
+    /// beside radcol's numbers.
+    Tables {
+        /// 1 (model 1) or 2 (model 2).
+        #[arg(long)]
+        table: u32,
+        #[arg(long)]
+        json: bool,
+        /// Diagonal patterns of S1 and S2: main, anti, checker0, checker1 (e.g. "main,checker0").
+        #[arg(long, default_value = "main,checker0", value_parser = parse_diagonals)]
+        diagonals: [crate::radiosity::Diagonals; 2],
+        /// Threads for the timed assemblies (0 = all cores; default 1, as the paper's serial code).
+        #[arg(long, default_value_t = 1)]
+        threads: usize,
+        /// Print E_n for every pair of diagonal patterns instead.
+        #[arg(long)]
+        scan: bool,
+    },
+    /// Assemble the collocation entries I_ij of model 1 or 2 once; print time, count and sum.
+    Assemble {
+        #[arg(long)]
+        model: u32,
+        /// Number of elements, 4k².
+        #[arg(long)]
+        n: usize,
+        /// analytic or stroud:MU.
+        #[arg(long, default_value = "analytic", value_parser = parse_method)]
+        method: crate::radiosity::Method,
+        /// Threads (0 = all cores).
+        #[arg(long, default_value_t = 0)]
+        threads: usize,
+        #[arg(long, default_value = "main,checker0", value_parser = parse_diagonals)]
+        diagonals: [crate::radiosity::Diagonals; 2],
+        #[arg(long)]
+        json: bool,
+    },
+    /// Collocation integrals ∫_Δ G φ dS from JSON lines on stdin (see `radcol collocate --help`):
+    /// {"p":[..],"np":[..],"tri":[[..],[..],[..]],"f":[..]} → {"value":..} or {"error":".."}.
+    Collocate {
+        /// Read JSON lines from stdin (the only mode).
+        #[arg(long)]
+        batch: bool,
+    },
     /// Regenerate the reference table (512-bit closed form, confirmed by 512-bit quadrature).
     Reference {
         /// Where to write the table.
@@ -76,6 +122,18 @@ pub struct EvalArgs {
 
 fn parse_form(s: &str) -> Result<Form, String> {
     s.parse()
+}
+
+fn parse_method(s: &str) -> Result<crate::radiosity::Method, String> {
+    s.parse()
+}
+
+fn parse_diagonals(s: &str) -> Result<[crate::radiosity::Diagonals; 2], String> {
+    let parts: Vec<&str> = s.split(',').map(str::trim).collect();
+    if parts.len() != 2 {
+        return Err(format!("expected two patterns 'S1,S2', got '{s}'"));
+    }
+    Ok([parts[0].parse()?, parts[1].parse()?])
 }
 
 #[derive(Subcommand, Debug)]
@@ -114,6 +172,36 @@ pub fn run(cli: Cli) -> i32 {
         Command::Verify { points, json } => verify::run(points, json),
         Command::Reference { out, prec } => verify::write_reference(&out, prec),
         Command::Report { out, points } => verify::write_report(&out, points),
+        Command::Tables {
+            table,
+            json,
+            diagonals,
+            threads,
+            scan,
+        } => tables::run(table, json, diagonals, threads, scan),
+        Command::Assemble {
+            model,
+            n,
+            method,
+            threads,
+            diagonals,
+            json,
+        } => assemble::run(model, n, method, threads, diagonals, json),
+        Command::Collocate { batch } => {
+            if !batch {
+                eprintln!("radcol collocate: only --batch (JSON lines on stdin) is supported");
+                return 2;
+            }
+            let stdin = std::io::stdin();
+            let stdout = std::io::stdout();
+            match collocate::run_batch(stdin.lock(), stdout.lock()) {
+                Ok(()) => 0,
+                Err(e) => {
+                    eprintln!("radcol: {e}");
+                    1
+                }
+            }
+        }
     }
 }
 

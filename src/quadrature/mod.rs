@@ -9,3 +9,4 @@
 pub mod adaptive;
 pub mod check;
 pub mod gauss;
+pub mod stroud;

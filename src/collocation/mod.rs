@@ -1,0 +1,401 @@
+//! The collocation integral (SPEC §1–2, the paper's (84)):
+//!
+//! ```text
+//! I(p, n_p, Δ) = ∫_Δ G(p,q) dS_q,   G = ⟨q−p, n_p⟩ ⟨p−q, n_q⟩ / |p−q|⁴
+//! ```
+//!
+//! Evaluation ([`integral`]): with z = ⟨p − v, n_q⟩ the height of p above Δ's plane,
+//! - z < 0 (p behind Δ) → 0; z = 0 (p in Δ's plane) → 0, unless p lies in the closed Δ, where
+//!   the integral is singular → [`CollocationError::Singular`];
+//! - the part of Δ behind p's tangent plane (⟨q−p, n_p⟩ ≤ 0) is clipped away: Δ becomes a
+//!   polygon (≤ 4 vertices), fanned into triangles;
+//! - each triangle is split into standard right triangles ([`crate::geometry::split_right`]);
+//!   on a piece with legs e₁, e₂ (unit, in Δ's plane) and p at local (x, y, z),
+//!   q − p = (ξ−x) e₁ + (η−y) e₂ − z n_q, so
+//!   `I_piece = z (α J₁₀ + β J₀₁ − z γ J₀₀)`, α = e₁·n_p, β = e₂·n_p, γ = n_q·n_p,
+//!   with J the moments about P of [`crate::kernels::about_p`]. Projecting n_p on the piece's
+//!   own legs is the rotation back of (J₁₀, J₀₁) by the piece's rigid motion.
+//!
+//! Everything is generic over [`Real`], so the f64 path can be rerun at 256 bits.
+//!
+//! Weighted integrals ∫_Δ G φ dS ([`weighted`]) for φ linear (3 vertex values) or quadratic
+//! (3 vertex values, then the midpoints of edges v₀v₁, v₁v₂, v₂v₀): the constant part φ(p*)
+//! (p* the foot of p on Δ's plane) is taken analytically; the rest, ∫ G (φ − φ(p*)), needs
+//! J₂₀ and J₀₂ (equivalently H_{0,0,2}), which the kernels do not provide yet, so it is
+//! integrated by **adaptive Gauss quadrature** (7-point-order-8 collapsed Gauss pairs on
+//! recursively quartered triangles), to about 1e-12 relative. This is stated in the output
+//! contract of `radcol collocate`.
+
+use crate::geometry::{self, V3, add, cross, dot, lift, scale, split_right, sub, unit};
+use crate::kernels::{self, HError, Query};
+use crate::precision::Real;
+use std::fmt;
+
+/// Why a collocation integral has no value.
+#[derive(Clone, Debug, PartialEq)]
+pub enum CollocationError {
+    /// An input coordinate was NaN or infinite.
+    NonFinite,
+    /// n_p is the zero vector.
+    BadNormal,
+    /// The triangle has zero area (no normal).
+    DegenerateTriangle,
+    /// p lies in the closed triangle (z = 0): G is not integrable there.
+    Singular,
+    /// φ needs 1, 3 or 6 values.
+    BadWeights { len: usize },
+    /// A kernel refused its input (should not happen for validated input).
+    Kernel(HError),
+}
+
+impl fmt::Display for CollocationError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            CollocationError::NonFinite => write!(f, "an input is not a finite number"),
+            CollocationError::BadNormal => write!(f, "the normal n_p is the zero vector"),
+            CollocationError::DegenerateTriangle => {
+                write!(f, "the triangle has zero area (collinear vertices)")
+            }
+            CollocationError::Singular => write!(
+                f,
+                "the integral diverges: p lies in the closed triangle (in its plane)"
+            ),
+            CollocationError::BadWeights { len } => write!(
+                f,
+                "f needs 3 (linear: vertices) or 6 (quadratic: vertices, then midpoints of edges 01, 12, 20) values, got {len}"
+            ),
+            CollocationError::Kernel(e) => write!(f, "kernel: {e}"),
+        }
+    }
+}
+
+impl std::error::Error for CollocationError {}
+
+impl From<HError> for CollocationError {
+    fn from(e: HError) -> Self {
+        CollocationError::Kernel(e)
+    }
+}
+
+/// A planar triangle with its unit normal (the side that sees the scene).
+#[derive(Clone, Debug)]
+pub struct Triangle<R> {
+    pub v: [V3<R>; 3],
+    pub n: V3<R>,
+}
+
+impl<R: Real> Triangle<R> {
+    /// Normal from the vertex order (right-hand rule: (v₁−v₀)×(v₂−v₀)).
+    pub fn from_vertices(v: [V3<R>; 3]) -> Result<Self, CollocationError> {
+        if v.iter().flatten().any(|c| !c.is_finite()) {
+            return Err(CollocationError::NonFinite);
+        }
+        let n = unit(&geometry::area_vector(&v)).ok_or(CollocationError::DegenerateTriangle)?;
+        Ok(Triangle { v, n })
+    }
+    /// With an explicit normal (normalised here; assumed perpendicular to the triangle).
+    pub fn with_normal(v: [V3<R>; 3], n: &V3<R>) -> Result<Self, CollocationError> {
+        if v.iter().flatten().chain(n.iter()).any(|c| !c.is_finite()) {
+            return Err(CollocationError::NonFinite);
+        }
+        if unit(&geometry::area_vector(&v)).is_none() {
+            return Err(CollocationError::DegenerateTriangle);
+        }
+        let n = unit(n).ok_or(CollocationError::BadNormal)?;
+        Ok(Triangle { v, n })
+    }
+    pub fn centroid(&self) -> V3<R> {
+        let s = add(&add(&self.v[0], &self.v[1]), &self.v[2]);
+        scale(&s, &(R::one() / R::from_f64(3.0)))
+    }
+    pub fn area(&self) -> R {
+        geometry::norm(&geometry::area_vector(&self.v)).ldexp(-1)
+    }
+    pub fn from_f64(t: &Triangle<f64>) -> Self {
+        Triangle {
+            v: [lift(&t.v[0]), lift(&t.v[1]), lift(&t.v[2])],
+            n: lift(&t.n),
+        }
+    }
+}
+
+/// Height of p above the triangle's plane, measured from the vertex nearest p.
+///
+/// In f64 the triple product (p−v)·((v₁−v)×(v₂−v)) is taken in double-double arithmetic
+/// (error-free differences and products): the integral is proportional to z, and a plain
+/// f64 triple product carries an absolute error ~ε|p−v|, i.e. a relative error ε|p−v|/z in I
+/// when p is nearly in Δ's plane far from it.
+fn height<R: Real>(p: &V3<R>, tri: &Triangle<R>) -> R {
+    let mut best: Option<(R, usize)> = None;
+    for (k, v) in tri.v.iter().enumerate() {
+        let d = sub(p, v);
+        let d2 = dot(&d, &d);
+        if best.as_ref().is_none_or(|(b, _)| d2 < *b) {
+            best = Some((d2, k));
+        }
+    }
+    let k = best.expect("three vertices").1;
+    if R::precision_bits() <= 53 {
+        let f = |v: &V3<R>| [v[0].to_f64(), v[1].to_f64(), v[2].to_f64()];
+        let v = [f(&tri.v[k]), f(&tri.v[(k + 1) % 3]), f(&tri.v[(k + 2) % 3])];
+        let z = dd::height(&f(p), &v, &f(&tri.n));
+        return R::from_f64(z);
+    }
+    dot(&sub(p, &tri.v[k]), &tri.n)
+}
+
+/// Double-double helpers for [`height`].
+mod dd {
+    #[derive(Clone, Copy)]
+    struct D(f64, f64);
+    fn two_sum(a: f64, b: f64) -> D {
+        let s = a + b;
+        let bb = s - a;
+        D(s, (a - (s - bb)) + (b - bb))
+    }
+    fn add(a: D, b: D) -> D {
+        let s = two_sum(a.0, b.0);
+        let e = s.1 + a.1 + b.1;
+        let h = s.0 + e;
+        D(h, e - (h - s.0))
+    }
+    fn mul(a: D, b: D) -> D {
+        let p = a.0 * b.0;
+        let e = a.0.mul_add(b.0, -p) + (a.0 * b.1 + a.1 * b.0);
+        let h = p + e;
+        D(h, e - (h - p))
+    }
+    fn neg(a: D) -> D {
+        D(-a.0, -a.1)
+    }
+    fn diff(a: &[f64; 3], b: &[f64; 3]) -> [D; 3] {
+        [0, 1, 2].map(|i| two_sum(a[i], -b[i]))
+    }
+    /// ⟨p − v₀, n̂⟩ with n̂ the unit normal of (v₀, v₁, v₂) oriented like `n`.
+    pub fn height(p: &[f64; 3], v: &[[f64; 3]; 3], n: &[f64; 3]) -> f64 {
+        let d = diff(p, &v[0]);
+        let a = diff(&v[1], &v[0]);
+        let b = diff(&v[2], &v[0]);
+        let c = [
+            add(mul(a[1], b[2]), neg(mul(a[2], b[1]))),
+            add(mul(a[2], b[0]), neg(mul(a[0], b[2]))),
+            add(mul(a[0], b[1]), neg(mul(a[1], b[0]))),
+        ];
+        let det = add(add(mul(d[0], c[0]), mul(d[1], c[1])), mul(d[2], c[2]));
+        let cn = (c[0].0 * c[0].0 + c[1].0 * c[1].0 + c[2].0 * c[2].0).sqrt();
+        let orient = c[0].0 * n[0] + c[1].0 * n[1] + c[2].0 * n[2];
+        let z = det.0 / cn;
+        if orient < 0.0 { -z } else { z }
+    }
+}
+
+/// p (in Δ's plane) in the closed triangle.
+fn in_closed<R: Real>(p: &V3<R>, tri: &Triangle<R>) -> bool {
+    (0..3).all(|i| {
+        let a = &tri.v[i];
+        let b = &tri.v[(i + 1) % 3];
+        dot(&cross(&sub(b, a), &sub(p, a)), &tri.n) >= R::zero()
+    })
+}
+
+/// Δ ∩ {q : ⟨q−p, n_p⟩ > 0} as a convex polygon (empty, the triangle, or ≤ 4 vertices).
+pub fn clip_front<R: Real>(p: &V3<R>, np: &V3<R>, v: &[V3<R>; 3]) -> Vec<V3<R>> {
+    let g: Vec<R> = v.iter().map(|q| dot(&sub(q, p), np)).collect();
+    if g.iter().all(|gi| *gi >= R::zero()) {
+        return v.to_vec(); // vertices on the tangent plane bound a null set
+    }
+    let mut out = Vec::with_capacity(4);
+    for i in 0..3 {
+        let j = (i + 1) % 3;
+        let (gi, gj) = (&g[i], &g[j]);
+        if *gi > R::zero() {
+            out.push(v[i].clone());
+        }
+        if (*gi > R::zero()) != (*gj > R::zero()) {
+            // crossing point, interpolated from the vertex on the front side for accuracy
+            let (from, to, gf, gt) = if *gi > R::zero() {
+                (&v[i], &v[j], gi, gj)
+            } else {
+                (&v[j], &v[i], gj, gi)
+            };
+            let t = gf.clone() / (gf.clone() - gt);
+            out.push(add(from, &scale(&sub(to, from), &t)));
+        }
+    }
+    if out.len() < 3 { Vec::new() } else { out }
+}
+
+/// Fan a convex polygon into triangles.
+fn fan<R: Real>(poly: &[V3<R>]) -> impl Iterator<Item = [V3<R>; 3]> + '_ {
+    (1..poly.len().saturating_sub(1))
+        .map(move |k| [poly[0].clone(), poly[k].clone(), poly[k + 1].clone()])
+}
+
+/// Integral over one (front-side, unclipped) triangle in Δ's plane with p at height z > 0.
+fn over_triangle<R: Real>(
+    p: &V3<R>,
+    np: &V3<R>,
+    nq: &V3<R>,
+    z: &R,
+    t: &[V3<R>; 3],
+) -> Result<R, CollocationError> {
+    let gamma = dot(nq, np);
+    let mut sum = R::zero();
+    for piece in split_right(t) {
+        let (x, y) = piece.local_xy(p);
+        let j = kernels::about_p(&Query::new(
+            piece.a.clone(),
+            piece.b.clone(),
+            x,
+            y,
+            z.clone(),
+        ))?;
+        let alpha = dot(&piece.e1, np);
+        let beta = dot(&piece.e2, np);
+        sum += alpha * &j.h10 + beta * &j.h01 - gamma.clone() * z * &j.h00;
+    }
+    Ok(sum * z)
+}
+
+/// I(p, n_p, Δ) = ∫_Δ G(p,q) dS_q with clipping (see the module docs).
+pub fn integral<R: Real>(p: &V3<R>, np: &V3<R>, tri: &Triangle<R>) -> Result<R, CollocationError> {
+    if p.iter().chain(np.iter()).any(|c| !c.is_finite()) {
+        return Err(CollocationError::NonFinite);
+    }
+    let np = unit(np).ok_or(CollocationError::BadNormal)?;
+    let z = height(p, tri);
+    if z < R::zero() {
+        return Ok(R::zero());
+    }
+    if z.is_zero() {
+        return if in_closed(p, tri) {
+            Err(CollocationError::Singular)
+        } else {
+            Ok(R::zero())
+        };
+    }
+    let poly = clip_front(p, &np, &tri.v);
+    let mut sum = R::zero();
+    for t in fan(&poly) {
+        sum += over_triangle(p, &np, &tri.n, &z, &t)?;
+    }
+    Ok(sum)
+}
+
+/// The integrand G(p, q) (0 where q is behind p or p behind q).
+pub fn kernel_g<R: Real>(p: &V3<R>, np: &V3<R>, q: &V3<R>, nq: &V3<R>) -> R {
+    let d = sub(q, p);
+    let c1 = dot(&d, np);
+    let c2 = -dot(&d, nq);
+    if !geometry::positive(&c1) || !geometry::positive(&c2) {
+        return R::zero();
+    }
+    let r2 = dot(&d, &d);
+    c1 * c2 / (r2.clone() * r2)
+}
+
+/// A weight φ on a triangle.
+#[derive(Clone, Debug)]
+pub enum Phi {
+    One,
+    /// Values at v₀, v₁, v₂.
+    Linear([f64; 3]),
+    /// Values at v₀, v₁, v₂, then at the midpoints of v₀v₁, v₁v₂, v₂v₀.
+    Quadratic([f64; 6]),
+}
+
+impl Phi {
+    pub fn from_values(f: &[f64]) -> Result<Phi, CollocationError> {
+        match f.len() {
+            1 if f[0] == 1.0 => Ok(Phi::One),
+            3 => Ok(Phi::Linear([f[0], f[1], f[2]])),
+            6 => Ok(Phi::Quadratic([f[0], f[1], f[2], f[3], f[4], f[5]])),
+            len => Err(CollocationError::BadWeights { len }),
+        }
+    }
+    /// φ at barycentric coordinates (λ₀, λ₁, λ₂).
+    pub fn at(&self, l: [f64; 3]) -> f64 {
+        match self {
+            Phi::One => 1.0,
+            Phi::Linear(f) => f[0] * l[0] + f[1] * l[1] + f[2] * l[2],
+            Phi::Quadratic(f) => {
+                let mut s = 0.0;
+                for k in 0..3 {
+                    s += f[k] * l[k] * (2.0 * l[k] - 1.0);
+                }
+                s + 4.0 * (f[3] * l[0] * l[1] + f[4] * l[1] * l[2] + f[5] * l[2] * l[0])
+            }
+        }
+    }
+}
+
+/// Barycentric coordinates of q (projected on the plane) in the triangle.
+pub fn barycentric(tri: &Triangle<f64>, q: &V3<f64>) -> [f64; 3] {
+    let area2 = dot(&geometry::area_vector(&tri.v), &tri.n);
+    let sub_area = |i: usize| {
+        let a = &tri.v[(i + 1) % 3];
+        let b = &tri.v[(i + 2) % 3];
+        dot(&cross(&sub(a, q), &sub(b, q)), &tri.n) / area2
+    };
+    [sub_area(0), sub_area(1), sub_area(2)]
+}
+
+/// ∫_Δ G φ dS in f64: the constant part analytically, the rest by adaptive Gauss (see the
+/// module docs).
+pub fn weighted(
+    p: &V3<f64>,
+    np: &V3<f64>,
+    tri: &Triangle<f64>,
+    phi: &Phi,
+) -> Result<f64, CollocationError> {
+    let base = integral(p, np, tri)?;
+    let z = height(p, tri);
+    if matches!(phi, Phi::One) || z <= 0.0 {
+        return Ok(base);
+    }
+    let npu = unit(np).ok_or(CollocationError::BadNormal)?;
+    let foot = sub(p, &scale(&tri.n, &z));
+    let phi0 = phi.at(barycentric(tri, &foot));
+    let poly = clip_front(p, &npu, &tri.v);
+    let f = |q: &V3<f64>| (phi.at(barycentric(tri, q)) - phi0) * kernel_g(p, &npu, q, &tri.n);
+    let scale_ref = base.abs().max(1e-300);
+    let mut rest = 0.0;
+    for t in fan(&poly) {
+        rest += adaptive_triangle(&f, &t, 1e-13 * scale_ref, 0);
+    }
+    Ok(phi0 * base + rest)
+}
+
+fn gauss_tri<F: Fn(&V3<f64>) -> f64>(f: &F, t: &[V3<f64>; 3], order: usize) -> f64 {
+    let frame_o = &t[0];
+    let e1 = sub(&t[1], frame_o);
+    let e2 = sub(&t[2], frame_o);
+    let loc = [(0.0, 0.0), (1.0, 0.0), (0.0, 1.0)];
+    let area2 = geometry::norm(&cross(&e1, &e2));
+    let mut s = 0.0;
+    crate::quadrature::gauss::triangle_nodes(&loc, order, |u, v, w| {
+        let q = add(frame_o, &add(&scale(&e1, u), &scale(&e2, v)));
+        s += w * f(&q);
+    });
+    s * area2
+}
+
+fn adaptive_triangle<F: Fn(&V3<f64>) -> f64>(f: &F, t: &[V3<f64>; 3], tol: f64, depth: u32) -> f64 {
+    let coarse = gauss_tri(f, t, 8);
+    let fine = gauss_tri(f, t, 12);
+    if (fine - coarse).abs() <= tol || depth >= 14 {
+        return fine;
+    }
+    let m01 = scale(&add(&t[0], &t[1]), &0.5);
+    let m12 = scale(&add(&t[1], &t[2]), &0.5);
+    let m20 = scale(&add(&t[2], &t[0]), &0.5);
+    let kids = [
+        [t[0], m01, m20],
+        [m01, t[1], m12],
+        [m20, m12, t[2]],
+        [m01, m12, m20],
+    ];
+    kids.iter()
+        .map(|k| adaptive_triangle(f, k, tol / 2.0, depth + 1))
+        .sum()
+}

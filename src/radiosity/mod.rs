@@ -1,0 +1,245 @@
+//! The paper's scenes (SPEC §3), uniform meshing and the assembly of the collocation matrix
+//! entries I_ij = ∫_{Δ_j} G(t_i, q) dS_q (t_i the centroid of Δ_i, no ρ/π factor, V = 1,
+//! same-surface pairs 0), analytically ([`Method::Analytic`]) or by the composite Stroud
+//! T2:5-1 rule over 4^μ subtriangles ([`Method::Stroud`]), in parallel with rayon.
+
+use crate::collocation::{self, Triangle, kernel_g};
+use crate::geometry::{V3, add, scale, sub};
+use crate::quadrature::stroud;
+use rayon::prelude::*;
+use std::fmt;
+use std::str::FromStr;
+
+/// A planar rectangle {c + u e_u + v e_v : u, v ∈ [0,1]} with its normal (into the room).
+/// The side v = 0 is the edge shared with the other surface in models 1–2.
+#[derive(Clone, Debug)]
+pub struct Rect {
+    pub corner: V3<f64>,
+    pub eu: V3<f64>,
+    pub ev: V3<f64>,
+    pub normal: V3<f64>,
+}
+
+/// Models 1 and 2 of the paper: [S1, S2], both with u along x (0..200) and v away from the
+/// shared edge (the x axis).
+pub fn model(m: u32) -> Option<Vec<Rect>> {
+    let s5 = 5f64.sqrt();
+    let s1 = Rect {
+        corner: [0.0, 0.0, 0.0],
+        eu: [200.0, 0.0, 0.0],
+        ev: [0.0, 100.0, 0.0],
+        normal: [0.0, 0.0, 1.0],
+    };
+    let s2 = match m {
+        1 => Rect {
+            corner: [0.0, 0.0, 0.0],
+            eu: [200.0, 0.0, 0.0],
+            ev: [0.0, 200.0, 100.0],
+            normal: [0.0, 1.0 / s5, -2.0 / s5],
+        },
+        2 => Rect {
+            corner: [0.0, 0.0, 0.0],
+            eu: [200.0, 0.0, 0.0],
+            ev: [0.0, 0.0, 200.0],
+            normal: [0.0, 1.0, 0.0],
+        },
+        _ => return None,
+    };
+    Some(vec![s1, s2])
+}
+
+/// How the cells of a k×k grid are cut. Cell (i, j): i along e_u, j along e_v (j = 0 at the
+/// shared edge). `Main` cuts (i,j)–(i+1,j+1) (the diagonal leaves the v = 0 edge from the
+/// cell's u-lower vertex), `Anti` cuts (i+1,j)–(i,j+1).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Diagonals {
+    Main,
+    Anti,
+    /// Main where i + j is even.
+    Checker0,
+    /// Main where i + j is odd.
+    Checker1,
+}
+
+impl Diagonals {
+    pub fn main_at(self, i: usize, j: usize) -> bool {
+        match self {
+            Diagonals::Main => true,
+            Diagonals::Anti => false,
+            Diagonals::Checker0 => (i + j).is_multiple_of(2),
+            Diagonals::Checker1 => !(i + j).is_multiple_of(2),
+        }
+    }
+}
+
+impl FromStr for Diagonals {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, String> {
+        match s {
+            "main" => Ok(Diagonals::Main),
+            "anti" => Ok(Diagonals::Anti),
+            "checker0" => Ok(Diagonals::Checker0),
+            "checker1" => Ok(Diagonals::Checker1),
+            o => Err(format!(
+                "unknown diagonal pattern '{o}' (main, anti, checker0, checker1)"
+            )),
+        }
+    }
+}
+
+impl fmt::Display for Diagonals {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(match self {
+            Diagonals::Main => "main",
+            Diagonals::Anti => "anti",
+            Diagonals::Checker0 => "checker0",
+            Diagonals::Checker1 => "checker1",
+        })
+    }
+}
+
+/// The pattern that reproduces the paper's Tables 1–2 best (SPEC §3): S1 all one way, S2 in
+/// a checkerboard.
+pub const PAPER_PATTERN: [Diagonals; 2] = [Diagonals::Main, Diagonals::Checker0];
+
+/// A mesh element: its triangle and the surface it lies on.
+#[derive(Clone, Debug)]
+pub struct Element {
+    pub tri: Triangle<f64>,
+    pub surface: usize,
+    pub centroid: V3<f64>,
+}
+
+/// Uniform k×k meshing of each rectangle, two triangles per cell (n = 2k² per surface),
+/// vertices ordered counter-clockwise about the surface normal.
+pub fn mesh(rects: &[Rect], k: usize, diag: &[Diagonals]) -> Vec<Element> {
+    let mut out = Vec::with_capacity(2 * k * k * rects.len());
+    for (si, r) in rects.iter().enumerate() {
+        let d = diag.get(si).copied().unwrap_or(Diagonals::Main);
+        let pt = |i: usize, j: usize| {
+            let u = i as f64 / k as f64;
+            let v = j as f64 / k as f64;
+            add(&r.corner, &add(&scale(&r.eu, &u), &scale(&r.ev, &v)))
+        };
+        for j in 0..k {
+            for i in 0..k {
+                let (a, b, c, e) = (pt(i, j), pt(i + 1, j), pt(i + 1, j + 1), pt(i, j + 1));
+                let tris = if d.main_at(i, j) {
+                    [[a, b, c], [a, c, e]]
+                } else {
+                    [[a, b, e], [b, c, e]]
+                };
+                for mut t in tris {
+                    let av = crate::geometry::area_vector(&t);
+                    if crate::geometry::dot(&av, &r.normal) < 0.0 {
+                        t.swap(1, 2);
+                    }
+                    let tri = Triangle::with_normal(t, &r.normal).expect("mesh cell");
+                    let centroid = tri.centroid();
+                    out.push(Element {
+                        tri,
+                        surface: si,
+                        centroid,
+                    });
+                }
+            }
+        }
+    }
+    out
+}
+
+/// How I_ij is evaluated.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Method {
+    Analytic,
+    /// Composite T2:5-1 over 4^μ subtriangles.
+    Stroud(u32),
+}
+
+impl FromStr for Method {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, String> {
+        if s == "analytic" {
+            return Ok(Method::Analytic);
+        }
+        if let Some(m) = s.strip_prefix("stroud:") {
+            return m
+                .parse::<u32>()
+                .ok()
+                .filter(|&m| m <= 8)
+                .map(Method::Stroud)
+                .ok_or_else(|| format!("bad μ in '{s}' (0..=8)"));
+        }
+        Err(format!("unknown method '{s}' (analytic or stroud:MU)"))
+    }
+}
+
+/// I(p, n_p, Δ) by a prepared composite rule on the unit simplex (q = v₀ + s(v₁−v₀) + t(v₂−v₀)).
+pub fn stroud_integral(
+    p: &V3<f64>,
+    np: &V3<f64>,
+    tri: &Triangle<f64>,
+    rule: &[(f64, f64, f64)],
+) -> f64 {
+    let o = &tri.v[0];
+    let e1 = sub(&tri.v[1], o);
+    let e2 = sub(&tri.v[2], o);
+    let jac = 2.0 * tri.area();
+    jac * stroud::apply(rule, |s, t| {
+        let q = [
+            o[0] + s * e1[0] + t * e2[0],
+            o[1] + s * e1[1] + t * e2[1],
+            o[2] + s * e1[2] + t * e2[2],
+        ];
+        kernel_g(p, np, &q, &tri.n)
+    })
+}
+
+/// The n×n matrix of I_ij, row-major (rows: collocation nodes t_i; columns: elements Δ_j).
+pub fn assemble(elems: &[Element], method: Method) -> Vec<f64> {
+    let n = elems.len();
+    let rule = match method {
+        Method::Stroud(mu) => stroud::composite(mu),
+        Method::Analytic => Vec::new(),
+    };
+    let mut out = vec![0.0; n * n];
+    out.par_chunks_mut(n).enumerate().for_each(|(i, row)| {
+        let ei = &elems[i];
+        for (j, ej) in elems.iter().enumerate() {
+            if ej.surface == ei.surface {
+                continue;
+            }
+            row[j] = match method {
+                Method::Analytic => collocation::integral(&ei.centroid, &ei.tri.n, &ej.tri)
+                    .expect("centroid off the other surface's plane"),
+                Method::Stroud(_) => stroud_integral(&ei.centroid, &ei.tri.n, &ej.tri, &rule),
+            };
+        }
+    });
+    out
+}
+
+/// Run `f` on a rayon pool with `threads` threads (0 = rayon's default).
+pub fn with_threads<T: Send>(threads: usize, f: impl FnOnce() -> T + Send) -> T {
+    if threads == 0 {
+        return f();
+    }
+    rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .expect("thread pool")
+        .install(f)
+}
+
+/// E_n = (1/n) Σ_ij |A_ij − B_ij|.
+pub fn e_n(a: &[f64], b: &[f64], n: usize) -> f64 {
+    a.iter().zip(b).map(|(x, y)| (x - y).abs()).sum::<f64>() / n as f64
+}
+
+/// Number of columns along the shared edge whose two edge cells (j = 0 on both surfaces)
+/// are cut the same way ("matched", SPEC §3).
+pub fn matched_columns(k: usize, diag: &[Diagonals; 2]) -> usize {
+    (0..k)
+        .filter(|&i| diag[0].main_at(i, 0) == diag[1].main_at(i, 0))
+        .count()
+}

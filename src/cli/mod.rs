@@ -66,6 +66,10 @@ pub enum Command {
         /// Print E_n for every pair of diagonal patterns instead.
         #[arg(long)]
         scan: bool,
+        /// At n = 256 use main,edge:11111000 (5 of 8 shared-edge columns matched), the
+        /// meshing the paper's n = 256 entries need.
+        #[arg(long)]
+        fit: bool,
     },
     /// Assemble the collocation entries I_ij of model 1 or 2 once; print time, count and sum.
     Assemble {
@@ -178,7 +182,8 @@ pub fn run(cli: Cli) -> i32 {
             diagonals,
             threads,
             scan,
-        } => tables::run(table, json, diagonals, threads, scan),
+            fit,
+        } => tables::run(table, json, diagonals, threads, scan, fit),
         Command::Assemble {
             model,
             n,

@@ -5,7 +5,7 @@
 //! E_n = (1/n) Σ_ij |I_ij(analytic) − I_ij(7-point)|. Timings are single-threaded unless
 //! `--threads` says otherwise (the paper's were serial, Pentium 4, 2004).
 //!
-//! JSON: {"table":1,"diagonals":["main","checker0"],"rows":[{"n":4,"matched":1,
+//! JSON: {"table":1,"diagonals":["main","checker0"],"rows":[{"n":4,"matched":1,"diagonals":[…],
 //! "paper":{"t_analytic":…,"t_mu3":…,"e_mu3":…,"t_mu5":…,"e_mu5":…},"radcol":{same keys}},…]}.
 
 use crate::radiosity::{self, Diagonals, Method};
@@ -55,7 +55,24 @@ pub fn row(model: u32, k: usize, diag: &[Diagonals; 2], threads: usize) -> [f64;
     ]
 }
 
-pub fn run(table: u32, json_out: bool, diag: [Diagonals; 2], threads: usize, scan: bool) -> i32 {
+/// The meshing that reproduces the paper's n = 256 rows: S2's edge row cut so that 5 of the 8
+/// columns along the shared edge are matched (no structured pattern gives 5; SPEC §3).
+pub const FIT_256: [Diagonals; 2] = [
+    Diagonals::Main,
+    Diagonals::Edge {
+        bits: 0b0001_1111,
+        len: 8,
+    },
+];
+
+pub fn run(
+    table: u32,
+    json_out: bool,
+    diag: [Diagonals; 2],
+    threads: usize,
+    scan: bool,
+    fit: bool,
+) -> i32 {
     if !(1..=2).contains(&table) {
         eprintln!("radcol tables: --table must be 1 or 2");
         return 2;
@@ -94,12 +111,14 @@ pub fn run(table: u32, json_out: bool, diag: [Diagonals; 2], threads: usize, sca
         );
     }
     for (k, p) in [1usize, 2, 4, 8].into_iter().zip(PAPER[table as usize - 1]) {
+        let diag = if fit && k == 8 { FIT_256 } else { diag };
         let r = row(table, k, &diag, threads);
         let matched = radiosity::matched_columns(k, &diag);
         if json_out {
             rows.push(json!({
                 "n": p.0,
                 "matched": matched,
+                "diagonals": [diag[0].to_string(), diag[1].to_string()],
                 "paper": {"t_analytic": p.1, "t_mu3": p.2, "e_mu3": p.3, "t_mu5": p.4, "e_mu5": p.5},
                 "radcol": {"t_analytic": r[0], "t_mu3": r[1], "e_mu3": r[2], "t_mu5": r[3], "e_mu5": r[4]},
             }));

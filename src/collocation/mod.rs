@@ -26,7 +26,7 @@
 //! recursively quartered triangles), to about 1e-12 relative. This is stated in the output
 //! contract of `radcol collocate`.
 
-use crate::geometry::{self, V3, add, cross, dot, lift, scale, split_right, sub, unit};
+use crate::geometry::{self, Piece, V3, add, cross, dot, lift, scale, split_right, sub, unit};
 use crate::kernels::{self, HError, Query};
 use crate::precision::Real;
 use std::fmt;
@@ -144,6 +144,84 @@ fn height<R: Real>(p: &V3<R>, tri: &Triangle<R>) -> R {
     dot(&sub(p, &tri.v[k]), &tri.n)
 }
 
+/// Far field of the collocation integral in f64: when p is at least [`far::RATIO`] diameters
+/// from Δ (and Δ is wholly in front of p), G is analytic on a neighbourhood of Δ of that size
+/// and one collapsed Gauss product rule over the whole triangle converges geometrically. This
+/// replaces the two per-piece far-field evaluations of the kernels (four moments each) by one
+/// sum of G itself, which is what makes the analytic assembly cheaper than the 7-point rule.
+mod far {
+    use crate::geometry::{add, dot, norm, scale, sub};
+    use crate::quadrature::gauss::gauss_legendre;
+
+    /// Distance / diameter ratio from which the Gauss rule is used (as `kernels::farfield`).
+    pub const RATIO: f64 = 1.5;
+
+    /// Distance from p to the closed triangle v (unit normal nq).
+    fn distance(p: &[f64; 3], v: &[[f64; 3]; 3], nq: &[f64; 3]) -> f64 {
+        let z = dot(&sub(p, &v[0]), nq);
+        let foot = sub(p, &scale(nq, &z));
+        let mut inside = true;
+        let mut best = f64::INFINITY;
+        for i in 0..3 {
+            let a = &v[i];
+            let e = sub(&v[(i + 1) % 3], a);
+            let w = sub(&foot, a);
+            if dot(&crate::geometry::cross(&e, &w), nq) < 0.0 {
+                inside = false;
+            }
+            let t = (dot(&w, &e) / dot(&e, &e)).clamp(0.0, 1.0);
+            best = best.min(norm(&sub(&w, &scale(&e, &t))));
+        }
+        if inside { z.abs() } else { z.hypot(best) }
+    }
+
+    /// Gauss order for distance ratio r: the Bernstein-ellipse bound ρ^(−2n) ≤ 2^(−56) with
+    /// ρ = 2r + √(4r² − 1) (as in `kernels::farfield`), one more node for the linear factor
+    /// ⟨q − p, n_p⟩.
+    fn order(r: f64) -> usize {
+        let rho = 2.0 * r + (4.0 * r * r - 1.0).max(0.0).sqrt();
+        ((19.5 / rho.ln()).ceil() as usize + 3).clamp(5, 24)
+    }
+
+    pub fn integral(p: &[f64; 3], np: &[f64; 3], v: &[[f64; 3]; 3], nq: &[f64; 3]) -> Option<f64> {
+        let l = |i: usize, j: usize| norm(&sub(&v[j], &v[i]));
+        let diam = l(0, 1).max(l(1, 2)).max(l(2, 0));
+        let c = scale(&add(&add(&v[0], &v[1]), &v[2]), &(1.0 / 3.0));
+        let rmax = v.iter().map(|q| norm(&sub(q, &c))).fold(0.0, f64::max);
+        // quick reject, then the exact distance from p to Δ
+        if norm(&sub(p, &c)) < (RATIO + 1.0) * diam - rmax {
+            return None;
+        }
+        let ratio = distance(p, v, nq) / diam;
+        if ratio.is_nan() || ratio < RATIO {
+            return None;
+        }
+        // nodes relative to p: q − p = (v0 − p) + s e1 + s t e2'
+        let d0 = sub(&v[0], p);
+        let e1 = sub(&v[1], &v[0]);
+        let e2 = sub(&v[2], &v[1]);
+        let area2 = norm(&crate::geometry::cross(&e1, &e2));
+        let rule = gauss_legendre::<f64>(order(ratio));
+        let mut sum = 0.0;
+        for (xs, ws) in rule {
+            let s = 0.5 * (1.0 + xs);
+            let mut inner = 0.0;
+            for (xt, wt) in rule {
+                let st = s * 0.5 * (1.0 + xt);
+                let d = [
+                    d0[0] + s * e1[0] + st * e2[0],
+                    d0[1] + s * e1[1] + st * e2[1],
+                    d0[2] + s * e1[2] + st * e2[2],
+                ];
+                let r2 = dot(&d, &d);
+                inner += wt * dot(&d, np) * (-dot(&d, nq)) / (r2 * r2);
+            }
+            sum += ws * s * inner;
+        }
+        Some(sum * area2 * 0.25)
+    }
+}
+
 /// Double-double helpers for [`height`].
 mod dd {
     #[derive(Clone, Copy)]
@@ -231,17 +309,17 @@ fn fan<R: Real>(poly: &[V3<R>]) -> impl Iterator<Item = [V3<R>; 3]> + '_ {
         .map(move |k| [poly[0].clone(), poly[k].clone(), poly[k + 1].clone()])
 }
 
-/// Integral over one (front-side, unclipped) triangle in Δ's plane with p at height z > 0.
-fn over_triangle<R: Real>(
+/// Integral over the standard pieces of one front-side triangle in Δ's plane, p at height z > 0.
+fn over_pieces<R: Real>(
     p: &V3<R>,
     np: &V3<R>,
     nq: &V3<R>,
     z: &R,
-    t: &[V3<R>; 3],
+    pieces: &[Piece<R>],
 ) -> Result<R, CollocationError> {
     let gamma = dot(nq, np);
     let mut sum = R::zero();
-    for piece in split_right(t) {
+    for piece in pieces {
         let (x, y) = piece.local_xy(p);
         let j = kernels::about_p(&Query::new(
             piece.a.clone(),
@@ -259,6 +337,26 @@ fn over_triangle<R: Real>(
 
 /// I(p, n_p, Δ) = ∫_Δ G(p,q) dS_q with clipping (see the module docs).
 pub fn integral<R: Real>(p: &V3<R>, np: &V3<R>, tri: &Triangle<R>) -> Result<R, CollocationError> {
+    integral_impl(p, np, tri, None)
+}
+
+/// [`integral`] with Δ's standard pieces ([`split_right`] of `tri.v`) computed once by the
+/// caller (matrix assembly): they are used whenever no clipping is needed.
+pub fn integral_prepared<R: Real>(
+    p: &V3<R>,
+    np: &V3<R>,
+    tri: &Triangle<R>,
+    pieces: &[Piece<R>],
+) -> Result<R, CollocationError> {
+    integral_impl(p, np, tri, Some(pieces))
+}
+
+fn integral_impl<R: Real>(
+    p: &V3<R>,
+    np: &V3<R>,
+    tri: &Triangle<R>,
+    pieces: Option<&[Piece<R>]>,
+) -> Result<R, CollocationError> {
     if p.iter().chain(np.iter()).any(|c| !c.is_finite()) {
         return Err(CollocationError::NonFinite);
     }
@@ -274,10 +372,23 @@ pub fn integral<R: Real>(p: &V3<R>, np: &V3<R>, tri: &Triangle<R>) -> Result<R, 
             Ok(R::zero())
         };
     }
+    let unclipped = tri.v.iter().all(|q| dot(&sub(q, p), &np) >= R::zero());
+    if unclipped && R::precision_bits() <= 53 {
+        let f = |v: &V3<R>| [v[0].to_f64(), v[1].to_f64(), v[2].to_f64()];
+        let t = [f(&tri.v[0]), f(&tri.v[1]), f(&tri.v[2])];
+        if let Some(v) = far::integral(&f(p), &f(&np), &t, &f(&tri.n)) {
+            return Ok(R::from_f64(v));
+        }
+    }
+    if let Some(pieces) = pieces
+        && unclipped
+    {
+        return over_pieces(p, &np, &tri.n, &z, pieces);
+    }
     let poly = clip_front(p, &np, &tri.v);
     let mut sum = R::zero();
     for t in fan(&poly) {
-        sum += over_triangle(p, &np, &tri.n, &z, &t)?;
+        sum += over_pieces(p, &np, &tri.n, &z, &split_right(&t))?;
     }
     Ok(sum)
 }

@@ -59,6 +59,13 @@ pub enum Diagonals {
     Checker0,
     /// Main where i + j is odd.
     Checker1,
+    /// Row j = 0 (along the shared edge) from a bit mask (bit i set: cell (i,0) is Main), the
+    /// other rows Checker0. Written `edge:` followed by one `1` (main) or `0` (anti) per
+    /// column, column 0 first: lets the number of matched columns be chosen freely.
+    Edge {
+        bits: u64,
+        len: u8,
+    },
 }
 
 impl Diagonals {
@@ -68,6 +75,13 @@ impl Diagonals {
             Diagonals::Anti => false,
             Diagonals::Checker0 => (i + j).is_multiple_of(2),
             Diagonals::Checker1 => !(i + j).is_multiple_of(2),
+            Diagonals::Edge { bits, .. } => {
+                if j == 0 {
+                    i < 64 && bits >> i & 1 == 1
+                } else {
+                    (i + j).is_multiple_of(2)
+                }
+            }
         }
     }
 }
@@ -80,20 +94,45 @@ impl FromStr for Diagonals {
             "anti" => Ok(Diagonals::Anti),
             "checker0" => Ok(Diagonals::Checker0),
             "checker1" => Ok(Diagonals::Checker1),
-            o => Err(format!(
-                "unknown diagonal pattern '{o}' (main, anti, checker0, checker1)"
-            )),
+            o => {
+                if let Some(m) = o.strip_prefix("edge:")
+                    && !m.is_empty()
+                    && m.len() <= 64
+                    && m.chars().all(|c| c == '0' || c == '1')
+                {
+                    let bits = m
+                        .chars()
+                        .enumerate()
+                        .filter(|(_, c)| *c == '1')
+                        .fold(0u64, |b, (i, _)| b | 1 << i);
+                    return Ok(Diagonals::Edge {
+                        bits,
+                        len: m.len() as u8,
+                    });
+                }
+                Err(format!(
+                    "unknown diagonal pattern '{o}' (main, anti, checker0, checker1, edge:0110…)"
+                ))
+            }
         }
     }
 }
 
 impl fmt::Display for Diagonals {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        if let Diagonals::Edge { bits, len } = self {
+            f.write_str("edge:")?;
+            for i in 0..*len {
+                f.write_str(if bits >> i & 1 == 1 { "1" } else { "0" })?;
+            }
+            return Ok(());
+        }
         f.write_str(match self {
             Diagonals::Main => "main",
             Diagonals::Anti => "anti",
             Diagonals::Checker0 => "checker0",
             Diagonals::Checker1 => "checker1",
+            Diagonals::Edge { .. } => unreachable!("written above"),
         })
     }
 }
@@ -108,6 +147,8 @@ pub struct Element {
     pub tri: Triangle<f64>,
     pub surface: usize,
     pub centroid: V3<f64>,
+    /// The triangle's standard pieces, split once.
+    pub pieces: Vec<crate::geometry::Piece<f64>>,
 }
 
 /// Uniform k×k meshing of each rectangle, two triangles per cell (n = 2k² per surface),
@@ -136,10 +177,12 @@ pub fn mesh(rects: &[Rect], k: usize, diag: &[Diagonals]) -> Vec<Element> {
                     }
                     let tri = Triangle::with_normal(t, &r.normal).expect("mesh cell");
                     let centroid = tri.centroid();
+                    let pieces = crate::geometry::split_right(&tri.v);
                     out.push(Element {
                         tri,
                         surface: si,
                         centroid,
+                        pieces,
                     });
                 }
             }
@@ -210,8 +253,10 @@ pub fn assemble(elems: &[Element], method: Method) -> Vec<f64> {
                 continue;
             }
             row[j] = match method {
-                Method::Analytic => collocation::integral(&ei.centroid, &ei.tri.n, &ej.tri)
-                    .expect("centroid off the other surface's plane"),
+                Method::Analytic => {
+                    collocation::integral_prepared(&ei.centroid, &ei.tri.n, &ej.tri, &ej.pieces)
+                        .expect("centroid off the other surface's plane")
+                }
                 Method::Stroud(_) => stroud_integral(&ei.centroid, &ei.tri.n, &ej.tri, &rule),
             };
         }

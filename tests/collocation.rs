@@ -138,6 +138,30 @@ fn lambert_nearly_coplanar_and_far() {
 }
 
 #[test]
+fn lambert_around_the_far_field_switch() {
+    // p at 0.5–4 diameters from Δ: both sides of the switch to the whole-triangle Gauss rule
+    let mut rng = Rng(6);
+    let mut worst: f64 = 0.0;
+    let mut count = 0;
+    while count < 2000 {
+        let tri = Triangle::from_vertices([rng.v3(1.0), rng.v3(1.0), rng.v3(1.0)]).unwrap();
+        let diam = (0..3)
+            .map(|i| norm(&sub(&tri.v[i], &tri.v[(i + 1) % 3])))
+            .fold(0.0, f64::max);
+        let dir = unit(&add(&tri.n, &scale(&rng.dir(), &0.9))).unwrap();
+        let p = add(&tri.centroid(), &scale(&dir, &(diam * rng.range(0.5, 4.0))));
+        let np = unit(&add(&scale(&dir, &-1.0), &scale(&rng.dir(), &0.5))).unwrap();
+        if !fully_visible(&p, &np, &tri) {
+            continue;
+        }
+        count += 1;
+        worst = worst.max(check_lambert(&p, &np, &tri));
+    }
+    eprintln!("around the far-field switch: worst relative error {worst:.3e}");
+    assert!(worst < 1e-14, "{worst}");
+}
+
+#[test]
 fn lambert_adjacent_triangles_down_to_one_degree() {
     // Δ₁ in z = 0 (normal +z) and Δ₂ sharing the edge on the x axis, folded up by the
     // dihedral opening angle θ; p = centroid of Δ₁ (n_p = +z) or of Δ₂ (n_p = n₂).

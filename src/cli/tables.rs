@@ -36,6 +36,8 @@ pub fn row(model: u32, k: usize, diag: &[Diagonals; 2], threads: usize) -> [f64;
     let rects = radiosity::model(model).expect("model 1 or 2");
     let elems = radiosity::mesh(&rects, k, diag);
     let n = elems.len();
+    // build the Gauss tables outside the timings
+    let _ = crate::quadrature::gauss::gauss_legendre::<f64>(2);
     let timed = |m: Method| {
         radiosity::with_threads(threads, || {
             let t0 = Instant::now();

@@ -183,7 +183,14 @@ mod far {
         ((19.5 / rho.ln()).ceil() as usize + 3).clamp(5, 24)
     }
 
-    pub fn integral(p: &[f64; 3], np: &[f64; 3], v: &[[f64; 3]; 3], nq: &[f64; 3]) -> Option<f64> {
+    /// `z` is p's height above Δ (from [`super::height`], double-double accurate).
+    pub fn integral(
+        p: &[f64; 3],
+        np: &[f64; 3],
+        v: &[[f64; 3]; 3],
+        nq: &[f64; 3],
+        z: f64,
+    ) -> Option<f64> {
         let l = |i: usize, j: usize| norm(&sub(&v[j], &v[i]));
         let diam = l(0, 1).max(l(1, 2)).max(l(2, 0));
         let c = scale(&add(&add(&v[0], &v[1]), &v[2]), &(1.0 / 3.0));
@@ -196,28 +203,33 @@ mod far {
         if ratio.is_nan() || ratio < RATIO {
             return None;
         }
-        // nodes relative to p: q − p = (v0 − p) + s e1 + s t e2'
+        // nodes relative to p: q − p = d(s, t) = (v₀ − p) + s e₁ + s t e₂; on Δ's plane
+        // ⟨p − q, n_q⟩ = z for every node, ⟨q − p, n_p⟩ and |q − p|² are a line and a
+        // parabola in t at fixed s (no cancellation: |q − p| ≥ 1.5 diam everywhere).
         let d0 = sub(&v[0], p);
         let e1 = sub(&v[1], &v[0]);
         let e2 = sub(&v[2], &v[1]);
         let area2 = norm(&crate::geometry::cross(&e1, &e2));
+        let (g0, g1, g2) = (dot(&d0, np), dot(&e1, np), dot(&e2, np));
+        let e22 = dot(&e2, &e2);
         let rule = gauss_legendre::<f64>(order(ratio));
         let mut sum = 0.0;
         for (xs, ws) in rule {
             let s = 0.5 * (1.0 + xs);
+            let b = [d0[0] + s * e1[0], d0[1] + s * e1[1], d0[2] + s * e1[2]];
+            let ca = dot(&b, &b);
+            let cb = 2.0 * s * dot(&b, &e2);
+            let cc = s * s * e22;
+            let (na, nb) = (g0 + s * g1, s * g2);
             let mut inner = 0.0;
             for (xt, wt) in rule {
-                let st = s * 0.5 * (1.0 + xt);
-                let d = [
-                    d0[0] + s * e1[0] + st * e2[0],
-                    d0[1] + s * e1[1] + st * e2[1],
-                    d0[2] + s * e1[2] + st * e2[2],
-                ];
-                let r2 = dot(&d, &d);
-                inner += wt * dot(&d, np) * (-dot(&d, nq)) / (r2 * r2);
+                let t = 0.5 * (1.0 + xt);
+                let r2 = ca + t * (cb + t * cc);
+                inner += wt * (na + t * nb) / (r2 * r2);
             }
             sum += ws * s * inner;
         }
+        let sum = sum * z;
         Some(sum * area2 * 0.25)
     }
 }
@@ -376,7 +388,7 @@ fn integral_impl<R: Real>(
     if unclipped && R::precision_bits() <= 53 {
         let f = |v: &V3<R>| [v[0].to_f64(), v[1].to_f64(), v[2].to_f64()];
         let t = [f(&tri.v[0]), f(&tri.v[1]), f(&tri.v[2])];
-        if let Some(v) = far::integral(&f(p), &f(&np), &t, &f(&tri.n)) {
+        if let Some(v) = far::integral(&f(p), &f(&np), &t, &f(&tri.n), z.to_f64()) {
             return Ok(R::from_f64(v));
         }
     }

@@ -49,3 +49,36 @@ fn mesh_counts_and_areas() {
         }
     }
 }
+
+/// n = 16, 64 with S1 all `main` and S2 `checker0`, and n = 256 with 5 of the 8 shared-edge
+/// columns matched (`tables --fit`): every E_n entry of both tables to 4 digits (Table 1's
+/// μ = 3 column ×10).
+#[test]
+fn larger_rows_match_the_paper_with_the_fitted_meshing() {
+    use radcol::cli::tables::{FIT_256, PAPER};
+    for model in [1u32, 2] {
+        for (k, row) in [(2usize, 1usize), (4, 2), (8, 3)] {
+            let p = PAPER[model as usize - 1][row];
+            let diag = if k == 8 {
+                FIT_256
+            } else {
+                [Diagonals::Main, Diagonals::Checker0]
+            };
+            let f3 = if model == 1 { 10.0 } else { 1.0 };
+            let g3 = e_n(model, k, diag, 3);
+            let g5 = e_n(model, k, diag, 5);
+            assert!(
+                (g3 / (f3 * p.3) - 1.0).abs() < 1e-4 * 5.0,
+                "model {model} n={}: {g3:e} vs {}",
+                p.0,
+                p.3
+            );
+            assert!(
+                (g5 / p.5 - 1.0).abs() < 1e-4 * 5.0,
+                "model {model} n={}: {g5:e} vs {}",
+                p.0,
+                p.5
+            );
+        }
+    }
+}

@@ -85,9 +85,14 @@ pub fn run(
     let mut rows = Vec::new();
     if !json_out {
         println!(
-            "Table {table} (model {table}), diagonals S1={} S2={}, threads={}",
+            "Table {table} (model {table}), diagonals S1={} S2={}{}, threads={}",
             diag[0],
             diag[1],
+            if fit {
+                format!(" (n = 256: S1={} S2={})", FIT_256[0], FIT_256[1])
+            } else {
+                String::new()
+            },
             if threads == 0 {
                 "all".into()
             } else {

@@ -154,7 +154,7 @@ mod far {
     use crate::quadrature::gauss::gauss_legendre;
 
     /// Distance / diameter ratio from which the Gauss rule is used (as `kernels::farfield`).
-    pub const RATIO: f64 = 1.5;
+    pub const RATIO: f64 = 1.0;
 
     /// Distance from p to the closed triangle v (unit normal nq).
     fn distance(p: &[f64; 3], v: &[[f64; 3]; 3], nq: &[f64; 3]) -> f64 {
@@ -205,7 +205,7 @@ mod far {
         }
         // nodes relative to p: q − p = d(s, t) = (v₀ − p) + s e₁ + s t e₂; on Δ's plane
         // ⟨p − q, n_q⟩ = z for every node, ⟨q − p, n_p⟩ and |q − p|² are a line and a
-        // parabola in t at fixed s (no cancellation: |q − p| ≥ 1.5 diam everywhere).
+        // parabola in t at fixed s (no cancellation: |q − p| ≥ RATIO·diam everywhere).
         let d0 = sub(&v[0], p);
         let e1 = sub(&v[1], &v[0]);
         let e2 = sub(&v[2], &v[1]);

@@ -422,3 +422,31 @@ fn stroud_converges_to_analytic_on_the_models() {
         }
     }
 }
+
+#[test]
+fn weighted_partition_of_unity_near_the_triangle() {
+    // the three linear hat functions (and the six quadratic ones) sum to 1: their weighted
+    // integrals must sum to the analytic constant-weight integral, also for p very close to Δ
+    let tri = Triangle::from_vertices([[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.2, 0.9, 0.0]]).unwrap();
+    for z in [0.5, 1e-2, 1e-4, 1e-6] {
+        let p = [0.35, 0.3, z];
+        let np = unit(&[0.1, 0.2, -1.0]).unwrap();
+        let total = integral(&p, &np, &tri).unwrap();
+        let lin: f64 = (0..3)
+            .map(|k| {
+                let mut f = [0.0; 3];
+                f[k] = 1.0;
+                weighted(&p, &np, &tri, &Phi::Linear(f)).unwrap()
+            })
+            .sum();
+        let quad: f64 = (0..6)
+            .map(|k| {
+                let mut f = [0.0; 6];
+                f[k] = 1.0;
+                weighted(&p, &np, &tri, &Phi::Quadratic(f)).unwrap()
+            })
+            .sum();
+        assert!(rel(lin, total) < 1e-12, "z={z}: {lin} vs {total}");
+        assert!(rel(quad, total) < 1e-12, "z={z}: {quad} vs {total}");
+    }
+}

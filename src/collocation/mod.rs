@@ -15,6 +15,11 @@
 //!   `I_piece = z (α J₁₀ + β J₀₁ − z γ J₀₀)`, α = e₁·n_p, β = e₂·n_p, γ = n_q·n_p,
 //!   with J the moments about P of [`crate::kernels::about_p`]. Projecting n_p on the piece's
 //!   own legs is the rotation back of (J₁₀, J₀₁) by the piece's rigid motion.
+//! - far field (f64 only): when p is at least one diameter from Δ and Δ is wholly in front of
+//!   p, one collapsed Gauss product rule of G over the whole triangle (order from the distance
+//!   ratio, Bernstein-ellipse bound 2⁻⁵⁶) replaces the two per-piece kernel calls; it is as
+//!   accurate (checked against Lambert's formula at 256 bits) and is what makes the analytic
+//!   assembly 3× faster than the 7-point rule with μ = 3.
 //!
 //! Everything is generic over [`Real`], so the f64 path can be rerun at 256 bits.
 //!
@@ -22,8 +27,8 @@
 //! (3 vertex values, then the midpoints of edges v₀v₁, v₁v₂, v₂v₀): the constant part φ(p*)
 //! (p* the foot of p on Δ's plane) is taken analytically; the rest, ∫ G (φ − φ(p*)), needs
 //! J₂₀ and J₀₂ (equivalently H_{0,0,2}), which the kernels do not provide yet, so it is
-//! integrated by **adaptive Gauss quadrature** (7-point-order-8 collapsed Gauss pairs on
-//! recursively quartered triangles), to about 1e-12 relative. This is stated in the output
+//! integrated by **adaptive Gauss quadrature** (collapsed Gauss rules of orders 8 and 12
+//! compared on recursively quartered triangles, tolerance 1e-13 of the constant part). This is stated in the output
 //! contract of `radcol collocate`.
 
 use crate::geometry::{self, Piece, V3, add, cross, dot, lift, scale, split_right, sub, unit};

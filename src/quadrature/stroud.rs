@@ -3,7 +3,8 @@
 //! of midpoint subdivision), the numerical scheme of the paper's Tables 1–2.
 //!
 //! Source: A. H. Stroud, *Approximate Calculation of Multiple Integrals*, Prentice-Hall 1971,
-//! formula T2:5-1 (p. 314), after J. Radon, Monatsh. Math. 52 (1948) 286–300. With
+//! formula T2:5-1 (Radon's formula, J. Radon, Monatsh. Math. 52 (1948) 286–300); the values
+//! below are checked by exactness for all monomials of degree ≤ 5 (tests). With
 //! r = (6−√15)/21, s = (9+2√15)/21, t = (6+√15)/21, u = (9−2√15)/21, on σ (area ½):
 //!
 //! | nodes | weight |

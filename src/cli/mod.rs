@@ -52,9 +52,10 @@ pub enum Command {
     /// The paper's Tables 1–2 (matrix set-up time and E_n, analytic vs 7-point μ = 3, 5)
     /// beside radcol's numbers.
     Tables {
-        /// 1 (model 1) or 2 (model 2).
+        /// 1 (model 1) or 2 (model 2); without it, both (radcol's main job on its built-in
+        /// scenes; with --json, one JSON object per line).
         #[arg(long)]
-        table: u32,
+        table: Option<u32>,
         #[arg(long)]
         json: bool,
         /// Diagonal patterns of S1 and S2: main, anti, checker0, checker1 (e.g. "main,checker0").
@@ -183,7 +184,19 @@ pub fn run(cli: Cli) -> i32 {
             threads,
             scan,
             fit,
-        } => tables::run(table, json, diagonals, threads, scan, fit),
+        } => match table {
+            Some(t) => tables::run(t, json, diagonals, threads, scan, fit),
+            None => {
+                let mut code = 0;
+                for t in [1, 2] {
+                    code = code.max(tables::run(t, json, diagonals, threads, scan, fit));
+                    if !json {
+                        println!();
+                    }
+                }
+                code
+            }
+        },
         Command::Assemble {
             model,
             n,

@@ -8,8 +8,8 @@
 //! thin-ish triangle (diam/width > 3.5, width = 2·area/diam) and within two widths of its
 //! bounding box. There neither Gauss route applies (the needle panels need δ ≥ 2 widths, the
 //! round bisection a round triangle), and the closed form's long edges cancel, by up to
-//! ~1/(angle) beside a small-angle vertex. Measured (this seed): 69 of the 66 892 samples in
-//! that region exceed 1e-14, worst 7.3e-14 (≈ 330 ulp); the test asserts 2e-13 there and
+//! ~1/(angle) beside a small-angle vertex. Measured (this seed): 67 of the 66 892 samples in
+//! that region exceed 1e-14, worst 1.15e-13 (≈ 520 ulp); the test asserts 2e-13 there and
 //! prints the count.
 
 use radcol::kernels::{self, Form, Moments};

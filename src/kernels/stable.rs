@@ -103,12 +103,16 @@ pub fn edge_e<R: Real>(e: &Edge<R>, z: &R, z2: &R) -> R {
     }
     let sph = s.clone() + &ha;
     let hs = ha * &s;
-    let wt = |t: &R| {
-        let w = t.clone() / (sph.clone() * (hs.clone() + t.sqr()));
-        let zw = z2.clone() * &w;
-        w * atanc(&zw)
-    };
-    theta_s / (s * &sph) + (wt(&e.t2) - wt(&e.t1))
+    // [W] = (atan(z²w₂) − atan(z²w₁))/z² as one arctangent: with |z²w| < 0.3 here (z < |h|),
+    // atan A − atan B = atan((A − B)/(1 + AB)), and w₂ − w₁ =
+    // len·(hs − t₁t₂)/((s+h)(hs+t₁²)(hs+t₂²)) is formed without subtracting the two.
+    let (q1, q2) = (hs.clone() + e.t1.sqr(), hs.clone() + e.t2.sqr());
+    let w1 = e.t1.clone() / (sph.clone() * &q1);
+    let w2 = e.t2.clone() / (sph.clone() * &q2);
+    let dw = e.len.clone() * (hs - e.t1.clone() * &e.t2) / (sph.clone() * q1 * q2);
+    let den = R::one() + z2.sqr() * w1 * w2;
+    let d = z2.clone() * &dw / &den;
+    theta_s / (s * &sph) + dw / den * atanc(&d)
 }
 
 /// J_{1,0}, J_{0,1}, J_{1,1}: the moments about P, as line integrals (see the module comment).

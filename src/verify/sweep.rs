@@ -202,3 +202,85 @@ pub fn sweep(per_region: usize, seed: u64, regions: &[Region]) -> Vec<Stats> {
     }
     out
 }
+
+/// The one region where the f64 stable form does not meet 1e-14: a thin-ish triangle
+/// (diam/width > 3.5, width = 2·area/diam) and P outside it, within two widths of its
+/// bounding box [0,a]×[0,b]. Neither Gauss route applies there (the needle panels need
+/// δ ≥ 2 widths, the round bisection a round triangle), and the closed form's long edges
+/// cancel, by up to ~1/(angle) beside a small-angle vertex.
+pub fn in_hard_region(c: &Case) -> bool {
+    let (a, b) = (c.a, c.b);
+    let (l2, w) = (a * a + b * b, a * b / a.hypot(b));
+    let (dx, dy) = ((-c.x).max(c.x - a).max(0.0), (-c.y).max(c.y - b).max(0.0));
+    l2 > 3.5 * a * b && dx.hypot(dy) < 2.0 * w && !c.query().in_closed_triangle()
+}
+
+/// Errors of the f64 stable form against 256 bits, split by [`in_hard_region`].
+#[derive(Clone, Debug, Serialize)]
+pub struct RegionSplit {
+    pub samples: usize,
+    pub in_region: usize,
+    pub in_region_over_1e14: usize,
+    pub worst_in_region: f64,
+    pub worst_in_region_case: Option<Case>,
+    pub worst_elsewhere: f64,
+    pub worst_elsewhere_case: Option<Case>,
+}
+
+/// Sweep every region with `per_region` points (seeds `seed + region index`), all four
+/// kernels, and split the errors by [`in_hard_region`].
+pub fn region_split(per_region: usize, seed: u64) -> RegionSplit {
+    use rayon::prelude::*;
+    let parts: Vec<Vec<(f64, Case, bool)>> = REGIONS
+        .par_iter()
+        .enumerate()
+        .map(|(ri, r)| {
+            let _g = Precision::set(256);
+            let mut rng = SplitMix64::new(seed + ri as u64);
+            let mut out = Vec::new();
+            for _ in 0..per_region {
+                let c = sample(*r, &mut rng);
+                let Ok(want) = kernels::moments(&c.query_mp(), Form::Stable) else {
+                    continue;
+                };
+                let got = kernels::moments(&c.query(), Form::Stable).expect("valid input");
+                let hard = in_hard_region(&c);
+                for (m, n) in KERNELS {
+                    let g = *got.get(m, n).expect("kernel");
+                    let e = if g.is_finite() {
+                        crate::precision::rel_err(
+                            &<Float as Real>::from_f64(g),
+                            want.get(m, n).expect("kernel"),
+                        )
+                    } else {
+                        f64::INFINITY
+                    };
+                    out.push((e, c, hard));
+                }
+            }
+            out
+        })
+        .collect();
+    let all: Vec<_> = parts.into_iter().flatten().collect();
+    let mut s = RegionSplit {
+        samples: all.len(),
+        in_region: 0,
+        in_region_over_1e14: 0,
+        worst_in_region: 0.0,
+        worst_in_region_case: None,
+        worst_elsewhere: 0.0,
+        worst_elsewhere_case: None,
+    };
+    for (e, c, hard) in all {
+        if hard {
+            s.in_region += 1;
+            s.in_region_over_1e14 += usize::from(e > 1e-14);
+            if e > s.worst_in_region {
+                (s.worst_in_region, s.worst_in_region_case) = (e, Some(c));
+            }
+        } else if e > s.worst_elsewhere {
+            (s.worst_elsewhere, s.worst_elsewhere_case) = (e, Some(c));
+        }
+    }
+    s
+}

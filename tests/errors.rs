@@ -87,7 +87,7 @@ fn paper_form_at_zero_height_is_an_error_not_nan() {
 
 #[test]
 fn unsupported_kernels_say_what_is_supported() {
-    for (m, n, p) in [(2, 0, 4), (0, 3, 4), (0, 0, 3), (1, 1, 2)] {
+    for (m, n, p) in [(5, 0, 4), (0, 5, 4), (3, 2, 4), (0, 0, 3), (2, 1, 2)] {
         let e = h(m, n, p, 2.0, 1.0, 0.5, 0.2, 0.1, Form::Stable).unwrap_err();
         assert_eq!(e, HError::Unsupported { m, n, p });
         assert!(e.to_string().contains("supported"));

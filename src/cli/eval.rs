@@ -5,7 +5,8 @@
 //! `{"error": "<message>"}`; a bad line never stops the batch.
 
 use crate::kernels::{self, Form, HError, Query};
-use crate::precision::{Precision, Real};
+use crate::precision::{Complex, Precision, Real};
+use crate::special::li2;
 use rug::Float;
 use serde_json::{Map, Value, json};
 use std::io::{BufRead, Write};
@@ -99,13 +100,26 @@ fn field_num(obj: &Map<String, Value>, k: &str) -> Result<Num, String> {
 
 /// Answer one batch line.
 pub fn eval_line(line: &str, prec: Option<u32>, form: Form) -> Value {
-    let result = (|| -> Result<Value, String> {
+    let result = (|| -> Result<Answer, String> {
         let v: Value = serde_json::from_str(line).map_err(|e| format!("not valid JSON: {e}"))?;
         let obj = v.as_object().ok_or("each line must be a JSON object")?;
         if let Some(f) = obj.get("fn") {
-            return Err(format!(
-                "function {f} is not available in this build (only H functions: omit \"fn\")"
-            ));
+            if f.as_str() != Some("li2") {
+                return Err(format!(
+                    "unknown function {f} (expected \"li2\", or omit \"fn\" for an H function)"
+                ));
+            }
+            if let Some(k) = obj.keys().find(|k| !LI2_FIELDS.contains(&k.as_str())) {
+                return Err(format!(
+                    "unknown field '{k}' (expected {})",
+                    LI2_FIELDS.join(", ")
+                ));
+            }
+            return Ok(Answer::Bare(eval_li2_json(
+                &field_num(obj, "re")?,
+                &field_num(obj, "im")?,
+                prec,
+            )?));
         }
         if let Some(k) = obj.keys().find(|k| !H_FIELDS.contains(&k.as_str())) {
             return Err(format!(
@@ -125,11 +139,54 @@ pub fn eval_line(line: &str, prec: Option<u32>, form: Form) -> Value {
             field_num(obj, "y")?,
             field_num(obj, "z")?,
         ];
-        eval_h_json(m, n, p, inputs, prec, form)
+        eval_h_json(m, n, p, inputs, prec, form).map(Answer::Value)
     })();
     match result {
-        Ok(v) => json!({ "value": v }),
+        Ok(Answer::Value(v)) => json!({ "value": v }),
+        Ok(Answer::Bare(v)) => v,
         Err(e) => json!({ "error": e }),
+    }
+}
+
+/// What a batch line answers: an H value (wrapped as {"value": ...}) or an object as it is.
+enum Answer {
+    Value(Value),
+    Bare(Value),
+}
+
+const LI2_FIELDS: [&str; 3] = ["fn", "re", "im"];
+
+/// Li₂(re + i·im) as {"re": ..., "im": ...}: numbers in f64, strings with all digits at `prec`
+/// bits.
+pub fn eval_li2_json(re: &Num, im: &Num, prec: Option<u32>) -> Result<Value, String> {
+    let parse_err = |v: &Num| format!("cannot parse '{}' as a number", v.text());
+    match prec {
+        None => {
+            let (r, i) = (re.as_f64(), im.as_f64());
+            for (v, n) in [(r, re), (i, im)] {
+                if !v.is_finite() {
+                    return Err(format!("'{}' is not a finite number", n.text()));
+                }
+            }
+            let w = li2(&Complex::new(r, i));
+            if !w.is_finite() {
+                return Err(format!("Li₂ has no finite value at {r} + {i}i"));
+            }
+            Ok(json!({ "re": w.re, "im": w.im }))
+        }
+        Some(bits) => {
+            let _g = Precision::set(bits);
+            let r = re.as_mp().ok_or_else(|| parse_err(re))?;
+            let i = im.as_mp().ok_or_else(|| parse_err(im))?;
+            if !(Real::is_finite(&r) && Real::is_finite(&i)) {
+                return Err("the argument is not a finite number".to_string());
+            }
+            let w = li2(&Complex::new(r, i));
+            if !w.is_finite() {
+                return Err("Li₂ has no finite value at this argument".to_string());
+            }
+            Ok(json!({ "re": w.re.to_decimal(), "im": w.im.to_decimal() }))
+        }
     }
 }
 

@@ -105,6 +105,14 @@ pub enum EvalWhat {
         #[arg(long)]
         json: bool,
     },
+    /// The complex dilogarithm Li₂(re + i·im) (principal branch), printed as
+    /// {"re": ..., "im": ...} (numbers in f64, strings with all digits under --prec).
+    Li2 {
+        #[arg(long, allow_hyphen_values = true)]
+        re: String,
+        #[arg(long, allow_hyphen_values = true)]
+        im: String,
+    },
 }
 
 /// Run the command line; returns the process exit code.
@@ -123,6 +131,22 @@ fn run_eval(args: EvalArgs) -> i32 {
         let stdout = std::io::stdout();
         return match eval::run_batch(stdin.lock(), stdout.lock(), args.prec, args.form) {
             Ok(_) => 0,
+            Err(e) => {
+                eprintln!("radcol: {e}");
+                1
+            }
+        };
+    }
+    if let Some(EvalWhat::Li2 { re, im }) = &args.what {
+        return match eval::eval_li2_json(
+            &eval::Num::Text(re.clone()),
+            &eval::Num::Text(im.clone()),
+            args.prec,
+        ) {
+            Ok(v) => {
+                println!("{v}");
+                0
+            }
             Err(e) => {
                 eprintln!("radcol: {e}");
                 1

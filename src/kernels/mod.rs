@@ -15,7 +15,9 @@
 
 pub mod edges;
 pub mod farfield;
+pub mod h2;
 pub mod paper;
+pub mod recursion;
 pub mod stable;
 
 use crate::precision::{Precision, Real};
@@ -80,7 +82,7 @@ impl fmt::Display for HError {
             HError::Unsupported { m, n, p } => {
                 write!(
                     f,
-                    "H_{{{m},{n},{p}}} is not implemented (supported: p = 4, m, n ∈ {{0, 1}})"
+                    "H_{{{m},{n},{p}}} is not implemented (supported: p = 2 with m + n ≤ 2, p = 4 with m + n ≤ 4)"
                 )
             }
             HError::PaperAtZeroZ => write!(
@@ -281,9 +283,23 @@ pub fn h00<R: Real>(q: &Query<R>, form: Form) -> Result<R, HError> {
 }
 
 /// H_{m,n,p}(x, y, z) on the standard triangle with legs a, b.
+///
+/// - p = 4, m, n ≤ 1: [`h00`] / [`moments`] in the requested form;
+/// - p = 4, m + n ≤ 4 otherwise: the recursion of Lemma 4.2 ([`recursion`]);
+/// - p = 2, m + n ≤ 2: the closed forms of [`h2`].
+///
+/// The p = 2 and recursion paths have one (stable) form; `form` only selects for m, n ≤ 1, p = 4.
 pub fn h<R: Real>(m: u32, n: u32, p: u32, q: &Query<R>, form: Form) -> Result<R, HError> {
-    if p != 4 || m > 1 || n > 1 {
-        return Err(HError::Unsupported { m, n, p });
+    match p {
+        2 if m + n <= 2 => {
+            if (m, n) == (0, 0) {
+                return h2::h002(q);
+            }
+            return Ok(h2::moments2(q)?.swap_remove(h2::idx(m, n)));
+        }
+        4 if m + n <= 4 && (m > 1 || n > 1) => return recursion::h4(m, n, q),
+        4 if m <= 1 && n <= 1 => {}
+        _ => return Err(HError::Unsupported { m, n, p }),
     }
     if (m, n) == (0, 0) {
         return h00(q, form);

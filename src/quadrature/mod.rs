@@ -8,4 +8,5 @@
 
 pub mod adaptive;
 pub mod check;
+pub mod check2;
 pub mod gauss;

@@ -64,7 +64,11 @@ fn recursion_matches_quadrature_at_256_bits() {
             let want = {
                 let _w = Precision::set(300);
                 let e = h_semi_analytic(m, n, &qmp(a, b, x, y, z), &mp(1e-66)).unwrap();
-                assert!(e.converged, "quadrature did not converge at {:?}", (a, b, x, y, z));
+                assert!(
+                    e.converged,
+                    "quadrature did not converge at {:?}",
+                    (a, b, x, y, z)
+                );
                 e.value
             }
             .to_current_precision();
@@ -344,7 +348,13 @@ fn typed_errors() {
         Err(HError::NegativeZ { .. })
     ));
     assert!(matches!(
-        kernels::h(3, 1, 4, &Query::new(2.0, f64::NAN, 0.5, 0.2, 1.0), Form::Stable),
+        kernels::h(
+            3,
+            1,
+            4,
+            &Query::new(2.0, f64::NAN, 0.5, 0.2, 1.0),
+            Form::Stable
+        ),
         Err(HError::NonFinite { name: "b" })
     ));
     assert!(matches!(

@@ -207,6 +207,9 @@ pub fn moments2<R: Real>(q: &Query<R>) -> Result<Vec<R>, HError> {
     if use_gauss(q) {
         return Ok(gauss_moments(q, 2, 2));
     }
+    if R::precision_bits() <= 64 {
+        return Ok(super::recursion::moments2_checked(q));
+    }
     Ok(guarded(q, guard_bits(q, 2), moments2_closed))
 }
 

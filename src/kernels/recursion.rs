@@ -149,34 +149,40 @@ fn step64<R: Real>(m: u32, n: u32, q: &Query<R>, h4: &[R], h2: &[R], em: &[EdgeM
 /// All H_{m,n,4}, m + n ≤ deg ≤ 4 (order of [`idx`]), by the recursion in the given order
 /// (input validated; no far-field switch, no guard bits).
 pub fn h4_table_closed<R: Real>(q: &Query<R>, deg: u32, order: Order) -> Vec<R> {
-    assert!(deg <= 4, "h4_table: degree {deg} > 4");
-    let edges = Edges::new(q);
-    let em = edge_moments(q);
     let h2 = if deg >= 2 {
         moments2_closed(q)
     } else {
         Vec::new()
     };
+    h4_table_closed_with(q, deg, order, &h2)
+}
+
+/// [`h4_table_closed`] with the p = 2 moments given (m + n ≤ 2, order of [`idx`]; unused and
+/// may be empty when deg < 2).
+pub fn h4_table_closed_with<R: Real>(q: &Query<R>, deg: u32, order: Order, h2: &[R]) -> Vec<R> {
+    assert!(deg <= 4, "h4_table: degree {deg} > 4");
+    let edges = Edges::new(q);
+    let em = edge_moments(q);
     let mut h4 = vec![R::zero(); table_len(deg)];
     h4[0] = stable::h00(&edges, q);
     match order {
         Order::XiFirst => {
             for n in 1..=deg {
-                h4[idx(0, n)] = step64(0, n, q, &h4, &h2, &em);
+                h4[idx(0, n)] = step64(0, n, q, &h4, h2, &em);
             }
             for m in 1..=deg {
                 for n in 0..=deg - m {
-                    h4[idx(m, n)] = step63(m, n, q, &h4, &h2, &em);
+                    h4[idx(m, n)] = step63(m, n, q, &h4, h2, &em);
                 }
             }
         }
         Order::EtaFirst => {
             for m in 1..=deg {
-                h4[idx(m, 0)] = step63(m, 0, q, &h4, &h2, &em);
+                h4[idx(m, 0)] = step63(m, 0, q, &h4, h2, &em);
             }
             for n in 1..=deg {
                 for m in 0..=deg - n {
-                    h4[idx(m, n)] = step64(m, n, q, &h4, &h2, &em);
+                    h4[idx(m, n)] = step64(m, n, q, &h4, h2, &em);
                 }
             }
         }
@@ -194,9 +200,54 @@ pub fn h4_table<R: Real>(q: &Query<R>, deg: u32) -> Result<Vec<R>, HError> {
     if use_gauss(q) {
         return Ok(gauss_moments(q, 4, deg));
     }
+    let mp = |q: &Query<rug::Float>| {
+        guarded(q, guard_bits(q, deg + 2), |q| {
+            h4_table_closed(q, deg, Order::XiFirst)
+        })
+    };
+    if R::precision_bits() <= 64 {
+        let qf = to_f64_query(q);
+        let h2 = if deg >= 2 {
+            moments2_closed(&qf)
+        } else {
+            vec![0.0; 6]
+        };
+        let h4 = h4_table_closed_with(&qf, deg, Order::XiFirst, &h2);
+        let (_, e4) = f64_error_estimates(&qf, &h2, &h4, deg);
+        let rel = worst_relative(&h4, &e4);
+        if rel > F64_TOL {
+            return Ok(via_mp(q, fallback_bits(rel), mp));
+        }
+        return Ok(h4.into_iter().map(R::from_f64).collect());
+    }
     Ok(guarded(q, guard_bits(q, deg + 2), |q| {
         h4_table_closed(q, deg, Order::XiFirst)
     }))
+}
+
+fn to_f64_query<R: Real>(q: &Query<R>) -> Query<f64> {
+    Query::new(
+        q.a.to_f64(),
+        q.b.to_f64(),
+        q.x.to_f64(),
+        q.y.to_f64(),
+        q.z.to_f64(),
+    )
+}
+
+/// H_{m,n,2} for m + n ≤ 2 in f64 precision: the closed forms with the error estimate of
+/// [`f64_error_estimates`], recomputed in MPFR where it exceeds [`F64_TOL`].
+pub fn moments2_checked<R: Real>(q: &Query<R>) -> Vec<R> {
+    let qf = to_f64_query(q);
+    let h2 = moments2_closed(&qf);
+    let (e2, _) = f64_error_estimates(&qf, &h2, &[0.0], 0);
+    let rel = worst_relative(&h2, &e2);
+    if rel > F64_TOL {
+        return via_mp(q, fallback_bits(rel), |q| {
+            guarded(q, guard_bits(q, 2), moments2_closed)
+        });
+    }
+    h2.into_iter().map(R::from_f64).collect()
 }
 
 /// H_{m,n,4} (m + n ≤ 4).
@@ -205,4 +256,178 @@ pub fn h4<R: Real>(m: u32, n: u32, q: &Query<R>) -> Result<R, HError> {
         return Err(HError::Unsupported { m, n, p: 4 });
     }
     Ok(h4_table(q, m + n)?.swap_remove(idx(m, n)))
+}
+
+// ---------------------------------------------------------------------------------------------
+// f64: a running error estimate of the closed forms, and the multiple-precision fallback.
+//
+// The recursion and the assembly H_{m,n,2} = Σ x^i y^j J cancel when P lies far from the
+// triangle's extent in ξ or η compared to where the weight sits (e.g. P beside the acute vertex
+// of a thin triangle): each step multiplies the error by |x| (or |y|) over the moment ratio.
+// In f64 the closed-form results are therefore accompanied by an estimate of their rounding
+// error, propagated term by term from magnitudes (u·Σ|terms| at every sum, |x|·E through every
+// step); where the estimate exceeds [`F64_TOL`] relative, the same closed forms are evaluated
+// with MPFR at the precision the estimate asks for, and rounded to f64.
+
+const U: f64 = f64::EPSILON / 2.0;
+
+/// Relative error estimate above which f64 recomputes in multiple precision.
+pub const F64_TOL: f64 = 1e-14;
+
+/// Estimated absolute errors of (H_{m,n,2} for m+n ≤ 2, H_{m,n,4} for m+n ≤ deg) computed in
+/// f64 by [`moments2_closed`] and [`h4_table_closed`] (XiFirst), given their values.
+pub fn f64_error_estimates(
+    q: &Query<f64>,
+    h2: &[f64],
+    h4: &[f64],
+    deg: u32,
+) -> (Vec<f64>, Vec<f64>) {
+    let e = Edges::new(q);
+    let (x, y, z) = (q.x, q.y, q.z);
+    let z2 = z * z;
+    let ell = q.a.hypot(q.b);
+    let ell2 = ell * ell;
+    // H_{0,0,2}: the magnitude of its terms
+    let omega = e.subtended_angle(q);
+    let mut mag0 = if omega != 0.0 {
+        (omega * (z / ell).ln()).abs()
+    } else {
+        0.0
+    };
+    let mut j10m = 0.0;
+    let mut j01m = 0.0;
+    let mut j11m = 0.0;
+    let mut km = 0.0;
+    let mut ml = Vec::with_capacity(3);
+    for ed in &e.edges {
+        let ha = ed.h.abs();
+        let s2 = ha * ha + z2;
+        let s = s2.sqrt();
+        if ha != 0.0 {
+            let dphi = (ha * ed.len).atan2(ha * ha + ed.t1 * ed.t2);
+            mag0 += ((s + ha) / ell).ln().abs() * dphi + 2.1;
+        }
+        let l0 = line_a(&s, ed).abs();
+        let l1 = (line_b(&s2, ed) / 2.0).abs();
+        ml.push([
+            l0,
+            l1,
+            ed.len + s2 * l0,
+            (ed.len * (ed.t1 + ed.t2)).abs() / 2.0 + s2 * l1,
+        ]);
+        let d1 = s2 + ed.t1 * ed.t1;
+        let d2 = s2 + ed.t2 * ed.t2;
+        let lam = |d: f64| {
+            if d == 0.0 {
+                0.0
+            } else {
+                (d / ell2).ln().abs() + 1.0
+            }
+        };
+        let m0 = ed.t2.abs() * lam(d2) + ed.t1.abs() * lam(d1) + 2.0 * ed.len + 2.0 * s2 * l0;
+        let m1 = (d2 * lam(d2) + d1 * lam(d1) + (ed.len * (ed.t1 + ed.t2)).abs()) / 2.0;
+        let iu = ha * ed.nu_u.abs() * m0 + ed.tau_u.abs() * m1;
+        let iv = ha * ed.nu_v.abs() * m0 + ed.tau_v.abs() * m1;
+        j10m += ed.nu_u.abs() * m0;
+        j01m += ed.nu_v.abs() * m0;
+        j11m += ed.nu_v.abs() * iu;
+        km += ed.nu_u.abs() * iu + ed.nu_v.abs() * iv;
+    }
+    let eh = 8.0 * U * mag0;
+    let (ej10, ej01, ej11, ek) = (4.0 * U * j10m, 4.0 * U * j01m, 4.0 * U * j11m, 4.0 * U * km);
+    let area = q.a * q.b / 2.0;
+    let es = U * (area + z2 * h2[0].abs()) + z2 * eh;
+    let ej20 = (es + ek) / 2.0;
+    let ej02 = ej20;
+    let (ax, ay) = (x.abs(), y.abs());
+    let hh = h2[0].abs();
+    let e2 = vec![
+        eh,
+        ax * eh + ej10 + 2.0 * U * (ax * hh + h2[1].abs()),
+        ay * eh + ej01 + 2.0 * U * (ay * hh + h2[2].abs()),
+        ax * ax * eh + 2.0 * ax * ej10 + ej20 + 4.0 * U * (ax * ax * hh + ax * j10m / 2.0),
+        ax * ay * eh
+            + ax * ej01
+            + ay * ej10
+            + ej11
+            + 4.0 * U * (ax * ay * hh + ax * j01m + ay * j10m),
+        ay * ay * eh + 2.0 * ay * ej01 + ej02 + 4.0 * U * (ay * ay * hh + ay * j01m / 2.0),
+    ];
+    // boundary integrals: 8u Σ |ν| Σ_k |c_k| mag(L_k)
+    let em = edge_moments(q);
+    let bound = |i: u32, j: u32, k: usize| -> f64 {
+        let mut sum = 0.0;
+        for (ed, m) in em.iter().zip(&ml) {
+            let nu = if k == 0 { ed.nu.0.abs() } else { ed.nu.1.abs() };
+            if nu == 0.0 {
+                continue;
+            }
+            let pu = lin_pow(&ed.foot.0.abs(), &ed.tau.0.abs(), i);
+            let pv = lin_pow(&ed.foot.1.abs(), &ed.tau.1.abs(), j);
+            let mut s = 0.0;
+            for (a, ca) in pu.iter().enumerate() {
+                for (b, cb) in pv.iter().enumerate() {
+                    s += ca * cb * m[a + b];
+                }
+            }
+            sum += nu * s;
+        }
+        8.0 * U * sum
+    };
+    let mut e4 = vec![0.0; table_len(deg)];
+    e4[0] = 8.0 * U * h4[0].abs();
+    let get2 = |m: u32, n: u32| (e2[idx(m, n)], h2[idx(m, n)].abs());
+    for n in 1..=deg {
+        let prev = e4[idx(0, n - 1)];
+        let (ee2, v2) = if n >= 2 { get2(0, n - 2) } else { (0.0, 0.0) };
+        let c = (n - 1) as f64;
+        e4[idx(0, n)] = ay * prev
+            + (c * ee2 + bound(0, n - 1, 1)) / 2.0
+            + U * (ay * h4[idx(0, n - 1)].abs() + c * v2 + h4[idx(0, n)].abs());
+    }
+    for m in 1..=deg {
+        for n in 0..=deg - m {
+            let prev = e4[idx(m - 1, n)];
+            let (ee2, v2) = if m >= 2 { get2(m - 2, n) } else { (0.0, 0.0) };
+            let c = (m - 1) as f64;
+            e4[idx(m, n)] = ax * prev
+                + (c * ee2 + bound(m - 1, n, 0)) / 2.0
+                + U * (ax * h4[idx(m - 1, n)].abs() + c * v2 + h4[idx(m, n)].abs());
+        }
+    }
+    (e2, e4)
+}
+
+/// Largest relative error estimate over a table.
+pub fn worst_relative(values: &[f64], errors: &[f64]) -> f64 {
+    values
+        .iter()
+        .zip(errors)
+        .map(|(v, e)| {
+            if *v == 0.0 {
+                f64::INFINITY
+            } else {
+                e / v.abs()
+            }
+        })
+        .fold(0.0, f64::max)
+}
+
+/// Bits of MPFR precision that bring a relative error estimate `rel` (at f64) below 2⁻⁶⁰.
+pub fn fallback_bits(rel: f64) -> u32 {
+    let lost = (rel / U).max(1.0).log2().ceil().min(4000.0) as u32;
+    (64 + lost + 8).max(80)
+}
+
+/// Evaluate `f` on q's inputs as MPFR numbers at `bits`, rounding the results to R (f64).
+pub fn via_mp<R: Real, F: FnOnce(&Query<rug::Float>) -> Vec<rug::Float>>(
+    q: &Query<R>,
+    bits: u32,
+    f: F,
+) -> Vec<R> {
+    use rug::Float;
+    let _g = crate::precision::Precision::set(bits);
+    let c = |v: &R| <Float as Real>::from_f64(v.to_f64());
+    let qf = Query::new(c(&q.a), c(&q.b), c(&q.x), c(&q.y), c(&q.z));
+    f(&qf).iter().map(|v| R::from_f64(v.to_f64())).collect()
 }

@@ -328,6 +328,28 @@ fn f64_matches_256_bits_on_random_points() {
 fn f64_sweep_report() {
     let (worst, ulps, at) = sweep_p4(100_000, 0xfeed_0064);
     eprintln!("p = 4, m+n ≤ 4, 1e5 points: worst rel {worst:e} ({ulps:.0} ulps max) {at}");
+    // how often f64 takes the Gauss route or the MPFR fallback on these points
+    let mut rng = SplitMix64::new(0xfeed_0064);
+    let (mut gauss, mut fallback) = (0usize, 0usize);
+    for _ in 0..100_000 {
+        let (a, b, x, y, z) = random_query(&mut rng);
+        let q = Query::new(a, b, x, y, z);
+        if radcol::kernels::farfield::geometric_route(&q)
+            != radcol::kernels::farfield::Route::ClosedForm
+        {
+            gauss += 1;
+            continue;
+        }
+        let h2 = moments2_closed(&q);
+        let h4 = radcol::kernels::recursion::h4_table_closed_with(&q, 4, Order::XiFirst, &h2);
+        let (_, e4) = radcol::kernels::recursion::f64_error_estimates(&q, &h2, &h4, 4);
+        if radcol::kernels::recursion::worst_relative(&h4, &e4)
+            > radcol::kernels::recursion::F64_TOL
+        {
+            fallback += 1;
+        }
+    }
+    eprintln!("routes: Gauss {gauss}, MPFR fallback {fallback} of 100000");
 }
 
 #[test]

@@ -210,7 +210,8 @@ pub fn moments2<R: Real>(q: &Query<R>) -> Result<Vec<R>, HError> {
     if R::precision_bits() <= 64 {
         return Ok(super::recursion::moments2_checked(q));
     }
-    Ok(guarded(q, guard_bits(q, 2), moments2_closed))
+    let extra = guard_bits(q, 2).max(super::recursion::estimated_loss_bits(q, 0));
+    Ok(guarded(q, extra, moments2_closed))
 }
 
 /// H_{0,0,2} alone.

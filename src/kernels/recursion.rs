@@ -220,9 +220,31 @@ pub fn h4_table<R: Real>(q: &Query<R>, deg: u32) -> Result<Vec<R>, HError> {
         }
         return Ok(h4.into_iter().map(R::from_f64).collect());
     }
-    Ok(guarded(q, guard_bits(q, deg + 2), |q| {
+    // multiple precision: the geometric guard bits, or what the f64 error estimate says the
+    // closed forms lose here, whichever is more
+    let extra = guard_bits(q, deg + 2).max(estimated_loss_bits(q, deg));
+    Ok(guarded(q, extra, |q| {
         h4_table_closed(q, deg, Order::XiFirst)
     }))
+}
+
+/// Bits the closed forms lose at this point by the f64 running error estimate (8 more for
+/// margin; 2048 when the f64 evaluation itself is not finite).
+pub fn estimated_loss_bits<R: Real>(q: &Query<R>, deg: u32) -> u32 {
+    let qf = to_f64_query(q);
+    let h2 = moments2_closed(&qf);
+    let (e2, e4) = if deg == 0 {
+        f64_error_estimates(&qf, &h2, &[0.0], 0)
+    } else {
+        let h4 = h4_table_closed_with(&qf, deg, Order::XiFirst, &h2);
+        let (e2, e4) = f64_error_estimates(&qf, &h2, &h4, deg);
+        (e2, vec![worst_relative(&h4, &e4)])
+    };
+    let rel = worst_relative(&h2, &e2).max(e4.iter().cloned().fold(0.0, f64::max));
+    if !rel.is_finite() {
+        return 2048;
+    }
+    ((rel / U).max(1.0).log2().ceil() as u32 + 8).min(2048)
 }
 
 fn to_f64_query<R: Real>(q: &Query<R>) -> Query<f64> {

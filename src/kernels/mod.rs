@@ -12,6 +12,9 @@
 //! - [`Form::Paper`]: the textbook route of §4.1 (H_{0,0} as a sum of arctangents with 1/z²
 //!   factors, H_{1,0} = x·H_{0,0} − (56), H_{0,1} by the paper's printed formula, H_{1,1} from
 //!   (61)–(62)), kept for comparison: it cancels catastrophically as z → 0 and far away.
+//!
+//! Beyond m, n ≤ 1 (one stable form each): [`h2`] gives H_{m,n,2} for m + n ≤ 2 (H_{0,0,2} by
+//! Li₂/Clausen per edge), and [`recursion`] H_{m,n,4} for m + n ≤ 4 by Lemma 4.2 (eqs. 63–64).
 
 pub mod edges;
 pub mod farfield;

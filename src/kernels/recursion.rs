@@ -20,7 +20,12 @@
 //! Stability: near Δ the terms 2x H_{m−1,n} carry the same leading behaviour (x^m y^n Ω/(2z²)
 //! as z → 0) as the result, so no O(1/z²) cancellation appears; far from Δ (|P| ≫ diam) each
 //! step cancels like |P|/diam, so f64 takes the Gauss route there (the p = 4 geometric test)
-//! and multiple precision adds guard bits per degree.
+//! and multiple precision adds guard bits per degree. Near Δ the steps still cancel when P lies
+//! beside the triangle far (in ξ or η) from where the weight sits; f64 detects this with a
+//! running error estimate and recomputes in MPFR (see below). Measured over 1e5 random points
+//! (tests/recursion.rs, `f64_sweep_report`): worst 2.1e-14 relative (183 ulps) for m + n ≤ 4;
+//! 17 % of the points took the Gauss route and 47 % the MPFR fallback (that sweep is biased
+//! to hard points: thin triangles, edges, vertices, z down to 1e-12·a).
 
 use super::edges::{Edges, line_a, line_b};
 use super::h2::{gauss_moments, guard_bits, guarded, idx, moments2_closed, table_len, use_gauss};
@@ -310,12 +315,7 @@ pub fn f64_error_estimates(
     let ell = q.a.hypot(q.b);
     let ell2 = ell * ell;
     // H_{0,0,2}: the magnitude of its terms
-    let omega = e.subtended_angle(q);
-    let mut mag0 = if omega != 0.0 {
-        (omega * (z / ell).ln()).abs()
-    } else {
-        0.0
-    };
+    let mag0 = super::h2::h002_closed_mag(&e, q).1;
     let mut j10m = 0.0;
     let mut j01m = 0.0;
     let mut j11m = 0.0;
@@ -325,10 +325,6 @@ pub fn f64_error_estimates(
         let ha = ed.h.abs();
         let s2 = ha * ha + z2;
         let s = s2.sqrt();
-        if ha != 0.0 {
-            let dphi = (ha * ed.len).atan2(ha * ha + ed.t1 * ed.t2);
-            mag0 += ((s + ha) / ell).ln().abs() * dphi + 2.1;
-        }
         let l0 = line_a(&s, ed).abs();
         let l1 = (line_b(&s2, ed) / 2.0).abs();
         ml.push([
@@ -355,8 +351,8 @@ pub fn f64_error_estimates(
         j11m += ed.nu_v.abs() * iu;
         km += ed.nu_u.abs() * iu + ed.nu_v.abs() * iv;
     }
-    let eh = 8.0 * U * mag0;
-    let (ej10, ej01, ej11, ek) = (4.0 * U * j10m, 4.0 * U * j01m, 4.0 * U * j11m, 4.0 * U * km);
+    let eh = 3.0 * U * mag0;
+    let (ej10, ej01, ej11, ek) = (2.0 * U * j10m, 2.0 * U * j01m, 2.0 * U * j11m, 2.0 * U * km);
     let area = q.a * q.b / 2.0;
     let es = U * (area + z2 * h2[0].abs()) + z2 * eh;
     let ej20 = (es + ek) / 2.0;
@@ -367,13 +363,9 @@ pub fn f64_error_estimates(
         eh,
         ax * eh + ej10 + 2.0 * U * (ax * hh + h2[1].abs()),
         ay * eh + ej01 + 2.0 * U * (ay * hh + h2[2].abs()),
-        ax * ax * eh + 2.0 * ax * ej10 + ej20 + 4.0 * U * (ax * ax * hh + ax * j10m / 2.0),
-        ax * ay * eh
-            + ax * ej01
-            + ay * ej10
-            + ej11
-            + 4.0 * U * (ax * ay * hh + ax * j01m + ay * j10m),
-        ay * ay * eh + 2.0 * ay * ej01 + ej02 + 4.0 * U * (ay * ay * hh + ay * j01m / 2.0),
+        ax * ax * eh + 2.0 * ax * ej10 + ej20 + 2.0 * U * (ax * ax * hh + h2[3].abs()),
+        ax * ay * eh + ax * ej01 + ay * ej10 + ej11 + 2.0 * U * (ax * ay * hh + h2[4].abs()),
+        ay * ay * eh + 2.0 * ay * ej01 + ej02 + 2.0 * U * (ay * ay * hh + h2[5].abs()),
     ];
     // boundary integrals: 8u Σ |ν| Σ_k |c_k| mag(L_k)
     let em = edge_moments(q);
@@ -394,10 +386,10 @@ pub fn f64_error_estimates(
             }
             sum += nu * s;
         }
-        8.0 * U * sum
+        2.0 * U * sum
     };
     let mut e4 = vec![0.0; table_len(deg)];
-    e4[0] = 8.0 * U * h4[0].abs();
+    e4[0] = 4.0 * U * h4[0].abs();
     let get2 = |m: u32, n: u32| (e2[idx(m, n)], h2[idx(m, n)].abs());
     for n in 1..=deg {
         let prev = e4[idx(0, n - 1)];

@@ -8,5 +8,6 @@
 
 pub mod adaptive;
 pub mod check;
+pub mod check2;
 pub mod gauss;
 pub mod stroud;

@@ -48,6 +48,24 @@ fn errors_at(a: f64, b: f64, x: f64, y: f64, z: f64) -> [(f64, Option<f64>); 4] 
     out
 }
 
+/// Every (m, n, p) beyond the four closed forms: p = 2 with m+n ≤ 2, p = 4 with m+n ≤ 4.
+fn higher_kernels() -> Vec<(u32, u32, u32)> {
+    let mut k = Vec::new();
+    for s in 0..=2u32 {
+        for m in 0..=s {
+            k.push((m, s - m, 2));
+        }
+    }
+    for s in 2..=4u32 {
+        for m in 0..=s {
+            if m > 1 || s - m > 1 {
+                k.push((m, s - m, 4));
+            }
+        }
+    }
+    k
+}
+
 /// Positions around the triangle (a, b) = (2, 1) for the error-against-z study.
 pub const POSITIONS: [(&str, f64, f64); 7] = [
     ("centroid", 4.0 / 3.0, 1.0 / 3.0),
@@ -282,6 +300,70 @@ pub fn write(
         split.worst_elsewhere_case
     )
     .ok();
+
+    progress("higher moments");
+    writeln!(md, "\n## Higher moments: H_{{m,n,4}} (m+n ≤ 4, by Lemma 4.2) and H_{{m,n,2}} (m+n ≤ 2, via Li₂)\n").ok();
+    let n_hi = (points_per_region / 40).max(50);
+    writeln!(
+        md,
+        "f64 against 256 bits on the inputs of the reference cases and on {n_hi} random points per region \
+         (same regions as above). The 256-bit values are checked against quadrature in tests/h2.rs and \
+         tests/recursion.rs.\n"
+    )
+    .ok();
+    writeln!(
+        md,
+        "| kernel | values | worst relative error | at (a, b, x, y, z) |"
+    )
+    .ok();
+    writeln!(md, "|---|---|---|---|").ok();
+    for (m, n, p) in higher_kernels() {
+        let mut inputs: Vec<(f64, f64, f64, f64, f64)> = reference::cases()
+            .iter()
+            .map(|c| (c.a, c.b, c.x, c.y, c.z))
+            .collect();
+        let mut rng =
+            super::rng::SplitMix64::new(0x41 + u64::from(p) * 16 + u64::from(m) * 4 + u64::from(n));
+        for r in REGIONS {
+            for _ in 0..n_hi {
+                let c = sweep::sample(r, &mut rng);
+                inputs.push((c.a, c.b, c.x, c.y, c.z));
+            }
+        }
+        let errs: Vec<(f64, (f64, f64, f64, f64, f64))> = {
+            use rayon::prelude::*;
+            inputs
+                .par_iter()
+                .filter_map(|&(a, b, x, y, z)| {
+                    let _g = Precision::set(256);
+                    let want = kernels::h(
+                        m,
+                        n,
+                        p,
+                        &Query::new(mp(a), mp(b), mp(x), mp(y), mp(z)),
+                        Form::Stable,
+                    )
+                    .ok()?;
+                    let got = kernels::h(m, n, p, &Query::new(a, b, x, y, z), Form::Stable).ok()?;
+                    Some((rel_err(&mp(got), &want), (a, b, x, y, z)))
+                })
+                .collect()
+        };
+        let w = errs
+            .iter()
+            .copied()
+            .fold((0.0, (0.0, 0.0, 0.0, 0.0, 0.0)), |acc, e| {
+                if e.0 > acc.0 { e } else { acc }
+            });
+        writeln!(
+            md,
+            "| H_{m}_{n}_{p} | {} | {:.2e} | {:?} |",
+            errs.len(),
+            w.0,
+            w.1
+        )
+        .ok();
+    }
 
     progress("error against z");
     writeln!(

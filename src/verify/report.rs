@@ -48,6 +48,9 @@ fn errors_at(a: f64, b: f64, x: f64, y: f64, z: f64) -> [(f64, Option<f64>); 4] 
     out
 }
 
+/// (a, b, x, y, z).
+type Input = (f64, f64, f64, f64, f64);
+
 /// Every (m, n, p) beyond the four closed forms: p = 2 with m+n ≤ 2, p = 4 with m+n ≤ 4.
 fn higher_kernels() -> Vec<(u32, u32, u32)> {
     let mut k = Vec::new();
@@ -318,7 +321,7 @@ pub fn write(
     .ok();
     writeln!(md, "|---|---|---|---|").ok();
     for (m, n, p) in higher_kernels() {
-        let mut inputs: Vec<(f64, f64, f64, f64, f64)> = reference::cases()
+        let mut inputs: Vec<Input> = reference::cases()
             .iter()
             .map(|c| (c.a, c.b, c.x, c.y, c.z))
             .collect();
@@ -330,7 +333,7 @@ pub fn write(
                 inputs.push((c.a, c.b, c.x, c.y, c.z));
             }
         }
-        let errs: Vec<(f64, (f64, f64, f64, f64, f64))> = {
+        let errs: Vec<(f64, Input)> = {
             use rayon::prelude::*;
             inputs
                 .par_iter()

@@ -53,7 +53,7 @@ fn higher_kernels_within_1e13_on_the_reference_cases() {
                 let got =
                     kernels::h(m, n, p, &qf, Form::Stable).expect("same validity as at 256 bits");
                 let e = rel_err(&<Float as Real>::from_f64(got), &want);
-                if !(e <= 1e-13) {
+                if e.is_nan() || e > 1e-13 {
                     out.push(format!("{} H_{m}_{n}_{p}: {e:.2e}", c.id));
                 }
             }

@@ -1,34 +1,7 @@
 //! The command-line contract: `radcol eval h` and `radcol eval --batch` (JSON lines).
 
-use std::io::Write;
-use std::process::{Command, Stdio};
-
-fn radcol() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_radcol"))
-}
-
-fn batch(args: &[&str], input: &str) -> Vec<serde_json::Value> {
-    let mut child = radcol()
-        .args(["eval", "--batch"])
-        .args(args)
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .spawn()
-        .expect("radcol runs");
-    child
-        .stdin
-        .take()
-        .unwrap()
-        .write_all(input.as_bytes())
-        .unwrap();
-    let out = child.wait_with_output().unwrap();
-    assert!(out.status.success());
-    String::from_utf8(out.stdout)
-        .unwrap()
-        .lines()
-        .map(|l| serde_json::from_str(l).expect("each line is JSON"))
-        .collect()
-}
+mod common;
+use common::*;
 
 #[test]
 fn eval_h_prints_the_value() {

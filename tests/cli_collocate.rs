@@ -1,29 +1,7 @@
 //! The `radcol collocate --batch` and `radcol assemble` contracts.
 
-use std::io::Write;
-use std::process::{Command, Stdio};
-
-fn run(args: &[&str], input: &str) -> Vec<serde_json::Value> {
-    let mut child = Command::new(env!("CARGO_BIN_EXE_radcol"))
-        .args(args)
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .spawn()
-        .expect("radcol runs");
-    child
-        .stdin
-        .take()
-        .unwrap()
-        .write_all(input.as_bytes())
-        .unwrap();
-    let out = child.wait_with_output().unwrap();
-    assert!(out.status.success());
-    String::from_utf8(out.stdout)
-        .unwrap()
-        .lines()
-        .map(|l| serde_json::from_str(l).expect("each line is JSON"))
-        .collect()
-}
+mod common;
+use common::*;
 
 #[test]
 fn batch_values_and_errors_in_order() {
@@ -37,7 +15,7 @@ fn batch_values_and_errors_in_order() {
          not json\n\
          {{\"p\":[0.2,0.2,-1],\"np\":[0,0,1],{tri}}}\n"
     );
-    let out = run(&["collocate", "--batch"], &input);
+    let out = run_json_lines(&["collocate", "--batch"], &input);
     assert_eq!(out.len(), 7);
     let v0 = out[0]["value"].as_f64().unwrap();
     assert!(v0 > 0.0 && v0 < std::f64::consts::PI);
@@ -54,7 +32,7 @@ fn batch_values_and_errors_in_order() {
 #[test]
 fn assemble_json() {
     for m in ["analytic", "stroud:3"] {
-        let out = run(
+        let out = run_json_lines(
             &[
                 "assemble",
                 "--model",

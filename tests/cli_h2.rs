@@ -2,35 +2,8 @@
 //! lines and `radcol eval li2`. Expected values come from quadrature (tests/h2.rs,
 //! tests/recursion.rs check the same functions against it) or from known Li₂ values.
 
-use std::io::Write;
-use std::process::{Command, Stdio};
-
-fn radcol() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_radcol"))
-}
-
-fn batch(args: &[&str], input: &str) -> Vec<serde_json::Value> {
-    let mut child = radcol()
-        .args(["eval", "--batch"])
-        .args(args)
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .spawn()
-        .expect("radcol runs");
-    child
-        .stdin
-        .take()
-        .unwrap()
-        .write_all(input.as_bytes())
-        .unwrap();
-    let out = child.wait_with_output().unwrap();
-    assert!(out.status.success());
-    String::from_utf8(out.stdout)
-        .unwrap()
-        .lines()
-        .map(|l| serde_json::from_str(l).expect("each line is JSON"))
-        .collect()
-}
+mod common;
+use common::*;
 
 /// The value of H by quadrature in this process (library call), for the batch to match.
 fn quad(m: u32, n: u32, p: u32, (a, b, x, y, z): (f64, f64, f64, f64, f64)) -> f64 {

@@ -148,21 +148,12 @@ fn far_ratio<R: Real>(q: &Query<R>) -> Option<f64> {
 /// the triangle's bounding box [0,a]×[0,b] (within `width` of the true distance, and cheap:
 /// this test runs on every evaluation); the thin-triangle test, rarer, uses the true distance.
 pub fn geometric_route<R: Real>(q: &Query<R>) -> Route {
-    let (a, b, x, y, z) = (
-        q.a.to_f64(),
-        q.b.to_f64(),
-        q.x.to_f64(),
-        q.y.to_f64(),
-        q.z.to_f64(),
-    );
-    let diam2 = a * a + b * b;
-    let dx = (-x).max(x - a).max(0.0);
-    let dy = (-y).max(y - b).max(0.0);
-    if dx * dx + dy * dy + z * z >= diam2 * (FAR_RATIO * FAR_RATIO) {
+    if far_ratio(q).is_some() {
         return Route::Far;
     }
     // thin: diam/width = (a² + b²)/(ab) > THIN_ASPECT
-    if diam2 > THIN_ASPECT * a * b {
+    let (a, b) = (q.a.to_f64(), q.b.to_f64());
+    if a * a + b * b > THIN_ASPECT * a * b {
         let (delta, _, width) = shape(q);
         if delta >= width * THIN_RATIO {
             return Route::ThinFar;

@@ -104,6 +104,18 @@ pub fn atanc<R: Real>(w: &R) -> R {
     }
 }
 
+/// atan2(y, x) for y ≥ 0, through one division and atan (glibc's atan2 costs about three
+/// atans, and the edge sums call it on every edge).
+pub fn upper_angle<R: Real>(y: &R, x: &R) -> R {
+    if *x > R::zero() {
+        (y.clone() / x).atan()
+    } else if *x < R::zero() {
+        R::pi() - (y.clone() / (-x.clone())).atan()
+    } else {
+        R::pi().ldexp(-1)
+    }
+}
+
 /// ∫_{t₁}^{t₂} dt / (s² + t²) for an edge, without subtracting two arctangents:
 /// (1/s)·atan2(s·len, s² + t₁t₂); finite (len/(t₁t₂)) when s = 0 and P's foot is off the edge.
 pub fn line_a<R: Real>(s: &R, e: &Edge<R>) -> R {
@@ -113,7 +125,7 @@ pub fn line_a<R: Real>(s: &R, e: &Edge<R>) -> R {
         e.len.clone() / c * atanc(&w)
     } else {
         // the foot of the perpendicular lies on the edge: s > 0 here (validated input)
-        let ang = R::pi() - (s.clone() * &e.len).atan2(&(-c));
+        let ang = upper_angle(&(s.clone() * &e.len), &c);
         ang / s
     }
 }

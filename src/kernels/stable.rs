@@ -18,7 +18,7 @@
 //! Line integrals along an edge use `atan2` of the whole difference and ln1p (see
 //! [`super::edges::line_a`], [`super::edges::line_b`]), never a difference of two arctangents.
 
-use super::edges::{Edge, Edges, WedgePair, atanc, line_a, line_b};
+use super::edges::{Edge, Edges, WedgePair, line_a, line_b, upper_angle};
 use super::{Moments, Query};
 use crate::precision::Real;
 
@@ -96,9 +96,9 @@ pub fn edge_e<R: Real>(e: &Edge<R>, z: &R, z2: &R) -> R {
         }
         return ha * sum;
     }
-    let theta_s = (s.clone() * &e.len).atan2(&(s2.clone() + e.t1.clone() * &e.t2));
+    let theta_s = upper_angle(&(s.clone() * &e.len), &(s2.clone() + e.t1.clone() * &e.t2));
     if *z >= ha {
-        let dphi = (ha.clone() * &e.len).atan2(&(ha.sqr() + e.t1.clone() * &e.t2));
+        let dphi = upper_angle(&(ha.clone() * &e.len), &(ha.sqr() + e.t1.clone() * &e.t2));
         return (dphi - ha * theta_s / &s) / z2;
     }
     let sph = s.clone() + &ha;
@@ -106,13 +106,21 @@ pub fn edge_e<R: Real>(e: &Edge<R>, z: &R, z2: &R) -> R {
     // [W] = (atan(z²w₂) − atan(z²w₁))/z² as one arctangent: with |z²w| < 0.3 here (z < |h|),
     // atan A − atan B = atan((A − B)/(1 + AB)), and w₂ − w₁ =
     // len·(hs − t₁t₂)/((s+h)(hs+t₁²)(hs+t₂²)) is formed without subtracting the two.
+    // one division for w₁, w₂ and w₂ − w₁, one for 1/(1 + z⁴w₁w₂)
     let (q1, q2) = (hs.clone() + e.t1.sqr(), hs.clone() + e.t2.sqr());
-    let w1 = e.t1.clone() / (sph.clone() * &q1);
-    let w2 = e.t2.clone() / (sph.clone() * &q2);
-    let dw = e.len.clone() * (hs - e.t1.clone() * &e.t2) / (sph.clone() * q1 * q2);
-    let den = R::one() + z2.sqr() * w1 * w2;
-    let d = z2.clone() * &dw / &den;
-    theta_s / (s * &sph) + dw / den * atanc(&d)
+    let inv = R::one() / (sph.clone() * &q1 * &q2);
+    let w1 = e.t1.clone() * &q2 * &inv;
+    let w2 = e.t2.clone() * q1 * &inv;
+    let dw = e.len.clone() * (hs - e.t1.clone() * &e.t2) * inv;
+    let r = R::one() / (R::one() + z2.sqr() * w1 * w2);
+    let d = z2.clone() * &dw * &r;
+    // (w₂ − w₁)/(1 + z⁴w₁w₂)·atanc(d) = atan(d)/z², by its series where d is tiny
+    let w_part = if d.sqr() < R::epsilon() {
+        dw * r * (R::one() - d.sqr() / R::from_f64(3.0))
+    } else {
+        d.atan() / z2
+    };
+    theta_s / (s * sph) + w_part
 }
 
 /// J_{1,0}, J_{0,1}, J_{1,1}: the moments about P, as line integrals (see the module comment).

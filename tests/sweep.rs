@@ -7,8 +7,8 @@
 //!
 //! Bound: 1e-14 relative, except in one documented region where it is not met
 //! (`radcol::verify::sweep::in_hard_region`: P outside a thin-ish triangle, within two widths
-//! of it). Measured with this seed: 67 of the 66 892 values in that region exceed 1e-14, worst
-//! 1.15e-13 (≈ 520 ulp); the test asserts 2e-13 there, 1e-14 everywhere else, and prints both.
+//! of it). Measured with this seed: 76 of the 66 892 values in that region exceed 1e-14, worst
+//! 1.54e-13 (≈ 700 ulp); the test asserts 2e-13 there, 1e-14 everywhere else, and prints both.
 
 use radcol::verify::sweep::region_split;
 

@@ -9,24 +9,6 @@ use radcol::verify::reference::cases;
 use rayon::prelude::*;
 use rug::Float;
 
-/// Every (m, n, p) beyond the four closed forms of tests/reference.rs.
-pub fn higher_kernels() -> Vec<(u32, u32, u32)> {
-    let mut k = Vec::new();
-    for s in 0..=2u32 {
-        for m in 0..=s {
-            k.push((m, s - m, 2));
-        }
-    }
-    for s in 2..=4u32 {
-        for m in 0..=s {
-            if m > 1 || s - m > 1 {
-                k.push((m, s - m, 4));
-            }
-        }
-    }
-    k
-}
-
 #[test]
 fn higher_kernels_within_1e13_on_the_reference_cases() {
     let bad: Vec<String> = cases()
@@ -37,7 +19,7 @@ fn higher_kernels_within_1e13_on_the_reference_cases() {
             let qm = Query::new(f(c.a), f(c.b), f(c.x), f(c.y), f(c.z));
             let qf = Query::new(c.a, c.b, c.x, c.y, c.z);
             let mut out = Vec::new();
-            for (m, n, p) in higher_kernels() {
+            for (m, n, p) in radcol::verify::reference::higher_kernels() {
                 let want = match kernels::h(m, n, p, &qm, Form::Stable) {
                     Ok(v) => v,
                     // z = 0 with P in the closed triangle is singular for p = 2 as for p = 4

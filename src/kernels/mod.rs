@@ -161,6 +161,16 @@ pub struct Moments<R> {
 }
 
 impl<R: Real> Moments<R> {
+    /// Each moment rounded to the current working precision.
+    pub fn to_current_precision(&self) -> Self {
+        Moments {
+            h00: self.h00.to_current_precision(),
+            h10: self.h10.to_current_precision(),
+            h01: self.h01.to_current_precision(),
+            h11: self.h11.to_current_precision(),
+        }
+    }
+
     pub fn get(&self, m: u32, n: u32) -> Option<&R> {
         match (m, n) {
             (0, 0) => Some(&self.h00),
@@ -169,6 +179,15 @@ impl<R: Real> Moments<R> {
             (1, 1) => Some(&self.h11),
             _ => None,
         }
+    }
+}
+
+/// Guard bits for a multiple-precision closed-form evaluation at `q` (0 in f64).
+fn guard_bits<R: Real>(q: &Query<R>) -> u32 {
+    if R::precision_bits() > 64 {
+        farfield::cancellation_bits(q)
+    } else {
+        0
     }
 }
 
@@ -202,11 +221,8 @@ pub fn moments<R: Real>(q: &Query<R>, form: Form) -> Result<Moments<R>, HError> 
                 return Ok(farfield::refine_shifted(q, h, &j));
             }
             let extra = farfield::cancellation_bits(q);
-            Ok(with_guard_bits(q, extra, stable::moments, |m| Moments {
-                h00: m.h00.to_current_precision(),
-                h10: m.h10.to_current_precision(),
-                h01: m.h01.to_current_precision(),
-                h11: m.h11.to_current_precision(),
+            Ok(with_guard_bits(q, extra, stable::moments, |m| {
+                m.to_current_precision()
             }))
         }
         Form::Paper => {
@@ -228,11 +244,7 @@ pub fn about_p<R: Real>(q: &Query<R>) -> Result<Moments<R>, HError> {
     if let Some(m) = farfield::about_p_if_far(q) {
         return Ok(m);
     }
-    let extra = if R::precision_bits() > 64 {
-        farfield::cancellation_bits(q)
-    } else {
-        0
-    };
+    let extra = guard_bits(q);
     Ok(with_guard_bits(
         q,
         extra,
@@ -247,12 +259,7 @@ pub fn about_p<R: Real>(q: &Query<R>) -> Result<Moments<R>, HError> {
                 h11: j11,
             }
         },
-        |m| Moments {
-            h00: m.h00.to_current_precision(),
-            h10: m.h10.to_current_precision(),
-            h01: m.h01.to_current_precision(),
-            h11: m.h11.to_current_precision(),
-        },
+        |m| m.to_current_precision(),
     ))
 }
 
@@ -264,11 +271,7 @@ pub fn h00<R: Real>(q: &Query<R>, form: Form) -> Result<R, HError> {
             if let Some(m) = farfield::h00_if_far(q) {
                 return Ok(m);
             }
-            let extra = if R::precision_bits() > 64 {
-                farfield::cancellation_bits(q)
-            } else {
-                0
-            };
+            let extra = guard_bits(q);
             Ok(with_guard_bits(
                 q,
                 extra,

@@ -324,6 +324,25 @@ pub fn cases() -> Vec<RefCase> {
 
 pub const KERNELS: [(u32, u32); 4] = [(0, 0), (1, 0), (0, 1), (1, 1)];
 
+/// Every (m, n, p) beyond the four closed forms of the table: p = 2 with m+n ≤ 2 (via Li₂),
+/// p = 4 with m+n ≤ 4 (by Lemma 4.2).
+pub fn higher_kernels() -> Vec<(u32, u32, u32)> {
+    let mut k = Vec::new();
+    for s in 0..=2u32 {
+        for m in 0..=s {
+            k.push((m, s - m, 2));
+        }
+    }
+    for s in 2..=4u32 {
+        for m in 0..=s {
+            if m > 1 || s - m > 1 {
+                k.push((m, s - m, 4));
+            }
+        }
+    }
+    k
+}
+
 /// One row of the table.
 #[derive(Clone, Debug)]
 pub struct RefRow {

@@ -51,24 +51,6 @@ fn errors_at(a: f64, b: f64, x: f64, y: f64, z: f64) -> [(f64, Option<f64>); 4] 
 /// (a, b, x, y, z).
 type Input = (f64, f64, f64, f64, f64);
 
-/// Every (m, n, p) beyond the four closed forms: p = 2 with m+n ≤ 2, p = 4 with m+n ≤ 4.
-fn higher_kernels() -> Vec<(u32, u32, u32)> {
-    let mut k = Vec::new();
-    for s in 0..=2u32 {
-        for m in 0..=s {
-            k.push((m, s - m, 2));
-        }
-    }
-    for s in 2..=4u32 {
-        for m in 0..=s {
-            if m > 1 || s - m > 1 {
-                k.push((m, s - m, 4));
-            }
-        }
-    }
-    k
-}
-
 /// Positions around the triangle (a, b) = (2, 1) for the error-against-z study.
 pub const POSITIONS: [(&str, f64, f64); 7] = [
     ("centroid", 4.0 / 3.0, 1.0 / 3.0),
@@ -320,7 +302,7 @@ pub fn write(
     )
     .ok();
     writeln!(md, "|---|---|---|---|").ok();
-    for (m, n, p) in higher_kernels() {
+    for (m, n, p) in reference::higher_kernels() {
         let mut inputs: Vec<Input> = reference::cases()
             .iter()
             .map(|c| (c.a, c.b, c.x, c.y, c.z))

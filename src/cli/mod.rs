@@ -5,6 +5,7 @@
 pub mod assemble;
 pub mod collocate;
 pub mod eval;
+pub mod scene;
 pub mod tables;
 pub mod verify;
 
@@ -96,6 +97,18 @@ pub enum Command {
         /// Read JSON lines from stdin (the only mode).
         #[arg(long)]
         batch: bool,
+    },
+    /// Print a built-in scene (the paper's model 1, 2 or 3) as a scene file (JSON): a starting
+    /// point for your own scenes (`radcol scene 3 > room.json`).
+    Scene {
+        /// 1, 2 or 3.
+        model: u32,
+        /// Cells per rectangle side (mesh.k).
+        #[arg(long, default_value_t = 1)]
+        k: usize,
+        /// Model 3's discontinuity meshing (S4 cut at x = 240).
+        #[arg(long)]
+        discontinuity: bool,
     },
     /// Regenerate the reference table (512-bit closed form, confirmed by 512-bit quadrature).
     Reference {
@@ -213,6 +226,11 @@ pub fn run(cli: Cli) -> i32 {
             diagonals,
             json,
         } => assemble::run(model, n, method, threads, diagonals, json),
+        Command::Scene {
+            model,
+            k,
+            discontinuity,
+        } => scene::run(model, k, discontinuity),
         Command::Collocate { batch } => {
             if !batch {
                 eprintln!("radcol collocate: only --batch (JSON lines on stdin) is supported");

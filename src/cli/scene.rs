@@ -1,0 +1,53 @@
+//! `radcol scene`: print a built-in scene (the paper's models 1–3, SPEC §3) as a scene file,
+//! and the shared loader that `radcol plan` and `radcol solve` use for their scene argument
+//! (a model number or a JSON file).
+
+use crate::radiosity::scene::{Scene, builtin};
+
+/// A model number (`1`, `2`, `3`, also `model3`) or a path to a scene file. `k` overrides the
+/// file's mesh.k; `discontinuity` asks for model 3's discontinuity meshing.
+pub fn load(arg: &str, k: Option<usize>, discontinuity: bool) -> Result<Scene, String> {
+    let model = arg.strip_prefix("model").unwrap_or(arg).parse::<u32>().ok();
+    let mut scene = match model {
+        Some(m) => {
+            if discontinuity && m != 3 {
+                return Err("--discontinuity applies to model 3 only".into());
+            }
+            builtin(m, 1, discontinuity)
+                .ok_or_else(|| format!("there is no built-in model {m} (1, 2 or 3)"))?
+        }
+        None => {
+            if discontinuity {
+                return Err(
+                    "--discontinuity applies to model 3; a scene file states its cuts in mesh.cuts"
+                        .into(),
+                );
+            }
+            let text = std::fs::read_to_string(arg)
+                .map_err(|e| format!("cannot read scene file '{arg}': {e}"))?;
+            Scene::from_json(&text).map_err(|e| format!("{arg}: {e}"))?
+        }
+    };
+    if let Some(k) = k {
+        scene.mesh.k = k;
+    }
+    Ok(scene)
+}
+
+/// Print model `model` as JSON.
+pub fn run(model: u32, k: usize, discontinuity: bool) -> i32 {
+    if discontinuity && model != 3 {
+        eprintln!("radcol scene: --discontinuity applies to model 3 only");
+        return 2;
+    }
+    match builtin(model, k, discontinuity) {
+        Some(s) => {
+            println!("{}", s.to_json());
+            0
+        }
+        None => {
+            eprintln!("radcol scene: there is no built-in model {model} (1, 2 or 3)");
+            2
+        }
+    }
+}

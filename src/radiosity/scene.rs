@@ -1,0 +1,582 @@
+//! Scenes as data: a JSON format of planar convex polygons with normals, reflectivity ρ and
+//! emission (constant per surface), and a meshing rule; its validation; the paper's models
+//! 1–3 (SPEC §3) built in.
+//!
+//! ```json
+//! {
+//!   "name": "two squares",
+//!   "surfaces": [
+//!     {"name": "floor", "vertices": [[0,0,0],[1,0,0],[1,1,0],[0,1,0]],
+//!      "normal": [0,0,1], "rho": 0.5, "emission": 1.0},
+//!     {"name": "ceiling", "vertices": [[0,0,1],[0,1,1],[1,1,1],[1,0,1]], "rho": 0.5}
+//!   ],
+//!   "mesh": {"k": 4, "diagonals": "main",
+//!            "cuts": [{"surface": "floor", "point": [0.5,0,0], "normal": [1,0,0]}]}
+//! }
+//! ```
+//!
+//! - `vertices`: a planar convex polygon (≥ 3 vertices, in order); `normal` (optional) is the
+//!   side that sees the room — without it, the right-hand rule of the vertex order. A given
+//!   normal must be perpendicular to the polygon (it only chooses the side).
+//! - `rho` ∈ [0, 1) (default 0), `emission` ≥ 0 (default 0).
+//! - `mesh.k` (default 1): a parallelogram becomes a k×k grid of cells, each cut along one
+//!   diagonal (`diagonals`: main, anti, checker0, checker1; default main, as in the paper's
+//!   Tables 3–6); a triangle becomes k² congruent triangles; any other convex polygon is fanned
+//!   from its first vertex and each triangle refined likewise.
+//! - `mesh.cuts`: discontinuity meshing — the named surface is first cut into two polygons by
+//!   the plane through `point` with normal `normal` (model 3 cuts S4 at x = 240, SPEC §3).
+//!
+//! Unknown fields are errors (a misspelt key must not be silently ignored), as are non-finite
+//! numbers, non-planar or non-convex polygons, zero area, and ρ outside [0, 1): each with a
+//! [`SceneError`] naming the surface and the problem.
+
+use crate::geometry::{V3, add, cross, dot, norm, scale, sub, unit};
+use serde::{Deserialize, Serialize};
+use std::fmt;
+
+/// A scene file as written by a user.
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct Scene {
+    #[serde(default)]
+    pub name: String,
+    pub surfaces: Vec<Surface>,
+    #[serde(default)]
+    pub mesh: MeshRule,
+}
+
+/// One planar convex polygon.
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct Surface {
+    #[serde(default)]
+    pub name: String,
+    pub vertices: Vec<[f64; 3]>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub normal: Option<[f64; 3]>,
+    #[serde(default)]
+    pub rho: f64,
+    #[serde(default)]
+    pub emission: f64,
+}
+
+/// How surfaces are cut into triangles.
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct MeshRule {
+    #[serde(default = "one")]
+    pub k: usize,
+    #[serde(default = "main_diag")]
+    pub diagonals: String,
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub cuts: Vec<Cut>,
+}
+
+fn one() -> usize {
+    1
+}
+fn main_diag() -> String {
+    "main".into()
+}
+
+impl Default for MeshRule {
+    fn default() -> Self {
+        MeshRule {
+            k: 1,
+            diagonals: main_diag(),
+            cuts: Vec::new(),
+        }
+    }
+}
+
+/// A discontinuity cut: surface `surface` (by name) split by a plane.
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct Cut {
+    pub surface: String,
+    pub point: [f64; 3],
+    pub normal: [f64; 3],
+}
+
+/// What is wrong with a scene.
+#[derive(Clone, Debug, PartialEq)]
+pub enum SceneError {
+    /// The file is not valid JSON or does not have the scene's shape (unknown field, wrong
+    /// type, missing `surfaces`, NaN or Infinity written as a number).
+    Parse(String),
+    Empty,
+    NonFinite {
+        surface: String,
+        what: &'static str,
+    },
+    TooFewVertices {
+        surface: String,
+        count: usize,
+    },
+    ZeroArea {
+        surface: String,
+    },
+    NonPlanar {
+        surface: String,
+        deviation: f64,
+    },
+    NonConvex {
+        surface: String,
+    },
+    /// The given normal is not perpendicular to the polygon.
+    NormalNotPerpendicular {
+        surface: String,
+        cosine: f64,
+    },
+    ZeroNormal {
+        surface: String,
+    },
+    Rho {
+        surface: String,
+        value: f64,
+    },
+    Emission {
+        surface: String,
+        value: f64,
+    },
+    MeshK {
+        k: usize,
+    },
+    Diagonals(String),
+    UnknownCutSurface {
+        name: String,
+    },
+    CutMisses {
+        surface: String,
+    },
+    DuplicateName {
+        name: String,
+    },
+}
+
+impl fmt::Display for SceneError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        use SceneError::*;
+        match self {
+            Parse(m) => write!(f, "scene file: {m}"),
+            Empty => write!(f, "the scene has no surfaces"),
+            NonFinite { surface, what } => {
+                write!(f, "surface '{surface}': {what} is not a finite number")
+            }
+            TooFewVertices { surface, count } => write!(
+                f,
+                "surface '{surface}': a polygon needs at least 3 vertices, got {count}"
+            ),
+            ZeroArea { surface } => write!(
+                f,
+                "surface '{surface}': the polygon has zero area (collinear or repeated vertices)"
+            ),
+            NonPlanar { surface, deviation } => write!(
+                f,
+                "surface '{surface}': the vertices are not coplanar (a vertex is {deviation:.3e} × the polygon's size off its plane)"
+            ),
+            NonConvex { surface } => write!(
+                f,
+                "surface '{surface}': the polygon is not convex (or its vertices are not in order); split it into convex polygons"
+            ),
+            NormalNotPerpendicular { surface, cosine } => write!(
+                f,
+                "surface '{surface}': the normal is not perpendicular to the polygon (cosine with the polygon's own normal {cosine:.6})"
+            ),
+            ZeroNormal { surface } => {
+                write!(f, "surface '{surface}': the normal is the zero vector")
+            }
+            Rho { surface, value } => write!(
+                f,
+                "surface '{surface}': reflectivity rho = {value} is outside [0, 1) (rho ≥ 1 makes the radiosity equation non-contractive)"
+            ),
+            Emission { surface, value } => write!(
+                f,
+                "surface '{surface}': emission = {value} must be a finite number ≥ 0"
+            ),
+            MeshK { k } => write!(f, "mesh.k = {k}: must be between 1 and 256"),
+            Diagonals(m) => write!(f, "mesh.diagonals: {m}"),
+            UnknownCutSurface { name } => {
+                write!(f, "mesh.cuts: no surface is named '{name}'")
+            }
+            CutMisses { surface } => write!(
+                f,
+                "mesh.cuts: the cutting plane does not cross surface '{surface}'"
+            ),
+            DuplicateName { name } => write!(f, "two surfaces are named '{name}'"),
+        }
+    }
+}
+
+impl std::error::Error for SceneError {}
+
+/// A validated surface: oriented polygon (counter-clockwise about `normal`), unit normal.
+#[derive(Clone, Debug)]
+pub struct Polygon {
+    pub name: String,
+    pub vertices: Vec<V3<f64>>,
+    pub normal: V3<f64>,
+    pub rho: f64,
+    pub emission: f64,
+}
+
+impl Polygon {
+    /// The polygon's area.
+    pub fn area(&self) -> f64 {
+        0.5 * dot(&area_vector(&self.vertices), &self.normal)
+    }
+}
+
+/// Twice the vector area of a polygon (Σ vᵢ × vᵢ₊₁).
+pub fn area_vector(v: &[V3<f64>]) -> V3<f64> {
+    let mut s = [0.0; 3];
+    for i in 0..v.len() {
+        s = add(&s, &cross(&v[i], &v[(i + 1) % v.len()]));
+    }
+    s
+}
+
+fn surface_label(s: &Surface, i: usize) -> String {
+    if s.name.is_empty() {
+        format!("#{i}")
+    } else {
+        s.name.clone()
+    }
+}
+
+/// Relative tolerance for planarity and convexity (of the polygon's size).
+const TOL: f64 = 1e-9;
+
+impl Surface {
+    /// Check and orient the polygon.
+    pub fn validate(&self, index: usize) -> Result<Polygon, SceneError> {
+        let name = surface_label(self, index);
+        let nf = |what| SceneError::NonFinite {
+            surface: name.clone(),
+            what,
+        };
+        if self.vertices.iter().flatten().any(|c| !c.is_finite()) {
+            return Err(nf("a vertex coordinate"));
+        }
+        if let Some(n) = &self.normal
+            && n.iter().any(|c| !c.is_finite())
+        {
+            return Err(nf("the normal"));
+        }
+        if !self.rho.is_finite() {
+            return Err(nf("rho"));
+        }
+        if !self.emission.is_finite() {
+            return Err(nf("emission"));
+        }
+        if !(0.0..1.0).contains(&self.rho) {
+            return Err(SceneError::Rho {
+                surface: name,
+                value: self.rho,
+            });
+        }
+        if self.emission < 0.0 {
+            return Err(SceneError::Emission {
+                surface: name,
+                value: self.emission,
+            });
+        }
+        if self.vertices.len() < 3 {
+            return Err(SceneError::TooFewVertices {
+                surface: name,
+                count: self.vertices.len(),
+            });
+        }
+        let mut v = self.vertices.clone();
+        let av = area_vector(&v);
+        let size = v
+            .iter()
+            .map(|p| norm(&sub(p, &v[0])))
+            .fold(0.0f64, f64::max);
+        let own = match unit(&av) {
+            Some(n) if norm(&av) > 1e-12 * size * size => n,
+            _ => return Err(SceneError::ZeroArea { surface: name }),
+        };
+        let dev = v
+            .iter()
+            .map(|p| dot(&sub(p, &v[0]), &own).abs() / size)
+            .fold(0.0f64, f64::max);
+        if dev > TOL {
+            return Err(SceneError::NonPlanar {
+                surface: name,
+                deviation: dev,
+            });
+        }
+        let normal = match &self.normal {
+            None => own,
+            Some(n) => {
+                let n = unit(n).ok_or_else(|| SceneError::ZeroNormal {
+                    surface: name.clone(),
+                })?;
+                let c = dot(&n, &own);
+                if c.abs() < 1.0 - 1e-9 {
+                    return Err(SceneError::NormalNotPerpendicular {
+                        surface: name,
+                        cosine: c,
+                    });
+                }
+                if c < 0.0 {
+                    v.reverse();
+                }
+                if c < 0.0 { scale(&own, &-1.0) } else { own }
+            }
+        };
+        // Convex, counter-clockwise about the normal: every corner turns left.
+        let m = v.len();
+        for i in 0..m {
+            let a = &v[i];
+            let b = &v[(i + 1) % m];
+            let c = &v[(i + 2) % m];
+            let turn = dot(&cross(&sub(b, a), &sub(c, b)), &normal);
+            if turn < -TOL * size * size {
+                return Err(SceneError::NonConvex { surface: name });
+            }
+        }
+        Ok(Polygon {
+            name,
+            vertices: v,
+            normal,
+            rho: self.rho,
+            emission: self.emission,
+        })
+    }
+}
+
+impl Scene {
+    /// Parse a scene file (JSON); NaN/Infinity and unknown fields are rejected with a message.
+    pub fn from_json(text: &str) -> Result<Scene, SceneError> {
+        serde_json::from_str(text).map_err(|e| {
+            let m = e.to_string();
+            let bad_number = ["NaN", "nan", "Infinity", "inf"]
+                .iter()
+                .any(|t| text.contains(t));
+            if bad_number && e.classify() == serde_json::error::Category::Syntax {
+                SceneError::Parse(format!(
+                    "{m} (NaN and Infinity are not numbers in JSON; every coordinate must be finite)"
+                ))
+            } else {
+                SceneError::Parse(m)
+            }
+        })
+    }
+
+    /// The scene as JSON, one surface per line (readable, and parsed back to the same scene).
+    pub fn to_json(&self) -> String {
+        let surfaces: Vec<String> = self
+            .surfaces
+            .iter()
+            .map(|s| format!("    {}", compact(s)))
+            .collect();
+        format!(
+            "{{\n  \"name\": {},\n  \"surfaces\": [\n{}\n  ],\n  \"mesh\": {}\n}}",
+            compact(&self.name),
+            surfaces.join(",\n"),
+            compact(&self.mesh)
+        )
+    }
+
+    /// Check every surface and the mesh rule.
+    pub fn validate(&self) -> Result<Vec<Polygon>, SceneError> {
+        if self.surfaces.is_empty() {
+            return Err(SceneError::Empty);
+        }
+        if self.mesh.k == 0 || self.mesh.k > 256 {
+            return Err(SceneError::MeshK { k: self.mesh.k });
+        }
+        self.mesh
+            .diagonals
+            .parse::<super::Diagonals>()
+            .map_err(SceneError::Diagonals)?;
+        let mut names = std::collections::HashSet::new();
+        for s in &self.surfaces {
+            if !s.name.is_empty() && !names.insert(s.name.as_str()) {
+                return Err(SceneError::DuplicateName {
+                    name: s.name.clone(),
+                });
+            }
+        }
+        let polys = self
+            .surfaces
+            .iter()
+            .enumerate()
+            .map(|(i, s)| s.validate(i))
+            .collect::<Result<Vec<_>, _>>()?;
+        for c in &self.mesh.cuts {
+            let p = polys.iter().find(|p| p.name == c.surface).ok_or_else(|| {
+                SceneError::UnknownCutSurface {
+                    name: c.surface.clone(),
+                }
+            })?;
+            if c.point
+                .iter()
+                .chain(c.normal.iter())
+                .any(|x| !x.is_finite())
+            {
+                return Err(SceneError::NonFinite {
+                    surface: c.surface.clone(),
+                    what: "a cut's point or normal",
+                });
+            }
+            if split_polygon(&p.vertices, &c.point, &c.normal).is_none() {
+                return Err(SceneError::CutMisses {
+                    surface: c.surface.clone(),
+                });
+            }
+        }
+        Ok(polys)
+    }
+}
+
+/// Cut a convex polygon by the plane through `point` with normal `n`: both sides, or `None`
+/// when the plane does not pass through the polygon's interior.
+pub fn split_polygon(
+    v: &[V3<f64>],
+    point: &V3<f64>,
+    n: &V3<f64>,
+) -> Option<(Vec<V3<f64>>, Vec<V3<f64>>)> {
+    let n = unit(n)?;
+    let size = v.iter().map(|p| norm(&sub(p, &v[0]))).fold(0.0, f64::max);
+    let d: Vec<f64> = v.iter().map(|p| dot(&sub(p, point), &n)).collect();
+    let eps = 1e-12 * size;
+    if d.iter().all(|&x| x >= -eps) || d.iter().all(|&x| x <= eps) {
+        return None;
+    }
+    let (mut lo, mut hi) = (Vec::new(), Vec::new());
+    for i in 0..v.len() {
+        let j = (i + 1) % v.len();
+        let (a, b) = (&v[i], &v[j]);
+        let (da, db) = (d[i], d[j]);
+        if da <= eps {
+            lo.push(*a);
+        }
+        if da >= -eps {
+            hi.push(*a);
+        }
+        if (da < -eps && db > eps) || (da > eps && db < -eps) {
+            let t = da / (da - db);
+            let x = add(a, &scale(&sub(b, a), &t));
+            lo.push(x);
+            hi.push(x);
+        }
+    }
+    Some((lo, hi))
+}
+
+fn rect(name: &str, corner: V3<f64>, eu: V3<f64>, ev: V3<f64>, normal: V3<f64>) -> Surface {
+    let c = corner;
+    Surface {
+        name: name.into(),
+        vertices: vec![c, add(&c, &eu), add(&add(&c, &eu), &ev), add(&c, &ev)],
+        normal: Some(normal),
+        rho: 0.5,
+        emission: 0.0,
+    }
+}
+
+/// The paper's models 1–3 (SPEC §3) as scenes, with k×k cells per rectangle and main
+/// diagonals; `discontinuity` (model 3 only) cuts S4 at x = 240. ρ = 0.5 and emission 1 on
+/// S1 are illustrative (the paper's Tables 3–6 use test solutions, not these values).
+pub fn builtin(model: u32, k: usize, discontinuity: bool) -> Option<Scene> {
+    let s5 = 5f64.sqrt();
+    let mut surfaces = match model {
+        1 => vec![
+            rect(
+                "S1",
+                [0.0; 3],
+                [200.0, 0.0, 0.0],
+                [0.0, 100.0, 0.0],
+                [0.0, 0.0, 1.0],
+            ),
+            rect(
+                "S2",
+                [0.0; 3],
+                [200.0, 0.0, 0.0],
+                [0.0, 200.0, 100.0],
+                [0.0, 1.0 / s5, -2.0 / s5],
+            ),
+        ],
+        2 => vec![
+            rect(
+                "S1",
+                [0.0; 3],
+                [200.0, 0.0, 0.0],
+                [0.0, 100.0, 0.0],
+                [0.0, 0.0, 1.0],
+            ),
+            rect(
+                "S2",
+                [0.0; 3],
+                [200.0, 0.0, 0.0],
+                [0.0, 0.0, 200.0],
+                [0.0, 1.0, 0.0],
+            ),
+        ],
+        3 => vec![
+            rect(
+                "S1",
+                [0.0, 240.0, 0.0],
+                [120.0, 0.0, 0.0],
+                [0.0, 0.0, 280.0],
+                [0.0, -1.0, 0.0],
+            ),
+            rect(
+                "S2",
+                [0.0, 120.0, 0.0],
+                [120.0, 0.0, 0.0],
+                [0.0, 0.0, 280.0],
+                [0.0, 1.0, 0.0],
+            ),
+            rect(
+                "S3",
+                [0.0, 120.0, 0.0],
+                [120.0, 0.0, 0.0],
+                [0.0, 0.0, 280.0],
+                [0.0, -1.0, 0.0],
+            ),
+            rect(
+                "S4",
+                [120.0, 0.0, 0.0],
+                [280.0, 0.0, 0.0],
+                [0.0, 0.0, 280.0],
+                [0.0, 1.0, 0.0],
+            ),
+        ],
+        _ => return None,
+    };
+    surfaces[0].emission = 1.0;
+    let cuts = if model == 3 && discontinuity {
+        vec![Cut {
+            surface: "S4".into(),
+            point: [240.0, 0.0, 0.0],
+            normal: [1.0, 0.0, 0.0],
+        }]
+    } else {
+        Vec::new()
+    };
+    Some(Scene {
+        name: format!(
+            "model {model}{}",
+            if cuts.is_empty() {
+                ""
+            } else {
+                ", discontinuity meshing"
+            }
+        ),
+        surfaces,
+        mesh: MeshRule {
+            k,
+            diagonals: "main".into(),
+            cuts,
+        },
+    })
+}
+
+/// Compact JSON of a part of a scene (for [`Scene::to_json`]).
+fn compact<T: Serialize>(v: &T) -> String {
+    serde_json::to_string(v).expect("a scene serialises")
+}

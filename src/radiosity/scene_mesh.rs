@@ -1,0 +1,124 @@
+//! Meshing a validated [`Scene`](super::scene::Scene) into triangle elements (SPEC §3):
+//! discontinuity cuts first, then each parallelogram into a k×k grid of cells cut along one
+//! diagonal (the paper's uniform meshing: n = 2k² per rectangle), each triangle into k²
+//! congruent triangles, other convex polygons fanned and refined likewise.
+
+use super::scene::{Polygon, Scene, SceneError, split_polygon};
+use super::{Diagonals, Element, Rect, mesh};
+use crate::collocation::Triangle;
+use crate::geometry::{V3, add, norm, scale, sub};
+
+/// A scene cut into elements, with what the solver needs per element.
+#[derive(Clone, Debug)]
+pub struct MeshedScene {
+    pub name: String,
+    /// The validated surfaces (the occluders of the visibility test).
+    pub surfaces: Vec<Polygon>,
+    pub elements: Vec<Element>,
+    /// ρ and emission of each element's surface.
+    pub rho: Vec<f64>,
+    pub emission: Vec<f64>,
+}
+
+fn is_parallelogram(v: &[V3<f64>]) -> bool {
+    if v.len() != 4 {
+        return false;
+    }
+    let size = norm(&sub(&v[2], &v[0])).max(norm(&sub(&v[3], &v[1])));
+    norm(&sub(&add(&v[0], &v[2]), &add(&v[1], &v[3]))) <= 1e-12 * size
+}
+
+/// k² congruent triangles of one triangle (barycentric grid).
+fn refine_triangle(t: [V3<f64>; 3], k: usize) -> Vec<[V3<f64>; 3]> {
+    let pt = |i: usize, j: usize| {
+        let e1 = scale(&sub(&t[1], &t[0]), &(i as f64 / k as f64));
+        let e2 = scale(&sub(&t[2], &t[0]), &(j as f64 / k as f64));
+        add(&t[0], &add(&e1, &e2))
+    };
+    let mut out = Vec::with_capacity(k * k);
+    for j in 0..k {
+        for i in 0..k - j {
+            out.push([pt(i, j), pt(i + 1, j), pt(i, j + 1)]);
+            if i + j + 1 < k {
+                out.push([pt(i + 1, j), pt(i + 1, j + 1), pt(i, j + 1)]);
+            }
+        }
+    }
+    out
+}
+
+fn element(t: [V3<f64>; 3], normal: &V3<f64>, surface: usize) -> Element {
+    let tri = Triangle::with_normal(t, normal).expect("validated polygon");
+    Element {
+        centroid: tri.centroid(),
+        pieces: crate::geometry::split_right(&tri.v),
+        tri,
+        surface,
+    }
+}
+
+/// Mesh one convex polygon (already validated) of surface index `si`.
+fn mesh_polygon(
+    v: &[V3<f64>],
+    normal: &V3<f64>,
+    si: usize,
+    k: usize,
+    d: Diagonals,
+) -> Vec<Element> {
+    if is_parallelogram(v) {
+        let r = Rect {
+            corner: v[0],
+            eu: sub(&v[1], &v[0]),
+            ev: sub(&v[3], &v[0]),
+            normal: *normal,
+        };
+        return mesh(&[r], k, &[d])
+            .into_iter()
+            .map(|mut e| {
+                e.surface = si;
+                e
+            })
+            .collect();
+    }
+    let mut out = Vec::new();
+    for i in 1..v.len() - 1 {
+        for t in refine_triangle([v[0], v[i], v[i + 1]], k) {
+            out.push(element(t, normal, si));
+        }
+    }
+    out
+}
+
+impl Scene {
+    /// Validate and mesh.
+    pub fn mesh(&self) -> Result<MeshedScene, SceneError> {
+        let surfaces = self.validate()?;
+        let diag: Diagonals = self.mesh.diagonals.parse().map_err(SceneError::Diagonals)?;
+        let (mut elements, mut rho, mut emission) = (Vec::new(), Vec::new(), Vec::new());
+        for (si, s) in surfaces.iter().enumerate() {
+            let mut parts = vec![s.vertices.clone()];
+            for c in self.mesh.cuts.iter().filter(|c| c.surface == s.name) {
+                parts = parts
+                    .into_iter()
+                    .flat_map(|p| match split_polygon(&p, &c.point, &c.normal) {
+                        Some((a, b)) => vec![a, b],
+                        None => vec![p],
+                    })
+                    .collect();
+            }
+            for p in parts {
+                let es = mesh_polygon(&p, &s.normal, si, self.mesh.k, diag);
+                rho.extend(std::iter::repeat_n(s.rho, es.len()));
+                emission.extend(std::iter::repeat_n(s.emission, es.len()));
+                elements.extend(es);
+            }
+        }
+        Ok(MeshedScene {
+            name: self.name.clone(),
+            surfaces,
+            elements,
+            rho,
+            emission,
+        })
+    }
+}

@@ -6,6 +6,7 @@
 pub mod output;
 pub mod scene;
 pub mod scene_mesh;
+pub mod visibility;
 
 use crate::collocation::{self, Triangle, kernel_g};
 use crate::geometry::{V3, add, scale, sub};

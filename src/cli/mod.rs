@@ -5,6 +5,7 @@
 pub mod assemble;
 pub mod collocate;
 pub mod eval;
+pub mod plan;
 pub mod scene;
 pub mod tables;
 pub mod verify;
@@ -109,6 +110,32 @@ pub enum Command {
         /// Model 3's discontinuity meshing (S4 cut at x = 240).
         #[arg(long)]
         discontinuity: bool,
+    },
+    /// What a scene's collocation system needs and what radcol leaves out: pairs that are
+    /// zero (coplanar, facing away), pairs that need visibility work (fully visible, fully
+    /// hidden, partial), far-field vs closed-form pairs, and the kernels used.
+    /// JSON (--json): {"elements", "pairs", "coplanar", "facing_away", "needs_visibility",
+    /// "fully_hidden", "kernels", …}; pairs are ordered node–element pairs, i ≠ j.
+    Plan {
+        /// A model number (1, 2, 3) or a scene file (JSON, see `radcol scene`).
+        scene: String,
+        /// Number of elements (sets mesh.k; must be n₁·k²).
+        #[arg(long, conflicts_with = "k")]
+        n: Option<usize>,
+        /// Cells per side (overrides the file's mesh.k).
+        #[arg(long)]
+        k: Option<usize>,
+        /// Collocation degree (0: piecewise constant).
+        #[arg(long, default_value_t = 0)]
+        degree: u32,
+        /// Model 3's discontinuity meshing (S4 cut at x = 240).
+        #[arg(long)]
+        discontinuity: bool,
+        /// Treat every surface as transparent (V = 1).
+        #[arg(long)]
+        no_visibility: bool,
+        #[arg(long)]
+        json: bool,
     },
     /// Regenerate the reference table (512-bit closed form, confirmed by 512-bit quadrature).
     Reference {
@@ -231,6 +258,15 @@ pub fn run(cli: Cli) -> i32 {
             k,
             discontinuity,
         } => scene::run(model, k, discontinuity),
+        Command::Plan {
+            scene,
+            n,
+            k,
+            degree,
+            discontinuity,
+            no_visibility,
+            json,
+        } => plan::run(&scene, n, k, degree, discontinuity, no_visibility, json),
         Command::Collocate { batch } => {
             if !batch {
                 eprintln!("radcol collocate: only --batch (JSON lines on stdin) is supported");

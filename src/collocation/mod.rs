@@ -162,7 +162,7 @@ mod far {
     pub const RATIO: f64 = 1.0;
 
     /// Distance from p to the closed triangle v (unit normal nq).
-    fn distance(p: &[f64; 3], v: &[[f64; 3]; 3], nq: &[f64; 3]) -> f64 {
+    pub fn distance(p: &[f64; 3], v: &[[f64; 3]; 3], nq: &[f64; 3]) -> f64 {
         let z = dot(&sub(p, &v[0]), nq);
         let foot = sub(p, &scale(nq, &z));
         let mut inside = true;
@@ -408,6 +408,15 @@ fn integral_impl<R: Real>(
         sum += over_pieces(p, &np, &tri.n, &z, &split_right(&t))?;
     }
     Ok(sum)
+}
+
+/// Whether the f64 [`integral`] of an unclipped triangle takes the far-field Gauss rule
+/// (p at least one diameter from Δ) instead of the closed-form kernels: what a scene plan
+/// reports as pairs that need no H function.
+pub fn far_field_applies(p: &V3<f64>, tri: &Triangle<f64>) -> bool {
+    let l = |i: usize, j: usize| geometry::norm(&sub(&tri.v[j], &tri.v[i]));
+    let diam = l(0, 1).max(l(1, 2)).max(l(2, 0));
+    far::distance(p, &tri.v, &tri.n) >= far::RATIO * diam
 }
 
 /// The integrand G(p, q) (0 where q is behind p or p behind q).

@@ -4,6 +4,7 @@
 //! T2:5-1 rule over 4^μ subtriangles ([`Method::Stroud`]), in parallel with rayon.
 
 pub mod output;
+pub mod plan;
 pub mod scene;
 pub mod scene_mesh;
 pub mod visibility;

@@ -1,0 +1,276 @@
+//! A scene plan: what the collocation system of a meshed scene needs, and what it leaves out
+//! (issue: "compute only what a scene needs").
+//!
+//! Every ordered node–element pair (node t_i of element i, element Δ_j, i ≠ j) is put in one
+//! class, with the cheapest test that decides it:
+//! - **coplanar**: t_i lies in Δ_j's plane (z = 0; same surface, or coplanar surfaces): the
+//!   entry is 0 (SPEC §1, G = 0 there);
+//! - **facing away**: t_i behind Δ_j (z < 0), or Δ_j wholly behind t_i's tangent plane: 0;
+//! - **unoccluded**: no surface can block a segment from t_i to Δ_j
+//!   ([`visibility::may_occlude`], decided first per surface pair, then per element pair):
+//!   the plain analytic integral, no visibility work;
+//! - otherwise the pair **needs visibility**: the exact visible part is computed once here
+//!   ([`visibility::visible_front`]) and the pair is **fully visible** (plain integral),
+//!   **fully hidden** (0, nothing evaluated) or **partial** (the integral over the visible
+//!   convex pieces, [`visibility::visible_integral`]).
+//!
+//! The kernels listed are those the degree needs for the pairs that are evaluated in closed
+//! form: degree 0 uses the moments about P, J₀₀, J₁₀, J₀₁ (H_{0,0,4}, H_{1,0,4}, H_{0,1,4};
+//! eq. (84) per piece, no dilogarithm); pairs at least one diameter apart take the far-field
+//! Gauss rule of G and need no H function at all.
+
+use super::scene_mesh::MeshedScene;
+use super::visibility::{self, Occluder, VisClass};
+use crate::collocation::{self, Triangle};
+use crate::geometry::{V3, dot, norm, sub};
+use rayon::prelude::*;
+use serde::Serialize;
+
+/// The class of one node–element pair.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[repr(u8)]
+pub enum Pair {
+    SameElement,
+    Coplanar,
+    FacingAway,
+    Unoccluded,
+    Visible,
+    Hidden,
+    Partial,
+}
+
+/// What a scene needs (counts over ordered node–element pairs, i ≠ j).
+#[derive(Clone, Debug, Serialize)]
+pub struct Plan {
+    pub scene: String,
+    pub degree: u32,
+    pub elements: usize,
+    pub nodes: usize,
+    pub pairs: usize,
+    pub coplanar: usize,
+    pub facing_away: usize,
+    /// Evaluated with no visibility work (no surface can occlude them).
+    pub unoccluded: usize,
+    pub needs_visibility: usize,
+    pub fully_visible: usize,
+    pub fully_hidden: usize,
+    pub partial: usize,
+    /// Evaluated pairs that take the far-field Gauss rule (no H function).
+    pub far_field: usize,
+    /// Evaluated pairs that need the closed-form kernels.
+    pub closed_form: usize,
+    pub kernels: Vec<&'static str>,
+    /// Occluders (surfaces) the visibility work was done against.
+    pub occluders: usize,
+    /// What is not computed, in words.
+    pub left_out: Vec<String>,
+    /// Seconds spent planning (classification and visibility).
+    pub seconds: f64,
+    #[serde(skip)]
+    pub class: Vec<Pair>,
+    #[serde(skip)]
+    pub occluder_list: Vec<Occluder>,
+    /// Per (surface of node, surface of element): the occluders that may block that pair.
+    #[serde(skip)]
+    pub candidates: Vec<Vec<usize>>,
+}
+
+impl Plan {
+    /// The class of node i (degree 0: element i's centroid) against element j.
+    pub fn pair(&self, i: usize, j: usize) -> Pair {
+        self.class[i * self.elements + j]
+    }
+}
+
+/// The occluders of a scene: its validated surfaces.
+pub fn occluders(ms: &MeshedScene) -> Vec<Occluder> {
+    ms.surfaces
+        .iter()
+        .map(|s| Occluder::new(s.vertices.clone(), s.normal).expect("validated surface"))
+        .collect()
+}
+
+/// Relative tolerance for "t lies in Δ's plane".
+const PLANE_TOL: f64 = 1e-12;
+
+/// Classify one node (point t, normal nt, on surface st) against element tri on surface sj.
+fn classify(
+    t: &V3<f64>,
+    nt: &V3<f64>,
+    tri: &Triangle<f64>,
+    cand: &[usize],
+    occ: &[Occluder],
+) -> Pair {
+    let diam = (0..3)
+        .map(|k| norm(&sub(&tri.v[(k + 1) % 3], &tri.v[k])))
+        .fold(0.0, f64::max);
+    let z = dot(&sub(t, &tri.v[0]), &tri.n);
+    let scale = diam.max(norm(&sub(t, &tri.v[0])));
+    if z.abs() <= PLANE_TOL * scale {
+        return Pair::Coplanar;
+    }
+    if z < 0.0 || tri.v.iter().all(|v| dot(&sub(v, t), nt) <= 0.0) {
+        return Pair::FacingAway;
+    }
+    let blockers: Vec<Occluder> = cand
+        .iter()
+        .map(|&k| &occ[k])
+        .filter(|o| visibility::may_occlude(&[*t], nt, &tri.v, &tri.n, o))
+        .cloned()
+        .collect();
+    if blockers.is_empty() {
+        return Pair::Unoccluded;
+    }
+    match visibility::visible_front(t, nt, tri, &blockers).class() {
+        VisClass::Full => Pair::Visible,
+        VisClass::Hidden => Pair::Hidden,
+        VisClass::Partial => Pair::Partial,
+    }
+}
+
+/// The plan of a degree-0 (centroid collocation) system; `use_visibility = false` treats
+/// every surface as transparent (V = 1), to show what occlusion changes.
+pub fn plan(ms: &MeshedScene, use_visibility: bool) -> Plan {
+    let t0 = std::time::Instant::now();
+    let n = ms.elements.len();
+    let occ = if use_visibility {
+        occluders(ms)
+    } else {
+        Vec::new()
+    };
+    let ns = ms.surfaces.len();
+    // per surface pair: occluders other than the two surfaces that may block some segment
+    let mut candidates = vec![Vec::new(); ns * ns];
+    for a in 0..ns {
+        for b in 0..ns {
+            let (sa, sb) = (&ms.surfaces[a], &ms.surfaces[b]);
+            candidates[a * ns + b] = (0..occ.len())
+                .filter(|&k| k != a && k != b)
+                .filter(|&k| {
+                    visibility::may_occlude(
+                        &sa.vertices,
+                        &sa.normal,
+                        &sb.vertices,
+                        &sb.normal,
+                        &occ[k],
+                    )
+                })
+                .collect();
+        }
+    }
+    let class: Vec<Pair> = (0..n)
+        .into_par_iter()
+        .flat_map_iter(|i| {
+            let ei = &ms.elements[i];
+            let cands = &candidates;
+            let occ = &occ;
+            ms.elements.iter().enumerate().map(move |(j, ej)| {
+                if i == j {
+                    return Pair::SameElement;
+                }
+                let c = &cands[ei.surface * ns + ej.surface];
+                classify(&ei.centroid, &ei.tri.n, &ej.tri, c, occ)
+            })
+        })
+        .collect();
+    let count = |p: Pair| class.iter().filter(|&&c| c == p).count();
+    let evaluated = |p: Pair| matches!(p, Pair::Unoccluded | Pair::Visible | Pair::Partial);
+    let far_field = (0..n * n)
+        .into_par_iter()
+        .filter(|&k| {
+            class[k] != Pair::Partial
+                && evaluated(class[k])
+                && collocation::far_field_applies(
+                    &ms.elements[k / n].centroid,
+                    &ms.elements[k % n].tri,
+                )
+        })
+        .count();
+    let n_eval = class.iter().filter(|&&c| evaluated(c)).count();
+    let (coplanar, facing_away) = (count(Pair::Coplanar), count(Pair::FacingAway));
+    let (visible, hidden, partial) = (
+        count(Pair::Visible),
+        count(Pair::Hidden),
+        count(Pair::Partial),
+    );
+    let needs_visibility = visible + hidden + partial;
+    let closed_form = n_eval - far_field;
+    let mut left_out = vec![
+        format!("{coplanar} coplanar and {facing_away} facing-away pairs: zero, not evaluated"),
+        "no dilogarithm and no H_{m,n,4} with m+n ≥ 2: degree 0 needs J00, J10, J01 only"
+            .to_string(),
+    ];
+    if !use_visibility {
+        left_out
+            .push("visibility switched off: every surface treated as transparent (V = 1)".into());
+    } else if needs_visibility == 0 {
+        left_out.push("no visibility work: no surface can occlude any evaluated pair".into());
+    } else {
+        left_out.push(format!(
+            "visibility only for {needs_visibility} pairs that an occluder may block; {hidden} fully hidden: not evaluated"
+        ));
+    }
+    if far_field > 0 {
+        left_out.push(format!(
+            "{far_field} pairs at least one diameter apart: far-field Gauss rule of G, no H function"
+        ));
+    }
+    let kernels = if closed_form > 0 {
+        vec!["H_0_0_4", "H_1_0_4", "H_0_1_4"]
+    } else {
+        Vec::new()
+    };
+    Plan {
+        scene: ms.name.clone(),
+        degree: 0,
+        elements: n,
+        nodes: n,
+        pairs: n * (n - 1),
+        coplanar,
+        facing_away,
+        unoccluded: count(Pair::Unoccluded),
+        needs_visibility,
+        fully_visible: visible,
+        fully_hidden: hidden,
+        partial,
+        far_field,
+        closed_form,
+        kernels,
+        occluders: occ.len(),
+        left_out,
+        seconds: t0.elapsed().as_secs_f64(),
+        class,
+        occluder_list: occ,
+        candidates,
+    }
+}
+
+/// The n×n matrix of I_ij = ∫_{Δ_j} V(t_i, q) G(t_i, q) dS_q (no ρ/π), computing only the
+/// pairs the plan keeps.
+pub fn assemble(ms: &MeshedScene, plan: &Plan) -> Vec<f64> {
+    let n = ms.elements.len();
+    let ns = ms.surfaces.len();
+    let mut out = vec![0.0; n * n];
+    out.par_chunks_mut(n).enumerate().for_each(|(i, row)| {
+        let ei = &ms.elements[i];
+        for (j, ej) in ms.elements.iter().enumerate() {
+            row[j] = match plan.pair(i, j) {
+                Pair::Unoccluded | Pair::Visible => {
+                    collocation::integral_prepared(&ei.centroid, &ei.tri.n, &ej.tri, &ej.pieces)
+                        .expect("node off the element's plane")
+                }
+                Pair::Partial => {
+                    let occ: Vec<Occluder> = plan.candidates[ei.surface * ns + ej.surface]
+                        .iter()
+                        .map(|&k| plan.occluder_list[k].clone())
+                        .collect();
+                    visibility::visible_integral(&ei.centroid, &ei.tri.n, &ej.tri, &occ)
+                        .expect("node off the element's plane")
+                        .0
+                }
+                _ => 0.0,
+            };
+        }
+    });
+    out
+}

@@ -6,6 +6,7 @@ pub mod assemble;
 pub mod collocate;
 pub mod eval;
 pub mod tables;
+pub mod tables_solve;
 pub mod verify;
 
 use crate::kernels::Form;
@@ -50,17 +51,22 @@ pub enum Command {
         points: usize,
     },
     /// The paper's Tables 1–2 (matrix set-up time and E_n, analytic vs 7-point μ = 3, 5)
-    /// beside radcol's numbers.
+    /// or 3–4 (collocation errors for u = z^β on model 2) beside radcol's numbers.
     Tables {
-        /// 1 (model 1) or 2 (model 2); without it, both (radcol's main job on its built-in
-        /// scenes; with --json, one JSON object per line).
+        /// 1 (model 1) or 2 (model 2): set-up; 3 (β = 0.5) or 4 (β = 0.9): collocation errors.
+        /// Without it, Tables 1 and 2 (radcol's main job on its built-in scenes; with --json,
+        /// one JSON object per line).
         #[arg(long)]
         table: Option<u32>,
         #[arg(long)]
         json: bool,
         /// Diagonal patterns of S1 and S2: main, anti, checker0, checker1 (e.g. "main,checker0").
-        #[arg(long, default_value = "main,checker0", value_parser = parse_diagonals)]
+        #[arg(long, alias = "diag", default_value = "main,checker0", value_parser = parse_diagonals)]
         diagonals: [crate::radiosity::Diagonals; 2],
+        /// Tables 3–4: the kernel coefficient ρ/π of the solved equation u − (ρ/π) K u = E
+        /// (the paper's is 1/2, SPEC §3).
+        #[arg(long, default_value_t = 0.5, allow_hyphen_values = true)]
+        rho_over_pi: f64,
         /// Threads for the timed assemblies (0 = all cores; default 1, as the paper's serial code).
         #[arg(long, default_value_t = 1)]
         threads: usize,
@@ -192,7 +198,9 @@ pub fn run(cli: Cli) -> i32 {
             threads,
             scan,
             fit,
+            rho_over_pi,
         } => match table {
+            Some(t @ (3 | 4)) => tables_solve::run(t, json, diagonals, rho_over_pi),
             Some(t) => tables::run(t, json, diagonals, threads, scan, fit),
             None => {
                 let mut code = 0;

@@ -76,7 +76,7 @@ pub fn run(
     fit: bool,
 ) -> i32 {
     if !(1..=2).contains(&table) {
-        eprintln!("radcol tables: --table must be 1 or 2");
+        eprintln!("radcol tables: --table must be 1, 2, 3 or 4");
         return 2;
     }
     if scan {

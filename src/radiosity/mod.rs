@@ -2,6 +2,15 @@
 //! entries I_ij = ∫_{Δ_j} G(t_i, q) dS_q (t_i the centroid of Δ_i, no ρ/π factor, V = 1,
 //! same-surface pairs 0), analytically ([`Method::Analytic`]) or by the composite Stroud
 //! T2:5-1 rule over 4^μ subtriangles ([`Method::Stroud`]), in parallel with rayon.
+//!
+//! Submodules: [`model3`] (model 3's four rectangles, uniform and discontinuity meshing),
+//! [`solve`] (the system M b = E, LU and fixed-point), [`testsol`] (the test solutions u and
+//! their emission E = u − c K u), [`tables`] (the collocation errors of Tables 3–4).
+
+pub mod model3;
+pub mod solve;
+pub mod tables;
+pub mod testsol;
 
 use crate::collocation::{self, Triangle, kernel_g};
 use crate::geometry::{V3, add, scale, sub};
@@ -145,7 +154,11 @@ pub const PAPER_PATTERN: [Diagonals; 2] = [Diagonals::Main, Diagonals::Checker0]
 #[derive(Clone, Debug)]
 pub struct Element {
     pub tri: Triangle<f64>,
+    /// The plane group of its rectangle: pairs with the same `surface` are 0 (same plane; in
+    /// models 1–2 one group per rectangle, in model 3 S2/S3 and the halves of S4 share one).
     pub surface: usize,
+    /// The index of its rectangle in the list given to [`mesh`] / [`mesh_grouped`].
+    pub rect: usize,
     pub centroid: V3<f64>,
     /// The triangle's standard pieces, split once.
     pub pieces: Vec<crate::geometry::Piece<f64>>,
@@ -154,9 +167,23 @@ pub struct Element {
 /// Uniform k×k meshing of each rectangle, two triangles per cell (n = 2k² per surface),
 /// vertices ordered counter-clockwise about the surface normal.
 pub fn mesh(rects: &[Rect], k: usize, diag: &[Diagonals]) -> Vec<Element> {
+    let groups: Vec<usize> = (0..rects.len()).collect();
+    mesh_grouped(rects, &groups, k, diag)
+}
+
+/// [`mesh`] with the plane group of each rectangle given (`groups[r]` becomes
+/// [`Element::surface`]; rectangles in one plane must share a group, or [`assemble`] meets a
+/// node inside a coplanar element). A missing group is the rectangle's own index.
+pub fn mesh_grouped(
+    rects: &[Rect],
+    groups: &[usize],
+    k: usize,
+    diag: &[Diagonals],
+) -> Vec<Element> {
     let mut out = Vec::with_capacity(2 * k * k * rects.len());
-    for (si, r) in rects.iter().enumerate() {
-        let d = diag.get(si).copied().unwrap_or(Diagonals::Main);
+    for (ri, r) in rects.iter().enumerate() {
+        let si = groups.get(ri).copied().unwrap_or(ri);
+        let d = diag.get(ri).copied().unwrap_or(Diagonals::Main);
         let pt = |i: usize, j: usize| {
             let u = i as f64 / k as f64;
             let v = j as f64 / k as f64;
@@ -181,6 +208,7 @@ pub fn mesh(rects: &[Rect], k: usize, diag: &[Diagonals]) -> Vec<Element> {
                     out.push(Element {
                         tri,
                         surface: si,
+                        rect: ri,
                         centroid,
                         pieces,
                     });
@@ -240,6 +268,17 @@ pub fn stroud_integral(
 
 /// The n×n matrix of I_ij, row-major (rows: collocation nodes t_i; columns: elements Δ_j).
 pub fn assemble(elems: &[Element], method: Method) -> Vec<f64> {
+    assemble_with(elems, method, None)
+}
+
+/// A visibility hook for [`assemble_with`]: `Some(v)` replaces I_ij by v (e.g. the integral over
+/// the visible part of Δ_j), `None` keeps the unoccluded value (V = 1).
+pub type Override<'a> = &'a (dyn Fn(usize, usize) -> Option<f64> + Sync);
+
+/// [`assemble`] with an optional per-entry override (the hook for occluded scenes such as
+/// model 3, where part of S1 and S4 hide each other behind the wall). Same-surface pairs stay 0
+/// and are not offered to the hook.
+pub fn assemble_with(elems: &[Element], method: Method, vis: Option<Override<'_>>) -> Vec<f64> {
     let n = elems.len();
     let rule = match method {
         Method::Stroud(mu) => stroud::composite(mu),
@@ -250,6 +289,10 @@ pub fn assemble(elems: &[Element], method: Method) -> Vec<f64> {
         let ei = &elems[i];
         for (j, ej) in elems.iter().enumerate() {
             if ej.surface == ei.surface {
+                continue;
+            }
+            if let Some(v) = vis.and_then(|f| f(i, j)) {
+                row[j] = v;
                 continue;
             }
             row[j] = match method {

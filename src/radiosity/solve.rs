@@ -1,0 +1,224 @@
+//! The collocation system of the radiosity equation (SPEC §1, the paper's (22)):
+//!
+//! ```text
+//! M b = E,   M = I − diag(c) A,   A_ij = ∫_{Δ_j} V G(t_i, q) dS_q,   c_i = ρ(t_i)/π
+//! ```
+//!
+//! with A the row-major matrix of [`super::assemble`]. Two independent solvers:
+//! - [`solve_lu`]: dense LU with partial pivoting (faer);
+//! - [`solve_iterative`]: the fixed-point (Jacobi / Neumann) iteration b ← E + K b, K = diag(c) A,
+//!   which converges whenever ‖K‖∞ = max_i |c_i| Σ_j |A_ij| < 1, with the a-posteriori bound
+//!   ‖b* − b_{k+1}‖∞ ≤ ‖K‖/(1 − ‖K‖) · ‖b_{k+1} − b_k‖∞ as its stopping test.
+//!
+//! Bad input (non-finite entries, wrong lengths, a singular M, ‖K‖ ≥ 1 for the iteration) is a
+//! [`SolveError`], never a panic or a NaN.
+
+use faer::Mat;
+use faer::linalg::solvers::Solve;
+use rayon::prelude::*;
+use std::fmt;
+
+/// Why the system has no (computed) solution.
+#[derive(Clone, Debug, PartialEq)]
+pub enum SolveError {
+    /// An entry of A, c or E is NaN or infinite.
+    NonFinite { what: &'static str, index: usize },
+    /// The lengths do not fit: A must be n×n, c and E of length n.
+    Dimension {
+        matrix: usize,
+        coefficients: usize,
+        rhs: usize,
+    },
+    /// ‖K‖∞ ≥ 1: the fixed-point iteration is not a contraction.
+    NotContractive { norm: f64 },
+    /// M is singular to working precision (LU pivot `pivot` of size `size`).
+    Singular { pivot: usize, size: f64 },
+    /// The iteration did not reach the tolerance within the iteration budget.
+    NoConvergence { iterations: usize, bound: f64 },
+}
+
+impl fmt::Display for SolveError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            SolveError::NonFinite { what, index } => {
+                write!(f, "{what}[{index}] is not a finite number")
+            }
+            SolveError::Dimension {
+                matrix,
+                coefficients,
+                rhs,
+            } => write!(
+                f,
+                "dimension mismatch: the matrix has {matrix} entries (needs n² for n = {coefficients} coefficients), the right-hand side has {rhs}"
+            ),
+            SolveError::NotContractive { norm } => write!(
+                f,
+                "not contractive: ‖diag(c) A‖∞ = {norm} ≥ 1, the fixed-point iteration need not converge (use the LU solver)"
+            ),
+            SolveError::Singular { pivot, size } => write!(
+                f,
+                "the system matrix I − diag(c) A is singular to working precision (LU pivot {pivot} is {size:e})"
+            ),
+            SolveError::NoConvergence { iterations, bound } => write!(
+                f,
+                "no convergence after {iterations} iterations (error bound {bound:e})"
+            ),
+        }
+    }
+}
+
+impl std::error::Error for SolveError {}
+
+/// Check lengths and finiteness; returns n.
+fn validate(a: &[f64], c: &[f64], e: &[f64]) -> Result<usize, SolveError> {
+    let n = c.len();
+    if a.len() != n * n || e.len() != n {
+        return Err(SolveError::Dimension {
+            matrix: a.len(),
+            coefficients: n,
+            rhs: e.len(),
+        });
+    }
+    for (what, v) in [("A", a), ("c", c), ("E", e)] {
+        if let Some(index) = v.iter().position(|x| !x.is_finite()) {
+            return Err(SolveError::NonFinite { what, index });
+        }
+    }
+    Ok(n)
+}
+
+/// ‖K‖∞ = max_i |c_i| Σ_j |A_ij| (A row-major n×n, n = c.len()).
+pub fn contraction_norm(a: &[f64], c: &[f64]) -> f64 {
+    let n = c.len();
+    if n == 0 {
+        return 0.0;
+    }
+    a.par_chunks(n)
+        .zip(c.par_iter())
+        .map(|(row, ci)| ci.abs() * row.iter().map(|x| x.abs()).sum::<f64>())
+        .reduce(|| 0.0, f64::max)
+}
+
+/// r = E − M b = E − b + diag(c) A b, its ∞-norm.
+pub fn residual(a: &[f64], c: &[f64], e: &[f64], b: &[f64]) -> Result<f64, SolveError> {
+    let n = validate(a, c, e)?;
+    if b.len() != n {
+        return Err(SolveError::Dimension {
+            matrix: a.len(),
+            coefficients: n,
+            rhs: b.len(),
+        });
+    }
+    Ok(a.par_chunks(n)
+        .enumerate()
+        .map(|(i, row)| {
+            let kb: f64 = row.iter().zip(b).map(|(x, y)| x * y).sum();
+            (e[i] - b[i] + c[i] * kb).abs()
+        })
+        .reduce(|| 0.0, f64::max))
+}
+
+/// Solve M b = E by dense LU with partial pivoting.
+pub fn solve_lu(a: &[f64], c: &[f64], e: &[f64]) -> Result<Vec<f64>, SolveError> {
+    let n = validate(a, c, e)?;
+    if n == 0 {
+        return Ok(Vec::new());
+    }
+    let m = Mat::<f64>::from_fn(n, n, |i, j| {
+        let d = if i == j { 1.0 } else { 0.0 };
+        d - c[i] * a[i * n + j]
+    });
+    let scale = (0..n)
+        .map(|i| (0..n).map(|j| m[(i, j)].abs()).sum::<f64>())
+        .fold(0.0, f64::max);
+    let lu = m.partial_piv_lu();
+    let u = lu.U();
+    for k in 0..n {
+        let p = u[(k, k)];
+        if !(p.abs() > n as f64 * f64::EPSILON * scale) {
+            return Err(SolveError::Singular {
+                pivot: k,
+                size: p.abs(),
+            });
+        }
+    }
+    let rhs = Mat::<f64>::from_fn(n, 1, |i, _| e[i]);
+    let x = lu.solve(&rhs);
+    let b: Vec<f64> = (0..n).map(|i| x[(i, 0)]).collect();
+    if let Some(index) = b.iter().position(|x| !x.is_finite()) {
+        return Err(SolveError::Singular {
+            pivot: index,
+            size: f64::NAN,
+        });
+    }
+    Ok(b)
+}
+
+/// The result of [`solve_iterative`].
+#[derive(Clone, Debug)]
+pub struct Iterated {
+    pub b: Vec<f64>,
+    pub iterations: usize,
+    /// ‖K‖∞.
+    pub norm: f64,
+    /// The a-posteriori bound on ‖b* − b‖∞ at the last step (rounding aside).
+    pub bound: f64,
+}
+
+/// Solve M b = E by b_{k+1} = E + K b_k from b_0 = E, stopping when the bound
+/// ‖K‖/(1−‖K‖)·‖b_{k+1} − b_k‖∞ is at most `tol`·max(‖b_{k+1}‖∞, min positive).
+/// `max_iter` caps the work ([`SolveError::NoConvergence`] beyond it).
+pub fn solve_iterative(
+    a: &[f64],
+    c: &[f64],
+    e: &[f64],
+    tol: f64,
+    max_iter: usize,
+) -> Result<Iterated, SolveError> {
+    let n = validate(a, c, e)?;
+    if !tol.is_finite() || tol < 0.0 {
+        return Err(SolveError::NonFinite {
+            what: "tol",
+            index: 0,
+        });
+    }
+    let norm = contraction_norm(a, c);
+    if norm >= 1.0 {
+        return Err(SolveError::NotContractive { norm });
+    }
+    let factor = norm / (1.0 - norm);
+    let mut b = e.to_vec();
+    let mut next = vec![0.0; n];
+    let mut bound = f64::INFINITY;
+    for it in 1..=max_iter {
+        if n > 0 {
+            next.par_iter_mut()
+                .zip(a.par_chunks(n))
+                .enumerate()
+                .for_each(|(i, (x, row))| {
+                    let kb: f64 = row.iter().zip(&b).map(|(p, q)| p * q).sum();
+                    *x = e[i] + c[i] * kb;
+                });
+        }
+        let step = next
+            .iter()
+            .zip(&b)
+            .map(|(x, y)| (x - y).abs())
+            .fold(0.0, f64::max);
+        let size = next.iter().map(|x| x.abs()).fold(0.0, f64::max);
+        std::mem::swap(&mut b, &mut next);
+        bound = factor * step;
+        if bound <= tol * size.max(f64::MIN_POSITIVE) {
+            return Ok(Iterated {
+                b,
+                iterations: it,
+                norm,
+                bound,
+            });
+        }
+    }
+    Err(SolveError::NoConvergence {
+        iterations: max_iter,
+        bound,
+    })
+}

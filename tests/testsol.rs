@@ -85,7 +85,13 @@ fn model2_points() -> Vec<V3<f64>> {
     for e in elems.iter().filter(|e| e.rect == 0).take(5) {
         pts.push(e.centroid);
     }
-    for (x, y) in [(100.0, 1e-3), (3.0, 0.05), (199.0, 0.7), (57.3, 31.0), (150.0, 99.0)] {
+    for (x, y) in [
+        (100.0, 1e-3),
+        (3.0, 0.05),
+        (199.0, 0.7),
+        (57.3, 31.0),
+        (150.0, 99.0),
+    ] {
         pts.push([x, y, 0.0]);
     }
     pts
@@ -110,7 +116,10 @@ fn model2_matches_the_2d_tensor_rule() {
                 |s| s.powf(beta),
             );
             let r = rel(got, want);
-            assert!(r < 1e-10, "β={beta} p={p:?}: {got:e} vs {want:e} (rel {r:e})");
+            assert!(
+                r < 1e-10,
+                "β={beta} p={p:?}: {got:e} vs {want:e} (rel {r:e})"
+            );
         }
     }
 }

@@ -116,7 +116,10 @@ fn visibility_changes_model3_and_only_there() {
             let (a, b) = (with[i * n + j], without[i * n + j]);
             let s1s4 = [ms.elements[i].surface, ms.elements[j].surface];
             if s1s4 == [0, 3] || s1s4 == [3, 0] {
-                assert!(a <= b * (1.0 + 1e-14), "visibility can only remove: {a} > {b}");
+                assert!(
+                    a <= b * (1.0 + 1e-14),
+                    "visibility can only remove: {a} > {b}"
+                );
                 if a < b * (1.0 - 1e-9) {
                     differ += 1;
                 }

@@ -7,6 +7,7 @@ pub mod collocate;
 pub mod eval;
 pub mod plan;
 pub mod scene;
+pub mod solve;
 pub mod tables;
 pub mod tables_solve;
 pub mod verify;
@@ -143,6 +144,35 @@ pub enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Solve the radiosity equation on a scene (centroid collocation, exact visibility, only
+    /// the pairs the plan keeps): radiosity per element as text or JSON, and a VTK (ParaView)
+    /// or PLY (MeshLab) file with per-face values.
+    Solve {
+        /// A scene file (JSON, see `radcol scene`) or a model number (1, 2, 3).
+        scene: String,
+        /// Cells per side (overrides the file's mesh.k).
+        #[arg(long)]
+        k: Option<usize>,
+        /// Collocation degree (0: piecewise constant).
+        #[arg(long, default_value_t = 0)]
+        degree: u32,
+        /// Model 3's discontinuity meshing (S4 cut at x = 240).
+        #[arg(long)]
+        discontinuity: bool,
+        /// Treat every surface as transparent (V = 1).
+        #[arg(long)]
+        no_visibility: bool,
+        /// JSON: {"scene", "elements", "plan", "residual_inf", "radiosity": [{"surface",
+        /// "centroid", "area", "radiosity"}, …], …}.
+        #[arg(long)]
+        json: bool,
+        /// Write a legacy VTK file (per-cell scalar "radiosity").
+        #[arg(long)]
+        vtk: Option<PathBuf>,
+        /// Write an ASCII PLY file (per-face quality and grey colour).
+        #[arg(long)]
+        ply: Option<PathBuf>,
+    },
     /// Regenerate the reference table (512-bit closed form, confirmed by 512-bit quadrature).
     Reference {
         /// Where to write the table.
@@ -275,6 +305,25 @@ pub fn run(cli: Cli) -> i32 {
             no_visibility,
             json,
         } => plan::run(&scene, n, k, degree, discontinuity, no_visibility, json),
+        Command::Solve {
+            scene,
+            k,
+            degree,
+            discontinuity,
+            no_visibility,
+            json,
+            vtk,
+            ply,
+        } => solve::run(solve::SolveOpts {
+            scene,
+            k,
+            degree,
+            discontinuity,
+            no_visibility,
+            json,
+            vtk,
+            ply,
+        }),
         Command::Collocate { batch } => {
             if !batch {
                 eprintln!("radcol collocate: only --batch (JSON lines on stdin) is supported");

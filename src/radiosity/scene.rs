@@ -437,11 +437,7 @@ pub type Halves = (Vec<V3<f64>>, Vec<V3<f64>>);
 
 /// Cut a convex polygon by the plane through `point` with normal `n`: both sides, or `None`
 /// when the plane does not pass through the polygon's interior.
-pub fn split_polygon(
-    v: &[V3<f64>],
-    point: &V3<f64>,
-    n: &V3<f64>,
-) -> Option<Halves> {
+pub fn split_polygon(v: &[V3<f64>], point: &V3<f64>, n: &V3<f64>) -> Option<Halves> {
     let n = unit(n)?;
     let size = v.iter().map(|p| norm(&sub(p, &v[0]))).fold(0.0, f64::max);
     let d: Vec<f64> = v.iter().map(|p| dot(&sub(p, point), &n)).collect();

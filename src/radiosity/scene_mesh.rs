@@ -47,21 +47,24 @@ fn refine_triangle(t: [V3<f64>; 3], k: usize) -> Vec<[V3<f64>; 3]> {
     out
 }
 
-fn element(t: [V3<f64>; 3], normal: &V3<f64>, surface: usize) -> Element {
+fn element(t: [V3<f64>; 3], normal: &V3<f64>, surface: usize, part: usize) -> Element {
     let tri = Triangle::with_normal(t, normal).expect("validated polygon");
     Element {
         centroid: tri.centroid(),
         pieces: crate::geometry::split_right(&tri.v),
         tri,
         surface,
+        rect: part,
     }
 }
 
-/// Mesh one convex polygon (already validated) of surface index `si`.
+/// Mesh one convex polygon (already validated) of surface index `si`; `part` numbers the
+/// polygons after the cuts (stored in [`Element::rect`]).
 fn mesh_polygon(
     v: &[V3<f64>],
     normal: &V3<f64>,
     si: usize,
+    part: usize,
     k: usize,
     d: Diagonals,
 ) -> Vec<Element> {
@@ -76,6 +79,7 @@ fn mesh_polygon(
             .into_iter()
             .map(|mut e| {
                 e.surface = si;
+                e.rect = part;
                 e
             })
             .collect();
@@ -83,7 +87,7 @@ fn mesh_polygon(
     let mut out = Vec::new();
     for i in 1..v.len() - 1 {
         for t in refine_triangle([v[0], v[i], v[i + 1]], k) {
-            out.push(element(t, normal, si));
+            out.push(element(t, normal, si, part));
         }
     }
     out
@@ -95,6 +99,7 @@ impl Scene {
         let surfaces = self.validate()?;
         let diag: Diagonals = self.mesh.diagonals.parse().map_err(SceneError::Diagonals)?;
         let (mut elements, mut rho, mut emission) = (Vec::new(), Vec::new(), Vec::new());
+        let mut part = 0;
         for (si, s) in surfaces.iter().enumerate() {
             let mut parts = vec![s.vertices.clone()];
             for c in self.mesh.cuts.iter().filter(|c| c.surface == s.name) {
@@ -107,7 +112,8 @@ impl Scene {
                     .collect();
             }
             for p in parts {
-                let es = mesh_polygon(&p, &s.normal, si, self.mesh.k, diag);
+                let es = mesh_polygon(&p, &s.normal, si, part, self.mesh.k, diag);
+                part += 1;
                 rho.extend(std::iter::repeat_n(s.rho, es.len()));
                 emission.extend(std::iter::repeat_n(s.emission, es.len()));
                 elements.extend(es);

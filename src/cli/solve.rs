@@ -1,0 +1,140 @@
+//! `radcol solve`: the radiosity of a user's scene (or a built-in model) by centroid
+//! collocation with exact visibility: plan, assemble only what the plan keeps, solve
+//! M b = E (eq. (22)) by dense LU, cross-checked by the contraction iteration; write the
+//! radiosity per element as JSON and, on request, a VTK or PLY file for ParaView/MeshLab.
+
+use crate::radiosity::output;
+use crate::radiosity::plan::{assemble, plan};
+use crate::radiosity::solve::{residual, solve_iterative, solve_lu};
+use serde_json::json;
+use std::path::PathBuf;
+use std::time::Instant;
+
+/// Options of `radcol solve`.
+#[derive(Debug, Clone)]
+pub struct SolveOpts {
+    pub scene: String,
+    pub k: Option<usize>,
+    pub degree: u32,
+    pub discontinuity: bool,
+    pub no_visibility: bool,
+    pub json: bool,
+    pub vtk: Option<PathBuf>,
+    pub ply: Option<PathBuf>,
+}
+
+pub fn run(o: SolveOpts) -> i32 {
+    match run_inner(&o) {
+        Ok(()) => 0,
+        Err(e) => {
+            eprintln!("radcol solve: {e}");
+            2
+        }
+    }
+}
+
+fn run_inner(o: &SolveOpts) -> Result<(), String> {
+    if o.degree > 0 {
+        return Err(format!(
+            "--degree {} is not available for scenes yet (degree 0)",
+            o.degree
+        ));
+    }
+    let scene = super::scene::load(&o.scene, o.k, o.discontinuity)?;
+    let ms = scene.mesh().map_err(|e| format!("{}: {e}", o.scene))?;
+    let t = Instant::now();
+    let p = plan(&ms, !o.no_visibility);
+    let a = assemble(&ms, &p);
+    let t_assemble = t.elapsed().as_secs_f64();
+    let c: Vec<f64> = ms.rho.iter().map(|r| r / std::f64::consts::PI).collect();
+    let t = Instant::now();
+    let b = solve_lu(&a, &c, &ms.emission).map_err(|e| e.to_string())?;
+    let t_solve = t.elapsed().as_secs_f64();
+    let res = residual(&a, &c, &ms.emission, &b).map_err(|e| e.to_string())?;
+    // independent check: the fixed-point iteration (‖K‖∞ ≤ max ρ < 1 for a physical scene)
+    let check = solve_iterative(&a, &c, &ms.emission, 1e-14, 10_000)
+        .map(|it| {
+            let d =
+                it.b.iter()
+                    .zip(&b)
+                    .map(|(x, y)| (x - y).abs())
+                    .fold(0.0, f64::max);
+            json!({"iterations": it.iterations, "norm": it.norm, "max_abs_difference": d})
+        })
+        .unwrap_or_else(|e| json!({"error": e.to_string()}));
+    if let Some(path) = &o.vtk {
+        std::fs::write(
+            path,
+            output::vtk(&ms.elements, &b, &format!("radcol: {}", ms.name)),
+        )
+        .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+    }
+    if let Some(path) = &o.ply {
+        std::fs::write(path, output::ply(&ms.elements, &b))
+            .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+    }
+    if o.json {
+        let elems: Vec<_> = ms
+            .elements
+            .iter()
+            .zip(&b)
+            .map(|(e, v)| {
+                json!({"surface": ms.surfaces[e.surface].name, "centroid": e.centroid,
+                       "area": e.tri.area(), "radiosity": v})
+            })
+            .collect();
+        let out = json!({
+            "scene": ms.name, "elements": ms.elements.len(), "degree": 0,
+            "plan": p, "solver": "lu", "residual_inf": res, "iteration_check": check,
+            "seconds": {"plan_and_assemble": t_assemble, "solve": t_solve},
+            "radiosity": elems,
+        });
+        println!("{out}");
+        return Ok(());
+    }
+    println!(
+        "scene: {}   elements: {}   degree 0   visibility: {}",
+        ms.name,
+        ms.elements.len(),
+        if o.no_visibility {
+            "off (V = 1)"
+        } else {
+            "exact"
+        }
+    );
+    println!(
+        "pairs evaluated: {} of {} ({} need visibility, {} hidden)",
+        p.unoccluded + p.fully_visible + p.partial,
+        p.pairs,
+        p.needs_visibility,
+        p.fully_hidden
+    );
+    println!(
+        "plan + assembly {t_assemble:.3} s, LU {t_solve:.3} s, residual ‖M b − E‖∞ = {res:.2e}, iteration check {check}"
+    );
+    println!(
+        "{:<8} {:>14} {:>14} {:>14}",
+        "surface", "area", "mean b", "max b"
+    );
+    for (si, s) in ms.surfaces.iter().enumerate() {
+        let (mut area, mut wsum, mut mx) = (0.0, 0.0, f64::NEG_INFINITY);
+        for (e, v) in ms.elements.iter().zip(&b).filter(|(e, _)| e.surface == si) {
+            area += e.tri.area();
+            wsum += e.tri.area() * v;
+            mx = mx.max(*v);
+        }
+        println!(
+            "{:<8} {:>14.6e} {:>14.6e} {:>14.6e}",
+            s.name,
+            area,
+            wsum / area,
+            mx
+        );
+    }
+    for (what, path) in [("VTK", &o.vtk), ("PLY", &o.ply)] {
+        if let Some(p) = path {
+            println!("wrote {what}: {}", p.display());
+        }
+    }
+    Ok(())
+}

@@ -121,7 +121,7 @@ pub fn split_polygon(
         visible: vec![base],
         hidden: Vec::new(),
     };
-    if !(hp > 0.0) || p.iter().any(|c| !c.is_finite()) {
+    if hp.is_nan() || hp <= 0.0 || p.iter().any(|c| !c.is_finite()) {
         return split; // the slab is empty
     }
     let t = Target {

@@ -93,7 +93,7 @@ impl Occluder {
         let diam = polygon::diameter(&vertices);
         let av = polygon::area_vector(&vertices);
         let avn = norm(&av);
-        if !(diam > 0.0) || !(avn > 1e-12 * diam * diam) {
+        if diam.is_nan() || diam <= 0.0 || avn.is_nan() || avn <= 1e-12 * diam * diam {
             return Err(OccluderError::Degenerate);
         }
         let plane_n = scale(&av, &(1.0 / avn));

@@ -131,11 +131,18 @@ pub fn split_polygon(
         hp,
     };
     let min_area = REL_TOL * tri.area();
+    let mut bbox = (*p, *p);
+    for v in &split.visible[0] {
+        for k in 0..3 {
+            bbox.0[k] = bbox.0[k].min(v[k]);
+            bbox.1[k] = bbox.1[k].max(v[k]);
+        }
+    }
     for occ in occluders {
         if split.visible.is_empty() {
             break;
         }
-        if reject(&t, &split.visible, occ) {
+        if reject(&t, &bbox, &split.visible, occ) {
             continue;
         }
         if let Some(sh) = shadow::cast(&t, occ) {
@@ -147,18 +154,17 @@ pub fn split_polygon(
 }
 
 /// Conservative: true only when `occ` certainly casts no shadow on the pieces from p (box
-/// test, occluder plane separating p from the pieces, a side plane of the pyramid from p over
+/// test, occluder outside the slab, occluder plane separating p from the pieces, a side plane of the pyramid from p over
 /// the pieces' hull separating it from the occluder).
-fn reject(t: &Target, pieces: &[Poly], occ: &Occluder) -> bool {
+fn reject(t: &Target, bbox: &(V3<f64>, V3<f64>), pieces: &[Poly], occ: &Occluder) -> bool {
     let pts = || pieces.iter().flatten().chain(std::iter::once(&t.p));
-    // bounding boxes
-    for k in 0..3 {
-        let (lo, hi) = pts().fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), v| {
-            (l.min(v[k]), h.max(v[k]))
-        });
-        if occ.hi[k] < lo || occ.lo[k] > hi {
-            return true;
-        }
+    // bounding boxes (the box of p and the base polygon stays valid as pieces shrink)
+    if (0..3).any(|k| occ.hi[k] < bbox.0[k] || occ.lo[k] > bbox.1[k]) {
+        return true;
+    }
+    // the slab 0 < h < h(p)
+    if !shadow::meets_slab(t, occ) {
+        return true;
     }
     // the occluder's plane: p and all pieces on one closed side
     let tol = REL_TOL * occ.diam;

@@ -33,14 +33,26 @@ pub struct Shadow {
     pub planes: Vec<V3<f64>>,
 }
 
+/// False when the occluder lies wholly on or behind the target plane, or wholly at or above
+/// p's height (relative tolerance): then it casts no shadow.
+pub fn meets_slab(t: &Target, occ: &Occluder) -> bool {
+    let tol_h = REL_TOL * (t.hp + occ.diam);
+    let (mut above_plane, mut below_p) = (false, false);
+    for v in &occ.vertices {
+        let h = t.height(v);
+        above_plane |= h > tol_h;
+        below_p |= h < t.hp - tol_h;
+    }
+    above_plane && below_p
+}
+
 /// The shadow of `occ` from `t.p` on the plane of `t`, or None when it has no area there:
 /// the occluder lies outside the open slab, contains p in its plane, or is cut to nothing.
 pub fn cast(t: &Target, occ: &Occluder) -> Option<Shadow> {
-    let tol_h = REL_TOL * (t.hp + occ.diam);
-    let h: Vec<f64> = occ.vertices.iter().map(|v| t.height(v)).collect();
-    if h.iter().all(|&x| x <= tol_h) || h.iter().all(|&x| x >= t.hp - tol_h) {
-        return None; // wholly behind (or in) the plane, or wholly at/above p's height
+    if !meets_slab(t, occ) {
+        return None;
     }
+    let h: Vec<f64> = occ.vertices.iter().map(|v| t.height(v)).collect();
     let dp = occ.height(&t.p);
     if dp.abs() <= REL_TOL * (polygon::diameter(&[t.p, occ.vertices[0]]) + occ.diam) {
         return None; // p in the occluder's plane: the shadow is a null set

@@ -133,9 +133,9 @@ pub fn split_polygon(
     let min_area = REL_TOL * tri.area();
     let mut bbox = (*p, *p);
     for v in &split.visible[0] {
-        for k in 0..3 {
-            bbox.0[k] = bbox.0[k].min(v[k]);
-            bbox.1[k] = bbox.1[k].max(v[k]);
+        for (k, c) in v.iter().enumerate() {
+            bbox.0[k] = bbox.0[k].min(*c);
+            bbox.1[k] = bbox.1[k].max(*c);
         }
     }
     for occ in occluders {

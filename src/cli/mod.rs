@@ -53,12 +53,13 @@ pub enum Command {
         #[arg(long, default_value_t = 20000)]
         points: usize,
     },
-    /// The paper's Tables 1–2 (matrix set-up time and E_n, analytic vs 7-point μ = 3, 5)
-    /// or 3–4 (collocation errors for u = z^β on model 2) beside radcol's numbers.
+    /// The paper's Tables 1–6 beside radcol's numbers: 1–2 (matrix set-up time and E_n,
+    /// analytic vs 7-point μ = 3, 5), 3–4 (collocation errors for u = z^β on model 2), 5–6
+    /// (model 3 with exact visibility, uniform and discontinuity meshing).
     Tables {
-        /// 1 (model 1) or 2 (model 2): set-up; 3 (β = 0.5) or 4 (β = 0.9): collocation errors.
-        /// Without it, Tables 1 and 2 (radcol's main job on its built-in scenes; with --json,
-        /// one JSON object per line).
+        /// 1 (model 1) or 2 (model 2): set-up; 3 (β = 0.5) or 4 (β = 0.9): collocation errors
+        /// on model 2; 5 (uniform) or 6 (discontinuity meshing): model 3. Without it, all six
+        /// (radcol's main job on its built-in scenes; with --json, one JSON object per line).
         #[arg(long)]
         table: Option<u32>,
         #[arg(long)]
@@ -66,7 +67,7 @@ pub enum Command {
         /// Diagonal patterns of S1 and S2: main, anti, checker0, checker1 (e.g. "main,checker0").
         #[arg(long, alias = "diag", default_value = "main,checker0", value_parser = parse_diagonals)]
         diagonals: [crate::radiosity::Diagonals; 2],
-        /// Tables 3–4: the kernel coefficient ρ/π of the solved equation u − (ρ/π) K u = E
+        /// Tables 3–6: the kernel coefficient ρ/π of the solved equation u − (ρ/π) K u = E
         /// (the paper's is 1/2, SPEC §3).
         #[arg(long, default_value_t = 0.5, allow_hyphen_values = true)]
         rho_over_pi: f64,
@@ -270,12 +271,16 @@ pub fn run(cli: Cli) -> i32 {
             fit,
             rho_over_pi,
         } => match table {
-            Some(t @ (3 | 4)) => tables_solve::run(t, json, diagonals, rho_over_pi),
+            Some(t @ 3..=6) => tables_solve::run(t, json, diagonals, rho_over_pi),
             Some(t) => tables::run(t, json, diagonals, threads, scan, fit),
             None => {
                 let mut code = 0;
-                for t in [1, 2] {
-                    code = code.max(tables::run(t, json, diagonals, threads, scan, fit));
+                for t in 1..=6 {
+                    code = code.max(if t <= 2 {
+                        tables::run(t, json, diagonals, threads, scan, fit)
+                    } else {
+                        tables_solve::run(t, json, diagonals, rho_over_pi)
+                    });
                     if !json {
                         println!();
                     }

@@ -1,8 +1,16 @@
-//! `radcol tables --table 3|4 [--json] [--rho-over-pi C] [--diag S1,S2]`: the paper's Tables 3–4
-//! (model 2, u = z^β on S2 with β = 0.5 and 0.9, centroid collocation on uniform meshes,
-//! n = 4…1024) beside radcol's errors, with the observed ratios E_{n/4}/E_n and the
-//! theoretical rate 2^β of ‖u − u_n‖∞ (SPEC §3–4). The coefficient defaults to ρ/π = 1/2,
-//! the paper's (SPEC §3: not a physical reflectivity).
+//! `radcol tables --table 3|4|5|6 [--json] [--rho-over-pi C] [--diag S1,S2]`: the paper's
+//! Tables 3–4 (model 2, u = z^β on S2 with β = 0.5 and 0.9, centroid collocation on uniform
+//! meshes, n = 4…1024) and Tables 5–6 (model 3 with exact visibility, u = e^{−γ(x−d)}(x−d)^β
+//! on S4, uniform meshing n = 8…2048 and discontinuity meshing n = 10…2560) beside radcol's
+//! errors, with the observed ratios E_{n/4}/E_n and the theoretical rate of ‖u − u_n‖∞
+//! (2^β for model 2; 2^1.5, the paper's O(h^1.5), for model 3) (SPEC §3–4). The coefficient
+//! defaults to ρ/π = 1/2, the paper's (SPEC §3: not a physical reflectivity).
+//!
+//! Tables 5–6 as printed have misprints that their own ratio column exposes: from n = 128
+//! (Table 5) and from n = 160 (Table 6's e₁; n = 640 for e∞) every E_n is printed 10× too
+//! small (e.g. Table 5, n = 128: 2.9749e-3, but 0.0404968 / 1.36131 = 2.9749e-2, and radcol
+//! gets 2.966e-2). The JSON's "paper" holds the printed values; "paper_corrected" the values
+//! the printed ratios imply.
 //!
 //! JSON: {"table":3,"beta":0.5,"rate":1.414…,"coefficient":0.5,"diagonals":["main","checker0"],
 //! "seconds":…,"rows":[{"n":4,"paper":{"e1":…,"ratio1":null,"einf":…,"ratioinf":null},
@@ -11,6 +19,7 @@
 
 use crate::radiosity::Diagonals;
 use crate::radiosity::tables::{Errors, table34_row};
+use crate::radiosity::tables56::table56_row;
 use serde_json::{Value, json};
 use std::io::IsTerminal;
 use std::time::Instant;
@@ -51,9 +60,100 @@ pub const PAPER_RATIOS: [[(f64, f64); 4]; 2] = [
     ],
 ];
 
-/// β of Table 3 or 4.
+/// The paper's Tables 5 and 6 as printed: (n, e₁, e∞) and ratios (e₁, e∞) from the second row.
+pub const PAPER56: [[(usize, f64, f64); 5]; 2] = [
+    [
+        (8, 0.0175512, 0.0733565),
+        (32, 0.0404968, 0.0919982),
+        (128, 2.9749e-3, 7.2977e-3),
+        (512, 1.9097e-4, 5.2234e-4),
+        (2048, 6.2298e-5, 1.9211e-4),
+    ],
+    [
+        (10, 0.0024520, 0.0080658),
+        (40, 0.0078304, 0.0212920),
+        (160, 4.7525e-4, 0.0132318),
+        (640, 1.9943e-4, 6.0086e-4),
+        (2560, 7.3112e-5, 2.1996e-4),
+    ],
+];
+
+/// The printed ratios of Tables 5–6.
+pub const PAPER56_RATIOS: [[(f64, f64); 4]; 2] = [
+    [
+        (0.43340, 0.79737),
+        (1.36131, 1.26064),
+        (15.57758, 13.97122),
+        (3.06543, 2.71896),
+    ],
+    [
+        (0.31314, 0.37882),
+        (1.64764, 1.60915),
+        (2.38304, 2.20214),
+        (2.72773, 2.73168),
+    ],
+];
+
+/// The paper's rows (n, e₁, e∞) of a table as printed.
+pub fn paper_rows(table: u32) -> [(usize, f64, f64); 5] {
+    match table {
+        3 | 4 => PAPER[table as usize - 3],
+        _ => PAPER56[table as usize - 5],
+    }
+}
+
+/// The paper's printed ratios of a table.
+pub fn paper_ratios(table: u32) -> [(f64, f64); 4] {
+    match table {
+        3 | 4 => PAPER_RATIOS[table as usize - 3],
+        _ => PAPER56_RATIOS[table as usize - 5],
+    }
+}
+
+/// The paper's rows with the values its ratio column implies (each printed value that is off
+/// from the previous corrected value divided by the printed ratio by more than a factor of 5
+/// is replaced by that quotient: exactly the 10× exponent misprints of Tables 5–6).
+pub fn paper_corrected(table: u32) -> [(usize, f64, f64); 5] {
+    let mut rows = paper_rows(table);
+    let ratios = paper_ratios(table);
+    for i in 1..rows.len() {
+        let (r1, ri) = ratios[i - 1];
+        let implied = (rows[i - 1].1 / r1, rows[i - 1].2 / ri);
+        if (rows[i].1 / implied.0).ln().abs() > 5f64.ln() {
+            rows[i].1 = implied.0;
+        }
+        if (rows[i].2 / implied.1).ln().abs() > 5f64.ln() {
+            rows[i].2 = implied.1;
+        }
+    }
+    rows
+}
+
+/// β of Table 3 or 4 (0.5 for model 3's Tables 5–6).
 pub fn beta(table: u32) -> f64 {
-    if table == 3 { 0.5 } else { 0.9 }
+    match table {
+        4 => 0.9,
+        _ => 0.5,
+    }
+}
+
+/// The theoretical ratio of ‖·‖∞ per row (n × 4, h / 2): 2^β on model 2, 2^1.5 on model 3
+/// (the paper's O(h^1.5), its reference [3]).
+pub fn rate(table: u32) -> f64 {
+    if table >= 5 {
+        2f64.powf(1.5)
+    } else {
+        2f64.powf(beta(table))
+    }
+}
+
+/// Elements per k² of a table's meshes.
+pub fn per_k2(table: u32) -> usize {
+    match table {
+        3 | 4 => 4,
+        5 => 8,
+        _ => 10,
+    }
 }
 
 fn metrics(e1: f64, einf: f64, prev: Option<(f64, f64)>, ratios: Option<(f64, f64)>) -> Value {
@@ -88,9 +188,13 @@ pub fn compute(
     let mut out = Vec::new();
     for k in ks {
         if let Some(b) = &bar {
-            b.set_message(format!("Table {table}: n = {}", 4 * k * k));
+            b.set_message(format!("Table {table}: n = {}", per_k2(table) * k * k));
         }
-        out.push(table34_row(beta(table), k, diag, coef).map_err(|e| e.to_string())?);
+        let row = match table {
+            3 | 4 => table34_row(beta(table), k, diag, coef),
+            _ => table56_row(k, table == 6, diag[0], coef, true),
+        };
+        out.push(row.map_err(|e| e.to_string())?);
         if let Some(b) = &bar {
             b.inc(1);
         }
@@ -102,8 +206,8 @@ pub fn compute(
 }
 
 pub fn run(table: u32, json_out: bool, diag: [Diagonals; 2], coef: f64) -> i32 {
-    if !(3..=4).contains(&table) {
-        eprintln!("radcol tables: --table must be 1, 2, 3 or 4");
+    if !(3..=6).contains(&table) {
+        eprintln!("radcol tables: --table must be 1, 2, 3, 4, 5 or 6");
         return 2;
     }
     if !coef.is_finite() {
@@ -120,18 +224,21 @@ pub fn run(table: u32, json_out: bool, diag: [Diagonals; 2], coef: f64) -> i32 {
     };
     let seconds = t0.elapsed().as_secs_f64();
     let b = beta(table);
-    let rate = 2f64.powf(b);
-    let paper = &PAPER[table as usize - 3];
-    let pr = &PAPER_RATIOS[table as usize - 3];
+    let rate = rate(table);
+    let paper = &paper_rows(table);
+    let corrected = &paper_corrected(table);
+    let pr = &paper_ratios(table);
     if json_out {
         let mut out = Vec::new();
         for (i, r) in rows.iter().enumerate() {
             let p = paper[i];
             let prev = (i > 0).then(|| (rows[i - 1].e1, rows[i - 1].einf));
             let pratio = (i > 0).then(|| pr[i - 1]);
+            let c = corrected[i];
             out.push(json!({
                 "n": r.n,
                 "paper": metrics(p.1, p.2, None, pratio),
+                "paper_corrected": metrics(c.1, c.2, None, pratio),
                 "radcol": metrics(r.e1, r.einf, prev, None),
                 "contraction": r.contraction,
                 "residual": r.residual,
@@ -152,39 +259,65 @@ pub fn run(table: u32, json_out: bool, diag: [Diagonals; 2], coef: f64) -> i32 {
         );
         return 0;
     }
-    println!(
-        "Table {table} (model 2, u = z^{b} on S2, uniform), ρ/π = {coef}, diagonals S1={} S2={}",
-        diag[0], diag[1]
-    );
+    let caption = match table {
+        3 | 4 => format!(
+            "Table {table} (model 2, u = z^{b} on S2, uniform), ρ/π = {coef}, diagonals S1={} S2={}",
+            diag[0], diag[1]
+        ),
+        5 => format!(
+            "Table 5 (model 3, u = e^(-0.02(x-240))(x-240)^0.5 on S4, uniform, exact visibility), ρ/π = {coef}, diagonals {}",
+            diag[0]
+        ),
+        _ => format!(
+            "Table 6 (model 3, discontinuity meshing at x = 240, exact visibility), ρ/π = {coef}, diagonals {}",
+            diag[0]
+        ),
+    };
+    println!("{caption}");
     println!(
         "{:>5} | {:>10} {:>7} {:>10} {:>7} | {:>10} {:>7} {:>10} {:>7} | {:>9} {:>9}",
         "n", "e1", "ratio", "einf", "ratio", "e1", "ratio", "einf", "ratio", "e1 r/p", "einf r/p"
     );
     let fmt_ratio = |r: Option<f64>| r.map_or("".to_string(), |x| format!("{x:.4}"));
+    // as the paper prints: 7 decimals, or 5 significant digits below 1e-3
+    let fmt_e = |x: f64| {
+        if x < 1e-3 {
+            format!("{x:.4e}")
+        } else {
+            format!("{x:.7}")
+        }
+    };
     for (i, r) in rows.iter().enumerate() {
         let p = paper[i];
         let pratio = (i > 0).then(|| pr[i - 1]);
         let ratio = (i > 0).then(|| (rows[i - 1].e1 / r.e1, rows[i - 1].einf / r.einf));
         println!(
-            "{:>5} | {:>10.7} {:>7} {:>10.7} {:>7} | {:>10.7} {:>7} {:>10.7} {:>7} | {:>9.6} {:>9.6}",
+            "{:>5} | {:>10} {:>7} {:>10} {:>7} | {:>10} {:>7} {:>10} {:>7} | {:>9.6} {:>9.6}",
             r.n,
-            p.1,
+            fmt_e(p.1),
             fmt_ratio(pratio.map(|x| x.0)),
-            p.2,
+            fmt_e(p.2),
             fmt_ratio(pratio.map(|x| x.1)),
-            r.e1,
+            fmt_e(r.e1),
             fmt_ratio(ratio.map(|x| x.0)),
-            r.einf,
+            fmt_e(r.einf),
             fmt_ratio(ratio.map(|x| x.1)),
-            r.e1 / p.1,
-            r.einf / p.2
+            r.e1 / corrected[i].1,
+            r.einf / corrected[i].2
         );
     }
     println!(
-        "(left: paper; right: radcol; theoretical rate of ‖·‖∞: 2^β = {rate:.4}; {seconds:.2} s)"
+        "(left: paper; right: radcol; theoretical rate of ‖·‖∞: {} = {rate:.4}; {seconds:.2} s)",
+        if table >= 5 { "2^1.5" } else { "2^β" }
     );
     if table == 3 {
         println!("(paper's n = 4 ‖·‖∞ 1.1241126 is a misprint of 1.1251126, SPEC §3)");
+    }
+    if table >= 5 {
+        println!(
+            "(r/p against the paper's values corrected by its own ratios: printed E_n from n = {} on are 10× too small)",
+            if table == 5 { 128 } else { 160 }
+        );
     }
     0
 }

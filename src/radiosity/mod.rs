@@ -10,6 +10,7 @@
 pub mod model3;
 pub mod solve;
 pub mod tables;
+pub mod tables56;
 pub mod testsol;
 
 pub mod output;

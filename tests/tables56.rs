@@ -19,8 +19,18 @@ fn smallest_meshes_match_the_paper() {
         let r = table56_row(1, table == 6, Diagonals::Main, 0.5, true).unwrap();
         let p = paper_rows(table)[0];
         assert_eq!(r.n, p.0);
-        assert!(rel(r.e1, p.1) < tol1, "table {table}: e1 {} vs {}", r.e1, p.1);
-        assert!(rel(r.einf, p.2) < tolinf, "table {table}: einf {} vs {}", r.einf, p.2);
+        assert!(
+            rel(r.e1, p.1) < tol1,
+            "table {table}: e1 {} vs {}",
+            r.e1,
+            p.1
+        );
+        assert!(
+            rel(r.einf, p.2) < tolinf,
+            "table {table}: einf {} vs {}",
+            r.einf,
+            p.2
+        );
     }
 }
 

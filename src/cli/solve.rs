@@ -4,9 +4,10 @@
 //! radiosity per element as JSON and, on request, a VTK or PLY file for ParaView/MeshLab.
 
 use crate::radiosity::output;
-use crate::radiosity::plan::{assemble, plan};
+use crate::radiosity::plan::{assemble_with_progress, plan};
 use crate::radiosity::solve::{residual, solve_iterative, solve_lu};
 use serde_json::json;
+use std::io::IsTerminal;
 use std::path::PathBuf;
 use std::time::Instant;
 
@@ -44,7 +45,20 @@ fn run_inner(o: &SolveOpts) -> Result<(), String> {
     let ms = scene.mesh().map_err(|e| format!("{}: {e}", o.scene))?;
     let t = Instant::now();
     let p = plan(&ms, !o.no_visibility);
-    let a = assemble(&ms, &p);
+    let bar = (std::io::stderr().is_terminal() && ms.elements.len() >= 500).then(|| {
+        let b = indicatif::ProgressBar::new(ms.elements.len() as u64);
+        b.set_message("assembling rows");
+        b
+    });
+    let tick = || {
+        if let Some(b) = &bar {
+            b.inc(1);
+        }
+    };
+    let a = assemble_with_progress(&ms, &p, Some(&tick));
+    if let Some(b) = &bar {
+        b.finish_and_clear();
+    }
     let t_assemble = t.elapsed().as_secs_f64();
     let c: Vec<f64> = ms.rho.iter().map(|r| r / std::f64::consts::PI).collect();
     let t = Instant::now();

@@ -248,6 +248,15 @@ pub fn plan(ms: &MeshedScene, use_visibility: bool) -> Plan {
 /// The n×n matrix of I_ij = ∫_{Δ_j} V(t_i, q) G(t_i, q) dS_q (no ρ/π), computing only the
 /// pairs the plan keeps.
 pub fn assemble(ms: &MeshedScene, plan: &Plan) -> Vec<f64> {
+    assemble_with_progress(ms, plan, None)
+}
+
+/// [`assemble`], calling `row_done` after each finished row (for a progress bar).
+pub fn assemble_with_progress(
+    ms: &MeshedScene,
+    plan: &Plan,
+    row_done: Option<&(dyn Fn() + Sync)>,
+) -> Vec<f64> {
     let n = ms.elements.len();
     let ns = ms.surfaces.len();
     let mut out = vec![0.0; n * n];
@@ -270,6 +279,9 @@ pub fn assemble(ms: &MeshedScene, plan: &Plan) -> Vec<f64> {
                 }
                 _ => 0.0,
             };
+        }
+        if let Some(f) = row_done {
+            f();
         }
     });
     out

@@ -470,7 +470,12 @@ fn from_rect(name: &str, r: &super::Rect) -> Surface {
     let c = r.corner;
     Surface {
         name: name.into(),
-        vertices: vec![c, add(&c, &r.eu), add(&add(&c, &r.eu), &r.ev), add(&c, &r.ev)],
+        vertices: vec![
+            c,
+            add(&c, &r.eu),
+            add(&add(&c, &r.eu), &r.ev),
+            add(&c, &r.ev),
+        ],
         normal: Some(r.normal),
         rho: 0.5,
         emission: 0.0,

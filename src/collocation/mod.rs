@@ -31,6 +31,8 @@
 //! compared on recursively quartered triangles, tolerance 1e-13 of the constant part). This is stated in the output
 //! contract of `radcol collocate`.
 
+pub mod linear;
+
 use crate::geometry::{self, Piece, V3, add, cross, dot, lift, scale, split_right, sub, unit};
 use crate::kernels::{self, HError, Query};
 use crate::precision::Real;

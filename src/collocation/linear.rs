@@ -1,0 +1,224 @@
+//! Linear-weighted collocation integrals, fully analytic (SPEC §1 end: degree r = 1 needs
+//! H_{m,n,4} with m + n ≤ 2; the paper's (84) with a linear weight):
+//!
+//! ```text
+//! ∫_Δ G(p,q) λ_k(q) dS_q,   k = 0, 1, 2   (λ_k the barycentric coordinates of Δ)
+//! ```
+//!
+//! On each standard piece ([`crate::geometry::split_right`]) with legs e₁, e₂ and p at local
+//! (x, y, z), q − p = u e₁ + v e₂ − z n_q with (u, v) = (ξ − x, η − y), and a linear λ is
+//! λ(p*) + u (∇λ·e₁) + v (∇λ·e₂) with p* the foot of p on Δ's plane. With
+//! G = z (α u + β v − z γ)/D² (α = e₁·n_p, β = e₂·n_p, γ = n_q·n_p), the piece gives
+//!
+//! ```text
+//! ∫ G     = z K₀,               K₀ = α J₁₀ + β J₀₁ − zγ J₀₀
+//! ∫ G u   = z K₁,               K₁ = α J₂₀ + β J₁₁ − zγ J₁₀
+//! ∫ G v   = z K₂,               K₂ = α J₁₁ + β J₀₂ − zγ J₀₁
+//! ```
+//!
+//! with the moments about P of degree ≤ 2 of [`second`] (J₂₀, J₀₂ through H_{0,0,2}). Summed
+//! over the pieces, S = Σ K₀ and the in-plane vector M = Σ (K₁ e₁ + K₂ e₂) = ∫ G (q − p*)/z
+//! do not depend on the piece frames, and ∫ G λ_k = z [λ_k(p*) S + ∇λ_k · M].
+//!
+//! Clipping behind p's tangent plane, z < 0 / z = 0 and the singular case are as in
+//! [`super::integral`] (the clipped polygon is fanned and split; the weights stay those of the
+//! whole Δ). In f64, when p is at least one diameter from Δ and Δ is wholly in front, one
+//! collapsed Gauss rule gives all four integrals ([`far`]). Everything else is generic over
+//! [`Real`]; multiple precision adds guard bits for the final combination (it cancels like
+//! distance/diameter).
+
+mod far;
+pub mod second;
+
+use super::{CollocationError, Triangle, clip_front, fan, height, in_closed};
+use crate::geometry::{
+    Piece, V3, add, area_vector, cross, dot, norm, scale, split_right, sub, unit,
+};
+use crate::kernels::Query;
+use crate::precision::{Precision, Real};
+
+/// ∫_Δ G and ∫_Δ G λ_k for the three barycentric coordinates of Δ (Σ_k λ_k = 1, so the three
+/// weighted integrals sum to `g` up to rounding; `g` itself is formed directly).
+#[derive(Clone, Debug, PartialEq)]
+pub struct LinearMoments<R> {
+    pub g: R,
+    pub lambda: [R; 3],
+}
+
+impl<R: Real> LinearMoments<R> {
+    fn zero() -> Self {
+        LinearMoments {
+            g: R::zero(),
+            lambda: [R::zero(), R::zero(), R::zero()],
+        }
+    }
+    /// ∫_Δ G φ for the linear φ with vertex values `f` (φ = Σ f_k λ_k).
+    pub fn apply(&self, f: &[R; 3]) -> R {
+        self.lambda[0].clone() * &f[0]
+            + self.lambda[1].clone() * &f[1]
+            + self.lambda[2].clone() * &f[2]
+    }
+}
+
+/// (∫_Δ G, ∫_Δ G λ₁, ∫_Δ G λ₂) with clipping (module docs); ∫ G λ₀ is the first minus the
+/// other two, or take [`lambda_moments`].
+pub fn linear_moments<R: Real>(
+    p: &V3<R>,
+    np: &V3<R>,
+    tri: &Triangle<R>,
+) -> Result<[R; 3], CollocationError> {
+    let m = lambda_moments(p, np, tri)?;
+    let [_, l1, l2] = m.lambda;
+    Ok([m.g, l1, l2])
+}
+
+/// ∫_Δ G and the three ∫_Δ G λ_k in one call (module docs).
+pub fn lambda_moments<R: Real>(
+    p: &V3<R>,
+    np: &V3<R>,
+    tri: &Triangle<R>,
+) -> Result<LinearMoments<R>, CollocationError> {
+    guarded(p, np, tri, None)
+}
+
+/// [`lambda_moments`] with Δ's standard pieces computed once by the caller (matrix assembly);
+/// they are used whenever no clipping is needed.
+pub fn lambda_moments_prepared<R: Real>(
+    p: &V3<R>,
+    np: &V3<R>,
+    tri: &Triangle<R>,
+    pieces: &[Piece<R>],
+) -> Result<LinearMoments<R>, CollocationError> {
+    guarded(p, np, tri, Some(pieces))
+}
+
+/// Multiple precision: run at extra bits (the combination λ(p*)·S + ∇λ·M cancels like
+/// |p − centroid|/diam), rounding the result back. f64: as it is.
+fn guarded<R: Real>(
+    p: &V3<R>,
+    np: &V3<R>,
+    tri: &Triangle<R>,
+    pieces: Option<&[Piece<R>]>,
+) -> Result<LinearMoments<R>, CollocationError> {
+    if p.iter().chain(np.iter()).any(|c| !c.is_finite()) {
+        return Err(CollocationError::NonFinite);
+    }
+    if R::precision_bits() <= 64 {
+        return evaluate(p, np, tri, pieces);
+    }
+    let diam = (0..3)
+        .map(|i| norm(&sub(&tri.v[(i + 1) % 3], &tri.v[i])).to_f64())
+        .fold(0.0, f64::max);
+    let dist = norm(&sub(p, &tri.centroid())).to_f64();
+    let lev = (dist / diam).max(1.0).log2().ceil().min(1024.0) as u32;
+    let bits = R::precision_bits();
+    let wide = {
+        let _g = Precision::set(bits + 2 * lev + 16);
+        let w = |v: &V3<R>| [0, 1, 2].map(|k| v[k].to_current_precision());
+        let t = Triangle {
+            v: [w(&tri.v[0]), w(&tri.v[1]), w(&tri.v[2])],
+            n: w(&tri.n),
+        };
+        // the prepared pieces are at the working precision: split again at the wide one
+        evaluate(&w(p), &w(np), &t, None)?
+    };
+    Ok(LinearMoments {
+        g: wide.g.to_current_precision(),
+        lambda: [0, 1, 2].map(|k| wide.lambda[k].to_current_precision()),
+    })
+}
+
+fn evaluate<R: Real>(
+    p: &V3<R>,
+    np: &V3<R>,
+    tri: &Triangle<R>,
+    pieces: Option<&[Piece<R>]>,
+) -> Result<LinearMoments<R>, CollocationError> {
+    let np = unit(np).ok_or(CollocationError::BadNormal)?;
+    let z = height(p, tri);
+    if z < R::zero() {
+        return Ok(LinearMoments::zero());
+    }
+    if z.is_zero() {
+        return if in_closed(p, tri) {
+            Err(CollocationError::Singular)
+        } else {
+            Ok(LinearMoments::zero())
+        };
+    }
+    let unclipped = tri.v.iter().all(|q| dot(&sub(q, p), &np) >= R::zero());
+    if unclipped && R::precision_bits() <= 53 {
+        let f = |v: &V3<R>| [v[0].to_f64(), v[1].to_f64(), v[2].to_f64()];
+        let t = [f(&tri.v[0]), f(&tri.v[1]), f(&tri.v[2])];
+        if let Some([g, l0, l1, l2]) = far::moments(&f(p), &f(&np), &t, &f(&tri.n), z.to_f64()) {
+            return Ok(LinearMoments {
+                g: R::from_f64(g),
+                lambda: [R::from_f64(l0), R::from_f64(l1), R::from_f64(l2)],
+            });
+        }
+    }
+    let mut acc = Acc::new();
+    match pieces {
+        Some(pieces) if unclipped => acc.add_pieces(p, &np, &tri.n, &z, pieces)?,
+        _ => {
+            let poly = clip_front(p, &np, &tri.v);
+            for t in fan(&poly) {
+                acc.add_pieces(p, &np, &tri.n, &z, &split_right(&t))?;
+            }
+        }
+    }
+    // ∇λ_k = n × (v_{k+2} − v_{k+1}) / (2|Δ|) (signed area, so either vertex order works);
+    // λ_k(p*) = ∇λ_k·(p − v_{k+1}) since λ_k(v_{k+1}) = 0 and ∇λ_k ⟂ n
+    let area2 = dot(&area_vector(&tri.v), &tri.n);
+    let lambda = [0, 1, 2].map(|k| {
+        let (a, b) = (&tri.v[(k + 1) % 3], &tri.v[(k + 2) % 3]);
+        let grad = scale(&cross(&tri.n, &sub(b, a)), &(R::one() / &area2));
+        let foot = dot(&grad, &sub(p, a));
+        (foot * &acc.s + dot(&grad, &acc.m)) * &z
+    });
+    Ok(LinearMoments {
+        g: acc.s * &z,
+        lambda,
+    })
+}
+
+/// S = Σ K₀ and M = Σ (K₁ e₁ + K₂ e₂) over the pieces (module docs).
+struct Acc<R> {
+    s: R,
+    m: V3<R>,
+}
+
+impl<R: Real> Acc<R> {
+    fn new() -> Self {
+        Acc {
+            s: R::zero(),
+            m: [R::zero(), R::zero(), R::zero()],
+        }
+    }
+
+    fn add_pieces(
+        &mut self,
+        p: &V3<R>,
+        np: &V3<R>,
+        nq: &V3<R>,
+        z: &R,
+        pieces: &[Piece<R>],
+    ) -> Result<(), CollocationError> {
+        let zg = dot(nq, np) * z;
+        for piece in pieces {
+            let (x, y) = piece.local_xy(p);
+            let q = Query::new(piece.a.clone(), piece.b.clone(), x, y, z.clone());
+            let j = second::about_p2(&q)?;
+            let alpha = dot(&piece.e1, np);
+            let beta = dot(&piece.e2, np);
+            self.s += alpha.clone() * &j.j10 + beta.clone() * &j.j01 - zg.clone() * &j.j00;
+            let k1 = alpha.clone() * &j.j20 + beta.clone() * &j.j11 - zg.clone() * &j.j10;
+            let k2 = alpha * &j.j11 + beta * &j.j02 - zg.clone() * &j.j01;
+            self.m = add(
+                &self.m,
+                &add(&scale(&piece.e1, &k1), &scale(&piece.e2, &k2)),
+            );
+        }
+        Ok(())
+    }
+}

@@ -1,0 +1,95 @@
+//! f64 far field of the linear-weighted collocation integrals: when p is at least one
+//! diameter from Δ and Δ is wholly in front of p, one collapsed Gauss product rule over the
+//! whole triangle gives ∫G and ∫G·λ_k together (the same rule and order policy as the far
+//! field of [`super::super::integral`], one node more for the linear weight). In the collapsed
+//! coordinates q = v₀ + s(v₁ − v₀) + st(v₂ − v₁) the barycentric weights are exactly
+//! λ₀ = 1 − s, λ₁ = s(1 − t), λ₂ = st.
+
+use crate::geometry::{add, cross, dot, norm, scale, sub};
+use crate::quadrature::gauss::gauss_legendre;
+
+/// Distance / diameter ratio from which the Gauss rule is used (as `collocation::far`).
+const RATIO: f64 = 1.0;
+
+/// Distance from p to the closed triangle v (unit normal nq).
+fn distance(p: &[f64; 3], v: &[[f64; 3]; 3], nq: &[f64; 3]) -> f64 {
+    let z = dot(&sub(p, &v[0]), nq);
+    let foot = sub(p, &scale(nq, &z));
+    let mut inside = true;
+    let mut best = f64::INFINITY;
+    for i in 0..3 {
+        let a = &v[i];
+        let e = sub(&v[(i + 1) % 3], a);
+        let w = sub(&foot, a);
+        if dot(&cross(&e, &w), nq) < 0.0 {
+            inside = false;
+        }
+        let t = (dot(&w, &e) / dot(&e, &e)).clamp(0.0, 1.0);
+        best = best.min(norm(&sub(&w, &scale(&e, &t))));
+    }
+    if inside { z.abs() } else { z.hypot(best) }
+}
+
+/// Gauss order for distance ratio r (Bernstein-ellipse bound 2⁻⁵⁶, plus the linear factor
+/// ⟨q − p, n_p⟩ and the linear weight).
+fn order(r: f64) -> usize {
+    let rho = 2.0 * r + (4.0 * r * r - 1.0).max(0.0).sqrt();
+    ((19.5 / rho.ln()).ceil() as usize + 4).clamp(6, 25)
+}
+
+/// [∫G, ∫Gλ₀, ∫Gλ₁, ∫Gλ₂] if p is far enough (else None). `z` is p's height above Δ
+/// (double-double accurate, from `collocation::height`); Δ must be wholly in front of p.
+pub fn moments(
+    p: &[f64; 3],
+    np: &[f64; 3],
+    v: &[[f64; 3]; 3],
+    nq: &[f64; 3],
+    z: f64,
+) -> Option<[f64; 4]> {
+    let l = |i: usize, j: usize| norm(&sub(&v[j], &v[i]));
+    let diam = l(0, 1).max(l(1, 2)).max(l(2, 0));
+    let c = scale(&add(&add(&v[0], &v[1]), &v[2]), &(1.0 / 3.0));
+    let rmax = v.iter().map(|q| norm(&sub(q, &c))).fold(0.0, f64::max);
+    if norm(&sub(p, &c)) < (RATIO + 1.0) * diam - rmax {
+        return None;
+    }
+    let ratio = distance(p, v, nq) / diam;
+    if ratio.is_nan() || ratio < RATIO {
+        return None;
+    }
+    let d0 = sub(&v[0], p);
+    let e1 = sub(&v[1], &v[0]);
+    let e2 = sub(&v[2], &v[1]);
+    let area2 = norm(&cross(&e1, &e2));
+    let (g0, g1, g2) = (dot(&d0, np), dot(&e1, np), dot(&e2, np));
+    let e22 = dot(&e2, &e2);
+    let rule = gauss_legendre::<f64>(order(ratio));
+    // Σ s·f, Σ s(1−s)·f, Σ s²(1−t)·f, Σ s²t·f, each formed from non-negative terms
+    // (f ≥ 0 when Δ is wholly in front of p), so no weight is a difference of two sums
+    let mut acc = [0.0f64; 4];
+    for (xs, ws) in rule {
+        let s = 0.5 * (1.0 + xs);
+        let s1m = 0.5 * (1.0 - xs);
+        let b = [d0[0] + s * e1[0], d0[1] + s * e1[1], d0[2] + s * e1[2]];
+        let ca = dot(&b, &b);
+        let cb = 2.0 * s * dot(&b, &e2);
+        let cc = s * s * e22;
+        let (na, nb) = (g0 + s * g1, s * g2);
+        let (mut i1m, mut it) = (0.0, 0.0);
+        for (xt, wt) in rule {
+            let t = 0.5 * (1.0 + xt);
+            let t1m = 0.5 * (1.0 - xt);
+            let r2 = ca + t * (cb + t * cc);
+            let f = wt * (na + t * nb) / (r2 * r2);
+            i1m += t1m * f;
+            it += t * f;
+        }
+        let w = ws * s;
+        acc[0] += w * (i1m + it);
+        acc[1] += w * s1m * (i1m + it);
+        acc[2] += w * s * i1m;
+        acc[3] += w * s * it;
+    }
+    let k = z * area2 * 0.25;
+    Some([k * acc[0], k * acc[1], k * acc[2], k * acc[3]])
+}

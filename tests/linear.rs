@@ -1,0 +1,467 @@
+//! Checks of the analytic linear-weighted collocation integrals
+//! (`collocation::linear::lambda_moments`: ∫_Δ G and ∫_Δ G λ_k), each against an independent
+//! route:
+//! - a polar-coordinate reference at 128 bits written here: about the foot p* of p, Δ is the
+//!   signed sum of the triangles (p*, edge); on each ray the radial integral of
+//!   G·φ·r = z(r a − zγ)(φ₀ + r c) r/(r² + z²)² is elementary, the clipping behind p's tangent
+//!   plane is a radial limit (r a > zγ), and the angle is integrated by adaptive
+//!   Gauss–Legendre along each edge with breakpoints where the integrand is not analytic. It
+//!   shares no code with the H functions, the piece split or `clip_front`; the weight's
+//!   gradient is solved here from the vertex values;
+//! - `collocation::weighted` (the constant part analytic, the rest by adaptive Gauss in f64);
+//! - the same generic code at 256 bits, for the f64 error;
+//! - the identity Σ_k λ_k = 1 (Σ_k ∫Gλ_k = ∫G, and ∫G = `collocation::integral`).
+
+use radcol::collocation::linear::{lambda_moments, linear_moments};
+use radcol::collocation::{CollocationError, Phi, Triangle, integral, weighted};
+use radcol::geometry::{V3, add, cross, dot, lift, scale, sub, unit};
+use radcol::precision::{Precision, Real};
+use radcol::quadrature::adaptive;
+use rug::Float;
+
+/// Radial antiderivatives F_k(r) of r^k/(r² + z²)², k = 1, 2, 3.
+fn f1<R: Real>(r: &R, z2: &R) -> R {
+    -(R::one() / (r.sqr() + z2)).ldexp(-1)
+}
+fn f2<R: Real>(r: &R, z: &R, z2: &R) -> R {
+    (r.clone() / z).atan() / z.ldexp(1) - (r.clone() / (r.sqr() + z2)).ldexp(-1)
+}
+fn f3<R: Real>(r: &R, z2: &R) -> R {
+    let d = r.sqr() + z2;
+    (d.ln() + z2.clone() / &d).ldexp(-1)
+}
+
+/// ∫_Δ G(p,q) φ(q) dS_q by the polar route of the module docs; φ(q) = phi0 + g·(q − p*), g in
+/// Δ's plane. `v` counter-clockwise about `n`, p in front (z > 0).
+fn polar<R: Real>(p: &V3<R>, np: &V3<R>, v: &[V3<R>; 3], n: &V3<R>, g: &V3<R>, phi0: &R) -> R {
+    let z = dot(&sub(p, &v[0]), n);
+    assert!(z > R::zero());
+    let z2 = z.sqr();
+    let zg = z.clone() * dot(n, np);
+    let foot = sub(p, &scale(n, &z));
+    let tol = R::from_f64(1e-32);
+    let mut total = R::zero();
+    for e in 0..3 {
+        let x0 = sub(&v[e], &foot);
+        let ed = sub(&v[(e + 1) % 3], &v[e]);
+        let ce = dot(&cross(&x0, &ed), n);
+        if ce.is_zero() {
+            continue;
+        }
+        let radial = |s: &R| {
+            let x = add(&x0, &scale(&ed, s));
+            let r2 = dot(&x, &x);
+            let r = r2.sqrt();
+            let a = dot(&x, np) / &r;
+            let c = dot(&x, g) / &r;
+            // front part of [0, r]: r' a > zγ
+            let (lo, hi) = if a > R::zero() {
+                ((zg.clone() / &a).max(R::zero()), r.clone())
+            } else if a < R::zero() {
+                (R::zero(), (zg.clone() / &a).min(r.clone()))
+            } else if zg < R::zero() {
+                (R::zero(), r.clone())
+            } else {
+                return R::zero();
+            };
+            if lo >= hi {
+                return R::zero();
+            }
+            let d3 = f3(&hi, &z2) - f3(&lo, &z2);
+            let d2 = f2(&hi, &z, &z2) - f2(&lo, &z, &z2);
+            let d1 = f1(&hi, &z2) - f1(&lo, &z2);
+            let val =
+                a.clone() * &c * d3 + (a * phi0 - zg.clone() * &c) * d2 - zg.clone() * phi0 * d1;
+            ce.clone() * z.clone() * val / r2
+        };
+        // breakpoints: foot of the perpendicular, a = 0, the tangent plane's crossing
+        let mut pts = vec![R::zero(), R::one()];
+        let een = dot(&ed, np);
+        let mut cand = vec![-(dot(&x0, &ed) / dot(&ed, &ed))];
+        if !een.is_zero() {
+            cand.push(-(dot(&x0, np) / &een));
+            cand.push((zg.clone() - dot(&x0, np)) / &een);
+        }
+        for s in cand {
+            if s > R::zero() && s < R::one() {
+                pts.push(s);
+            }
+        }
+        let est = adaptive::integrate(radial, &pts, 30, &tol, 200_000);
+        assert!(est.converged, "polar reference did not converge");
+        total += est.value;
+    }
+    total
+}
+
+/// The reference [∫G, ∫Gλ₀, ∫Gλ₁, ∫Gλ₂] at 128 bits. λ_k's in-plane gradient is solved from
+/// its vertex values in a frame (e₁, n × e₁) of Δ's plane.
+fn reference(p: &V3<f64>, np: &V3<f64>, tri: &Triangle<f64>) -> [f64; 4] {
+    let _g = Precision::set(128);
+    let np: V3<Float> = unit(&lift(np)).unwrap();
+    let n: V3<Float> = unit(&lift(&tri.n)).unwrap();
+    let mut v: [V3<Float>; 3] = [lift(&tri.v[0]), lift(&tri.v[1]), lift(&tri.v[2])];
+    let mut order = [0usize, 1, 2];
+    if dot(&cross(&sub(&v[1], &v[0]), &sub(&v[2], &v[0])), &n) < Float::zero() {
+        v.swap(1, 2);
+        order.swap(1, 2);
+    }
+    let p: V3<Float> = lift(p);
+    let z = dot(&sub(&p, &v[0]), &n);
+    let foot = sub(&p, &scale(&n, &z));
+    let e1 = unit(&sub(&v[1], &v[0])).unwrap();
+    let e2 = cross(&n, &e1);
+    let loc = |q: &V3<Float>| (dot(&sub(q, &v[0]), &e1), dot(&sub(q, &v[0]), &e2));
+    let (x1, y1) = loc(&v[1]);
+    let (x2, y2) = loc(&v[2]);
+    let det = x1.clone() * &y2 - x2.clone() * &y1;
+    let zero = Float::zero();
+    let mut out = [0.0; 4];
+    out[0] = polar(
+        &p,
+        &np,
+        &v,
+        &n,
+        &[zero.clone(), zero.clone(), zero.clone()],
+        &Float::one(),
+    )
+    .to_f64();
+    for (pos, &k) in order.iter().enumerate() {
+        // φ = λ_k: values f at the (reordered) vertices, φ = f₀ + gx·x + gy·y locally
+        let f: Vec<Float> = (0..3)
+            .map(|m| Float::from_f64(if m == pos { 1.0 } else { 0.0 }))
+            .collect();
+        let (d1, d2) = (f[1].clone() - &f[0], f[2].clone() - &f[0]);
+        let gx = (d1.clone() * &y2 - d2.clone() * &y1) / &det;
+        let gy = (x1.clone() * &d2 - x2.clone() * &d1) / &det;
+        let g = add(&scale(&e1, &gx), &scale(&e2, &gy));
+        let (fx, fy) = loc(&foot);
+        let phi0 = f[0].clone() + gx * fx + gy * fy;
+        out[1 + k] = polar(&p, &np, &v, &n, &g, &phi0).to_f64();
+    }
+    out
+}
+
+/// f64 error of the degree-0 `collocation::integral` at this point (against 256 bits). Near a
+/// vertex (distance δ) or with p nearly in Δ's plane far from it (height z), the f64 pieces and
+/// clip points carry the rounding of the geometry, ~ε·|v|, which the integral feels as ε|v|/δ
+/// or ε|v|/z: the result is backward stable but not forward accurate to ε. The linear moments
+/// share that geometry and are required to be no worse.
+fn integral_error(p: &V3<f64>, np: &V3<f64>, tri: &Triangle<f64>) -> f64 {
+    let i = integral(p, np, tri).unwrap();
+    let _g = Precision::set(256);
+    let t = Triangle::<Float>::from_f64(tri);
+    (i - integral(&lift::<Float>(p), &lift(np), &t).unwrap().to_f64()).abs()
+}
+
+/// The accepted f64 error of a component `want` (∫G = `g`): 1e-13 relative, 1e-14 of ∫G (a
+/// λ-weighted part can be much smaller than ∫G), plus 4× the degree-0 integral's own error.
+fn allowed(want: f64, g: f64, eint: f64) -> f64 {
+    1e-13 * want.abs() + 1e-14 * g.abs() + 4.0 * eint
+}
+
+fn analytic_f64(p: &V3<f64>, np: &V3<f64>, tri: &Triangle<f64>) -> [f64; 4] {
+    let m = lambda_moments(p, np, tri).unwrap();
+    [m.g, m.lambda[0], m.lambda[1], m.lambda[2]]
+}
+
+fn analytic_256(p: &V3<f64>, np: &V3<f64>, tri: &Triangle<f64>) -> [Float; 4] {
+    let _g = Precision::set(256);
+    let t = Triangle::<Float>::from_f64(tri);
+    let m = lambda_moments(&lift::<Float>(p), &lift(np), &t).unwrap();
+    let [l0, l1, l2] = m.lambda;
+    [m.g, l0, l1, l2]
+}
+
+fn tri_flat() -> Triangle<f64> {
+    Triangle::with_normal(
+        [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.3, 0.8, 0.0]],
+        &[0.0, 0.0, 1.0],
+    )
+    .unwrap()
+}
+
+/// A triangle in the plane y = 0 facing +y, sharing the x axis with the plane z = 0 (model 2).
+fn tri_wall() -> Triangle<f64> {
+    Triangle::with_normal(
+        [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.4, 0.0, 0.9]],
+        &[0.0, 1.0, 0.0],
+    )
+    .unwrap()
+}
+
+/// Hard and ordinary configurations: (label, p, n_p, triangle).
+fn cases() -> Vec<(String, V3<f64>, V3<f64>, Triangle<f64>)> {
+    let down = unit(&[0.3, -0.2, -1.0]).unwrap();
+    let mut out = Vec::new();
+    let t = tri_flat();
+    for z in [1.0, 0.1, 1e-2, 1e-4, 1e-6, 1e-8] {
+        out.push((format!("interior z={z:e}"), [0.4, 0.3, z], down, t.clone()));
+    }
+    for z in [1e-3, 1e-6, 1e-8] {
+        for (side, y) in [("on", 0.0), ("in", 1e-6), ("out", -1e-6)] {
+            out.push((format!("edge {side} z={z:e}"), [0.5, y, z], down, t.clone()));
+        }
+    }
+    out.push((
+        "vertex v2 z=1e-5".into(),
+        [0.3, 0.8 + 1e-5, 1e-5],
+        down,
+        t.clone(),
+    ));
+    out.push((
+        "vertex v0 z=1e-7".into(),
+        [-1e-7, 1e-7, 1e-7],
+        down,
+        t.clone(),
+    ));
+    out.push(("beside".into(), [1.5, 0.5, 0.2], down, t.clone()));
+    out.push((
+        "far".into(),
+        [3.0, 2.0, 4.0],
+        unit(&[-0.5, -0.4, -1.0]).unwrap(),
+        t.clone(),
+    ));
+    // tangent plane through the triangle: clipping (⟨q − p, n_p⟩ > 0 ⇔ q_x > 0.34)
+    let tilt = unit(&[1.0, 0.0, -0.3]).unwrap();
+    out.push(("clipped".into(), [0.4, 0.3, 0.2], tilt, t.clone()));
+    out.push((
+        "clipped low".into(),
+        [0.4, 0.3, 1e-4],
+        unit(&[1.0, 0.5, -1e-3]).unwrap(),
+        t,
+    ));
+    // perpendicular surfaces near their shared edge (model 2): p on z = 0 facing +z
+    let w = tri_wall();
+    for y in [0.3, 1e-3, 1e-6] {
+        out.push((
+            format!("wall y={y:e}"),
+            [0.5, y, 0.0],
+            [0.0, 0.0, 1.0],
+            w.clone(),
+        ));
+    }
+    out.push((
+        "wall corner".into(),
+        [1.0 + 1e-4, 1e-4, 0.0],
+        [0.0, 0.0, 1.0],
+        w,
+    ));
+    out
+}
+
+#[test]
+fn matches_the_polar_reference_in_f64_and_at_256_bits() {
+    let mut worst64 = 0.0f64; // relative to |component|
+    let mut worst64_g = 0.0f64; // relative to ∫G
+    let mut worst256 = 0.0f64;
+    let mut failures = Vec::new();
+    for (label, p, np, tri) in cases() {
+        let want = reference(&p, &np, &tri);
+        let got = analytic_f64(&p, &np, &tri);
+        let hp = analytic_256(&p, &np, &tri);
+        let eint = integral_error(&p, &np, &tri);
+        for k in 0..4 {
+            let e64 = (got[k] - want[k]).abs();
+            let r64 = e64 / want[k].abs();
+            let rg = e64 / want[0].abs();
+            let r256 = (hp[k].to_f64() - want[k]).abs() / want[k].abs();
+            worst64 = worst64.max(r64);
+            worst64_g = worst64_g.max(rg);
+            worst256 = worst256.max(r256);
+            if !(e64 <= allowed(want[k], want[0], eint) && r256 < 1e-15) {
+                failures.push(format!(
+                    "{label} [{k}]: f64 {} 256 {} reference {} (rel {r64:e}, {r256:e})",
+                    got[k],
+                    hp[k].to_f64(),
+                    want[k]
+                ));
+            }
+        }
+        println!(
+            "{label:>22}: f64 rel err [{}]",
+            (0..4)
+                .map(|k| format!("{:.1e}", (got[k] - want[k]).abs() / want[k].abs()))
+                .collect::<Vec<_>>()
+                .join(", ")
+        );
+    }
+    assert!(failures.is_empty(), "{failures:#?}");
+    println!(
+        "worst relative error vs the 128-bit polar reference: f64 {worst64:.2e} (of ∫G: {worst64_g:.2e}), 256-bit analytic {worst256:.2e} (f64 rounding of the reference)"
+    );
+}
+
+#[test]
+fn agrees_with_256_bits_far_below_f64() {
+    // the 256-bit analytic value against the 128-bit reference, to the reference's tolerance
+    let _g = Precision::set(128);
+    let mut worst = 0.0f64;
+    for (label, p, np, tri) in cases().into_iter().step_by(3) {
+        let hp = analytic_256(&p, &np, &tri);
+        let want = {
+            // the reference at full 128-bit precision (not rounded to f64)
+            let np1: V3<Float> = unit(&lift(&np)).unwrap();
+            let n: V3<Float> = lift(&tri.n);
+            let mut v: [V3<Float>; 3] = [lift(&tri.v[0]), lift(&tri.v[1]), lift(&tri.v[2])];
+            if dot(&cross(&sub(&v[1], &v[0]), &sub(&v[2], &v[0])), &n) < Float::zero() {
+                v.swap(1, 2);
+            }
+            let zero = Float::zero();
+            polar(
+                &lift(&p),
+                &np1,
+                &v,
+                &n,
+                &[zero.clone(), zero.clone(), zero],
+                &Float::one(),
+            )
+        };
+        let r = ((hp[0].clone() - &want) / &want).abs().to_f64();
+        worst = worst.max(r);
+        assert!(r < 1e-28, "{label}: 256-bit ∫G off the reference by {r:e}");
+    }
+    println!("256-bit ∫G vs 128-bit polar reference: worst relative {worst:.2e}");
+}
+
+/// Small deterministic generator (splitmix64).
+struct Rng(u64);
+impl Rng {
+    fn next(&mut self) -> f64 {
+        self.0 = self.0.wrapping_add(0x9E3779B97F4A7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58476D1CE4E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D049BB133111EB);
+        z ^= z >> 31;
+        (z >> 11) as f64 / (1u64 << 53) as f64
+    }
+    fn range(&mut self, lo: f64, hi: f64) -> f64 {
+        lo + (hi - lo) * self.next()
+    }
+    fn v3(&mut self, s: f64) -> [f64; 3] {
+        [self.range(-s, s), self.range(-s, s), self.range(-s, s)]
+    }
+}
+
+#[test]
+fn matches_adaptive_gauss_weighted_and_256_bits_on_random_configurations() {
+    // `weighted` integrates the non-constant part by adaptive Gauss (tolerance 1e-13 of ∫G, an
+    // estimate it does not always meet near Δ's plane): where it differs from the analytic
+    // value by more than 1e-11 of ∫G, it must be the farther of the two from 256 bits
+    let mut weighted_off = 0;
+    let mut rng = Rng(7);
+    let (mut worst_w, mut worst_hp, mut worst_hp_rel) = (0.0f64, 0.0f64, 0.0f64);
+    let mut count = 0;
+    while count < 150 {
+        let v = [rng.v3(1.0), rng.v3(1.0), rng.v3(1.0)];
+        let Ok(tri) = Triangle::from_vertices(v) else {
+            continue;
+        };
+        let c = tri.centroid();
+        // p in front, at heights from 1e-6 to 2 diameters, foot anywhere near Δ
+        let h = 10f64.powf(rng.range(-6.0, 0.3));
+        let p = add(&add(&c, &rng.v3(0.8)), &scale(&tri.n, &h));
+        let p = add(&p, &scale(&tri.n, &(-dot(&sub(&p, &c), &tri.n) + h)));
+        let np = unit(&rng.v3(1.0)).unwrap();
+        let got = analytic_f64(&p, &np, &tri);
+        if got[0] <= 0.0 {
+            continue;
+        }
+        count += 1;
+        let hp = analytic_256(&p, &np, &tri);
+        let eint = integral_error(&p, &np, &tri);
+        for k in 0..3 {
+            let mut f = [0.0; 3];
+            f[k] = 1.0;
+            let w = weighted(&p, &np, &tri, &Phi::Linear(f)).unwrap();
+            let e = (got[1 + k] - w).abs() / got[0];
+            worst_w = worst_w.max(e);
+            let ehp_w = (w - hp[1 + k].to_f64()).abs();
+            let ehp_a = (got[1 + k] - hp[1 + k].to_f64()).abs();
+            if e > 1e-11 {
+                weighted_off += 1;
+            }
+            assert!(
+                e < 1e-11 || ehp_a <= ehp_w,
+                "λ{k}: analytic {} weighted {w} 256-bit {} (of ∫G {e:e}) p={p:?} np={np:?} tri={:?}",
+                got[1 + k],
+                hp[1 + k],
+                tri.v
+            );
+        }
+        for k in 0..4 {
+            let e = (got[k] - hp[k].to_f64()).abs();
+            worst_hp = worst_hp.max(e / got[0]);
+            if hp[k].to_f64().abs() > 1e-3 * got[0] {
+                worst_hp_rel = worst_hp_rel.max(e / hp[k].to_f64().abs());
+            }
+            assert!(
+                e <= allowed(hp[k].to_f64(), got[0], eint),
+                "[{k}] f64 {} vs 256-bit {} p={p:?} np={np:?} tri={:?}",
+                got[k],
+                hp[k],
+                tri.v
+            );
+        }
+    }
+    println!(
+        "150 random configurations: vs weighted (adaptive Gauss) worst {worst_w:.2e} of ∫G ({weighted_off} weights off by > 1e-11, each time weighted is the farther from 256 bits); f64 vs 256 bits worst {worst_hp:.2e} of ∫G, {worst_hp_rel:.2e} relative (components > 1e-3 ∫G)"
+    );
+}
+
+#[test]
+fn weights_sum_to_the_plain_integral() {
+    // Σ_k λ_k = 1: Σ_k ∫Gλ_k = ∫G, and ∫G = collocation::integral (J00, J10, J01 only)
+    for (label, p, np, tri) in cases() {
+        let m = lambda_moments(&p, &np, &tri).unwrap();
+        let s: f64 = m.lambda.iter().sum();
+        let i = integral(&p, &np, &tri).unwrap();
+        assert!(
+            (s - m.g).abs() <= 1e-13 * m.g,
+            "{label}: Σ {s} vs g {}",
+            m.g
+        );
+        assert!(
+            (i - m.g).abs() <= 1e-13 * i,
+            "{label}: integral {i} vs g {}",
+            m.g
+        );
+        let l = linear_moments(&p, &np, &tri).unwrap();
+        assert_eq!(l, [m.g, m.lambda[1], m.lambda[2]]);
+    }
+}
+
+#[test]
+fn bad_input_is_a_typed_error_and_hidden_points_give_zero() {
+    let t = tri_flat();
+    let down = [0.0, 0.0, -1.0];
+    assert_eq!(
+        lambda_moments(&[0.4, 0.3, 0.0], &down, &t),
+        Err(CollocationError::Singular)
+    );
+    assert_eq!(
+        lambda_moments(&[1.0, 0.0, 0.0], &down, &t),
+        Err(CollocationError::Singular),
+        "a vertex is in the closed triangle"
+    );
+    assert_eq!(
+        lambda_moments(&[f64::NAN, 0.3, 1.0], &down, &t),
+        Err(CollocationError::NonFinite)
+    );
+    assert_eq!(
+        lambda_moments(&[0.4, 0.3, 1.0], &[0.0, 0.0, 0.0], &t),
+        Err(CollocationError::BadNormal)
+    );
+    // behind Δ, in its plane outside, and facing away: all exactly 0
+    for (p, np) in [
+        ([0.4, 0.3, -1.0], [0.0, 0.0, 1.0]),
+        ([2.0, 0.3, 0.0], down),
+        ([0.4, 0.3, 1.0], [0.0, 0.0, 1.0]),
+    ] {
+        let m = lambda_moments(&p, &np, &t).unwrap();
+        assert!(
+            m.g == 0.0 && m.lambda.iter().all(|l| *l == 0.0),
+            "{p:?}: {m:?}"
+        );
+    }
+}

@@ -3,6 +3,8 @@
 //! same-surface pairs 0), analytically ([`Method::Analytic`]) or by the composite Stroud
 //! T2:5-1 rule over 4^μ subtriangles ([`Method::Stroud`]), in parallel with rayon.
 
+pub mod degree1;
+
 use crate::collocation::{self, Triangle, kernel_g};
 use crate::geometry::{V3, add, scale, sub};
 use crate::quadrature::stroud;

@@ -186,9 +186,7 @@ fn visibility_hook_hides_and_splits() {
         for c in 0..dim {
             let (g, f) = (got[r * dim + c], full[r * dim + c]);
             let j = c / 3;
-            if elems[j].surface == surface_r {
-                assert_eq!(g, 0.0);
-            } else if j == 0 {
+            if elems[j].surface == surface_r || j == 0 {
                 assert_eq!(g, 0.0);
             } else if j == 5 {
                 assert_eq!(g, [1.0, 2.0, 3.0][c % 3]);

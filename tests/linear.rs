@@ -190,8 +190,11 @@ fn tri_wall() -> Triangle<f64> {
     .unwrap()
 }
 
-/// Hard and ordinary configurations: (label, p, n_p, triangle).
-fn cases() -> Vec<(String, V3<f64>, V3<f64>, Triangle<f64>)> {
+/// (label, p, n_p, triangle).
+type Case = (String, V3<f64>, V3<f64>, Triangle<f64>);
+
+/// Hard and ordinary configurations.
+fn cases() -> Vec<Case> {
     let down = unit(&[0.3, -0.2, -1.0]).unwrap();
     let mut out = Vec::new();
     let t = tri_flat();

@@ -150,8 +150,12 @@ pub fn partial_entries(
         let m = lambda_moments(node, normal, &t)?;
         let w = part.map(|v| barycentric(&elem.tri, &v));
         total.g += m.g;
-        for k in 0..3 {
-            total.lambda[k] += (0..3).map(|mm| w[mm][k] * m.lambda[mm]).sum::<f64>();
+        for (k, tk) in total.lambda.iter_mut().enumerate() {
+            *tk += w
+                .iter()
+                .zip(&m.lambda)
+                .map(|(wm, lm)| wm[k] * lm)
+                .sum::<f64>();
         }
     }
     Ok(to_basis(&total))

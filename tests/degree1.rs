@@ -9,6 +9,9 @@
 //! - the Lagrange basis (ℓ_b(node_c) = δ_bc) and `interpolate` reproducing a linear function;
 //! - the visibility hook: hidden pairs give 0, and an element given as two visible halves
 //!   gives the same entries as the whole (additivity of the integral over a split).
+//!
+//! Measured (this commit): cube rows |Σ − π|/π ≤ 8.5e-16 (36 and 144 nodes); model 2 (n = 16,
+//! 48 unknowns) |A u − Ku| ≤ 7.5e-16 of max|Ku|, max|b − u| ≤ 7.8e-16 of max|u|.
 
 use faer::Mat;
 use faer::linalg::solvers::Solve;

@@ -11,6 +11,14 @@
 //! - `collocation::weighted` (the constant part analytic, the rest by adaptive Gauss in f64);
 //! - the same generic code at 256 bits, for the f64 error;
 //! - the identity Σ_k λ_k = 1 (Σ_k ∫Gλ_k = ∫G, and ∫G = `collocation::integral`).
+//!
+//! Measured (this commit): 256-bit analytic vs the 128-bit reference ≤ 8e-37 of ∫G. f64 vs the
+//! reference: 1e-16 – 2e-15 relative over 33 configurations (interior, edges at z down to
+//! 1e-8, clipped, perpendicular walls, a needle), 4e-14 beside Δ, and up to 9e-11 within 1e-5
+//! of a vertex, where `collocation::integral` has the same error (the f64 pieces carry ε|v| of
+//! vertex rounding, felt as ε|v|/δ). 150 random configurations: f64 vs 256 bits ≤ 3.5e-11 of
+//! ∫G, always within 4× the degree-0 integral's own error; `weighted` is off by up to 1.8e-7
+//! of ∫G on 16 of 450 weights, each time farther from 256 bits than the analytic value.
 
 use radcol::collocation::linear::{lambda_moments, linear_moments};
 use radcol::collocation::{CollocationError, Phi, Triangle, integral, weighted};
@@ -94,10 +102,15 @@ fn polar<R: Real>(p: &V3<R>, np: &V3<R>, v: &[V3<R>; 3], n: &V3<R>, g: &V3<R>, p
     total
 }
 
-/// The reference [∫G, ∫Gλ₀, ∫Gλ₁, ∫Gλ₂] at 128 bits. λ_k's in-plane gradient is solved from
-/// its vertex values in a frame (e₁, n × e₁) of Δ's plane.
+/// The reference [∫G, ∫Gλ₀, ∫Gλ₁, ∫Gλ₂] at 128 bits, rounded to f64.
 fn reference(p: &V3<f64>, np: &V3<f64>, tri: &Triangle<f64>) -> [f64; 4] {
     let _g = Precision::set(128);
+    reference_hp(p, np, tri).map(|v| v.to_f64())
+}
+
+/// The reference at the current (multiple) precision. λ_k's in-plane gradient is solved from
+/// its vertex values in a frame (e₁, n × e₁) of Δ's plane.
+fn reference_hp(p: &V3<f64>, np: &V3<f64>, tri: &Triangle<f64>) -> [Float; 4] {
     let np: V3<Float> = unit(&lift(np)).unwrap();
     let n: V3<Float> = unit(&lift(&tri.n)).unwrap();
     let mut v: [V3<Float>; 3] = [lift(&tri.v[0]), lift(&tri.v[1]), lift(&tri.v[2])];
@@ -116,7 +129,7 @@ fn reference(p: &V3<f64>, np: &V3<f64>, tri: &Triangle<f64>) -> [f64; 4] {
     let (x2, y2) = loc(&v[2]);
     let det = x1.clone() * &y2 - x2.clone() * &y1;
     let zero = Float::zero();
-    let mut out = [0.0; 4];
+    let mut out = [zero.clone(), zero.clone(), zero.clone(), zero.clone()];
     out[0] = polar(
         &p,
         &np,
@@ -124,8 +137,7 @@ fn reference(p: &V3<f64>, np: &V3<f64>, tri: &Triangle<f64>) -> [f64; 4] {
         &n,
         &[zero.clone(), zero.clone(), zero.clone()],
         &Float::one(),
-    )
-    .to_f64();
+    );
     for (pos, &k) in order.iter().enumerate() {
         // φ = λ_k: values f at the (reordered) vertices, φ = f₀ + gx·x + gy·y locally
         let f: Vec<Float> = (0..3)
@@ -137,7 +149,7 @@ fn reference(p: &V3<f64>, np: &V3<f64>, tri: &Triangle<f64>) -> [f64; 4] {
         let g = add(&scale(&e1, &gx), &scale(&e2, &gy));
         let (fx, fy) = loc(&foot);
         let phi0 = f[0].clone() + gx * fx + gy * fy;
-        out[1 + k] = polar(&p, &np, &v, &n, &g, &phi0).to_f64();
+        out[1 + k] = polar(&p, &np, &v, &n, &g, &phi0);
     }
     out
 }
@@ -250,6 +262,21 @@ fn cases() -> Vec<Case> {
         [0.0, 0.0, 1.0],
         w,
     ));
+    // a needle (aspect 1000): above it, beside its long edge, beyond its tip
+    let needle = Triangle::with_normal(
+        [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.5, 1e-3, 0.0]],
+        &[0.0, 0.0, 1.0],
+    )
+    .unwrap();
+    let back = unit(&[-1.0, 0.0, -0.3]).unwrap(); // facing the needle from beyond its tip
+    for (name, p, np) in [
+        ("needle above", [0.3, 4e-4, 1e-4], down),
+        ("needle beside", [0.5, 3e-3, 1e-3], down),
+        ("needle beyond tip", [1.01, 1e-4, 1e-3], back),
+        ("needle far beside", [0.4, 0.05, 0.02], down),
+    ] {
+        out.push((name.into(), p, np, needle.clone()));
+    }
     out
 }
 
@@ -297,34 +324,23 @@ fn matches_the_polar_reference_in_f64_and_at_256_bits() {
 
 #[test]
 fn agrees_with_256_bits_far_below_f64() {
-    // the 256-bit analytic value against the 128-bit reference, to the reference's tolerance
+    // the 256-bit analytic values against the reference at full 128-bit precision (adaptive
+    // tolerance 1e-32), every third configuration
     let _g = Precision::set(128);
     let mut worst = 0.0f64;
     for (label, p, np, tri) in cases().into_iter().step_by(3) {
         let hp = analytic_256(&p, &np, &tri);
-        let want = {
-            // the reference at full 128-bit precision (not rounded to f64)
-            let np1: V3<Float> = unit(&lift(&np)).unwrap();
-            let n: V3<Float> = lift(&tri.n);
-            let mut v: [V3<Float>; 3] = [lift(&tri.v[0]), lift(&tri.v[1]), lift(&tri.v[2])];
-            if dot(&cross(&sub(&v[1], &v[0]), &sub(&v[2], &v[0])), &n) < Float::zero() {
-                v.swap(1, 2);
-            }
-            let zero = Float::zero();
-            polar(
-                &lift(&p),
-                &np1,
-                &v,
-                &n,
-                &[zero.clone(), zero.clone(), zero],
-                &Float::one(),
-            )
-        };
-        let r = ((hp[0].clone() - &want) / &want).abs().to_f64();
-        worst = worst.max(r);
-        assert!(r < 1e-28, "{label}: 256-bit ∫G off the reference by {r:e}");
+        let want = reference_hp(&p, &np, &tri);
+        for k in 0..4 {
+            let r = ((hp[k].clone() - &want[k]) / &want[0]).abs().to_f64();
+            worst = worst.max(r);
+            assert!(
+                r < 1e-28,
+                "{label} [{k}]: 256-bit off the reference by {r:e} of ∫G"
+            );
+        }
     }
-    println!("256-bit ∫G vs 128-bit polar reference: worst relative {worst:.2e}");
+    println!("256-bit vs 128-bit polar reference: worst {worst:.2e} of ∫G");
 }
 
 /// Small deterministic generator (splitmix64).

@@ -484,3 +484,36 @@ fn bad_input_is_a_typed_error_and_hidden_points_give_zero() {
         );
     }
 }
+
+#[test]
+fn second_moments_match_the_recursion_at_256_bits() {
+    // J₂₀ = H₂₀ − 2x H₁₀ + x² H₀₀ etc. from kernels::h (H_{m,n,4} by Lemma 4.2's recursion),
+    // against second::about_p2 (H_{0,0,2} and edge sums); at 256 bits the shift loses nothing
+    use radcol::collocation::linear::second::about_p2;
+    use radcol::kernels::{Form, Query, h};
+    let _g = Precision::set(256);
+    let c = |v: f64| Float::with_val(256, v);
+    for (x, y, z) in [
+        (0.4, 0.1, 0.05),
+        (0.5, 0.0, 1e-6),
+        (1.3, 0.2, 0.1),
+        (-0.2, 0.7, 1e-3),
+        (0.9, 0.5, 2.0),
+    ] {
+        let q = Query::new(c(1.0), c(0.6), c(x), c(y), c(z));
+        let hh = |m: u32, n: u32| h(m, n, 4, &q, Form::Stable).unwrap();
+        let (xf, yf) = (c(x), c(y));
+        let j20 = hh(2, 0) - (xf.clone() * hh(1, 0)).ldexp(1) + xf.sqr() * hh(0, 0);
+        let j02 = hh(0, 2) - (yf.clone() * hh(0, 1)).ldexp(1) + yf.sqr() * hh(0, 0);
+        let j11 = hh(1, 1) - xf.clone() * hh(0, 1) - yf.clone() * hh(1, 0) + xf * yf * hh(0, 0);
+        let got = about_p2(&q).unwrap();
+        for (name, a, b) in [
+            ("J20", &got.j20, j20),
+            ("J02", &got.j02, j02),
+            ("J11", &got.j11, j11),
+        ] {
+            let r = ((a.clone() - &b) / &b).abs().to_f64();
+            assert!(r < 1e-60, "({x}, {y}, {z}) {name}: {a} vs {b} ({r:e})");
+        }
+    }
+}

@@ -199,3 +199,46 @@ fn gauss<R: Real>(q: &Query<R>) -> J2<R> {
     }
     J2::from_slice(&acc, |x: &R| x.clone())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rug::Float;
+
+    fn rel(a: f64, b: f64) -> f64 {
+        (a - b).abs() / b.abs()
+    }
+
+    fn check(a: &J2<f64>, b: &J2<f64>, tol: f64) {
+        for (x, y) in a.to_vec().iter().zip(b.to_vec()) {
+            assert!(rel(*x, y) < tol, "{x} vs {y}");
+        }
+    }
+
+    #[test]
+    fn gauss_route_matches_the_closed_form_at_256_bits() {
+        // two independent routes: the Gauss rule (f64, far points) and the closed form (MPFR)
+        for (x, y, z) in [(3.0, 0.5, 0.2), (-1.5, -1.0, 0.7), (0.5, 0.2, 2.5)] {
+            let q = Query::new(1.0, 0.6, x, y, z);
+            assert_eq!(farfield::geometric_route(&q), Route::Far);
+            let g = about_p2(&q).unwrap();
+            check(&g, &closed_mp(&q, 256), 1e-14);
+        }
+    }
+
+    #[test]
+    fn mpfr_fallback_rounds_the_closed_form() {
+        // near the piece the f64 closed form and its 256-bit recomputation agree to rounding
+        let q = Query::new(1.0, 0.6, 0.4, 0.1, 0.05);
+        check(&closed(&q).0, &closed_mp(&q, 256), 1e-14);
+        let _g = crate::precision::Precision::set(256);
+        let c = |v: f64| Float::with_val(256, v);
+        let qh = Query::new(c(1.0), c(0.6), c(0.4), c(0.1), c(0.05));
+        let h = about_p2(&qh).unwrap();
+        check(
+            &closed_mp(&q, 256),
+            &J2::from_slice(&h.to_vec(), |v| v.to_f64()),
+            1e-15,
+        );
+    }
+}

@@ -19,6 +19,8 @@ pub mod scene;
 pub mod scene_mesh;
 pub mod visibility;
 
+pub mod degree1;
+
 use crate::collocation::{self, Triangle, kernel_g};
 use crate::geometry::{V3, add, scale, sub};
 use crate::quadrature::stroud;

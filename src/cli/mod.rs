@@ -9,6 +9,7 @@ pub mod plan;
 pub mod scene;
 pub mod solve;
 pub mod tables;
+pub mod tables_deg1;
 pub mod tables_solve;
 pub mod verify;
 
@@ -67,6 +68,10 @@ pub enum Command {
         /// Diagonal patterns of S1 and S2: main, anti, checker0, checker1 (e.g. "main,checker0").
         #[arg(long, alias = "diag", default_value = "main,checker0", value_parser = parse_diagonals)]
         diagonals: [crate::radiosity::Diagonals; 2],
+        /// Tables 3–6 with piecewise linear collocation (degree 1, beyond the paper) beside
+        /// degree 0 on the same meshes.
+        #[arg(long, default_value_t = 0, value_parser = clap::value_parser!(u32).range(0..=1))]
+        degree: u32,
         /// Tables 3–6: the kernel coefficient ρ/π of the solved equation u − (ρ/π) K u = E
         /// (the paper's is 1/2, SPEC §3).
         #[arg(long, default_value_t = 0.5, allow_hyphen_values = true)]
@@ -270,7 +275,13 @@ pub fn run(cli: Cli) -> i32 {
             scan,
             fit,
             rho_over_pi,
+            degree,
         } => match table {
+            Some(t) if degree == 1 => tables_deg1::run(t, json, diagonals, rho_over_pi),
+            None if degree == 1 => {
+                eprintln!("radcol tables: --degree 1 needs --table 3, 4, 5 or 6");
+                2
+            }
             Some(t @ 3..=6) => tables_solve::run(t, json, diagonals, rho_over_pi),
             Some(t) => tables::run(t, json, diagonals, threads, scan, fit),
             None => {

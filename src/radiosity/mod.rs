@@ -20,6 +20,7 @@ pub mod scene_mesh;
 pub mod visibility;
 
 pub mod degree1;
+pub mod degree1_tables;
 
 use crate::collocation::{self, Triangle, kernel_g};
 use crate::geometry::{V3, add, scale, sub};

@@ -7,7 +7,7 @@ mod common;
 
 use radcol::cli::tables_solve::{PAPER, PAPER_RATIOS};
 use radcol::radiosity::Diagonals;
-use radcol::radiosity::tables::table34_row;
+use radcol::radiosity::tables::{PAPER_16, table34_row};
 
 /// n = 4 with parallel diagonals: every printed digit (8 significant) except Table 3's
 /// ‖·‖∞, printed 1.1241126 for 1.1251126 (the documented misprint, one digit). Note: the
@@ -43,6 +43,28 @@ fn n4_matches_the_printed_digits() {
     let (p0, p1) = (PAPER[0][0].2, PAPER[0][1].2);
     assert!((p0 / p1 - PAPER_RATIOS[0][0].1).abs() < 1e-4);
     assert!((1.1251126 / p1 - 1.0986).abs() < 1e-4);
+}
+
+/// n = 16 with the paper's meshing (radiosity::tables::PAPER_16, found by searching all 2⁸
+/// diagonal choices against these very digits — so this pins the pattern, and checks that the
+/// found pattern is the one in the library): all four printed numbers are radcol's truncated to
+/// 7 decimals (0 ≤ radcol − paper < 1e-7; rounding would give 0.2097840 and 6.5596010 where the
+/// paper prints 0.2097839 and 6.5596009; the n = 4 values are consistent with truncation too).
+#[test]
+fn n16_with_the_paper_meshing_matches_every_printed_digit() {
+    for (t, beta) in [(0usize, 0.5), (1, 0.9)] {
+        let r = table34_row(beta, 2, &PAPER_16, 0.5).unwrap();
+        let (n, e1, einf) = PAPER[t][1];
+        assert_eq!(r.n, n);
+        for (got, want) in [(r.e1, e1), (r.einf, einf)] {
+            let d = got - want;
+            assert!((0.0..1e-7).contains(&d), "table {}: {got} vs {want}", t + 3);
+        }
+    }
+    assert_eq!(PAPER_16[0].to_string(), "cells:MMAM");
+    assert_eq!(PAPER_16[1].to_string(), "cells:MAMM");
+    assert_eq!("cells:MAMM".parse::<Diagonals>().unwrap(), PAPER_16[1]);
+    assert!("cells:MAM".parse::<Diagonals>().is_err());
 }
 
 /// The CLI's JSON for Table 4 (n = 4 … 1024): its shape, the ratios null in the first row, the

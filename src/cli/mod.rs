@@ -73,8 +73,9 @@ pub enum Command {
         /// Print E_n for every pair of diagonal patterns instead.
         #[arg(long)]
         scan: bool,
-        /// At n = 256 use main,edge:11111000 (5 of 8 shared-edge columns matched), the
-        /// meshing the paper's n = 256 entries need.
+        /// Tables 1–2: at n = 256 use main,edge:11111000 (5 of 8 shared-edge columns matched),
+        /// the meshing the paper's n = 256 entries need. Tables 3–4: at n = 16 use the paper's
+        /// meshing cells:MMAM,cells:MAMM (found by exhaustive search).
         #[arg(long)]
         fit: bool,
     },
@@ -200,7 +201,7 @@ pub fn run(cli: Cli) -> i32 {
             fit,
             rho_over_pi,
         } => match table {
-            Some(t @ (3 | 4)) => tables_solve::run(t, json, diagonals, rho_over_pi),
+            Some(t @ (3 | 4)) => tables_solve::run(t, json, diagonals, rho_over_pi, fit),
             Some(t) => tables::run(t, json, diagonals, threads, scan, fit),
             None => {
                 let mut code = 0;

@@ -4,13 +4,15 @@
 //! theoretical rate 2^β of ‖u − u_n‖∞ (SPEC §3–4). The coefficient defaults to ρ/π = 1/2,
 //! the paper's (SPEC §3: not a physical reflectivity).
 //!
+//! `--fit` meshes n = 16 as the paper did ([`PAPER_16`], found by exhaustive search).
+//!
 //! JSON: {"table":3,"beta":0.5,"rate":1.414…,"coefficient":0.5,"diagonals":["main","checker0"],
-//! "seconds":…,"rows":[{"n":4,"paper":{"e1":…,"ratio1":null,"einf":…,"ratioinf":null},
+//! "seconds":…,"rows":[{"n":4,"diagonals":["main","checker0"],"paper":{"e1":…,"ratio1":null,"einf":…,"ratioinf":null},
 //! "radcol":{same keys},"contraction":…,"residual":…,"seconds":{"assemble":…,"emission":…,
 //! "solve":…}},…]}; ratios are null in the first row.
 
 use crate::radiosity::Diagonals;
-use crate::radiosity::tables::{Errors, table34_row};
+use crate::radiosity::tables::{Errors, PAPER_16, table34_row};
 use serde_json::{Value, json};
 use std::io::IsTerminal;
 use std::time::Instant;
@@ -66,6 +68,11 @@ fn metrics(e1: f64, einf: f64, prev: Option<(f64, f64)>, ratios: Option<(f64, f6
     })
 }
 
+/// The meshing used for k: `diag`, or with `fit` at n = 16 the paper's ([`PAPER_16`]).
+pub fn diag_for(k: usize, diag: &[Diagonals; 2], fit: bool) -> [Diagonals; 2] {
+    if fit && k == 2 { PAPER_16 } else { *diag }
+}
+
 /// The rows of Table `table` (3 or 4) for k = 1, 2, 4, …, up to `kmax`, with a progress bar
 /// on stderr when it is a terminal.
 pub fn compute(
@@ -73,6 +80,7 @@ pub fn compute(
     diag: &[Diagonals; 2],
     coef: f64,
     kmax: usize,
+    fit: bool,
 ) -> Result<Vec<Errors>, String> {
     let ks: Vec<usize> = [1usize, 2, 4, 8, 16]
         .into_iter()
@@ -90,7 +98,8 @@ pub fn compute(
         if let Some(b) = &bar {
             b.set_message(format!("Table {table}: n = {}", 4 * k * k));
         }
-        out.push(table34_row(beta(table), k, diag, coef).map_err(|e| e.to_string())?);
+        let d = diag_for(k, diag, fit);
+        out.push(table34_row(beta(table), k, &d, coef).map_err(|e| e.to_string())?);
         if let Some(b) = &bar {
             b.inc(1);
         }
@@ -101,7 +110,7 @@ pub fn compute(
     Ok(out)
 }
 
-pub fn run(table: u32, json_out: bool, diag: [Diagonals; 2], coef: f64) -> i32 {
+pub fn run(table: u32, json_out: bool, diag: [Diagonals; 2], coef: f64, fit: bool) -> i32 {
     if !(3..=4).contains(&table) {
         eprintln!("radcol tables: --table must be 1, 2, 3 or 4");
         return 2;
@@ -111,7 +120,7 @@ pub fn run(table: u32, json_out: bool, diag: [Diagonals; 2], coef: f64) -> i32 {
         return 2;
     }
     let t0 = Instant::now();
-    let rows = match compute(table, &diag, coef, 16) {
+    let rows = match compute(table, &diag, coef, 16, fit) {
         Ok(r) => r,
         Err(e) => {
             eprintln!("radcol tables: {e}");
@@ -129,8 +138,10 @@ pub fn run(table: u32, json_out: bool, diag: [Diagonals; 2], coef: f64) -> i32 {
             let p = paper[i];
             let prev = (i > 0).then(|| (rows[i - 1].e1, rows[i - 1].einf));
             let pratio = (i > 0).then(|| pr[i - 1]);
+            let d = diag_for(1 << i, &diag, fit);
             out.push(json!({
                 "n": r.n,
+                "diagonals": [d[0].to_string(), d[1].to_string()],
                 "paper": metrics(p.1, p.2, None, pratio),
                 "radcol": metrics(r.e1, r.einf, prev, None),
                 "contraction": r.contraction,
@@ -153,8 +164,14 @@ pub fn run(table: u32, json_out: bool, diag: [Diagonals; 2], coef: f64) -> i32 {
         return 0;
     }
     println!(
-        "Table {table} (model 2, u = z^{b} on S2, uniform), ρ/π = {coef}, diagonals S1={} S2={}",
-        diag[0], diag[1]
+        "Table {table} (model 2, u = z^{b} on S2, uniform), ρ/π = {coef}, diagonals S1={} S2={}{}",
+        diag[0],
+        diag[1],
+        if fit {
+            format!(" (n = 16: S1={} S2={})", PAPER_16[0], PAPER_16[1])
+        } else {
+            String::new()
+        }
     );
     println!(
         "{:>5} | {:>10} {:>7} {:>10} {:>7} | {:>10} {:>7} {:>10} {:>7} | {:>9} {:>9}",

@@ -75,6 +75,13 @@ pub enum Diagonals {
         bits: u64,
         len: u8,
     },
+    /// Every cell of a k×k grid (k ≤ 8) given: bit j·k + i set ⇒ cell (i, j) is Main; cells
+    /// beyond the grid Checker0. Written `cells:` followed by k² letters `M`/`A`, row j = 0
+    /// (the shared edge) first, i increasing within a row (e.g. `cells:MMAM` for k = 2).
+    Cells {
+        bits: u64,
+        k: u8,
+    },
 }
 
 impl Diagonals {
@@ -87,6 +94,14 @@ impl Diagonals {
             Diagonals::Edge { bits, .. } => {
                 if j == 0 {
                     i < 64 && bits >> i & 1 == 1
+                } else {
+                    (i + j).is_multiple_of(2)
+                }
+            }
+            Diagonals::Cells { bits, k } => {
+                let k = k as usize;
+                if i < k && j < k {
+                    bits >> (j * k + i) & 1 == 1
                 } else {
                     (i + j).is_multiple_of(2)
                 }
@@ -119,8 +134,24 @@ impl FromStr for Diagonals {
                         len: m.len() as u8,
                     });
                 }
+                if let Some(m) = o.strip_prefix("cells:") {
+                    let k = (1..=8).find(|k| k * k == m.len());
+                    if let Some(k) = k
+                        && m.chars().all(|c| c == 'M' || c == 'A')
+                    {
+                        let bits = m
+                            .chars()
+                            .enumerate()
+                            .filter(|(_, c)| *c == 'M')
+                            .fold(0u64, |b, (i, _)| b | 1 << i);
+                        return Ok(Diagonals::Cells { bits, k: k as u8 });
+                    }
+                    return Err(format!(
+                        "bad cell pattern '{o}': cells: needs k² letters M/A (k = 1..8)"
+                    ));
+                }
                 Err(format!(
-                    "unknown diagonal pattern '{o}' (main, anti, checker0, checker1, edge:0110…)"
+                    "unknown diagonal pattern '{o}' (main, anti, checker0, checker1, edge:0110…, cells:MMAM…)"
                 ))
             }
         }
@@ -136,12 +167,19 @@ impl fmt::Display for Diagonals {
             }
             return Ok(());
         }
+        if let Diagonals::Cells { bits, k } = self {
+            f.write_str("cells:")?;
+            for i in 0..(*k as usize).pow(2) {
+                f.write_str(if bits >> i & 1 == 1 { "M" } else { "A" })?;
+            }
+            return Ok(());
+        }
         f.write_str(match self {
             Diagonals::Main => "main",
             Diagonals::Anti => "anti",
             Diagonals::Checker0 => "checker0",
             Diagonals::Checker1 => "checker1",
-            Diagonals::Edge { .. } => unreachable!("written above"),
+            Diagonals::Edge { .. } | Diagonals::Cells { .. } => unreachable!("written above"),
         })
     }
 }

@@ -128,6 +128,16 @@ pub fn errors(
     })
 }
 
+/// The meshing of the paper's n = 16 rows of Tables 3–4, found by exhaustive search over all
+/// 2⁸ diagonal choices of the 2×2 grids: S1 Main except cell (0,1), S2 Main except cell (1,0)
+/// (up to the mirror x ↦ 200 − x). It reproduces all eight printed digits of e₁ and e∞ of both
+/// tables; no other choice comes within 0.8%. Its shared edge has 1 of 2 columns matched,
+/// like [`super::PAPER_PATTERN`].
+pub const PAPER_16: [Diagonals; 2] = [
+    Diagonals::Cells { bits: 0b1011, k: 2 },
+    Diagonals::Cells { bits: 0b1101, k: 2 },
+];
+
 /// Table 3 (β = 0.5) or 4 (β = 0.9): model 2, u = z^β on S2, uniform k×k meshing (n = 4k²).
 pub fn table34_row(
     beta: f64,

@@ -135,7 +135,7 @@ pub fn solve_lu(a: &[f64], c: &[f64], e: &[f64]) -> Result<Vec<f64>, SolveError>
     let u = lu.U();
     for k in 0..n {
         let p = u[(k, k)];
-        if !(p.abs() > n as f64 * f64::EPSILON * scale) {
+        if !crate::geometry::positive(&(p.abs() - n as f64 * f64::EPSILON * scale)) {
             return Err(SolveError::Singular {
                 pivot: k,
                 size: p.abs(),

@@ -33,7 +33,7 @@
 //! collocation integrals of [`crate::collocation`].
 
 use super::Rect;
-use crate::geometry::{V3, dot, norm, scale, sub};
+use crate::geometry::{V3, dot, norm, positive, scale, sub};
 use crate::quadrature::adaptive;
 use std::fmt;
 
@@ -94,7 +94,7 @@ impl Profile {
         }
     }
     fn check(&self) -> Result<(), TestSolError> {
-        if !(self.beta > -1.0)
+        if !positive(&(self.beta + 1.0))
             || !self.beta.is_finite()
             || !self.gamma.is_finite()
             || !self.d.is_finite()
@@ -200,7 +200,7 @@ impl TestSolution {
         }
         self.profile.check()?;
         let nn = norm(np);
-        if !(nn > 0.0) {
+        if !positive(&nn) {
             return Err(TestSolError::NonFinite);
         }
         let np = scale(np, &(1.0 / nn));
@@ -230,7 +230,7 @@ impl TestSolution {
         let pr = sub(p, &f.origin);
         // h = ⟨p − q, n_q⟩ for every q of the rectangle; h ≤ 0: p behind (or in) it, G = 0
         let h = dot(&pr, &f.nq);
-        if !(h > 0.0) {
+        if !positive(&h) {
             return Ok(0.0);
         }
         let a0 = dot(&pr, &f.ea);
@@ -245,7 +245,7 @@ impl TestSolution {
             let lam = ds * ns - h * nnq;
             let (mut lo, mut hi) = (x1, x2);
             if na == 0.0 {
-                if !(lam > 0.0) {
+                if !positive(&lam) {
                     return 0.0;
                 }
             } else {
@@ -256,7 +256,7 @@ impl TestSolution {
                     hi = hi.min(root);
                 }
             }
-            if !(hi > lo) {
+            if !positive(&(hi - lo)) {
                 return 0.0;
             }
             let d = (lo * lo + b) * (hi * hi + b);
@@ -268,7 +268,7 @@ impl TestSolution {
         };
         let s_lo = f.s0.max(prof.d);
         let s_hi = f.s1;
-        if !(s_hi > s_lo) {
+        if !positive(&(s_hi - s_lo)) {
             return Ok(0.0);
         }
         // breakpoints in s: graded toward the foot s_p, and where the clipping line meets

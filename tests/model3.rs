@@ -16,13 +16,20 @@ fn counts_areas_and_normals() {
             assert!((area - want).abs() < 1e-9 * want);
             for e in &elems {
                 // normals into the room: S1 −y, S2 +y, S3 −y, S4 +y
-                let want_ny = if e.rect == 0 || e.rect == 2 { -1.0 } else { 1.0 };
+                let want_ny = if e.rect == 0 || e.rect == 2 {
+                    -1.0
+                } else {
+                    1.0
+                };
                 assert_eq!(e.tri.n, [0.0, want_ny, 0.0]);
             }
         }
     }
     // the discontinuity line splits S4 at x = 240: no element of S4 straddles it
-    for e in model3::mesh3(3, true, Diagonals::Main).iter().filter(|e| e.rect >= 3) {
+    for e in model3::mesh3(3, true, Diagonals::Main)
+        .iter()
+        .filter(|e| e.rect >= 3)
+    {
         let xs = e.tri.v.map(|v| v[0]);
         assert!(xs.iter().all(|x| *x <= 240.0) || xs.iter().all(|x| *x >= 240.0));
     }
@@ -55,7 +62,11 @@ fn assembly_pattern_and_the_visibility_hook() {
     let b = radiosity::assemble_with(&elems, Method::Analytic, Some(&hide));
     for i in 0..n {
         for j in 0..n {
-            let want = if hide(i, j).is_some() { 0.0 } else { a[i * n + j] };
+            let want = if hide(i, j).is_some() {
+                0.0
+            } else {
+                a[i * n + j]
+            };
             assert_eq!(b[i * n + j], want);
         }
     }

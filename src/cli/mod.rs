@@ -60,17 +60,19 @@ pub enum Command {
         table: Option<u32>,
         #[arg(long)]
         json: bool,
-        /// Diagonal patterns of S1 and S2: main, anti, checker0, checker1 (e.g. "main,checker0").
+        /// Diagonal patterns of S1 and S2 (`--diag` for short): main, anti, checker0, checker1,
+        /// edge:0110…, cells:MMAM… (e.g. "main,checker0").
         #[arg(long, alias = "diag", default_value = "main,checker0", value_parser = parse_diagonals)]
         diagonals: [crate::radiosity::Diagonals; 2],
         /// Tables 3–4: the kernel coefficient ρ/π of the solved equation u − (ρ/π) K u = E
         /// (the paper's is 1/2, SPEC §3).
         #[arg(long, default_value_t = 0.5, allow_hyphen_values = true)]
         rho_over_pi: f64,
-        /// Threads for the timed assemblies (0 = all cores; default 1, as the paper's serial code).
+        /// Tables 1–2: threads for the timed assemblies (0 = all cores; default 1, as the
+        /// paper's serial code). Tables 3–4 always use all cores.
         #[arg(long, default_value_t = 1)]
         threads: usize,
-        /// Print E_n for every pair of diagonal patterns instead.
+        /// Tables 1–2: print E_n for every pair of diagonal patterns instead.
         #[arg(long)]
         scan: bool,
         /// Tables 1–2: at n = 256 use main,edge:11111000 (5 of 8 shared-edge columns matched),

@@ -65,7 +65,8 @@ pub enum Command {
         table: Option<u32>,
         #[arg(long)]
         json: bool,
-        /// Diagonal patterns of S1 and S2: main, anti, checker0, checker1 (e.g. "main,checker0").
+        /// Diagonal patterns of S1 and S2 (`--diag` for short): main, anti, checker0, checker1,
+        /// edge:0110…, cells:MMAM… (e.g. "main,checker0").
         #[arg(long, alias = "diag", default_value = "main,checker0", value_parser = parse_diagonals)]
         diagonals: [crate::radiosity::Diagonals; 2],
         /// Tables 3–6 with piecewise linear collocation (degree 1, beyond the paper) beside
@@ -76,14 +77,16 @@ pub enum Command {
         /// (the paper's is 1/2, SPEC §3).
         #[arg(long, default_value_t = 0.5, allow_hyphen_values = true)]
         rho_over_pi: f64,
-        /// Threads for the timed assemblies (0 = all cores; default 1, as the paper's serial code).
+        /// Tables 1–2: threads for the timed assemblies (0 = all cores; default 1, as the
+        /// paper's serial code). Tables 3–4 always use all cores.
         #[arg(long, default_value_t = 1)]
         threads: usize,
-        /// Print E_n for every pair of diagonal patterns instead.
+        /// Tables 1–2: print E_n for every pair of diagonal patterns instead.
         #[arg(long)]
         scan: bool,
-        /// At n = 256 use main,edge:11111000 (5 of 8 shared-edge columns matched), the
-        /// meshing the paper's n = 256 entries need.
+        /// Tables 1–2: at n = 256 use main,edge:11111000 (5 of 8 shared-edge columns matched),
+        /// the meshing the paper's n = 256 entries need. Tables 3–4: at n = 16 use the paper's
+        /// meshing cells:MMAM,cells:MAMM (found by exhaustive search).
         #[arg(long)]
         fit: bool,
     },
@@ -282,7 +285,7 @@ pub fn run(cli: Cli) -> i32 {
                 eprintln!("radcol tables: --degree 1 needs --table 3, 4, 5 or 6");
                 2
             }
-            Some(t @ 3..=6) => tables_solve::run(t, json, diagonals, rho_over_pi),
+            Some(t @ 3..=6) => tables_solve::run(t, json, diagonals, rho_over_pi, fit),
             Some(t) => tables::run(t, json, diagonals, threads, scan, fit),
             None => {
                 let mut code = 0;
@@ -290,7 +293,7 @@ pub fn run(cli: Cli) -> i32 {
                     code = code.max(if t <= 2 {
                         tables::run(t, json, diagonals, threads, scan, fit)
                     } else {
-                        tables_solve::run(t, json, diagonals, rho_over_pi)
+                        tables_solve::run(t, json, diagonals, rho_over_pi, fit)
                     });
                     if !json {
                         println!();

@@ -12,13 +12,15 @@
 //! gets 2.966e-2). The JSON's "paper" holds the printed values; "paper_corrected" the values
 //! the printed ratios imply.
 //!
+//! `--fit` meshes n = 16 as the paper did ([`PAPER_16`], found by exhaustive search).
+//!
 //! JSON: {"table":3,"beta":0.5,"rate":1.414…,"coefficient":0.5,"diagonals":["main","checker0"],
-//! "seconds":…,"rows":[{"n":4,"paper":{"e1":…,"ratio1":null,"einf":…,"ratioinf":null},
+//! "seconds":…,"rows":[{"n":4,"diagonals":["main","checker0"],"paper":{"e1":…,"ratio1":null,"einf":…,"ratioinf":null},
 //! "radcol":{same keys},"contraction":…,"residual":…,"seconds":{"assemble":…,"emission":…,
 //! "solve":…}},…]}; ratios are null in the first row.
 
 use crate::radiosity::Diagonals;
-use crate::radiosity::tables::{Errors, table34_row};
+use crate::radiosity::tables::{Errors, PAPER_16, table34_row};
 use crate::radiosity::tables56::table56_row;
 use serde_json::{Value, json};
 use std::io::IsTerminal;
@@ -166,6 +168,11 @@ fn metrics(e1: f64, einf: f64, prev: Option<(f64, f64)>, ratios: Option<(f64, f6
     })
 }
 
+/// The meshing used for k: `diag`, or with `fit` at n = 16 the paper's ([`PAPER_16`]).
+pub fn diag_for(k: usize, diag: &[Diagonals; 2], fit: bool) -> [Diagonals; 2] {
+    if fit && k == 2 { PAPER_16 } else { *diag }
+}
+
 /// The rows of Table `table` (3 or 4) for k = 1, 2, 4, …, up to `kmax`, with a progress bar
 /// on stderr when it is a terminal.
 pub fn compute(
@@ -173,6 +180,7 @@ pub fn compute(
     diag: &[Diagonals; 2],
     coef: f64,
     kmax: usize,
+    fit: bool,
 ) -> Result<Vec<Errors>, String> {
     let ks: Vec<usize> = [1usize, 2, 4, 8, 16]
         .into_iter()
@@ -190,9 +198,10 @@ pub fn compute(
         if let Some(b) = &bar {
             b.set_message(format!("Table {table}: n = {}", per_k2(table) * k * k));
         }
+        let d = diag_for(k, diag, fit && table <= 4);
         let row = match table {
-            3 | 4 => table34_row(beta(table), k, diag, coef),
-            _ => table56_row(k, table == 6, diag[0], coef, true),
+            3 | 4 => table34_row(beta(table), k, &d, coef),
+            _ => table56_row(k, table == 6, d[0], coef, true),
         };
         out.push(row.map_err(|e| e.to_string())?);
         if let Some(b) = &bar {
@@ -205,7 +214,7 @@ pub fn compute(
     Ok(out)
 }
 
-pub fn run(table: u32, json_out: bool, diag: [Diagonals; 2], coef: f64) -> i32 {
+pub fn run(table: u32, json_out: bool, diag: [Diagonals; 2], coef: f64, fit: bool) -> i32 {
     if !(3..=6).contains(&table) {
         eprintln!("radcol tables: --table must be 1, 2, 3, 4, 5 or 6");
         return 2;
@@ -215,7 +224,7 @@ pub fn run(table: u32, json_out: bool, diag: [Diagonals; 2], coef: f64) -> i32 {
         return 2;
     }
     let t0 = Instant::now();
-    let rows = match compute(table, &diag, coef, 16) {
+    let rows = match compute(table, &diag, coef, 16, fit) {
         Ok(r) => r,
         Err(e) => {
             eprintln!("radcol tables: {e}");
@@ -235,8 +244,10 @@ pub fn run(table: u32, json_out: bool, diag: [Diagonals; 2], coef: f64) -> i32 {
             let prev = (i > 0).then(|| (rows[i - 1].e1, rows[i - 1].einf));
             let pratio = (i > 0).then(|| pr[i - 1]);
             let c = corrected[i];
+            let d = diag_for(1 << i, &diag, fit && table <= 4);
             out.push(json!({
                 "n": r.n,
+                "diagonals": [d[0].to_string(), d[1].to_string()],
                 "paper": metrics(p.1, p.2, None, pratio),
                 "paper_corrected": metrics(c.1, c.2, None, pratio),
                 "radcol": metrics(r.e1, r.einf, prev, None),
@@ -261,8 +272,14 @@ pub fn run(table: u32, json_out: bool, diag: [Diagonals; 2], coef: f64) -> i32 {
     }
     let caption = match table {
         3 | 4 => format!(
-            "Table {table} (model 2, u = z^{b} on S2, uniform), ρ/π = {coef}, diagonals S1={} S2={}",
-            diag[0], diag[1]
+            "Table {table} (model 2, u = z^{b} on S2, uniform), ρ/π = {coef}, diagonals S1={} S2={}{}",
+            diag[0],
+            diag[1],
+            if fit {
+                format!(" (n = 16: S1={} S2={})", PAPER_16[0], PAPER_16[1])
+            } else {
+                String::new()
+            }
         ),
         5 => format!(
             "Table 5 (model 3, u = e^(-0.02(x-240))(x-240)^0.5 on S4, uniform, exact visibility), ρ/π = {coef}, diagonals {}",

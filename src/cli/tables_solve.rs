@@ -251,6 +251,8 @@ pub fn run(table: u32, json_out: bool, diag: [Diagonals; 2], coef: f64, fit: boo
                 "paper": metrics(p.1, p.2, None, pratio),
                 "paper_corrected": metrics(c.1, c.2, None, pratio),
                 "radcol": metrics(r.e1, r.einf, prev, None),
+                "radcol_dense": metrics(r.e1_dense, r.einf_dense,
+                    (i > 0).then(|| (rows[i - 1].e1_dense, rows[i - 1].einf_dense)), None),
                 "contraction": r.contraction,
                 "residual": r.residual,
                 "seconds": {"assemble": r.t_assemble, "emission": r.t_emission, "solve": r.t_solve},

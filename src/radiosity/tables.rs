@@ -14,6 +14,7 @@
 use super::solve::{self, SolveError};
 use super::testsol::{TestSolError, TestSolution};
 use super::{Diagonals, Element, Method, Override};
+use crate::geometry::V3;
 use rayon::prelude::*;
 use std::fmt;
 use std::time::Instant;
@@ -70,6 +71,53 @@ pub struct Errors {
     pub t_assemble: f64,
     pub t_emission: f64,
     pub t_solve: f64,
+    /// The same two metrics over a dense sample of every element ([`DENSE`]² points per
+    /// element, the centroids of its congruent subtriangles): mean and max of |u(q) − b_i|.
+    pub e1_dense: f64,
+    pub einf_dense: f64,
+}
+
+/// Subdivisions per element side of the dense error sample (16 points per element).
+pub const DENSE: usize = 4;
+
+/// Mean and max of |u(q) − b_i| over the centroids of the DENSE² congruent subtriangles of
+/// every element (equal areas: the mean is the L¹ mean of the error over the surface part
+/// covered, per element, and all elements count alike as in the paper's (1/n)‖·‖₁).
+pub fn dense_errors(sol: &TestSolution, elems: &[Element], b: &[f64]) -> (f64, f64) {
+    let m = DENSE as f64;
+    let per: Vec<(f64, f64)> = elems
+        .par_iter()
+        .zip(b)
+        .map(|(e, bi)| {
+            let (mut sum, mut max, mut count) = (0.0, 0.0f64, 0.0);
+            for j in 0..DENSE {
+                for i in 0..DENSE - j {
+                    // upright and (if any) inverted subtriangles of the barycentric grid
+                    let mut pts = vec![[i as f64 + 1.0 / 3.0, j as f64 + 1.0 / 3.0]];
+                    if i + j + 1 < DENSE {
+                        pts.push([i as f64 + 2.0 / 3.0, j as f64 + 2.0 / 3.0]);
+                    }
+                    for [s, t] in pts {
+                        let (l1, l2) = (s / m, t / m);
+                        let q: V3<f64> = std::array::from_fn(|c| {
+                            e.tri.v[0][c]
+                                + l1 * (e.tri.v[1][c] - e.tri.v[0][c])
+                                + l2 * (e.tri.v[2][c] - e.tri.v[0][c])
+                        });
+                        let d = (sol.u(e.rect, &q) - bi).abs();
+                        sum += d;
+                        max = max.max(d);
+                        count += 1.0;
+                    }
+                }
+            }
+            (sum / count, max)
+        })
+        .collect();
+    (
+        per.iter().map(|p| p.0).sum::<f64>() / elems.len() as f64,
+        per.iter().map(|p| p.1).fold(0.0, f64::max),
+    )
 }
 
 /// u and E at the nodes (centroids) of `elems`, in parallel.
@@ -116,7 +164,10 @@ pub fn errors(
     let t_solve = t0.elapsed().as_secs_f64();
     let residual = solve::residual(&a, &c, &e, &b)?;
     let diff: Vec<f64> = u.iter().zip(&b).map(|(x, y)| (x - y).abs()).collect();
+    let (e1_dense, einf_dense) = dense_errors(sol, elems, &b);
     Ok(Errors {
+        e1_dense,
+        einf_dense,
         n,
         e1: diff.iter().sum::<f64>() / n as f64,
         einf: diff.iter().copied().fold(0.0, f64::max),

@@ -56,9 +56,9 @@
 
 use super::edges::{Edge, Edges, line_a};
 use super::farfield::{self, Route};
+use super::panels::{self, Weights};
 use super::{HError, Query};
 use crate::precision::{Complex, Precision, Real};
-use crate::quadrature::gauss::gauss_legendre;
 use crate::special::{cl2, li2};
 
 /// Index of (m, n), m + n ≤ deg, in the triangular tables of this module and
@@ -245,172 +245,33 @@ pub fn h002<R: Real>(q: &Query<R>) -> Result<R, HError> {
     .swap_remove(0))
 }
 
-// ---------------------------------------------------------------------------------------------
-// Gauss route (f64 far field): the collapsed product rule on the triangle, bisected along the
-// longest edge until every piece is at least PIECE_RATIO diameters from P (as in
-// [`farfield`], whose rule is specific to p = 4, m, n ≤ 1).
-
-const PIECE_RATIO: f64 = 2.0;
-
-type Tri<R> = [(R, R); 3];
-
-fn order_for_ratio(r: f64, deg: u32) -> usize {
-    let rho = 2.0 * r + (4.0 * r * r - 1.0).max(0.0).sqrt();
-    ((19.5 / rho.ln()).ceil() as usize + 1).clamp(5, 20) + deg.div_ceil(2) as usize
+/// ∫∫_Δ ξ^m η^n / D^{p/2} for every m + n ≤ deg (order of [`idx`]) by the Gauss panels of
+/// [`super::panels`]: one panel when P is far by the bounding-box test, else panels at
+/// [`panels::PIECE_RATIO`]. Meant for points the geometric test sends there (or, with
+/// [`gauss_moments_near`], points off Δ); `None` when the panel budget is exceeded.
+pub fn gauss_moments<R: Real>(q: &Query<R>, p: u32, deg: u32) -> Vec<R> {
+    let min_ratio = farfield::far_ratio(q).map_or(panels::PIECE_RATIO, |_| 1.0);
+    let mut acc = vec![R::zero(); table_len(deg)];
+    let ok = panels::integrate(q, p, Weights::Table(deg), min_ratio, usize::MAX, &mut acc);
+    debug_assert!(ok, "panel route failed at a far point");
+    acc
 }
 
-fn seg_dist<R: Real>(a: &(R, R), b: &(R, R)) -> R {
-    // distance from the origin (P) to the segment ab
-    let (ex, ey) = (b.0.clone() - &a.0, b.1.clone() - &a.1);
-    let l2 = ex.sqr() + ey.sqr();
-    let t = (-(a.0.clone() * &ex + a.1.clone() * &ey) / &l2)
-        .max(R::zero())
-        .min(R::one());
-    (a.0.clone() + t.clone() * &ex).hypot(&(a.1.clone() + t * &ey))
-}
-
-/// Distance ratio δ/diam of a piece given by its vertices relative to P.
-fn piece_ratio<R: Real>(rel: &Tri<R>, z: &R) -> f64 {
-    let mut diam = R::zero();
-    let mut dist: Option<R> = None;
-    let mut inside = true;
-    let mut sign = 0i32;
-    for i in 0..3 {
-        let (a, b) = (&rel[i], &rel[(i + 1) % 3]);
-        diam = diam.max((b.0.clone() - &a.0).hypot(&(b.1.clone() - &a.1)));
-        let d = seg_dist(a, b);
-        dist = Some(match dist {
-            Some(x) => x.min(d),
-            None => d,
-        });
-        // P (the origin) on the inner side of every edge?
-        let cross = a.0.clone() * &b.1 - a.1.clone() * &b.0;
-        let sg = if cross > R::zero() {
-            1
-        } else if cross < R::zero() {
-            -1
-        } else {
-            0
-        };
-        if sg != 0 {
-            if sign == 0 {
-                sign = sg;
-            } else if sg != sign {
-                inside = false;
-            }
-        }
-    }
-    let plane = if inside {
-        R::zero()
-    } else {
-        dist.expect("three edges")
-    };
-    (plane.hypot(z) / diam).to_f64()
-}
-
-#[allow(clippy::too_many_arguments)]
-fn accumulate<R: Real>(
-    piece: &Tri<R>,
+/// The panel route for a point off Δ that is not far, within `budget` panels.
+pub fn gauss_moments_near<R: Real>(
     q: &Query<R>,
     p: u32,
     deg: u32,
-    depth: u32,
-    forced: Option<f64>,
-    acc: &mut [R],
-) {
-    let (mx, my) = (-q.x.clone(), -q.y.clone());
-    let f = |(al, be): &(R, R)| (R::mul_add(al, &q.a, &mx), R::mul_add(be, &q.b, &my));
-    let rel = [f(&piece[0]), f(&piece[1]), f(&piece[2])];
-    let ratio = forced.unwrap_or_else(|| piece_ratio(&rel, &q.z));
-    if ratio < PIECE_RATIO && depth < 48 && forced.is_none() {
-        // bisect the longest edge (in the plane)
-        let len = |i: usize| {
-            let (a, b) = (&rel[i], &rel[(i + 1) % 3]);
-            (b.0.clone() - &a.0).hypot(&(b.1.clone() - &a.1))
-        };
-        let (l0, l1, l2) = (len(0), len(1), len(2));
-        let i = if l0 >= l1 && l0 >= l2 {
-            0
-        } else if l1 >= l2 {
-            1
-        } else {
-            2
-        };
-        let (j, k) = ((i + 1) % 3, (i + 2) % 3);
-        let m = (
-            (piece[i].0.clone() + &piece[j].0).ldexp(-1),
-            (piece[i].1.clone() + &piece[j].1).ldexp(-1),
-        );
-        let left = [piece[i].clone(), m.clone(), piece[k].clone()];
-        let right = [m, piece[j].clone(), piece[k].clone()];
-        accumulate(&left, q, p, deg, depth + 1, None, acc);
-        accumulate(&right, q, p, deg, depth + 1, None, acc);
-        return;
-    }
-    let z2 = q.z.sqr();
-    let [(u0, v0), _, _] = &rel;
-    let [(a0, b0), (a1, b1), (a2, b2)] = piece;
-    let (au, av) = ((a1.clone() - a0) * &q.a, (b1.clone() - b0) * &q.b);
-    let (bu, bv) = ((a2.clone() - a1) * &q.a, (b2.clone() - b1) * &q.b);
-    let (x0, y0) = (a0.clone() * &q.a, b0.clone() * &q.b);
-    let jac = R::mul_sub(&au, &bv, &av, &bu).abs().ldexp(-2);
-    let rule = gauss_legendre::<R>(order_for_ratio(ratio, deg));
-    let mut part: Vec<R> = vec![R::zero(); acc.len()];
-    let mut xp = vec![R::one(); deg as usize + 1];
-    let mut yp = vec![R::one(); deg as usize + 1];
-    for (xs, ws) in rule {
-        let s = (R::one() + xs).ldexp(-1);
-        let ws = ws.clone() * &s * &jac;
-        for (xt, wt) in rule {
-            let t = (R::one() + xt).ldexp(-1);
-            let st = s.clone() * &t;
-            let (du, dv) = (
-                s.clone() * &au + st.clone() * &bu,
-                s.clone() * &av + st.clone() * &bv,
-            );
-            let (u, v) = (u0.clone() + &du, v0.clone() + &dv);
-            let d = u.sqr() + v.sqr() + &z2;
-            let k = ws.clone() * wt / if p == 2 { d } else { d.sqr() };
-            let (xi, eta) = (x0.clone() + du, y0.clone() + dv);
-            for i in 1..=deg as usize {
-                xp[i] = xp[i - 1].clone() * &xi;
-                yp[i] = yp[i - 1].clone() * &eta;
-            }
-            for dd in 0..=deg {
-                for n in 0..=dd {
-                    let m = dd - n;
-                    part[idx(m, n)] += k.clone() * &xp[m as usize] * &yp[n as usize];
-                }
-            }
-        }
-    }
-    for (a, v) in acc.iter_mut().zip(part) {
-        *a += v;
-    }
-}
-
-/// ∫∫_Δ ξ^m η^n / D^{p/2} for every m + n ≤ deg (order of [`idx`]) by the Gauss route; meant
-/// for points the geometric test calls far (elsewhere the bisection is deep).
-pub fn gauss_moments<R: Real>(q: &Query<R>, p: u32, deg: u32) -> Vec<R> {
+    budget: usize,
+) -> Option<Vec<R>> {
     let mut acc = vec![R::zero(); table_len(deg)];
-    let unit = [
-        (R::zero(), R::zero()),
-        (R::one(), R::zero()),
-        (R::one(), R::one()),
-    ];
-    // far by the bounding box: one piece, order from the box distance (≤ the true one)
-    let (a, b, x, y, z) = (
-        q.a.to_f64(),
-        q.b.to_f64(),
-        q.x.to_f64(),
-        q.y.to_f64(),
-        q.z.to_f64(),
-    );
-    let diam2 = a * a + b * b;
-    let dx = (-x).max(x - a).max(0.0);
-    let dy = (-y).max(y - b).max(0.0);
-    let d2 = dx * dx + dy * dy + z * z;
-    let forced = (d2 >= diam2).then(|| (d2 / diam2).sqrt());
-    accumulate(&unit, q, p, deg, 0, forced, &mut acc);
-    acc
+    panels::integrate(
+        q,
+        p,
+        Weights::Table(deg),
+        panels::PIECE_RATIO,
+        budget,
+        &mut acc,
+    )
+    .then_some(acc)
 }

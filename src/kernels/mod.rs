@@ -19,6 +19,7 @@
 pub mod edges;
 pub mod farfield;
 pub mod h2;
+pub mod panels;
 pub mod paper;
 pub mod recursion;
 pub mod stable;

@@ -28,7 +28,10 @@
 //! to hard points: thin triangles, edges, vertices, z down to 1e-12·a).
 
 use super::edges::{Edges, line_a, line_b};
-use super::h2::{gauss_moments, guard_bits, guarded, idx, moments2_closed, table_len, use_gauss};
+use super::h2::{
+    gauss_moments, gauss_moments_near, guard_bits, guarded, idx, moments2_closed, table_len,
+    use_gauss,
+};
 use super::{HError, Query, stable};
 use crate::precision::Real;
 
@@ -221,6 +224,9 @@ pub fn h4_table<R: Real>(q: &Query<R>, deg: u32) -> Result<Vec<R>, HError> {
         let (_, e4) = f64_error_estimates(&qf, &h2, &h4, deg);
         let rel = worst_relative(&h4, &e4);
         if rel > F64_TOL {
+            if let Some(v) = gauss_moments_near(q, 4, deg, NEAR_BUDGET) {
+                return Ok(v);
+            }
             return Ok(via_mp(q, fallback_bits(rel), mp));
         }
         return Ok(h4.into_iter().map(R::from_f64).collect());
@@ -270,6 +276,9 @@ pub fn moments2_checked<R: Real>(q: &Query<R>) -> Vec<R> {
     let (e2, _) = f64_error_estimates(&qf, &h2, &[0.0], 0);
     let rel = worst_relative(&h2, &e2);
     if rel > F64_TOL {
+        if let Some(v) = gauss_moments_near(q, 2, 2, NEAR_BUDGET) {
+            return v;
+        }
         return via_mp(q, fallback_bits(rel), |q| {
             guarded(q, guard_bits(q, 2), moments2_closed)
         });
@@ -297,6 +306,9 @@ pub fn h4<R: Real>(m: u32, n: u32, q: &Query<R>) -> Result<R, HError> {
 // with MPFR at the precision the estimate asks for, and rounded to f64.
 
 const U: f64 = f64::EPSILON / 2.0;
+
+/// Panels the f64 route may spend where the closed forms cancel, before it falls back to MPFR.
+pub const NEAR_BUDGET: usize = 64;
 
 /// Relative error estimate above which f64 recomputes in multiple precision.
 pub const F64_TOL: f64 = 1e-14;

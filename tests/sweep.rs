@@ -5,10 +5,12 @@
 //! tests/reference.rs and tests/properties.rs; docs/accuracy.md shows the same sweep with the
 //! paper form beside it.
 //!
-//! Bound: 1e-14 relative, except in one documented region where it is not met
+//! Bound: 1e-14 relative everywhere, also in the region that used to miss it
 //! (`radcol::verify::sweep::in_hard_region`: P outside a thin-ish triangle, within two widths
-//! of it). Measured with this seed: 76 of the 66 892 values in that region exceed 1e-14, worst
-//! 1.54e-13 (≈ 700 ulp); the test asserts 2e-13 there, 1e-14 everywhere else, and prints both.
+//! of it), which is still reported on its own. Measured with this seed: 66 892 values in that
+//! region, none above 1e-14, worst 8.9e-15 (it was 1.54e-13, ≈ 700 ulp, before the panel
+//! route for shifted moments and the wider series range of the outside edge terms);
+//! elsewhere 4.6e-15.
 
 use radcol::verify::sweep::region_split;
 
@@ -24,7 +26,7 @@ fn stable_f64_within_1e14_over_105k_random_points() {
         s.worst_elsewhere_case
     );
     assert!(
-        s.worst_in_region <= 2e-13,
+        s.worst_in_region <= 1e-14,
         "in the documented region: {:.3e} at {:?}",
         s.worst_in_region,
         s.worst_in_region_case

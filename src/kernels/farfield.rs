@@ -4,8 +4,9 @@
 //! (diam/δ) times the result, and for a thin triangle the two long edges cancel to within
 //! (width/δ): f64 would lose log₁₀ of those factors in digits. The integrand, on the other
 //! hand, is analytic on a neighbourhood of Δ of size ~δ, so a collapsed Gauss product rule
-//! converges geometrically once δ ≥ 2·diam. Thin triangles are bisected along their longest
-//! edge until every piece is that far from P (a logarithmic number of pieces).
+//! converges geometrically once δ ≥ diam. Thin triangles are cut into needle panels until
+//! every panel is twice its size from P (a logarithmic number of panels); the panel rules for
+//! every weight and p are those of [`super::panels`].
 //!
 //! The switch is made only at f64-like precision: at ≥ 128 bits the closed form keeps far more
 //! digits than any Gauss order radcol would use, so multiple precision always takes the closed
@@ -77,7 +78,7 @@ pub enum Route {
     ClosedForm,
     /// One Gauss rule on the whole triangle.
     Far,
-    /// Thin triangle: bisected pieces, each integrated by a Gauss rule.
+    /// Thin triangle: needle panels, each integrated by a Gauss rule.
     ThinFar,
 }
 
@@ -162,9 +163,11 @@ const SHIFT_BUDGET: usize = 64;
 /// The closed form builds H_{1,0} = x·H_{0,0} + J_{1,0}, H_{0,1} = y·H_{0,0} + J_{0,1} and
 /// H_{1,1} from them (eqs. 55, 61–62). Off the triangle these sums can cancel: their condition
 /// number κ = (|x·H00| + |J10|)/|H10| reaches 10–100 beside small-angle vertices and half a
-/// diameter or more away. In f64, where κ > SHIFT_KAPPA for any of the three and the triangle
-/// is round, the moments are recomputed by Gauss with the weights ξ, η themselves (no shift);
-/// otherwise they are returned as they are. `j` are the moments about P from the closed form.
+/// diameter or more away (and beside a thin triangle, within a width of it). In f64, where
+/// κ > SHIFT_KAPPA for any of the three, the moments are recomputed by the Gauss panels of
+/// [`super::panels`] with the weights ξ, η themselves (no shift), unless that would take more
+/// than SHIFT_BUDGET panels (P very close to Δ); otherwise they are returned as they are.
+/// `j` are the moments about P from the closed form.
 pub fn refine_shifted<R: Real>(q: &Query<R>, h: Moments<R>, j: &Moments<R>) -> Moments<R> {
     if R::precision_bits() > 64 {
         return h;

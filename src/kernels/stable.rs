@@ -57,8 +57,12 @@ pub fn h00<R: Real>(edges: &Edges<R>, q: &Query<R>) -> R {
 /// E = |h| ∫_{t₁}^{t₂} dt / ((h²+t²)(s²+t²)), the part of an edge's sub-triangle integral left
 /// after its subtended angle's Δφ/(2z²) is taken out, by whichever of three forms does not
 /// cancel:
-/// - the foot of the perpendicular off the edge and s ≤ min|t|/4: the series
-///   Σ_n (−1)^n e_n ∫ t^{−4−2n}, e_n = Σ_j h^{2j} s^{2(n−j)};
+/// - the foot of the perpendicular off the edge and s ≤ min|t|/2: the series
+///   Σ_n (−1)^n e_n ∫ t^{−4−2n}, e_n = Σ_j h^{2j} s^{2(n−j)} (terms falling by ≥ 4 from
+///   n ≈ 2: about 27 terms at the threshold in f64). Below it the third form would lose
+///   ~1.5·(t/s)² to the cancellation of θ_s/(s(s+|h|)) against [W] (24 at t/s = 4, where
+///   the threshold used to be: 68 ulps measured beside V0 on the hypotenuse's extension);
+///   at t/s < 2 that factor is below 6;
 /// - z ≥ |h|: (Δφ − |h| A_s)/z², with A_s = ∫ dt/(s²+t²);
 /// - z < |h|: A_s·s/(s(s+|h|))… written as θ_s/(s(s+|h|)) + [W(t)], where θ_s = s·A_s,
 ///   W(t) = w·atanc(z²w), w = t/((s+|h|)(|h|s+t²)) (the exact split
@@ -69,18 +73,21 @@ pub fn edge_e<R: Real>(e: &Edge<R>, z: &R, z2: &R) -> R {
     let s = s2.sqrt();
     let tmin = e.t1.abs().min(e.t2.abs());
     let foot_off = e.t1.clone() * &e.t2 > R::zero();
-    if foot_off && s.clone() * R::from_f64(4.0) <= tmin {
+    if foot_off && s.ldexp(1) <= tmin {
         let eps = R::epsilon();
         let h2 = ha.sqr();
+        // e_n t^{−2n} for each end, by E_n = E_{n−1}·s²/t² + (h²/t²)^n: every factor ≤ ¼, so
+        // nothing overflows however small t is (t^{−3−2n} itself would by n ≈ 25 at t ~ 1e-6)
         let (i1, i2) = (R::one() / &e.t1, R::one() / &e.t2);
         let (i1s, i2s) = (i1.sqr(), i2.sqr());
-        let mut p1 = i1 * &i1s; // t^{−3−2n}
-        let mut p2 = i2 * &i2s;
-        let mut en = R::one();
-        let mut h2n = R::one();
+        let (c1, c2) = (i1 * &i1s, i2 * &i2s); // t^{−3}
+        let (r1, r2) = (s2.clone() * &i1s, s2.clone() * &i2s); // s²/t²
+        let (g1, g2) = (h2.clone() * i1s, h2 * i2s); // h²/t²
+        let (mut e1, mut e2) = (R::one(), R::one());
+        let (mut g1n, mut g2n) = (R::one(), R::one());
         let mut sum = R::zero();
         for n in 0..4000i64 {
-            let term = en.clone() * (p1.clone() - &p2) / R::from_i64(3 + 2 * n);
+            let term = (e1.clone() * &c1 - e2.clone() * &c2) / R::from_i64(3 + 2 * n);
             if n % 2 == 0 {
                 sum += &term
             } else {
@@ -89,10 +96,10 @@ pub fn edge_e<R: Real>(e: &Edge<R>, z: &R, z2: &R) -> R {
             if term.abs() <= eps.clone() * sum.abs() {
                 break;
             }
-            h2n *= &h2;
-            en = en * &s2 + &h2n;
-            p1 *= &i1s;
-            p2 *= &i2s;
+            g1n *= &g1;
+            g2n *= &g2;
+            e1 = e1 * &r1 + &g1n;
+            e2 = e2 * &r2 + &g2n;
         }
         return ha * sum;
     }

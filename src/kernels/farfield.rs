@@ -169,8 +169,34 @@ const SHIFT_BUDGET: usize = 64;
 /// than SHIFT_BUDGET panels (P very close to Δ); otherwise they are returned as they are.
 /// `j` are the moments about P from the closed form.
 pub fn refine_shifted<R: Real>(q: &Query<R>, h: Moments<R>, j: &Moments<R>) -> Moments<R> {
+    refine(q, h, j, None)
+}
+
+/// Condition number of H_{0,0}'s outside edge sum (Σ|terms|/|sum|) above which f64 takes
+/// H_{0,0} from the Gauss panels: beside a small-angle vertex, within a width or two of a
+/// thin-ish triangle, it reaches 10–30, and an edge term's few ulps become 1e-14.
+pub const EDGE_KAPPA: f64 = 8.0;
+
+/// [`refine_shifted`], and where the closed form's H_{0,0} edge sum is ill-conditioned
+/// (`h00_mag`, the magnitude of its terms, above EDGE_KAPPA·|H_{0,0}|) all four moments from
+/// the panels, within SHIFT_BUDGET panels.
+pub fn refine<R: Real>(
+    q: &Query<R>,
+    h: Moments<R>,
+    j: &Moments<R>,
+    h00_mag: Option<&R>,
+) -> Moments<R> {
     if R::precision_bits() > 64 {
         return h;
+    }
+    if let Some(mag) = h00_mag
+        && mag.to_f64() > EDGE_KAPPA * h.h00.to_f64().abs()
+    {
+        let mut acc = [R::zero(), R::zero(), R::zero(), R::zero()];
+        if panels::integrate(q, 4, Weights::Bilinear, PIECE_RATIO, SHIFT_BUDGET, &mut acc) {
+            let [h00, h10, h01, h11] = acc;
+            return Moments { h00, h10, h01, h11 };
+        }
     }
     let f = |v: &R| v.to_f64().abs();
     let (x, y, h0) = (f(&q.x), f(&q.y), f(&h.h00));
@@ -251,4 +277,18 @@ pub fn moments_gauss<R: Real>(q: &Query<R>) -> Option<Moments<R>> {
     }
     let [h00, h10, h01, h11] = integrate(q, Weights::Bilinear)?;
     Some(Moments { h00, h10, h01, h11 })
+}
+
+/// H_{0,0} in f64: the closed form's value `v`, or the panels' where its edge sum (terms of
+/// magnitude `mag`) is ill-conditioned (see [`EDGE_KAPPA`]) and the budget allows.
+pub fn refine_h00<R: Real>(q: &Query<R>, v: R, mag: &R) -> R {
+    if R::precision_bits() > 64 || mag.to_f64() <= EDGE_KAPPA * v.to_f64().abs() {
+        return v;
+    }
+    let mut acc = [R::zero()];
+    if panels::integrate(q, 4, Weights::H00, PIECE_RATIO, SHIFT_BUDGET, &mut acc) {
+        let [h] = acc;
+        return h;
+    }
+    v
 }

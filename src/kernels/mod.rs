@@ -218,8 +218,8 @@ pub fn moments<R: Real>(q: &Query<R>, form: Form) -> Result<Moments<R>, HError> 
                 return Ok(m);
             }
             if R::precision_bits() <= 64 {
-                let (h, j) = stable::moments_and_about_p(q);
-                return Ok(farfield::refine_shifted(q, h, &j));
+                let (h, j, mag) = stable::moments_about_p_and_magnitude(q);
+                return Ok(farfield::refine(q, h, &j, Some(&mag)));
             }
             let extra = farfield::cancellation_bits(q);
             Ok(with_guard_bits(q, extra, stable::moments, |m| {
@@ -251,7 +251,8 @@ pub fn about_p<R: Real>(q: &Query<R>) -> Result<Moments<R>, HError> {
         extra,
         |q| {
             let e = edges::Edges::new(q);
-            let h00 = stable::h00(&e, q);
+            let (h00, mag) = stable::h00_and_magnitude(&e, q);
+            let h00 = farfield::refine_h00(q, h00, &mag);
             let (j10, j01, j11) = stable::moments_about_p(&e, q);
             Moments {
                 h00,
@@ -276,7 +277,10 @@ pub fn h00<R: Real>(q: &Query<R>, form: Form) -> Result<R, HError> {
             Ok(with_guard_bits(
                 q,
                 extra,
-                |q| stable::h00(&edges::Edges::new(q), q),
+                |q| {
+                    let (v, mag) = stable::h00_and_magnitude(&edges::Edges::new(q), q);
+                    farfield::refine_h00(q, v, &mag)
+                },
                 |v| v.to_current_precision(),
             ))
         }

@@ -401,7 +401,9 @@ pub fn f64_error_estimates(
         2.0 * U * sum
     };
     let mut e4 = vec![0.0; table_len(deg)];
-    e4[0] = 4.0 * U * h4[0].abs();
+    // H_{0,0,4}: its outside edge sum can cancel (beside a small-angle vertex)
+    let mag00 = stable::h00_and_magnitude(&e, q).1;
+    e4[0] = 4.0 * U * h4[0].abs().max(mag00);
     let get2 = |m: u32, n: u32| (e2[idx(m, n)], h2[idx(m, n)].abs());
     for n in 1..=deg {
         let prev = e4[idx(0, n - 1)];

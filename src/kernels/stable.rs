@@ -28,6 +28,12 @@ use crate::precision::Real;
 /// paper's own form) cannot cancel and is used as it is. P outside: Ω = 0 and
 /// H_{0,0} = −½ Σ_e sgn(h_e)·E_e with E_e = |h| ∫_e dt / ((h²+t²)(s²+t²)) ≥ 0 (see [`edge_e`]).
 pub fn h00<R: Real>(edges: &Edges<R>, q: &Query<R>) -> R {
+    h00_and_magnitude(edges, q).0
+}
+
+/// [`h00`] and the sum of the magnitudes of its edge terms: their ratio is the condition
+/// number of the edge sum (1 inside; beside a small-angle vertex, outside, 10–30).
+pub fn h00_and_magnitude<R: Real>(edges: &Edges<R>, q: &Query<R>) -> (R, R) {
     let z2 = q.z.sqr();
     let inside = edges.edges.iter().all(|e| e.h >= R::zero());
     let mut sum = R::zero();
@@ -38,20 +44,23 @@ pub fn h00<R: Real>(edges: &Edges<R>, q: &Query<R>) -> R {
                 sum += e.h.clone() * line_a(&s, e);
             }
         }
-        return sum / z2.ldexp(1);
+        let v = sum / z2.ldexp(1);
+        return (v.clone(), v);
     }
+    let mut mag = R::zero();
     for e in &edges.edges {
         if e.h.is_zero() {
             continue; // P on this edge's line: the sub-triangle (P, edge) is degenerate
         }
         let term = edge_e(e, &q.z, &z2);
+        mag += &term;
         if e.h > R::zero() {
             sum -= term;
         } else {
             sum += term;
         }
     }
-    sum.ldexp(-1)
+    (sum.ldexp(-1), mag.ldexp(-1))
 }
 
 /// E = |h| ∫_{t₁}^{t₂} dt / ((h²+t²)(s²+t²)), the part of an edge's sub-triangle integral left
@@ -198,8 +207,15 @@ pub fn moments<R: Real>(q: &Query<R>) -> Moments<R> {
 /// The four H moments and the four moments about P (J00 = H00, J10, J01, J11), sharing the
 /// edge geometry.
 pub fn moments_and_about_p<R: Real>(q: &Query<R>) -> (Moments<R>, Moments<R>) {
+    let (h, j, _) = moments_about_p_and_magnitude(q);
+    (h, j)
+}
+
+/// [`moments_and_about_p`] and the magnitude of H_{0,0}'s edge terms
+/// ([`h00_and_magnitude`]).
+pub fn moments_about_p_and_magnitude<R: Real>(q: &Query<R>) -> (Moments<R>, Moments<R>, R) {
     let edges = Edges::new(q);
-    let h00 = h00(&edges, q);
+    let (h00, mag) = h00_and_magnitude(&edges, q);
     let (j10, j01, j11) = moments_about_p(&edges, q);
     let h10 = q.x.clone() * &h00 + &j10;
     let h01 = q.y.clone() * &h00 + &j01;
@@ -210,5 +226,5 @@ pub fn moments_and_about_p<R: Real>(q: &Query<R>) -> (Moments<R>, Moments<R>) {
         h01: j01,
         h11: j11,
     };
-    (Moments { h00, h10, h01, h11 }, j)
+    (Moments { h00, h10, h01, h11 }, j, mag)
 }

@@ -225,13 +225,12 @@ pub fn refine<R: Real>(
 /// test, else (thin triangle) panels halved along the needle.
 fn integrate<R: Real>(q: &Query<R>, w: Weights) -> Option<[R; 4]> {
     let mut acc = [R::zero(), R::zero(), R::zero(), R::zero()];
-    let min_ratio = if far_ratio(q).is_some() {
-        FAR_RATIO
-    } else {
-        PIECE_RATIO
-    };
-    let slots = w.len();
-    panels::integrate(q, 4, w, min_ratio, usize::MAX, &mut acc[..slots]).then_some(acc)
+    let slots = w.slots();
+    if let Some(ratio) = far_ratio(q) {
+        panels::integrate_far(q, 4, w, ratio, &mut acc[..slots]);
+        return Some(acc);
+    }
+    panels::integrate(q, 4, w, PIECE_RATIO, usize::MAX, &mut acc[..slots]).then_some(acc)
 }
 
 /// The four moments by the Gauss route, if the stable form takes it for this query.

@@ -48,7 +48,8 @@
 //! H_{1,0,2} = xH + J₁₀, H_{2,0,2} = x²H + 2xJ₁₀ + J₂₀, H_{1,1,2} = xyH + xJ₀₁ + yJ₁₀ + J₁₁, etc.
 //! That assembly cancels when |x| (or |y|) is large against where the weight sits; in f64 a
 //! running error estimate ([`super::recursion::f64_error_estimates`]) sends such points to
-//! MPFR at the precision it asks for, and at multiple precision it sets the guard bits.
+//! the Gauss panels of [`super::panels`] (or, too close to Δ for them, to MPFR at the precision
+//! it asks for), and at multiple precision it sets the guard bits.
 //!
 //! Verified: against [`crate::quadrature::check2`] at 256 bits (tests/h2.rs: ≤ 1e-50 relative
 //! on inside, edge, vertex, outside and z = 0 points); f64 against 256 bits over 1e5 random
@@ -250,9 +251,19 @@ pub fn h002<R: Real>(q: &Query<R>) -> Result<R, HError> {
 /// [`panels::PIECE_RATIO`]. Meant for points the geometric test sends there (or, with
 /// [`gauss_moments_near`], points off Δ); `None` when the panel budget is exceeded.
 pub fn gauss_moments<R: Real>(q: &Query<R>, p: u32, deg: u32) -> Vec<R> {
-    let min_ratio = farfield::far_ratio(q).map_or(panels::PIECE_RATIO, |_| 1.0);
     let mut acc = vec![R::zero(); table_len(deg)];
-    let ok = panels::integrate(q, p, Weights::Table(deg), min_ratio, usize::MAX, &mut acc);
+    if let Some(ratio) = farfield::far_ratio(q) {
+        panels::integrate_far(q, p, Weights::Table(deg), ratio, &mut acc);
+        return acc;
+    }
+    let ok = panels::integrate(
+        q,
+        p,
+        Weights::Table(deg),
+        panels::PIECE_RATIO,
+        usize::MAX,
+        &mut acc,
+    );
     debug_assert!(ok, "panel route failed at a far point");
     acc
 }

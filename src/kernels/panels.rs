@@ -47,7 +47,7 @@ pub enum Weights {
 
 impl Weights {
     /// Number of accumulator slots.
-    pub fn len(self) -> usize {
+    pub fn slots(self) -> usize {
         match self {
             Weights::H00 => 1,
             Weights::Bilinear | Weights::AboutP => 4,
@@ -176,7 +176,7 @@ pub fn integrate<R: Real>(
     budget: usize,
     acc: &mut [R],
 ) -> bool {
-    debug_assert_eq!(acc.len(), w.len());
+    debug_assert_eq!(acc.len(), w.slots());
     let tall = q.a < q.b;
     let zero = R::zero();
     let (e1, e2) = if tall {
@@ -204,6 +204,32 @@ pub fn integrate<R: Real>(
         &mut count,
         acc,
     )
+}
+
+/// The whole triangle as one panel, for P at `ratio` ≥ 1 diameters from Δ's bounding box
+/// (the far route's cheap test, a lower bound on the true distance ratio): no distance
+/// computation, order from that ratio in both directions.
+pub fn integrate_far<R: Real>(q: &Query<R>, p: u32, w: Weights, ratio: f64, acc: &mut [R]) {
+    let tall = q.a < q.b;
+    let zero = R::zero();
+    let (e1, e2) = if tall {
+        ((-q.a.clone(), -q.b.clone()), (q.a.clone(), zero.clone()))
+    } else {
+        ((q.a.clone(), zero.clone()), (zero.clone(), q.b.clone()))
+    };
+    let map = Map {
+        q,
+        tall,
+        z2: q.z.sqr(),
+        e1,
+        e2,
+        w,
+        p,
+    };
+    let one = R::one();
+    let c0 = map.rel(&zero, &zero);
+    let n = order_for_ratio(ratio) + w.extra_nodes();
+    rule(&map, [&zero, &one, &zero, &one], &c0, n, n, acc);
 }
 
 /// One panel [r₀, r₁] × [t₀, t₁]: halve it or integrate it.

@@ -22,10 +22,12 @@
 //! step cancels like |P|/diam, so f64 takes the Gauss route there (the p = 4 geometric test)
 //! and multiple precision adds guard bits per degree. Near Δ the steps still cancel when P lies
 //! beside the triangle far (in ξ or η) from where the weight sits; f64 detects this with a
-//! running error estimate and recomputes in MPFR (see below). Measured over 1e5 random points
-//! (tests/recursion.rs, `f64_sweep_report`): worst 2.1e-14 relative (183 ulps) for m + n ≤ 4;
-//! 17 % of the points took the Gauss route and 47 % the MPFR fallback (that sweep is biased
-//! to hard points: thin triangles, edges, vertices, z down to 1e-12·a).
+//! running error estimate and recomputes by the Gauss panels of [`super::panels`] (weights
+//! ξ^m η^n directly, no recursion; ≤ NEAR_BUDGET panels), or in MPFR where P is too close to
+//! Δ for the panels (see below). Measured on 2100 points of the seven sweep regions (300 each,
+//! seed 0x5eed + region): 864 take the far/needle panel route, 478 need the fallback, of which
+//! the panels serve 208 within 64 panels and 335 within 256 (NEAR_BUDGET is 128), MPFR the rest (P over Δ or within ~1e-4 diam of it at small z,
+//! 0.2–10 ms each); worst f64 error over m + n ≤ 4 then 1.1e-14 (5e-15 for all but H_{1,3}).
 
 use super::edges::{Edges, line_a, line_b};
 use super::h2::{
@@ -308,7 +310,7 @@ pub fn h4<R: Real>(m: u32, n: u32, q: &Query<R>) -> Result<R, HError> {
 const U: f64 = f64::EPSILON / 2.0;
 
 /// Panels the f64 route may spend where the closed forms cancel, before it falls back to MPFR.
-pub const NEAR_BUDGET: usize = 64;
+pub const NEAR_BUDGET: usize = 128;
 
 /// Relative error estimate above which f64 recomputes in multiple precision.
 pub const F64_TOL: f64 = 1e-14;

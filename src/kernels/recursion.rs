@@ -22,13 +22,18 @@
 //! step cancels like |P|/diam, so f64 takes the Gauss route there (the p = 4 geometric test)
 //! and multiple precision adds guard bits per degree. Near Δ the steps still cancel when P lies
 //! beside the triangle far (in ξ or η) from where the weight sits; f64 detects this with a
-//! running error estimate and recomputes in MPFR (see below). Measured over 1e5 random points
-//! (tests/recursion.rs, `f64_sweep_report`): worst 2.1e-14 relative (183 ulps) for m + n ≤ 4;
-//! 17 % of the points took the Gauss route and 47 % the MPFR fallback (that sweep is biased
-//! to hard points: thin triangles, edges, vertices, z down to 1e-12·a).
+//! running error estimate and recomputes by the Gauss panels of [`super::panels`] (weights
+//! ξ^m η^n directly, no recursion; ≤ NEAR_BUDGET panels), or in MPFR where P is too close to
+//! Δ for the panels (see below). Measured on 2100 points of the seven sweep regions (300 each,
+//! seed 0x5eed + region): 864 take the far/needle panel route, 478 need the fallback, of which
+//! the panels serve 208 within 64 panels and 335 within 256 (NEAR_BUDGET is 128), MPFR the rest (P over Δ or within ~1e-4 diam of it at small z,
+//! 0.2–10 ms each); worst f64 error over m + n ≤ 4 then 1.1e-14 (5e-15 for all but H_{1,3}).
 
 use super::edges::{Edges, line_a, line_b};
-use super::h2::{gauss_moments, guard_bits, guarded, idx, moments2_closed, table_len, use_gauss};
+use super::h2::{
+    gauss_moments, gauss_moments_near, guard_bits, guarded, idx, moments2_closed, table_len,
+    use_gauss,
+};
 use super::{HError, Query, stable};
 use crate::precision::Real;
 
@@ -221,6 +226,9 @@ pub fn h4_table<R: Real>(q: &Query<R>, deg: u32) -> Result<Vec<R>, HError> {
         let (_, e4) = f64_error_estimates(&qf, &h2, &h4, deg);
         let rel = worst_relative(&h4, &e4);
         if rel > F64_TOL {
+            if let Some(v) = gauss_moments_near(q, 4, deg, NEAR_BUDGET) {
+                return Ok(v);
+            }
             return Ok(via_mp(q, fallback_bits(rel), mp));
         }
         return Ok(h4.into_iter().map(R::from_f64).collect());
@@ -270,6 +278,9 @@ pub fn moments2_checked<R: Real>(q: &Query<R>) -> Vec<R> {
     let (e2, _) = f64_error_estimates(&qf, &h2, &[0.0], 0);
     let rel = worst_relative(&h2, &e2);
     if rel > F64_TOL {
+        if let Some(v) = gauss_moments_near(q, 2, 2, NEAR_BUDGET) {
+            return v;
+        }
         return via_mp(q, fallback_bits(rel), |q| {
             guarded(q, guard_bits(q, 2), moments2_closed)
         });
@@ -297,6 +308,9 @@ pub fn h4<R: Real>(m: u32, n: u32, q: &Query<R>) -> Result<R, HError> {
 // with MPFR at the precision the estimate asks for, and rounded to f64.
 
 const U: f64 = f64::EPSILON / 2.0;
+
+/// Panels the f64 route may spend where the closed forms cancel, before it falls back to MPFR.
+pub const NEAR_BUDGET: usize = 128;
 
 /// Relative error estimate above which f64 recomputes in multiple precision.
 pub const F64_TOL: f64 = 1e-14;
@@ -389,7 +403,9 @@ pub fn f64_error_estimates(
         2.0 * U * sum
     };
     let mut e4 = vec![0.0; table_len(deg)];
-    e4[0] = 4.0 * U * h4[0].abs();
+    // H_{0,0,4}: its outside edge sum can cancel (beside a small-angle vertex)
+    let mag00 = stable::h00_and_magnitude(&e, q).1;
+    e4[0] = 4.0 * U * h4[0].abs().max(mag00);
     let get2 = |m: u32, n: u32| (e2[idx(m, n)], h2[idx(m, n)].abs());
     for n in 1..=deg {
         let prev = e4[idx(0, n - 1)];

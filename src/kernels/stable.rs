@@ -28,6 +28,12 @@ use crate::precision::Real;
 /// paper's own form) cannot cancel and is used as it is. P outside: Ω = 0 and
 /// H_{0,0} = −½ Σ_e sgn(h_e)·E_e with E_e = |h| ∫_e dt / ((h²+t²)(s²+t²)) ≥ 0 (see [`edge_e`]).
 pub fn h00<R: Real>(edges: &Edges<R>, q: &Query<R>) -> R {
+    h00_and_magnitude(edges, q).0
+}
+
+/// [`h00`] and the sum of the magnitudes of its edge terms: their ratio is the condition
+/// number of the edge sum (1 inside; beside a small-angle vertex, outside, 10–30).
+pub fn h00_and_magnitude<R: Real>(edges: &Edges<R>, q: &Query<R>) -> (R, R) {
     let z2 = q.z.sqr();
     let inside = edges.edges.iter().all(|e| e.h >= R::zero());
     let mut sum = R::zero();
@@ -38,27 +44,34 @@ pub fn h00<R: Real>(edges: &Edges<R>, q: &Query<R>) -> R {
                 sum += e.h.clone() * line_a(&s, e);
             }
         }
-        return sum / z2.ldexp(1);
+        let v = sum / z2.ldexp(1);
+        return (v.clone(), v);
     }
+    let mut mag = R::zero();
     for e in &edges.edges {
         if e.h.is_zero() {
             continue; // P on this edge's line: the sub-triangle (P, edge) is degenerate
         }
         let term = edge_e(e, &q.z, &z2);
+        mag += &term;
         if e.h > R::zero() {
             sum -= term;
         } else {
             sum += term;
         }
     }
-    sum.ldexp(-1)
+    (sum.ldexp(-1), mag.ldexp(-1))
 }
 
 /// E = |h| ∫_{t₁}^{t₂} dt / ((h²+t²)(s²+t²)), the part of an edge's sub-triangle integral left
 /// after its subtended angle's Δφ/(2z²) is taken out, by whichever of three forms does not
 /// cancel:
-/// - the foot of the perpendicular off the edge and s ≤ min|t|/4: the series
-///   Σ_n (−1)^n e_n ∫ t^{−4−2n}, e_n = Σ_j h^{2j} s^{2(n−j)};
+/// - the foot of the perpendicular off the edge and s ≤ min|t|/2: the series
+///   Σ_n (−1)^n e_n ∫ t^{−4−2n}, e_n = Σ_j h^{2j} s^{2(n−j)} (terms falling by ≥ 4 from
+///   n ≈ 2: about 27 terms at the threshold in f64). Below it the third form would lose
+///   ~1.5·(t/s)² to the cancellation of θ_s/(s(s+|h|)) against [W] (24 at t/s = 4, where
+///   the threshold used to be: 68 ulps measured beside V0 on the hypotenuse's extension);
+///   at t/s < 2 that factor is below 6;
 /// - z ≥ |h|: (Δφ − |h| A_s)/z², with A_s = ∫ dt/(s²+t²);
 /// - z < |h|: A_s·s/(s(s+|h|))… written as θ_s/(s(s+|h|)) + [W(t)], where θ_s = s·A_s,
 ///   W(t) = w·atanc(z²w), w = t/((s+|h|)(|h|s+t²)) (the exact split
@@ -69,18 +82,21 @@ pub fn edge_e<R: Real>(e: &Edge<R>, z: &R, z2: &R) -> R {
     let s = s2.sqrt();
     let tmin = e.t1.abs().min(e.t2.abs());
     let foot_off = e.t1.clone() * &e.t2 > R::zero();
-    if foot_off && s.clone() * R::from_f64(4.0) <= tmin {
+    if foot_off && s.ldexp(1) <= tmin {
         let eps = R::epsilon();
         let h2 = ha.sqr();
+        // e_n t^{−2n} for each end, by E_n = E_{n−1}·s²/t² + (h²/t²)^n: every factor ≤ ¼, so
+        // nothing overflows however small t is (t^{−3−2n} itself would by n ≈ 25 at t ~ 1e-6)
         let (i1, i2) = (R::one() / &e.t1, R::one() / &e.t2);
         let (i1s, i2s) = (i1.sqr(), i2.sqr());
-        let mut p1 = i1 * &i1s; // t^{−3−2n}
-        let mut p2 = i2 * &i2s;
-        let mut en = R::one();
-        let mut h2n = R::one();
+        let (c1, c2) = (i1 * &i1s, i2 * &i2s); // t^{−3}
+        let (r1, r2) = (s2.clone() * &i1s, s2.clone() * &i2s); // s²/t²
+        let (g1, g2) = (h2.clone() * i1s, h2 * i2s); // h²/t²
+        let (mut e1, mut e2) = (R::one(), R::one());
+        let (mut g1n, mut g2n) = (R::one(), R::one());
         let mut sum = R::zero();
         for n in 0..4000i64 {
-            let term = en.clone() * (p1.clone() - &p2) / R::from_i64(3 + 2 * n);
+            let term = (e1.clone() * &c1 - e2.clone() * &c2) / R::from_i64(3 + 2 * n);
             if n % 2 == 0 {
                 sum += &term
             } else {
@@ -89,10 +105,10 @@ pub fn edge_e<R: Real>(e: &Edge<R>, z: &R, z2: &R) -> R {
             if term.abs() <= eps.clone() * sum.abs() {
                 break;
             }
-            h2n *= &h2;
-            en = en * &s2 + &h2n;
-            p1 *= &i1s;
-            p2 *= &i2s;
+            g1n *= &g1;
+            g2n *= &g2;
+            e1 = e1 * &r1 + &g1n;
+            e2 = e2 * &r2 + &g2n;
         }
         return ha * sum;
     }
@@ -191,8 +207,15 @@ pub fn moments<R: Real>(q: &Query<R>) -> Moments<R> {
 /// The four H moments and the four moments about P (J00 = H00, J10, J01, J11), sharing the
 /// edge geometry.
 pub fn moments_and_about_p<R: Real>(q: &Query<R>) -> (Moments<R>, Moments<R>) {
+    let (h, j, _) = moments_about_p_and_magnitude(q);
+    (h, j)
+}
+
+/// [`moments_and_about_p`] and the magnitude of H_{0,0}'s edge terms
+/// ([`h00_and_magnitude`]).
+pub fn moments_about_p_and_magnitude<R: Real>(q: &Query<R>) -> (Moments<R>, Moments<R>, R) {
     let edges = Edges::new(q);
-    let h00 = h00(&edges, q);
+    let (h00, mag) = h00_and_magnitude(&edges, q);
     let (j10, j01, j11) = moments_about_p(&edges, q);
     let h10 = q.x.clone() * &h00 + &j10;
     let h01 = q.y.clone() * &h00 + &j01;
@@ -203,5 +226,5 @@ pub fn moments_and_about_p<R: Real>(q: &Query<R>) -> (Moments<R>, Moments<R>) {
         h01: j01,
         h11: j11,
     };
-    (Moments { h00, h10, h01, h11 }, j)
+    (Moments { h00, h10, h01, h11 }, j, mag)
 }

@@ -125,11 +125,11 @@ fn table3_ratios_approach_the_rate() {
 #[test]
 fn bad_table_arguments_fail_clearly() {
     let out = common::radcol()
-        .args(["tables", "--table", "5"])
+        .args(["tables", "--table", "7"])
         .output()
         .unwrap();
     assert_eq!(out.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&out.stderr).contains("1, 2, 3 or 4"));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("1, 2, 3, 4, 5 or 6"));
     let out = common::radcol()
         .args(["tables", "--table", "3", "--rho-over-pi", "NaN"])
         .output()

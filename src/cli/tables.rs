@@ -76,7 +76,7 @@ pub fn run(
     fit: bool,
 ) -> i32 {
     if !(1..=2).contains(&table) {
-        eprintln!("radcol tables: --table must be 1, 2, 3 or 4");
+        eprintln!("radcol tables: --table must be 1, 2, 3, 4, 5 or 6");
         return 2;
     }
     if scan {

@@ -5,6 +5,7 @@
 pub mod assemble;
 pub mod collocate;
 pub mod eval;
+pub mod sweep;
 pub mod tables;
 pub mod verify;
 
@@ -39,6 +40,21 @@ pub enum Command {
         /// Print the summary as JSON.
         #[arg(long)]
         json: bool,
+    },
+    /// Every kernel (H functions, Li₂, the collocation integral) × every method (closed forms in
+    /// f64 and MPFR, 7-point rule, adaptive quadrature) against 384-bit references on a
+    /// deterministic grid, with the cost of each: a table (default), --json or --csv.
+    Sweep {
+        /// A reduced grid (< 1 min on 2 cores).
+        #[arg(long)]
+        quick: bool,
+        #[arg(long, conflicts_with = "csv")]
+        json: bool,
+        #[arg(long)]
+        csv: bool,
+        /// Only this kernel (H_m_n_p, Li2 or collocation).
+        #[arg(long)]
+        kernel: Option<String>,
     },
     /// Regenerate the accuracy pages in docs/ (Markdown + SVG plots).
     Report {
@@ -183,6 +199,12 @@ pub fn run(cli: Cli) -> i32 {
     match cli.command {
         Command::Eval(args) => run_eval(args),
         Command::Verify { points, json } => verify::run(points, json),
+        Command::Sweep {
+            quick,
+            json,
+            csv,
+            kernel,
+        } => sweep::run(quick, json, csv, kernel),
         Command::Reference { out, prec } => verify::write_reference(&out, prec),
         Command::Report { out, points } => verify::write_report(&out, points),
         Command::Tables {

@@ -1,5 +1,8 @@
 //! Verification: reference data and error measurement.
 
+pub mod grid;
+pub mod grid_sweep;
+pub mod methods;
 pub mod reference;
 pub mod report;
 pub mod rng;

@@ -1,0 +1,409 @@
+//! The deterministic input grids of `radcol sweep` (no randomness: every run sees the same
+//! points, and a worst case can be named by its family and position).
+//!
+//! - [`h_cases`]: inputs (a, b, x, y, z) of the H functions (eq. 49) on the standard triangle:
+//!   z/size log-spaced 1e-14 … 1e4 at positions inside, at the centroid, near and on each edge,
+//!   at and near each vertex, on edge extensions, near and far outside (and z = 0 off the
+//!   closed triangle); thin triangles b/a down to 1e-8; scales 1e±150.
+//! - [`li2_cases`]: complex z for Li₂ (eqs. 70–80): rays, the unit circle from both sides,
+//!   around z = 1 and around e^{iπ/3}.
+//! - [`colloc_cases`]: (p, n_p, Δ) for the collocation integral (84): acute, right (type D:
+//!   foot of the altitude at an end point), nearly right (a piece of width 1e-12), obtuse and
+//!   thin triangles, p over the centroid, an edge, a vertex, an edge extension, far away, with
+//!   facing, tilted (clipped) and grazing (value → 0) normals; offsets 1e6 and scales 1e±150.
+
+use serde_json::{Value, json};
+
+/// Where a case sits, for reports: its family, a position label, and the two numbers the
+/// plots use (height over size, aspect ratio).
+#[derive(Clone, Debug)]
+pub struct Meta {
+    pub family: &'static str,
+    pub position: String,
+    pub z_over_size: f64,
+    pub aspect: f64,
+}
+
+#[derive(Clone, Debug)]
+pub struct HCase {
+    pub a: f64,
+    pub b: f64,
+    pub x: f64,
+    pub y: f64,
+    pub z: f64,
+    pub meta: Meta,
+}
+
+impl HCase {
+    pub fn inputs(&self) -> Value {
+        json!({"family": self.meta.family, "position": self.meta.position,
+               "a": self.a, "b": self.b, "x": self.x, "y": self.y, "z": self.z})
+    }
+}
+
+fn logspace(lo: f64, hi: f64, per_decade: f64) -> Vec<f64> {
+    let n = ((hi - lo) * per_decade).round() as usize;
+    (0..=n)
+        .map(|i| 10f64.powf(lo + (hi - lo) * i as f64 / n as f64))
+        .collect()
+}
+
+/// Positions (label, x, y) around the triangle (0,0), (2,0), (2,1); `inside` says whether
+/// (x, y) is in the closed triangle (then z = 0 is excluded).
+pub const H_POSITIONS: [(&str, f64, f64, bool); 20] = [
+    ("centroid", 4.0 / 3.0, 1.0 / 3.0, true),
+    ("inside", 1.7, 0.2, true),
+    ("near edge, 1e-3 inside", 1.0, 1e-3, true),
+    ("near edge, 1e-9 inside", 1.0, 1e-9, true),
+    ("near edge, 1e-3 outside", 1.0, -1e-3, false),
+    ("on edge η=0", 1.0, 0.0, true),
+    ("on edge ξ=a", 2.0, 0.5, true),
+    ("on hypotenuse", 1.0, 0.5, true),
+    ("vertex (0,0)", 0.0, 0.0, true),
+    ("vertex (a,0)", 2.0, 0.0, true),
+    ("vertex (a,b)", 2.0, 1.0, true),
+    ("near vertex (0,0), outside", -1e-6, 0.0, false),
+    ("near vertex (a,b), inside", 2.0 - 1e-6, 1.0 - 1e-6, true),
+    ("extension of η=0", 3.0, 0.0, false),
+    ("extension of η=0 behind", -1.0, 0.0, false),
+    ("extension of ξ=a", 2.0, 2.0, false),
+    ("extension of hypotenuse", 4.0, 2.0, false),
+    ("outside (3,-1)", 3.0, -1.0, false),
+    ("far (30,12)", 30.0, 12.0, false),
+    ("far (1e6,0)", 1e6, 3e5, false),
+];
+
+/// The H-function grid; `quick` thins z to one point per two decades.
+pub fn h_cases(quick: bool) -> Vec<HCase> {
+    let per_decade = if quick { 1.0 / 3.0 } else { 1.0 };
+    let zs = logspace(-14.0, 4.0, per_decade);
+    let (a, b) = (2.0, 1.0);
+    let mut out = Vec::new();
+    for (label, x, y, inside) in H_POSITIONS {
+        let mut hs: Vec<f64> = zs.iter().map(|z| z * a).collect();
+        if !inside {
+            hs.insert(0, 0.0);
+        }
+        for z in hs {
+            out.push(HCase {
+                a,
+                b,
+                x,
+                y,
+                z,
+                meta: Meta {
+                    family: "z-scan",
+                    position: label.into(),
+                    z_over_size: z / a,
+                    aspect: b / a,
+                },
+            });
+        }
+    }
+    // thin triangles a = 1, b = r
+    let ratios: &[f64] = if quick {
+        &[1e-8, 1e-4, 1e-1]
+    } else {
+        &[1e-8, 1e-7, 1e-6, 1e-5, 1e-4, 1e-3, 1e-2, 1e-1, 1.0]
+    };
+    for &r in ratios {
+        let pos: [(&str, f64, f64, &[f64]); 5] = [
+            (
+                "thin: above the middle",
+                0.5,
+                0.25 * r,
+                &[10.0 * r, 0.1 * r, 1e-3 * r],
+            ),
+            ("thin: beside, 0.1 away", 0.5, -0.1, &[0.0, 1e-3, 1.0]),
+            ("thin: beside, 2 widths away", 0.5, -r, &[0.0, 1e-2 * r, r]),
+            ("thin: beyond the tip", -0.05, 0.0, &[0.0, 1e-3, 1.0]),
+            (
+                "thin: beyond the wide end",
+                1.0 + r,
+                0.5 * r,
+                &[0.0, r, 1.0],
+            ),
+        ];
+        for (label, x, y, hs) in pos {
+            for &z in hs {
+                out.push(HCase {
+                    a: 1.0,
+                    b: r,
+                    x,
+                    y,
+                    z,
+                    meta: Meta {
+                        family: "thin",
+                        position: label.into(),
+                        z_over_size: z,
+                        aspect: r,
+                    },
+                });
+            }
+        }
+    }
+    // huge and tiny scales: the z-scan's centroid, outside and edge points scaled by s
+    for s in [1e150, 1e-150] {
+        for (label, x, y, z) in [
+            ("scaled: centroid", 4.0 / 3.0, 1.0 / 3.0, 1e-3),
+            ("scaled: centroid", 4.0 / 3.0, 1.0 / 3.0, 1.0),
+            ("scaled: outside (3,-1)", 3.0, -1.0, 1e-6),
+            ("scaled: on edge η=0", 1.0, 0.0, 1e-9),
+            ("scaled: extension of η=0", 3.0, 0.0, 0.0),
+        ] {
+            out.push(HCase {
+                a: 2.0 * s,
+                b: s,
+                x: x * s,
+                y: y * s,
+                z: z * s,
+                meta: Meta {
+                    family: if s > 1.0 {
+                        "scale 1e150"
+                    } else {
+                        "scale 1e-150"
+                    },
+                    position: label.into(),
+                    z_over_size: z / 2.0,
+                    aspect: 0.5,
+                },
+            });
+        }
+    }
+    out
+}
+
+#[derive(Clone, Debug)]
+pub struct Li2Case {
+    pub re: f64,
+    pub im: f64,
+    pub meta: Meta,
+}
+
+impl Li2Case {
+    pub fn inputs(&self) -> Value {
+        json!({"family": self.meta.family, "position": self.meta.position, "re": self.re, "im": self.im})
+    }
+}
+
+/// The Li₂ grid.
+pub fn li2_cases(quick: bool) -> Vec<Li2Case> {
+    let mut out = Vec::new();
+    let mut push = |family: &'static str, position: String, re: f64, im: f64| {
+        out.push(Li2Case {
+            re,
+            im,
+            meta: Meta {
+                family,
+                position,
+                z_over_size: re.hypot(im),
+                aspect: 1.0,
+            },
+        })
+    };
+    let pd = if quick { 0.5 } else { 1.0 };
+    let rays = [
+        0.0, 30.0, 60.0, 90.0, 120.0, 150.0, 180.0, -60.0, -90.0, -150.0,
+    ];
+    for deg in rays {
+        let th = f64::to_radians(deg);
+        for r in logspace(-8.0, 8.0, pd) {
+            push("ray", format!("arg {deg}°"), r * th.cos(), r * th.sin());
+        }
+    }
+    let n_th = if quick { 8 } else { 24 };
+    for k in 0..n_th {
+        let th = std::f64::consts::TAU * k as f64 / n_th as f64;
+        for d in [-1e-3, -1e-9, 0.0, 1e-9, 1e-3] {
+            let r = 1.0 + d;
+            push(
+                "unit circle",
+                format!("|z| = 1{d:+e}"),
+                r * th.cos(),
+                r * th.sin(),
+            );
+        }
+    }
+    let e3 = (0.5, 3f64.sqrt() / 2.0);
+    for (fam, c) in [("near z = 1", (1.0, 0.0)), ("near e^{iπ/3}", e3)] {
+        for d in [1e-14, 1e-10, 1e-6, 1e-3, 0.1] {
+            for k in 0..8 {
+                let ph = std::f64::consts::TAU * k as f64 / 8.0;
+                push(
+                    fam,
+                    format!("δ = {d:e}"),
+                    c.0 + d * ph.cos(),
+                    c.1 + d * ph.sin(),
+                );
+            }
+        }
+    }
+    push("near z = 1", "z = 1".into(), 1.0, 0.0);
+    push("near e^{iπ/3}", "z = e^{iπ/3}".into(), e3.0, e3.1);
+    out
+}
+
+pub type V = [f64; 3];
+
+#[derive(Clone, Debug)]
+pub struct CollocCase {
+    pub p: V,
+    pub np: V,
+    pub tri: [V; 3],
+    pub nq: V,
+    pub meta: Meta,
+}
+
+impl CollocCase {
+    pub fn inputs(&self) -> Value {
+        json!({"family": self.meta.family, "position": self.meta.position,
+               "p": self.p, "np": self.np, "tri": self.tri, "nq": self.nq})
+    }
+}
+
+/// Triangles in the plane z = 0 (normal +e₃), diameter ≈ 1.
+pub fn colloc_triangles() -> Vec<(&'static str, [V; 3], f64)> {
+    vec![
+        (
+            "acute",
+            [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.3, 0.8, 0.0]],
+            0.8,
+        ),
+        // right angle at (1,0): the foot of the altitude is an end point (type D)
+        (
+            "right (type D)",
+            [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [1.0, 0.6, 0.0]],
+            0.6,
+        ),
+        // foot of the altitude 1e-12 from an end point: a piece of width 1e-12 (type A/C edge)
+        (
+            "nearly right",
+            [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [1.0 - 1e-12, 0.6, 0.0]],
+            0.6,
+        ),
+        (
+            "obtuse",
+            [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [1.4, 0.3, 0.0]],
+            0.3,
+        ),
+        (
+            "thin 1e-4",
+            [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.5, 1e-4, 0.0]],
+            1e-4,
+        ),
+        (
+            "thin 1e-8",
+            [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.5, 1e-8, 0.0]],
+            1e-8,
+        ),
+    ]
+}
+
+fn unit(v: V) -> V {
+    let n = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+    [v[0] / n, v[1] / n, v[2] / n]
+}
+
+/// The collocation grid.
+pub fn colloc_cases(quick: bool) -> Vec<CollocCase> {
+    let hs = logspace(-14.0, 4.0, if quick { 1.0 / 3.0 } else { 1.0 });
+    let mut out = Vec::new();
+    let nq = [0.0, 0.0, 1.0];
+    for (tname, t, width) in colloc_triangles() {
+        let c = [
+            (t[0][0] + t[1][0] + t[2][0]) / 3.0,
+            (t[0][1] + t[1][1] + t[2][1]) / 3.0,
+        ];
+        let mid01 = [0.5, 0.0];
+        let far = [10.0, 5.0];
+        let ext = [1.5 + t[1][0], 0.0];
+        let positions: [(&str, [f64; 2], V); 6] = [
+            ("over centroid, facing", c, [0.0, 0.0, -1.0]),
+            ("over centroid, tilted (clipped)", c, unit([1.0, 0.0, -0.3])),
+            ("over edge midpoint, facing", mid01, [0.0, 0.0, -1.0]),
+            (
+                "over vertex (0,0), tilted",
+                [0.0, 0.0],
+                unit([0.5, 0.2, -1.0]),
+            ),
+            (
+                "beside, grazing (value → 0)",
+                [-0.5, 0.5 * width],
+                [1.0, 0.0, 0.0],
+            ),
+            ("over edge extension, facing", ext, [0.0, 0.0, -1.0]),
+        ];
+        for (pname, xy, np) in positions {
+            for &h in &hs {
+                out.push(CollocCase {
+                    p: [xy[0], xy[1], h],
+                    np,
+                    tri: t,
+                    nq,
+                    meta: Meta {
+                        family: "height-scan",
+                        position: format!("{tname}: {pname}"),
+                        z_over_size: h,
+                        aspect: width,
+                    },
+                });
+            }
+        }
+        for &h in &[1e-6, 1.0] {
+            out.push(CollocCase {
+                p: [far[0], far[1], h],
+                np: unit([-1.0, -0.5, 0.0]),
+                tri: t,
+                nq,
+                meta: Meta {
+                    family: "far",
+                    position: format!("{tname}: far (10,5), grazing"),
+                    z_over_size: h,
+                    aspect: width,
+                },
+            });
+        }
+    }
+    // offsets (triangle 1e6 sizes from the origin) and scales 1e±150, on the acute triangle
+    let (_, t, _) = colloc_triangles()[0];
+    let base: Vec<(&str, V, V)> = vec![
+        (
+            "over centroid, facing",
+            [13.0 / 30.0, 0.8 / 3.0, 1e-3],
+            [0.0, 0.0, -1.0],
+        ),
+        (
+            "over centroid, facing",
+            [13.0 / 30.0, 0.8 / 3.0, 1.0],
+            [0.0, 0.0, -1.0],
+        ),
+        (
+            "over centroid, tilted",
+            [13.0 / 30.0, 0.8 / 3.0, 0.1],
+            unit([1.0, 0.0, -0.3]),
+        ),
+        ("beside, grazing", [-0.5, 0.4, 1e-6], [1.0, 0.0, 0.0]),
+    ];
+    for (family, off, s) in [
+        ("offset 1e6", [1e6, -7e5, 3e5], 1.0),
+        ("scale 1e150", [0.0; 3], 1e150),
+        ("scale 1e-150", [0.0; 3], 1e-150),
+    ] {
+        let tr = |v: V| [v[0] * s + off[0], v[1] * s + off[1], v[2] * s + off[2]];
+        for (pname, p, np) in &base {
+            out.push(CollocCase {
+                p: tr(*p),
+                np: *np,
+                tri: [tr(t[0]), tr(t[1]), tr(t[2])],
+                nq,
+                meta: Meta {
+                    family,
+                    position: format!("acute: {pname}"),
+                    z_over_size: p[2],
+                    aspect: 0.8,
+                },
+            });
+        }
+    }
+    out
+}

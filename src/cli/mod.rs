@@ -55,6 +55,9 @@ pub enum Command {
         /// Only this kernel (H_m_n_p, Li2 or collocation).
         #[arg(long)]
         kernel: Option<String>,
+        /// Instead of the sweep, write the extreme-case catalogue to this file.
+        #[arg(long, value_name = "FILE")]
+        write_catalogue: Option<PathBuf>,
     },
     /// Regenerate the accuracy pages in docs/ (Markdown + SVG plots).
     Report {
@@ -204,7 +207,11 @@ pub fn run(cli: Cli) -> i32 {
             json,
             csv,
             kernel,
-        } => sweep::run(quick, json, csv, kernel),
+            write_catalogue,
+        } => match write_catalogue {
+            Some(f) => sweep::write_catalogue(&f),
+            None => sweep::run(quick, json, csv, kernel),
+        },
         Command::Reference { out, prec } => verify::write_reference(&out, prec),
         Command::Report { out, points } => verify::write_report(&out, points),
         Command::Tables {

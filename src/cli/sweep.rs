@@ -23,6 +23,36 @@ pub fn bar(len: u64, what: &str) -> ProgressBar {
     pb
 }
 
+/// `radcol sweep --write-catalogue FILE`.
+pub fn write_catalogue(out: &std::path::Path) -> i32 {
+    use crate::verify::catalogue;
+    let pb = bar(1, "catalogue");
+    let rows = catalogue::generate(|i, n| {
+        pb.set_length(n as u64);
+        pb.set_position(i as u64);
+    });
+    pb.finish_and_clear();
+    let cmd = format!("radcol sweep --write-catalogue {}", out.display());
+    if let Err(e) = std::fs::write(out, catalogue::to_tsv(&rows, &cmd)) {
+        eprintln!("radcol: cannot write {}: {e}", out.display());
+        return 1;
+    }
+    let exceeds: Vec<_> = rows.iter().filter(|r| r.status != "ok").collect();
+    eprintln!(
+        "wrote {} rows to {}; {} exceed their f64 bound",
+        rows.len(),
+        out.display(),
+        exceeds.len()
+    );
+    for r in exceeds {
+        eprintln!(
+            "  {} ({}): f64 error {:.2e} > bound {:.0e}",
+            r.id, r.kernel, r.f64_measured, r.f64_bound
+        );
+    }
+    0
+}
+
 pub fn run(quick: bool, json: bool, csv: bool, only: Option<String>) -> i32 {
     let t0 = std::time::Instant::now();
     let mut kernels = if quick {

@@ -1,8 +1,10 @@
 //! Verification: reference data and error measurement.
 
+pub mod catalogue;
 pub mod grid;
 pub mod grid_sweep;
 pub mod methods;
+pub mod pareto;
 pub mod reference;
 pub mod report;
 pub mod rng;

@@ -47,7 +47,7 @@ fn check_page(dir: &Path, page: &str) {
 #[test]
 fn generated_report_links_existing_plots() {
     let dir = std::env::temp_dir().join(format!("radcol-report-{}", std::process::id()));
-    radcol::verify::report::write(&dir, 50, |_| {}).expect("report writes");
+    radcol::verify::report::write(&dir, 50, true, |_| {}).expect("report writes");
     check_page(&dir, "accuracy.md");
     std::fs::remove_dir_all(&dir).ok();
 }

@@ -67,6 +67,9 @@ pub enum Command {
         /// Random points per region in the sweep.
         #[arg(long, default_value_t = 20000)]
         points: usize,
+        /// Reduced sweep page (quick grid and kernels).
+        #[arg(long)]
+        quick: bool,
     },
     /// The paper's Tables 1–2 (matrix set-up time and E_n, analytic vs 7-point μ = 3, 5)
     /// beside radcol's numbers.
@@ -213,7 +216,7 @@ pub fn run(cli: Cli) -> i32 {
             None => sweep::run(quick, json, csv, kernel),
         },
         Command::Reference { out, prec } => verify::write_reference(&out, prec),
-        Command::Report { out, points } => verify::write_report(&out, points),
+        Command::Report { out, points, quick } => verify::write_report(&out, points, quick),
         Command::Tables {
             table,
             json,

@@ -169,23 +169,28 @@ pub fn run(points: usize, json: bool) -> i32 {
     0
 }
 
-pub fn write_report(out: &Path, points: usize) -> i32 {
+pub fn write_report(out: &Path, points: usize, quick: bool) -> i32 {
     let steps = [
         "reference table",
         "random sweep",
+        "higher moments",
         "error against z",
         "thin triangles",
         "cost",
+        "tables 1-2",
+        "sweep",
+        "assembly",
+        "sweep plots",
     ];
     let pb = bar(steps.len() as u64, "report");
-    let r = crate::verify::report::write(out, points, |step| {
+    let r = crate::verify::report::write(out, points, quick, |step| {
         pb.set_message(step.to_string());
         pb.inc(1);
     });
     pb.finish_and_clear();
     match r {
-        Ok(()) => {
-            eprintln!("wrote {}", out.join("accuracy.md").display());
+        Ok(pages) => {
+            eprintln!("wrote {} in {}", pages.join(", "), out.display());
             0
         }
         Err(e) => {

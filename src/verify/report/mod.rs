@@ -3,7 +3,13 @@
 //! machine it ran on.
 //!
 //! Pages: `docs/accuracy.md` (reference table, random sweep per region, error against z per
-//! position, error against aspect ratio, cost per evaluation against error).
+//! position, error against aspect ratio, cost per evaluation against error), `docs/tables.md`
+//! ([`tables`]), `docs/sweep.md` ([`sweep_page`]: the deterministic all-kernel, all-method sweep,
+//! error against z, against aspect ratio and against run time), and whatever
+//! [`extra_pages`] adds (Tables 3–6, built elsewhere).
+
+pub mod sweep_page;
+pub mod tables;
 
 use super::reference;
 use super::sweep::{self, REGIONS};
@@ -16,7 +22,7 @@ use std::fmt::Write as _;
 use std::path::Path;
 use std::time::Instant;
 
-const FLOOR: f64 = 1e-17;
+pub(crate) const FLOOR: f64 = 1e-17;
 
 fn mp(v: f64) -> Float {
     <Float as Real>::from_f64(v)
@@ -62,7 +68,7 @@ pub const POSITIONS: [(&str, f64, f64); 7] = [
     ("far (30,12)", 30.0, 12.0),
 ];
 
-const COLORS: [RGBColor; 7] = [
+pub(crate) const COLORS: [RGBColor; 7] = [
     RGBColor(31, 119, 180),
     RGBColor(255, 127, 14),
     RGBColor(44, 160, 44),
@@ -72,18 +78,30 @@ const COLORS: [RGBColor; 7] = [
     RGBColor(127, 127, 127),
 ];
 
-fn logspace(lo: f64, hi: f64, n: usize) -> Vec<f64> {
+pub(crate) fn logspace(lo: f64, hi: f64, n: usize) -> Vec<f64> {
     (0..n)
         .map(|i| 10f64.powf(lo + (hi - lo) * i as f64 / (n - 1) as f64))
         .collect()
 }
 
-type Curve = (String, RGBColor, bool, Vec<(f64, f64)>);
+pub(crate) type Curve = (String, RGBColor, bool, Vec<(f64, f64)>);
 
-fn plot(
+pub(crate) fn plot(
     path: &Path,
     title: &str,
     xdesc: &str,
+    xr: (f64, f64),
+    curves: &[Curve],
+) -> Result<(), String> {
+    plot_y(path, title, xdesc, "relative error vs 256-bit", xr, curves)
+}
+
+/// [`plot`] with a y-axis label of its own (log–log, y from 1e-17 to 10).
+pub(crate) fn plot_y(
+    path: &Path,
+    title: &str,
+    xdesc: &str,
+    ydesc: &str,
     xr: (f64, f64),
     curves: &[Curve],
 ) -> Result<(), String> {
@@ -99,7 +117,7 @@ fn plot(
         .map_err(|e| err(&e))?;
     ch.configure_mesh()
         .x_desc(xdesc)
-        .y_desc("relative error vs 256-bit")
+        .y_desc(ydesc)
         .x_label_formatter(&|v| format!("{v:.0e}"))
         .y_label_formatter(&|v| format!("{v:.0e}"))
         .draw()
@@ -136,7 +154,7 @@ fn plot(
     Ok(())
 }
 
-fn machine() -> String {
+pub(crate) fn machine() -> String {
     let cpu = std::fs::read_to_string("/proc/cpuinfo")
         .ok()
         .and_then(|s| {
@@ -166,11 +184,14 @@ fn ns_per_eval(mut f: impl FnMut(usize)) -> f64 {
 }
 
 /// Write docs/accuracy.md and its plots under `dir`; `progress` gets a message per step.
+/// Write every page under `dir` (`quick`: the sweep page on the reduced grid and kernels);
+/// returns the page file names. `progress` gets a message per step.
 pub fn write(
     dir: &Path,
     points_per_region: usize,
+    quick: bool,
     mut progress: impl FnMut(&str),
-) -> Result<(), String> {
+) -> Result<Vec<String>, String> {
     let plots = dir.join("plots");
     std::fs::create_dir_all(&plots)
         .map_err(|e| format!("cannot create {}: {e}", plots.display()))?;
@@ -522,78 +543,50 @@ pub fn write(
 
     progress("tables 1-2");
     let page = dir.join("tables.md");
-    std::fs::write(&page, tables_page(dir))
+    std::fs::write(&page, tables::tables_page(dir))
         .map_err(|e| format!("cannot write {}: {e}", page.display()))?;
+    let mut pages = vec!["accuracy.md".to_string(), "tables.md".to_string()];
+    progress("sweep");
+    let kernels = if quick {
+        crate::verify::methods::quick_kernels()
+    } else {
+        crate::verify::methods::all_kernels()
+    };
+    pages.push(sweep_page::write_page(dir, &kernels, quick, &mut progress)?);
+    extra_pages(dir, &mut pages, &mut progress)?;
+    Ok(pages)
+}
+
+/// TABLES 3–6 GO HERE: the page of the paper's Tables 3–6 (being built in parallel) is to be
+/// written by this function into `dir` and its file name pushed onto `pages`. Until then it
+/// adds nothing.
+pub fn extra_pages(
+    _dir: &Path,
+    _pages: &mut Vec<String>,
+    _progress: &mut dyn FnMut(&str),
+) -> Result<(), String> {
     Ok(())
 }
 
-/// docs/tables.md: the paper's Tables 1–2 beside radcol's, with the meshing that matters.
-fn tables_page(dir: &Path) -> String {
-    use crate::cli::tables::{FIT_256, PAPER, row};
-    use crate::radiosity::{PAPER_PATTERN, matched_columns};
-    let mut md = String::new();
-    writeln!(
-        md,
-        "# Tables 1–2: collocation integrals, analytic against the 7-point rule\n"
+/// `uname -a`-like machine line and the UTC date, for page headers.
+pub(crate) fn machine_and_date() -> String {
+    let rd = |p: &str| {
+        std::fs::read_to_string(p)
+            .map(|s| s.trim().to_string())
+            .unwrap_or_default()
+    };
+    let date = std::process::Command::new("date")
+        .args(["-u", "+%Y-%m-%d %H:%M UTC"])
+        .output()
+        .ok()
+        .and_then(|o| String::from_utf8(o.stdout).ok())
+        .map(|s| s.trim().to_string())
+        .unwrap_or_else(|| "unknown date".into());
+    format!(
+        "{} (kernel {} {} {}), {date}",
+        machine(),
+        rd("/proc/sys/kernel/ostype"),
+        rd("/proc/sys/kernel/osrelease"),
+        rd("/proc/sys/kernel/version")
     )
-    .ok();
-    writeln!(
-        md,
-        "Generated by `radcol report --out {}` on {} (single thread).\n",
-        dir.display(),
-        machine()
-    )
-    .ok();
-    writeln!(
-        md,
-        "E_n = (1/n) Σ_ij |I_ij(analytic) − I_ij(7-point)| over node–element pairs, I_ij the integral (84) \
-         (SPEC §4). Meshing: S1's cells all cut along the main diagonal, S2's in a checkerboard \
-         (reproduces n = 4, 16, 64); at n = 256 S2's edge row is cut so that 5 of the 8 columns along \
-         the shared edge are matched, the meshing the paper's n = 256 entries need (no structured \
-         pattern gives it). Times: the paper's on a 2004 Pentium 4 (C++ analytic, Fortran 7-point); \
-         radcol's on this machine.\n"
-    )
-    .ok();
-    for (ti, model) in [1u32, 2].iter().enumerate() {
-        writeln!(md, "## Table {model} (model {model})\n").ok();
-        writeln!(md, "| n | matched | paper T_a | radcol T_a | paper T_3 | radcol T_3 | paper E_n μ=3 | radcol E_n μ=3 | ratio | paper T_5 | radcol T_5 | paper E_n μ=5 | radcol E_n μ=5 | ratio |").ok();
-        writeln!(
-            md,
-            "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
-        )
-        .ok();
-        for (ri, k) in [1usize, 2, 4, 8].iter().enumerate() {
-            let diag = if *k == 8 { FIT_256 } else { PAPER_PATTERN };
-            let p = PAPER[ti][ri];
-            let r = row(*model, *k, &diag, 1);
-            writeln!(
-                md,
-                "| {} | {} | {} | {:.4} | {} | {:.4} | {:.5e} | {:.5e} | {:.4} | {} | {:.4} | {:.5e} | {:.5e} | {:.4} |",
-                p.0,
-                matched_columns(*k, &diag),
-                p.1,
-                r[0],
-                p.2,
-                r[1],
-                p.3,
-                r[2],
-                r[2] / p.3,
-                p.4,
-                r[3],
-                p.5,
-                r[4],
-                r[4] / p.5
-            )
-            .ok();
-        }
-        writeln!(md).ok();
-    }
-    writeln!(
-        md,
-        "Table 1's μ = 3 column is 10.000× the printed value in every row, under every meshing, while \
-         its μ = 5 column and all of Table 2 match as printed: a misprint in the paper (a dropped \
-         factor of ten), not a difference of method.\n"
-    )
-    .ok();
-    md
 }

@@ -581,7 +581,7 @@ pub fn generate(progress: impl Fn(usize, usize) + Sync) -> Vec<Row> {
             let mut r = base("value".into(), reference, provenance);
             r.f64_bound = bound_for(k, &case);
             r.f64_measured = f64_error(&s.input, &r.reference).unwrap_or(f64::INFINITY);
-            if !(r.f64_measured <= r.f64_bound) {
+            if r.f64_measured.is_nan() || r.f64_measured > r.f64_bound {
                 r.status = "exceeds".into();
             }
             r

@@ -8,6 +8,7 @@ pub mod eval;
 pub mod plan;
 pub mod scene;
 pub mod solve;
+pub mod sweep;
 pub mod tables;
 pub mod tables_deg1;
 pub mod tables_solve;
@@ -45,6 +46,24 @@ pub enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Every kernel (H functions, Li₂, the collocation integral) × every method (closed forms in
+    /// f64 and MPFR, 7-point rule, adaptive quadrature) against 384-bit references on a
+    /// deterministic grid, with the cost of each: a table (default), --json or --csv.
+    Sweep {
+        /// A reduced grid (< 1 min on 2 cores).
+        #[arg(long)]
+        quick: bool,
+        #[arg(long, conflicts_with = "csv")]
+        json: bool,
+        #[arg(long)]
+        csv: bool,
+        /// Only this kernel (H_m_n_p, Li2 or collocation).
+        #[arg(long)]
+        kernel: Option<String>,
+        /// Instead of the sweep, write the extreme-case catalogue to this file.
+        #[arg(long, value_name = "FILE")]
+        write_catalogue: Option<PathBuf>,
+    },
     /// Regenerate the accuracy pages in docs/ (Markdown + SVG plots).
     Report {
         /// Directory to write into.
@@ -53,6 +72,9 @@ pub enum Command {
         /// Random points per region in the sweep.
         #[arg(long, default_value_t = 20000)]
         points: usize,
+        /// Reduced sweep page (quick grid and kernels).
+        #[arg(long)]
+        quick: bool,
     },
     /// The paper's Tables 1–6 beside radcol's numbers: 1–2 (matrix set-up time and E_n,
     /// analytic vs 7-point μ = 3, 5), 3–4 (collocation errors for u = z^β on model 2), 5–6
@@ -268,8 +290,18 @@ pub fn run(cli: Cli) -> i32 {
     match cli.command {
         Command::Eval(args) => run_eval(args),
         Command::Verify { points, json } => verify::run(points, json),
+        Command::Sweep {
+            quick,
+            json,
+            csv,
+            kernel,
+            write_catalogue,
+        } => match write_catalogue {
+            Some(f) => sweep::write_catalogue(&f),
+            None => sweep::run(quick, json, csv, kernel),
+        },
         Command::Reference { out, prec } => verify::write_reference(&out, prec),
-        Command::Report { out, points } => verify::write_report(&out, points),
+        Command::Report { out, points, quick } => verify::write_report(&out, points, quick),
         Command::Tables {
             table,
             json,

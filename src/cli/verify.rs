@@ -181,6 +181,16 @@ pub fn write_report(out: &Path, points: usize, quick: bool) -> i32 {
         "sweep",
         "assembly",
         "sweep plots",
+        "table 3",
+        "table 4",
+        "table 5",
+        "table 6",
+        "solution plots",
+        "visibility",
+        "degree 1, table 3",
+        "degree 1, table 4",
+        "degree 1, table 5",
+        "degree 1, table 6",
     ];
     let pb = bar(steps.len() as u64, "report");
     let r = crate::verify::report::write(out, points, quick, |step| {

@@ -8,6 +8,7 @@
 //! error against z, against aspect ratio and against run time), and whatever
 //! [`extra_pages`] adds (Tables 3–6, built elsewhere).
 
+pub mod solve_page;
 pub mod sweep_page;
 pub mod tables;
 
@@ -553,18 +554,19 @@ pub fn write(
         crate::verify::methods::all_kernels()
     };
     pages.push(sweep_page::write_page(dir, &kernels, quick, &mut progress)?);
-    extra_pages(dir, &mut pages, &mut progress)?;
+    extra_pages(dir, quick, &mut pages, &mut progress)?;
     Ok(pages)
 }
 
-/// TABLES 3–6 GO HERE: the page of the paper's Tables 3–6 (being built in parallel) is to be
-/// written by this function into `dir` and its file name pushed onto `pages`. Until then it
-/// adds nothing.
+/// The pages of the radiosity solutions: Tables 3–6 (docs/solutions.md) and degree-1
+/// collocation (docs/degree1.md).
 pub fn extra_pages(
-    _dir: &Path,
-    _pages: &mut Vec<String>,
-    _progress: &mut dyn FnMut(&str),
+    dir: &Path,
+    quick: bool,
+    pages: &mut Vec<String>,
+    progress: &mut dyn FnMut(&str),
 ) -> Result<(), String> {
+    pages.extend(solve_page::write_pages(dir, quick, progress)?);
     Ok(())
 }
 

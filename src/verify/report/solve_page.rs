@@ -238,7 +238,10 @@ pub fn write_pages(
          fraction of its vertices seen: further from the paper at small n), no visibility \
          (e₁ at n = 8 11 % off instead of 0.07 %). The paper does not say how it treated \
          partially visible elements or evaluated E near the discontinuity line; the difference \
-         is in its last row only. Table 6's ratios are within 3 % and 7 %.\n"
+         is in its last row only. Where radcol's e∞ sits: at n = 512 on S1 next to its edge \
+         x = 120, at n = 2048 on S3 (the wall's back face) next to x = 120 — nodes where u = 0 \
+         and the error is ½K(u − u_n) carried over from S4's cells beside the discontinuity \
+         line, which S3 sees unoccluded. Table 6's ratios are within 3 % and 7 %.\n"
     )
     .ok();
     // plots

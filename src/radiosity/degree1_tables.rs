@@ -10,7 +10,7 @@
 //! visible triangles with the element's own basis.
 
 use super::degree1::{self, PairOverride};
-use super::model3::{mesh3, model3};
+use super::model3::mesh3;
 use super::solve;
 use super::tables::TableError;
 use super::testsol::TestSolution;
@@ -136,12 +136,8 @@ pub fn model3_row(
     diag: Diagonals,
     coef: f64,
 ) -> Result<Errors1, TableError> {
-    let (rects, _) = model3(discontinuity);
     let elems = mesh3(k, discontinuity, diag);
-    let wall: Vec<Occluder> = rects[1..3]
-        .iter()
-        .map(|r| Occluder::from_rect(r).expect("model 3's wall"))
-        .collect();
+    let wall = super::tables56::wall();
     let h = hook(&elems, &wall);
     errors1(
         &super::testsol::model3(discontinuity),

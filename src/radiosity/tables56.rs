@@ -21,19 +21,22 @@ pub fn table56_row(
     coef: f64,
     use_visibility: bool,
 ) -> Result<Errors, TableError> {
-    let (rects, _) = model3(discontinuity);
     let elems = mesh3(k, discontinuity, diag);
-    // the wall's two faces (S2, S3) are the scene's only possible occluders
-    let wall: Vec<Occluder> = rects[1..3]
-        .iter()
-        .map(|r| Occluder::from_rect(r).expect("model 3's wall"))
-        .collect();
+    let wall = wall();
     let sol = super::testsol::model3(discontinuity);
     if !use_visibility {
         return errors(&sol, &elems, coef, None);
     }
     let hook = |i: usize, j: usize| occluded_entry(&elems[i], &elems[j], &wall);
     errors(&sol, &elems, coef, Some(&hook))
+}
+
+/// Model 3's only possible occluders: the wall's two faces S2 and S3.
+pub fn wall() -> Vec<Occluder> {
+    model3(false).0[1..3]
+        .iter()
+        .map(|r| Occluder::from_rect(r).expect("model 3's wall"))
+        .collect()
 }
 
 /// The entry over the visible part when the wall may block the pair, `None` otherwise.

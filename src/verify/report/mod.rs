@@ -97,7 +97,8 @@ pub(crate) fn plot(
     plot_y(path, title, xdesc, "relative error vs 256-bit", xr, curves)
 }
 
-/// [`plot`] with a y-axis label of its own (log–log, y from 1e-17 to 10).
+/// [`plot`] with a y-axis label of its own (log–log, y from 1e-17 to 10, the 1e-8 and 1e-14
+/// levels drawn).
 pub(crate) fn plot_y(
     path: &Path,
     title: &str,
@@ -105,6 +106,28 @@ pub(crate) fn plot_y(
     ydesc: &str,
     xr: (f64, f64),
     curves: &[Curve],
+) -> Result<(), String> {
+    let levels = [(1e-8, RGBColor(200, 0, 0)), (1e-14, RGBColor(0, 150, 0))];
+    plot_loglog(
+        path,
+        title,
+        (xdesc, ydesc),
+        (xr, (FLOOR, 10.0)),
+        curves,
+        &levels,
+        SeriesLabelPosition::UpperRight,
+    )
+}
+
+/// A log–log SVG plot: curves drawn as lines (or dots), horizontal reference `levels`.
+pub(crate) fn plot_loglog(
+    path: &Path,
+    title: &str,
+    (xdesc, ydesc): (&str, &str),
+    (xr, yr): ((f64, f64), (f64, f64)),
+    curves: &[Curve],
+    levels: &[(f64, RGBColor)],
+    legend: SeriesLabelPosition,
 ) -> Result<(), String> {
     let root = SVGBackend::new(path, (760, 460)).into_drawing_area();
     let err = |e: &dyn std::fmt::Display| format!("plot {}: {e}", path.display());
@@ -114,7 +137,7 @@ pub(crate) fn plot_y(
         .margin(12)
         .x_label_area_size(40)
         .y_label_area_size(70)
-        .build_cartesian_2d((xr.0..xr.1).log_scale(), (FLOOR..10.0f64).log_scale())
+        .build_cartesian_2d((xr.0..xr.1).log_scale(), (yr.0..yr.1).log_scale())
         .map_err(|e| err(&e))?;
     ch.configure_mesh()
         .x_desc(xdesc)
@@ -139,13 +162,12 @@ pub(crate) fn plot_y(
                 });
         }
     }
-    // the 1e-8 and 1e-14 lines
-    for (lvl, col) in [(1e-8, RGBColor(200, 0, 0)), (1e-14, RGBColor(0, 150, 0))] {
-        ch.draw_series(LineSeries::new([(xr.0, lvl), (xr.1, lvl)], col.mix(0.4)))
+    for (lvl, col) in levels {
+        ch.draw_series(LineSeries::new([(xr.0, *lvl), (xr.1, *lvl)], col.mix(0.4)))
             .map_err(|e| err(&e))?;
     }
     ch.configure_series_labels()
-        .position(SeriesLabelPosition::UpperRight)
+        .position(legend)
         .background_style(WHITE.mix(0.85))
         .border_style(BLACK)
         .label_font(("sans-serif", 11))

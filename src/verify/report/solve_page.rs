@@ -2,74 +2,33 @@
 //! the error sampling and the misprints) and docs/degree1.md (piecewise linear collocation
 //! on the same problems), each with its convergence plots.
 
-use super::{COLORS, machine_and_date};
+use super::{COLORS, Curve, machine_and_date, plot_loglog};
 use crate::cli::tables_deg1;
 use crate::cli::tables_solve::{self, paper_corrected, paper_ratios, paper_rows, rate};
 use crate::radiosity::Diagonals;
 use crate::radiosity::tables::Errors;
 use crate::radiosity::tables56::table56_row;
-use plotters::prelude::*;
+use plotters::prelude::SeriesLabelPosition;
 use std::fmt::Write as _;
 use std::path::Path;
 use std::time::Instant;
 
 const PATTERN: [Diagonals; 2] = [Diagonals::Main, Diagonals::Checker0];
 
-/// (label, colour, dots instead of a line, points (n, error)).
-type Series = (String, RGBColor, bool, Vec<(f64, f64)>);
-
-/// A log–log plot of errors against n.
-fn convergence_plot(path: &Path, title: &str, series: &[Series]) -> Result<(), String> {
-    let err = |e: &dyn std::fmt::Display| format!("plot {}: {e}", path.display());
+/// A log–log plot of errors against n (ranges from the data).
+fn convergence_plot(path: &Path, title: &str, series: &[Curve]) -> Result<(), String> {
     let pts = || series.iter().flat_map(|s| s.3.iter());
     let (xlo, xhi) = pts().fold((f64::INFINITY, 0.0f64), |a, p| (a.0.min(p.0), a.1.max(p.0)));
     let (ylo, yhi) = pts().fold((f64::INFINITY, 0.0f64), |a, p| (a.0.min(p.1), a.1.max(p.1)));
-    let root = SVGBackend::new(path, (760, 460)).into_drawing_area();
-    root.fill(&WHITE).map_err(|e| err(&e))?;
-    let mut ch = ChartBuilder::on(&root)
-        .caption(title, ("sans-serif", 18))
-        .margin(12)
-        .x_label_area_size(40)
-        .y_label_area_size(70)
-        .build_cartesian_2d(
-            (xlo / 1.5..xhi * 1.5).log_scale(),
-            (ylo / 2.0..yhi * 2.0).log_scale(),
-        )
-        .map_err(|e| err(&e))?;
-    ch.configure_mesh()
-        .x_desc("n (elements)")
-        .y_desc("error at the nodes")
-        .x_label_formatter(&|v| format!("{v:.0}"))
-        .y_label_formatter(&|v| format!("{v:.0e}"))
-        .draw()
-        .map_err(|e| err(&e))?;
-    for (label, color, dots, p) in series {
-        let c = *color;
-        if *dots {
-            ch.draw_series(p.iter().map(|q| Cross::new(*q, 5, c.stroke_width(2))))
-                .map_err(|e| err(&e))?
-                .label(label.clone())
-                .legend(move |(x, y)| Cross::new((x + 10, y), 5, c.stroke_width(2)));
-        } else {
-            ch.draw_series(LineSeries::new(p.iter().copied(), c.stroke_width(2)))
-                .map_err(|e| err(&e))?
-                .label(label.clone())
-                .legend(move |(x, y)| {
-                    PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2))
-                });
-            ch.draw_series(p.iter().map(|q| Circle::new(*q, 3, c.filled())))
-                .map_err(|e| err(&e))?;
-        }
-    }
-    ch.configure_series_labels()
-        .position(SeriesLabelPosition::LowerLeft)
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK)
-        .label_font(("sans-serif", 11))
-        .draw()
-        .map_err(|e| err(&e))?;
-    root.present().map_err(|e| err(&e))?;
-    Ok(())
+    plot_loglog(
+        path,
+        title,
+        ("n (elements)", "error at the nodes"),
+        ((xlo / 1.5, xhi * 1.5), (ylo / 2.0, yhi * 2.0)),
+        series,
+        &[],
+        SeriesLabelPosition::LowerLeft,
+    )
 }
 
 fn fmt_e(x: f64) -> String {

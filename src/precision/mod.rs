@@ -109,8 +109,8 @@ pub trait Real:
     }
     fn is_finite(&self) -> bool;
     /// a·b − c·d with one rounding's worth of error where the products nearly cancel
-    /// (Kahan's fused-multiply-add algorithm in f64; plain arithmetic at higher precision,
-    /// where the extra bits already cover it).
+    /// (Kahan's fused-multiply-add algorithm in f64; MPFR's fused a·b − c·d in multiple
+    /// precision). This default (two roundings) is for implementations without either.
     fn mul_sub(a: &Self, b: &Self, c: &Self, d: &Self) -> Self {
         a.clone() * b - c.clone() * d
     }

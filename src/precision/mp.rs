@@ -124,6 +124,14 @@ impl Real for Float {
     fn mul_add(a: &Self, b: &Self, c: &Self) -> Self {
         a.clone().mul_add(b, c)
     }
+    /// a·b − c·d with one rounding (MPFR's fmms). Extra working bits do not make the plain
+    /// two-rounding form safe: where the products cancel, its error is an ulp of a·b, which
+    /// is as large relative to the result at 256 bits as at 53 (this made the edge distance
+    /// h = (b x − a y)/L of the kernels wrong in sign ulps from a vertex, and the collocation
+    /// integral over a vertex differ by 15 % between 256, 384 and 512 bits).
+    fn mul_sub(a: &Self, b: &Self, c: &Self, d: &Self) -> Self {
+        a.clone().mul_sub_mul(b, c, d)
+    }
 }
 
 #[cfg(test)]

@@ -216,26 +216,10 @@ pub fn reference(k: Kernel, c: &Case) -> Option<Val> {
             let w = crate::special::li2::li2(&Complex::new(mp(l.re), mp(l.im)));
             Some(Val::C(w.re, w.im))
         }
-        (Kernel::Colloc, Case::Colloc(cc)) => {
-            // The multiple-precision collocation path is not stable under a change of
-            // precision at some tilted inputs (found by this sweep: p over a vertex
-            // with a tilted normal gives 0.84, 0.88, 0.99 at 384, 512, 256 bits while f64 and
-            // the 7-point rule at μ = 7 agree on 0.958); a case whose 384- and 448-bit values
-            // or 512-bit values differ beyond 1e-40 has no trustworthy reference and is left out (counted).
-            let r = colloc_mp(cc)?;
-            for extra in [64, 128] {
-                let r2 = {
-                    let _g = Precision::set(REF_BITS + extra);
-                    colloc_mp(cc)?
-                };
-                let d = (Float::with_val(REF_BITS + extra, &r) - &r2).abs();
-                let scale = r2.clone().abs().max(&Float::with_val(REF_BITS, 1e-300));
-                if (d / scale).to_f64() > 1e-40 {
-                    return None;
-                }
-            }
-            Some(Val::M(r))
-        }
+        // The multiple-precision collocation path is stable under a change of precision
+        // (tests/colloc_grid.rs checks 384 against 512 bits and Lambert's formula on this
+        // grid); it used not to be, through the two-rounding a·b − c·d of rug::Float.
+        (Kernel::Colloc, Case::Colloc(cc)) => colloc_mp(cc).map(Val::M),
         _ => None,
     }
 }

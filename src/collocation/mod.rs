@@ -32,6 +32,7 @@
 //! contract of `radcol collocate`.
 
 pub mod linear;
+mod star;
 
 use crate::geometry::{self, Piece, V3, add, cross, dot, lift, scale, split_right, sub, unit};
 use crate::kernels::{self, HError, Query};
@@ -268,6 +269,19 @@ mod dd {
     fn diff(a: &[f64; 3], b: &[f64; 3]) -> [D; 3] {
         [0, 1, 2].map(|i| two_sum(a[i], -b[i]))
     }
+    /// det(v_i − p, v_j − p, n) (n given in f64), in double-double from the input
+    /// coordinates: twice the signed area of (p*, v_i, v_j) when n is Δ's unit normal.
+    pub fn det_relative(p: &[f64; 3], vi: &[f64; 3], vj: &[f64; 3], n: &[f64; 3]) -> f64 {
+        let a = diff(vi, p);
+        let b = diff(vj, p);
+        let c = [
+            add(mul(a[1], b[2]), neg(mul(a[2], b[1]))),
+            add(mul(a[2], b[0]), neg(mul(a[0], b[2]))),
+            add(mul(a[0], b[1]), neg(mul(a[1], b[0]))),
+        ];
+        let m = |x: D, y: f64| mul(x, D(y, 0.0));
+        add(add(m(c[0], n[0]), m(c[1], n[1])), m(c[2], n[2])).0
+    }
     /// ⟨p − v₀, n̂⟩ with n̂ the unit normal of (v₀, v₁, v₂) oriented like `n`.
     pub fn height(p: &[f64; 3], v: &[[f64; 3]; 3], n: &[f64; 3]) -> f64 {
         let d = diff(p, &v[0]);
@@ -399,15 +413,25 @@ fn integral_impl<R: Real>(
             return Ok(R::from_f64(v));
         }
     }
+    match star::plan(p, &np, tri, &z) {
+        star::Plan::Empty => return Ok(R::zero()),
+        star::Plan::Star(segs, off) => return star::integral(&segs, &off, &np, &tri.n, &z),
+        star::Plan::Split => {}
+    }
     if let Some(pieces) = pieces
         && unclipped
     {
         return over_pieces(p, &np, &tri.n, &z, pieces);
     }
-    let poly = clip_front(p, &np, &tri.v);
+    // the altitude split about a local origin (a vertex of Δ): the pieces' feet and P's
+    // coordinates then carry rounding errors of the size of Δ, not of its distance from 0
+    let o = &tri.v[0];
+    let pl = sub(p, o);
+    let vl = [sub(&tri.v[0], o), sub(&tri.v[1], o), sub(&tri.v[2], o)];
+    let poly = clip_front(&pl, &np, &vl);
     let mut sum = R::zero();
     for t in fan(&poly) {
-        sum += over_pieces(p, &np, &tri.n, &z, &split_right(&t))?;
+        sum += over_pieces(&pl, &np, &tri.n, &z, &split_right(&t))?;
     }
     Ok(sum)
 }

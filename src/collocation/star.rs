@@ -1,0 +1,298 @@
+//! The P-centred ("star") decomposition of the collocation integral (SPEC §2, the paper's (84)
+//! through the H functions of (49)), for p whose foot P* on Δ's plane lies in the visible
+//! polygon or close to it.
+//!
+//! The altitude split of [`crate::geometry::split_right`] hands the kernels P's coordinates
+//! (x, y) in each piece's frame. They carry an absolute rounding error ε·|Δ|, and the kernels
+//! see P's position relative to the edges and vertices at the scale of the height z: over an
+//! edge or a vertex at z = 1e-14 that is a relative error ε|Δ|/z ≈ 1e-2 in I. Here instead the
+//! (clipped) polygon is written as lines relative to P* (Lambert's decomposition, but with the
+//! exact integrals of the paper on each part): for each edge line, its inward unit normal n,
+//! P*'s signed distance a (> 0 on the inner side) and the interval [t₁, t₂] of the edge along
+//! τ measured from the foot F = P* − a n. Each edge with P* is two signed right triangles
+//! (P*, F, end) with P* at the (0,0) vertex of the standard domain, so the kernels get
+//! x = y = 0 exactly and the legs (|a|, |t|). Only a needs care: in f64 it is the triple
+//! product det(v_i − p, v_j − p, n̂)/|v_j − v_i| in double-double from the input coordinates
+//! (no translated or rounded vertices, so a triangle far from the origin loses nothing); the
+//! tangent-plane clip line has a = −zγ/|n_p∥| with z from the double-double height.
+//!
+//! Where P* is outside the polygon the signed parts cancel: their subtended angles sum to 0
+//! and I ~ (z/d)² for P* at distance d, so this route loses (d/z)²·ε. The altitude split
+//! loses ε·|Δ|/d instead, and [`plan`] takes whichever is smaller: this route for
+//! d ≤ (|Δ| z²)^{1/3}. Between the two (P* outside, within ~(|Δ| z²)^{1/3} of Δ) the error is
+//! at most ε·(|Δ|/z)^{2/3}: the collocation integral's documented hard region.
+
+use super::{CollocationError, Triangle};
+use crate::geometry::{V3, area_vector, cross, dot, norm, scale, sub, unit};
+use crate::kernels::{self, Query};
+use crate::precision::Real;
+
+/// One edge of the visible polygon, relative to P*.
+pub(super) struct Seg<R> {
+    /// Inward unit normal (in Δ's plane).
+    n: V3<R>,
+    /// Unit direction along the edge (counter-clockwise about n̂).
+    tau: V3<R>,
+    /// Signed distance from P* to the edge line (> 0 on the polygon's side).
+    a: R,
+    t1: R,
+    t2: R,
+}
+
+/// P*'s signed distance to the line through v_i, v_j (counter-clockwise about n̂).
+fn line_distance<R: Real>(p: &V3<R>, vi: &V3<R>, vj: &V3<R>, nhat: &V3<R>, len: &R) -> R {
+    if R::precision_bits() <= 53 {
+        let f = |v: &V3<R>| [v[0].to_f64(), v[1].to_f64(), v[2].to_f64()];
+        let det = super::dd::det_relative(&f(p), &f(vi), &f(vj), &f(nhat));
+        return R::from_f64(det / len.to_f64());
+    }
+    dot(&cross(&sub(vi, p), &sub(vj, p)), nhat) / len
+}
+
+/// Narrow [lo, hi] on the line (a_e, n_e, τ_e) to the half-plane {w : a_k + w·n_k ≥ 0};
+/// false if nothing is left.
+fn restrict<R: Real>(
+    lo: &mut Option<R>,
+    hi: &mut Option<R>,
+    line: (&R, &V3<R>, &V3<R>),
+    half: (&R, &V3<R>),
+) -> bool {
+    let (ae, ne, te) = line;
+    let (ak, nk) = half;
+    // on the line, w = −a_e n_e + t τ_e: a_k − a_e (n_e·n_k) + t (τ_e·n_k) ≥ 0
+    let num = ak.clone() - ae.clone() * dot(ne, nk);
+    let c = dot(te, nk);
+    if c.is_zero() {
+        return num >= R::zero();
+    }
+    let t = -(num / &c);
+    if c > R::zero() {
+        if lo.as_ref().is_none_or(|l| t > *l) {
+            *lo = Some(t);
+        }
+    } else if hi.as_ref().is_none_or(|h| t < *h) {
+        *hi = Some(t);
+    }
+    true
+}
+
+/// What [`plan`] decided.
+pub(super) enum Plan<R> {
+    /// Nothing of Δ is in front of p.
+    Empty,
+    /// P* is far from the visible polygon: use the altitude split.
+    Split,
+    /// The star decomposition about a centre O, with its edges relative to O and the
+    /// in-plane offset P* − O.
+    Star(Vec<Seg<R>>, V3<R>),
+}
+
+/// The visible polygon's edges relative to P* and the route (see the module docs); `np` unit,
+/// `z` > 0 the height of p above Δ.
+pub(super) fn plan<R: Real>(p: &V3<R>, np: &V3<R>, tri: &Triangle<R>, z: &R) -> Plan<R> {
+    let Some(nhat) = unit(&area_vector(&tri.v)) else {
+        return Plan::Empty;
+    };
+    let v = &tri.v;
+    let mut lines: Vec<(R, V3<R>, V3<R>)> = Vec::with_capacity(4);
+    let mut ends: Vec<(R, R)> = Vec::with_capacity(4);
+    let mut diam = R::zero();
+    for i in 0..3 {
+        let j = (i + 1) % 3;
+        let e = sub(&v[j], &v[i]);
+        let len = norm(&e);
+        diam = diam.max(len.clone());
+        let tau = scale(&e, &(R::one() / &len));
+        let n = cross(&nhat, &tau);
+        let a = line_distance(p, &v[i], &v[j], &nhat, &len);
+        ends.push((dot(&sub(&v[i], p), &tau), dot(&sub(&v[j], p), &tau)));
+        lines.push((a, n, tau));
+    }
+    let g: Vec<R> = v.iter().map(|q| dot(&sub(q, p), np)).collect();
+    if g.iter().all(|gi| *gi <= R::zero()) {
+        return Plan::Empty;
+    }
+    let clipped = g.iter().any(|gi| *gi < R::zero());
+    let mut clip = None;
+    if clipped {
+        let gamma = dot(&tri.n, np);
+        let par = sub(np, &scale(&nhat, &dot(np, &nhat)));
+        let lp = norm(&par);
+        let u = scale(&par, &(R::one() / &lp));
+        let a = -(z.clone() * gamma / &lp);
+        let tau = cross(&u, &nhat);
+        clip = Some((a, u, tau));
+    }
+    let mut segs = Vec::with_capacity(4);
+    for (k, (a, n, tau)) in lines.iter().enumerate() {
+        let (mut lo, mut hi) = (Some(ends[k].0.clone()), Some(ends[k].1.clone()));
+        if let Some((ac, u, _)) = &clip
+            && !restrict(&mut lo, &mut hi, (a, n, tau), (ac, u))
+        {
+            continue;
+        }
+        let (lo, hi) = (lo.expect("set"), hi.expect("set"));
+        if hi > lo {
+            segs.push(Seg {
+                n: n.clone(),
+                tau: tau.clone(),
+                a: a.clone(),
+                t1: lo,
+                t2: hi,
+            });
+        }
+    }
+    if let Some((ac, u, tau)) = clip {
+        let (mut lo, mut hi) = (None, None);
+        let mut live = true;
+        for (a, n, _) in &lines {
+            live &= restrict(&mut lo, &mut hi, (&ac, &u, &tau), (a, n));
+        }
+        if let (true, Some(lo), Some(hi)) = (live, lo, hi)
+            && hi > lo
+        {
+            segs.push(Seg {
+                n: u,
+                tau,
+                a: ac,
+                t1: lo,
+                t2: hi,
+            });
+        }
+    }
+    if segs.len() < 3 {
+        return Plan::Empty;
+    }
+    // distance from P* to the polygon (0 inside)
+    let inside = segs.iter().all(|s| s.a >= R::zero());
+    if !inside {
+        let mut d: Option<R> = None;
+        for s in &segs {
+            let along = if s.t1 > R::zero() {
+                s.t1.clone()
+            } else if s.t2 < R::zero() {
+                -s.t2.clone()
+            } else {
+                R::zero()
+            };
+            let ds = s.a.hypot(&along);
+            d = Some(match d {
+                Some(b) => b.min(ds),
+                None => ds,
+            });
+        }
+        let d = d.expect("three edges");
+        // star for d³ ≤ |Δ| z²
+        if d.clone() * &d * &d > diam * z * z {
+            return Plan::Split;
+        }
+    }
+    let off = recentre(&mut segs, z);
+    Plan::Star(segs, off)
+}
+
+/// Move the centre of the star from P* onto the nearest edge line (and then onto the nearest
+/// vertex) when it is within 4z: an edge line at a distance |a| ≲ z from the centre would give
+/// parts with legs (|a|, |t|), |a| ≪ |t|, on which the kernels lose accuracy (their foot
+/// coordinate along the hypotenuse carries an ulp of |t|, which is not small against the tail
+/// a²/|t|). On the line the edge's parts vanish; P is then at (x, y) = the offset, of size
+/// ≤ 4z, in each part's frame: an accurate small coordinate. Returns P* − O.
+fn recentre<R: Real>(segs: &mut [Seg<R>], z: &R) -> V3<R> {
+    let mut off = [R::zero(), R::zero(), R::zero()];
+    let near = z.clone().ldexp(2);
+    let mut fixed: Option<usize> = None;
+    for _ in 0..2 {
+        let mut best: Option<(usize, R)> = None;
+        for (k, s) in segs.iter().enumerate() {
+            if Some(k) == fixed || s.a.is_zero() {
+                continue;
+            }
+            let d = s.a.abs();
+            if d <= near && best.as_ref().is_none_or(|(_, b)| d < *b) {
+                best = Some((k, d));
+            }
+        }
+        let Some((k, _)) = best else { break };
+        // the shift w (O_new − O_old) that puts line k through the centre, along line
+        // `fixed` when there is one (so that it stays there)
+        let w = match fixed {
+            None => scale(&segs[k].n, &(-segs[k].a.clone())),
+            Some(f) => {
+                let c = dot(&segs[f].tau, &segs[k].n);
+                if c.is_zero() {
+                    break;
+                }
+                scale(&segs[f].tau, &(-(segs[k].a.clone() / c)))
+            }
+        };
+        for (j, s) in segs.iter_mut().enumerate() {
+            if j == k || Some(j) == fixed {
+                s.a = if j == k { R::zero() } else { s.a.clone() };
+            } else {
+                s.a += dot(&w, &s.n);
+            }
+            let dt = dot(&w, &s.tau);
+            s.t1 -= &dt;
+            s.t2 -= dt;
+        }
+        segs[k].a = R::zero();
+        off = sub(&off, &w);
+        fixed = Some(k);
+    }
+    off
+}
+
+/// ∫ G over the polygon of `segs` (p at height z above P*, n_p unit, n_q = tri.n).
+pub(super) fn integral<R: Real>(
+    segs: &[Seg<R>],
+    off: &V3<R>,
+    np: &V3<R>,
+    nq: &V3<R>,
+    z: &R,
+) -> Result<R, CollocationError> {
+    let gamma = dot(nq, np);
+    let mut sum = R::zero();
+    for s in segs {
+        if s.a.is_zero() {
+            continue; // the centre on this edge's line: its two parts have no area
+        }
+        let outer = s.a > R::zero();
+        // e₁: from P* to the foot F = P* − a n
+        let e1 = if outer {
+            scale(&s.n, &-R::one())
+        } else {
+            s.n.clone()
+        };
+        let alpha = dot(&e1, np);
+        let la = s.a.abs();
+        for (t, forward) in [(&s.t2, true), (&s.t1, false)] {
+            if t.is_zero() {
+                continue;
+            }
+            let pos = *t > R::zero();
+            let e2 = if pos {
+                s.tau.clone()
+            } else {
+                scale(&s.tau, &-R::one())
+            };
+            let beta = dot(&e2, np);
+            // P's foot at O + off: (x, y) = (off·e₁, off·e₂) in the part's frame
+            let j = kernels::about_p(&Query::new(
+                la.clone(),
+                t.abs(),
+                dot(off, &e1),
+                dot(off, &e2),
+                z.clone(),
+            ))?;
+            let part = alpha.clone() * &j.h10 + beta * &j.h01 - gamma.clone() * z * &j.h00;
+            // (P*, F, end) is counter-clockwise iff a > 0 and the end lies forward of F
+            // along τ for the edge's far end (t₂), backward for its near end (t₁)
+            if outer == (pos == forward) {
+                sum += part;
+            } else {
+                sum -= part;
+            }
+        }
+    }
+    Ok(sum * z)
+}

@@ -121,6 +121,15 @@ pub(super) fn plan<R: Real>(p: &V3<R>, np: &V3<R>, tri: &Triangle<R>, z: &R) -> 
         let u = scale(&par, &(R::one() / &lp));
         let a = -(z.clone() * gamma / &lp);
         let tau = cross(&u, &nhat);
+        // a clip line (nearly) along an edge has an ill-conditioned intersection: leave it
+        // to the altitude split, whose clipping interpolates between vertices
+        let tol = R::from_f64(1e-9);
+        if lines.iter().any(|(ae, ne, te)| {
+            let gap = a.clone() - ae.clone() * dot(ne, &u);
+            dot(te, &u).abs() < tol && gap.abs() <= tol.clone() * (a.abs() + ae.abs())
+        }) {
+            return Plan::Split;
+        }
         clip = Some((a, u, tau));
     }
     let mut segs = Vec::with_capacity(4);
@@ -160,8 +169,12 @@ pub(super) fn plan<R: Real>(p: &V3<R>, np: &V3<R>, tri: &Triangle<R>, z: &R) -> 
             });
         }
     }
-    if segs.len() < 3 {
-        return Plan::Empty;
+    // the clipped polygon keeps the edges of the vertices in front and gains the clip edge
+    let front = g.iter().filter(|gi| **gi > R::zero()).count();
+    let touching = g.iter().any(|gi| gi.is_zero());
+    let want = if clipped { front + 2 } else { 3 };
+    if segs.len() != want || (clipped && touching) {
+        return Plan::Split;
     }
     // distance from P* to the polygon (0 inside)
     let inside = segs.iter().all(|s| s.a >= R::zero());

@@ -224,26 +224,40 @@ pub(crate) fn use_gauss<R: Real>(q: &Query<R>) -> bool {
 /// precision), or the Gauss route in f64 far from Δ.
 pub fn moments2<R: Real>(q: &Query<R>) -> Result<Vec<R>, HError> {
     q.validate()?;
+    super::scale::run(q, &table_outs(2, 2), |q| Ok(moments2_at(q)))
+}
+
+/// The scaling of each entry of a table of degree `deg` for power p (order of [`idx`]).
+pub(crate) fn table_outs(p: u32, deg: u32) -> Vec<super::scale::Out> {
+    (0..=deg)
+        .flat_map(|d| (0..=d).map(move |n| super::scale::Out::h(d - n, n, p)))
+        .collect()
+}
+
+/// [`moments2`] at the caller's scale (input validated).
+fn moments2_at<R: Real>(q: &Query<R>) -> Vec<R> {
     if use_gauss(q) {
-        return Ok(gauss_moments(q, 2, 2));
+        return gauss_moments(q, 2, 2);
     }
     if R::precision_bits() <= 64 {
-        return Ok(super::recursion::moments2_checked(q));
+        return super::recursion::moments2_checked(q);
     }
     let extra = guard_bits(q, 2).max(super::recursion::estimated_loss_bits(q, 0));
-    Ok(guarded(q, extra, moments2_closed))
+    guarded(q, extra, moments2_closed)
 }
 
 /// H_{0,0,2} alone.
 pub fn h002<R: Real>(q: &Query<R>) -> Result<R, HError> {
     q.validate()?;
-    if use_gauss(q) {
-        return Ok(gauss_moments(q, 2, 0).swap_remove(0));
-    }
-    Ok(guarded(q, guard_bits(q, 0), |q| {
-        vec![h002_closed(&Edges::new(q), q)]
+    super::scale::run(q, &table_outs(2, 0), |q| {
+        if use_gauss(q) {
+            return Ok(gauss_moments(q, 2, 0));
+        }
+        Ok(guarded(q, guard_bits(q, 0), |q| {
+            vec![h002_closed(&Edges::new(q), q)]
+        }))
     })
-    .swap_remove(0))
+    .map(|mut v| v.swap_remove(0))
 }
 
 /// ∫∫_Δ ξ^m η^n / D^{p/2} for every m + n ≤ deg (order of [`idx`]) by the Gauss panels of

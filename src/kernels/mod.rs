@@ -22,6 +22,7 @@ pub mod h2;
 pub mod panels;
 pub mod paper;
 pub mod recursion;
+pub mod scale;
 pub mod stable;
 
 use crate::precision::{Precision, Real};
@@ -65,6 +66,9 @@ pub enum HError {
     Unsupported { m: u32, n: u32, p: u32 },
     /// The paper form divides by z² and has no value at z = 0.
     PaperAtZeroZ,
+    /// The value exists but lies beyond f64's range (above `f64::MAX`, or a positive value
+    /// below the smallest normal f64): `log2` is log₂ of its magnitude (see [`scale`]).
+    OutOfRange { log2: f64 },
 }
 
 impl fmt::Display for HError {
@@ -92,6 +96,11 @@ impl fmt::Display for HError {
             HError::PaperAtZeroZ => write!(
                 f,
                 "the paper form divides by z² and has no value at z = 0 (use --form stable)"
+            ),
+            HError::OutOfRange { log2 } => write!(
+                f,
+                "the value (about 2^{log2:.0} = 1e{:.0}) is beyond the range of f64 (normal numbers 2.2e-308 to 1.8e308); evaluate at higher precision",
+                log2 * std::f64::consts::LOG10_2
             ),
         }
     }
@@ -172,6 +181,17 @@ impl<R: Real> Moments<R> {
         }
     }
 
+    /// [h00, h10, h01, h11].
+    pub fn into_vec(self) -> Vec<R> {
+        vec![self.h00, self.h10, self.h01, self.h11]
+    }
+
+    /// From [h00, h10, h01, h11] (the order of [`Moments::into_vec`]).
+    pub fn from_vec(v: Vec<R>) -> Self {
+        let [h00, h10, h01, h11]: [R; 4] = v.try_into().ok().expect("four moments");
+        Moments { h00, h10, h01, h11 }
+    }
+
     pub fn get(&self, m: u32, n: u32) -> Option<&R> {
         match (m, n) {
             (0, 0) => Some(&self.h00),
@@ -212,6 +232,13 @@ where
 /// H_{0,0,4}, H_{1,0,4}, H_{0,1,4}, H_{1,1,4} at one point, sharing the edge geometry.
 pub fn moments<R: Real>(q: &Query<R>, form: Form) -> Result<Moments<R>, HError> {
     q.validate()?;
+    let outs = [(0, 0), (1, 0), (0, 1), (1, 1)].map(|(m, n)| scale::Out::h(m, n, 4));
+    let v = scale::run(q, &outs, |q| moments_at(q, form).map(|m| m.into_vec()))?;
+    Ok(Moments::from_vec(v))
+}
+
+/// [`moments`] at the caller's scale (input validated).
+fn moments_at<R: Real>(q: &Query<R>, form: Form) -> Result<Moments<R>, HError> {
     match form {
         Form::Stable => {
             if let Some(m) = farfield::moments_if_far(q) {
@@ -242,11 +269,18 @@ pub fn moments<R: Real>(q: &Query<R>, form: Form) -> Result<Moments<R>, HError> 
 /// when P is far from Δ. Stable form only.
 pub fn about_p<R: Real>(q: &Query<R>) -> Result<Moments<R>, HError> {
     q.validate()?;
+    let outs = [(0, 0), (1, 0), (0, 1), (1, 1)].map(|(i, j)| scale::Out::j(i, j, 4));
+    let v = scale::run(q, &outs, |q| Ok(about_p_at(q).into_vec()))?;
+    Ok(Moments::from_vec(v))
+}
+
+/// [`about_p`] at the caller's scale (input validated).
+fn about_p_at<R: Real>(q: &Query<R>) -> Moments<R> {
     if let Some(m) = farfield::about_p_if_far(q) {
-        return Ok(m);
+        return m;
     }
     let extra = guard_bits(q);
-    Ok(with_guard_bits(
+    with_guard_bits(
         q,
         extra,
         |q| {
@@ -262,12 +296,17 @@ pub fn about_p<R: Real>(q: &Query<R>) -> Result<Moments<R>, HError> {
             }
         },
         |m| m.to_current_precision(),
-    ))
+    )
 }
 
 /// H_{0,0,4} alone (the degree-0 collocation kernel): the cheapest entry point.
 pub fn h00<R: Real>(q: &Query<R>, form: Form) -> Result<R, HError> {
     q.validate()?;
+    scale::run1(q, scale::Out::h(0, 0, 4), |q| h00_at(q, form))
+}
+
+/// [`h00`] at the caller's scale (input validated).
+fn h00_at<R: Real>(q: &Query<R>, form: Form) -> Result<R, HError> {
     match form {
         Form::Stable => {
             if let Some(m) = farfield::h00_if_far(q) {

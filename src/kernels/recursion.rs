@@ -32,7 +32,7 @@
 use super::edges::{Edges, line_a, line_b};
 use super::h2::{
     gauss_moments, gauss_moments_near, guard_bits, guarded, idx, moments2_closed, table_len,
-    use_gauss,
+    table_outs, use_gauss,
 };
 use super::{HError, Query, stable};
 use crate::precision::Real;
@@ -207,8 +207,13 @@ pub fn h4_table<R: Real>(q: &Query<R>, deg: u32) -> Result<Vec<R>, HError> {
     if deg > 4 {
         return Err(HError::Unsupported { m: deg, n: 0, p: 4 });
     }
+    super::scale::run(q, &table_outs(4, deg), |q| Ok(h4_table_at(q, deg)))
+}
+
+/// [`h4_table`] at the caller's scale (input validated, deg ≤ 4).
+fn h4_table_at<R: Real>(q: &Query<R>, deg: u32) -> Vec<R> {
     if use_gauss(q) {
-        return Ok(gauss_moments(q, 4, deg));
+        return gauss_moments(q, 4, deg);
     }
     let mp = |q: &Query<rug::Float>| {
         guarded(q, guard_bits(q, deg + 2), |q| {
@@ -227,24 +232,23 @@ pub fn h4_table<R: Real>(q: &Query<R>, deg: u32) -> Result<Vec<R>, HError> {
         let rel = worst_relative(&h4, &e4);
         if rel > F64_TOL {
             if let Some(v) = gauss_moments_near(q, 4, deg, NEAR_BUDGET) {
-                return Ok(v);
+                return v;
             }
-            return Ok(via_mp(q, fallback_bits(rel), mp));
+            return via_mp(q, fallback_bits(rel), mp);
         }
-        return Ok(h4.into_iter().map(R::from_f64).collect());
+        return h4.into_iter().map(R::from_f64).collect();
     }
     // multiple precision: the geometric guard bits, or what the f64 error estimate says the
     // closed forms lose here, whichever is more
     let extra = guard_bits(q, deg + 2).max(estimated_loss_bits(q, deg));
-    Ok(guarded(q, extra, |q| {
-        h4_table_closed(q, deg, Order::XiFirst)
-    }))
+    guarded(q, extra, |q| h4_table_closed(q, deg, Order::XiFirst))
 }
 
 /// Bits the closed forms lose at this point by the f64 running error estimate (8 more for
 /// margin; 2048 when the f64 evaluation itself is not finite).
 pub fn estimated_loss_bits<R: Real>(q: &Query<R>, deg: u32) -> u32 {
-    let qf = to_f64_query(q);
+    // normalised: at multiple precision q may be at any scale, the f64 estimate must not overflow
+    let qf = super::scale::f64_query(q);
     let h2 = moments2_closed(&qf);
     let (e2, e4) = if deg == 0 {
         f64_error_estimates(&qf, &h2, &[0.0], 0)

@@ -222,7 +222,14 @@ impl Real for f64 {
     }
     #[inline]
     fn ldexp(&self, e: i32) -> Self {
-        self * 2f64.powi(e)
+        if (-1022..=1023).contains(&e) {
+            self * 2f64.powi(e)
+        } else {
+            // 2^e itself is not a normal f64: two steps (exact unless the result is subnormal)
+            let e = e.clamp(-2200, 2200);
+            let half = e / 2;
+            self * 2f64.powi(half) * 2f64.powi(e - half)
+        }
     }
     #[inline]
     fn powi(&self, n: i32) -> Self {

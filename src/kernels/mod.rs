@@ -340,16 +340,31 @@ fn h00_at<R: Real>(q: &Query<R>, form: Form) -> Result<R, HError> {
 ///
 /// The p = 2 and recursion paths have one (stable) form; `form` only selects for m, n ≤ 1, p = 4.
 pub fn h<R: Real>(m: u32, n: u32, p: u32, q: &Query<R>, form: Form) -> Result<R, HError> {
+    let supported = match p {
+        2 => m + n <= 2,
+        4 => m + n <= 4,
+        _ => false,
+    };
+    if !supported {
+        return Err(HError::Unsupported { m, n, p });
+    }
+    q.validate()?;
+    // scaled here for this one value, so that another entry of the same table being beyond
+    // f64's range (H_{0,0,4} ~ λ⁻² beside H_{1,1,4} ~ λ⁰) does not make this one an error
+    scale::run1(q, scale::Out::h(m, n, p), |q| h_at(m, n, p, q, form))
+}
+
+/// [`h`] at the caller's scale (supported and validated).
+fn h_at<R: Real>(m: u32, n: u32, p: u32, q: &Query<R>, form: Form) -> Result<R, HError> {
     match p {
-        2 if m + n <= 2 => {
+        2 => {
             if (m, n) == (0, 0) {
                 return h2::h002(q);
             }
             return Ok(h2::moments2(q)?.swap_remove(h2::idx(m, n)));
         }
-        4 if m + n <= 4 && (m > 1 || n > 1) => return recursion::h4(m, n, q),
-        4 if m <= 1 && n <= 1 => {}
-        _ => return Err(HError::Unsupported { m, n, p }),
+        _ if m > 1 || n > 1 => return recursion::h4(m, n, q),
+        _ => {}
     }
     if (m, n) == (0, 0) {
         return h00(q, form);

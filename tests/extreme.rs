@@ -64,7 +64,7 @@ fn catalogue_rows_within_their_bound_or_typed_error() {
 }
 
 #[test]
-#[ignore = "f64 misses its bound on these rows today (scales 1e±150, collocation offset 1e6)"]
+#[ignore = "f64 misses its bound on these rows today (collocation offset 1e6)"]
 fn rows_marked_exceeds_now_within_bound() {
     let errs: Vec<String> = rows()
         .iter()

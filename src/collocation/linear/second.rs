@@ -19,6 +19,7 @@
 use crate::kernels::edges::{Edges, line_a, line_b};
 use crate::kernels::farfield::{self, Route};
 use crate::kernels::recursion::via_mp;
+use crate::kernels::scale::{self, Out};
 use crate::kernels::{HError, Query, h2, stable};
 use crate::precision::Real;
 use crate::quadrature::gauss::gauss_legendre;
@@ -116,8 +117,18 @@ fn closed_mp<R: Real>(q: &Query<R>, bits: u32) -> J2<R> {
 }
 
 /// J_{i,j}, i + j ≤ 2, about P on the standard triangle of `q` (see the module docs).
+///
+/// f64 runs at scale ~1 ([`crate::kernels::scale`]: exact power-of-two normalisation, J_{i,j}
+/// of degree i + j − 2); J₀₀ (or J₂₀, J₀₂) beyond f64's range is `HError::OutOfRange`.
 pub fn about_p2<R: Real>(q: &Query<R>) -> Result<J2<R>, HError> {
     q.validate()?;
+    let outs = [(0, 0), (1, 0), (0, 1), (2, 0), (1, 1), (0, 2)].map(|(i, j)| Out::j(i, j, 4));
+    let v = scale::run(q, &outs, |q| about_p2_at(q).map(|j| j.to_vec()))?;
+    Ok(J2::from_slice(&v, |x: &R| x.clone()))
+}
+
+/// [`about_p2`] at the caller's scale (input validated).
+fn about_p2_at<R: Real>(q: &Query<R>) -> Result<J2<R>, HError> {
     if R::precision_bits() > 64 {
         return Ok(closed_guarded(q, farfield::cancellation_bits(q) + 16));
     }

@@ -206,6 +206,28 @@ fn beyond_range_is_a_typed_error_not_inf_or_zero() {
             assert!(matches!(h202, Err(HError::OutOfRange { .. })), "{h202:?}");
         }
     }
+    // MPFR at 64 bits takes the f64 routes (scaled alike) but has the range: no error, and
+    // the value of the 256-bit closed form. P over an edge at z = 1e-9 of a 1e-150 triangle:
+    // H00 ≈ 1.6e318
+    let q = |v: f64| mp(v);
+    let edge = |prec: u32| {
+        let _g = Precision::set(prec);
+        let qq = Query::new(q(2e-150), q(1e-150), q(1e-150), q(0.0), q(1e-159));
+        kernels::h(0, 0, 4, &qq, Form::Stable).unwrap()
+    };
+    let (v64, v256) = (edge(64), edge(256));
+    assert!(
+        rel_err(&v64, &v256) < 1e-18,
+        "64 bits {v64} vs 256 bits {v256}"
+    );
+    let e = kernels::h(
+        0,
+        0,
+        4,
+        &Query::new(2e-150, 1e-150, 1e-150, 0.0, 1e-159),
+        Form::Stable,
+    );
+    assert!(matches!(e, Err(HError::OutOfRange { .. })), "f64: {e:?}");
     // just inside the range: H00 ~ λ^{-2}·0.68, λ = 2^-511 → 2^1022·0.68 (finite)
     let v = kernels::h(0, 0, 4, &pt(2f64.powi(-511)), Form::Stable).unwrap();
     let v1 = kernels::h(0, 0, 4, &pt(1.0), Form::Stable).unwrap();

@@ -19,14 +19,16 @@
 //! Range: H_{m,n,p} > 0 always (ξ, η ≥ 0 on Δ) and J_{0,0} > 0. A result whose magnitude is
 //! above `f64::MAX` — or, for these positive quantities, below the smallest normal f64
 //! (`f64::MIN_POSITIVE`, where relative accuracy is lost and 0 would be silently wrong) — is
-//! [`HError::OutOfRange`], never inf or 0. Signed moments (J_{1,0}, J_{0,1}, J_{1,1}, …) may be
+//! [`HError::OutOfRange`], never inf, nor a 0 or subnormal made by the way back. Signed moments (J_{1,0}, J_{0,1}, J_{1,1}, …) may be
 //! legitimately tiny by symmetry; for them only overflow is an error and an underflow is
 //! returned as IEEE gradual underflow.
 //!
 //! Multiple precision needs none of this: MPFR's exponent range (±2³⁰ bits) holds every
 //! square and fourth power of any f64 input, so at > 64 bits the entry points run unscaled
 //! and unchecked (the f64 helper estimates they use internally are normalised here too, see
-//! [`f64_query`]).
+//! [`f64_query`]). MPFR at ≤ 64 bits takes the f64 routes and is scaled like f64, without
+//! the range check. A value that is exactly 0 at scale ~1 (the paper form cancelling, a
+//! point ≳ 2^500 diameters away) is returned as 0.
 
 use super::{HError, Query};
 use crate::precision::Real;
@@ -100,16 +102,18 @@ impl Out {
 }
 
 /// `v` (computed on the query scaled by 2^k) brought back to the caller's scale, or
-/// [`HError::OutOfRange`] (see the module docs).
+/// [`HError::OutOfRange`] (see the module docs). A value that is exactly 0 at scale ~1 (the
+/// paper form's cancellation, or a point ≳ 2^500 diameters away) is returned as computed.
 pub fn back(v: f64, k: i32, out: Out) -> Result<f64, HError> {
+    if v == 0.0 {
+        return Ok(v);
+    }
     let e = -k.saturating_mul(out.degree);
     let r = ldexp(v, e);
     let bad = !r.is_finite() || (out.positive && r.abs() < f64::MIN_POSITIVE);
     if bad {
-        let log2 = if v != 0.0 && v.is_finite() {
+        let log2 = if v.is_finite() {
             v.abs().log2() + e as f64
-        } else if v == 0.0 {
-            f64::NEG_INFINITY
         } else {
             f64::INFINITY
         };
@@ -135,6 +139,14 @@ where
     let k = exponent(q);
     let v = if k == 0 { f(q)? } else { f(&scaled(q, k))? };
     debug_assert_eq!(v.len(), outs.len());
+    if !R::has_f64_range() {
+        // MPFR at ≤ 64 bits takes the f64 routes (so it is scaled like f64) but has the range
+        return Ok(v
+            .into_iter()
+            .zip(outs)
+            .map(|(v, o)| v.ldexp(-k.saturating_mul(o.degree)))
+            .collect());
+    }
     v.iter()
         .zip(outs)
         .map(|(v, o)| back(v.to_f64(), k, *o).map(R::from_f64))

@@ -108,6 +108,11 @@ pub trait Real:
         if n < 0 { Self::one() / acc } else { acc }
     }
     fn is_finite(&self) -> bool;
+    /// True for f64 (the exponent range of IEEE double), false for MPFR at any precision
+    /// (whose exponent range holds anything radcol computes): see `kernels::scale`.
+    fn has_f64_range() -> bool {
+        false
+    }
     /// a·b − c·d with one rounding's worth of error where the products nearly cancel
     /// (Kahan's fused-multiply-add algorithm in f64; plain arithmetic at higher precision,
     /// where the extra bits already cover it).
@@ -234,6 +239,9 @@ impl Real for f64 {
     #[inline]
     fn powi(&self, n: i32) -> Self {
         f64::powi(*self, n)
+    }
+    fn has_f64_range() -> bool {
+        true
     }
     #[inline]
     fn is_finite(&self) -> bool {

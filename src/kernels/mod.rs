@@ -15,6 +15,12 @@
 //!
 //! Beyond m, n ≤ 1 (one stable form each): [`h2`] gives H_{m,n,2} for m + n ≤ 2 (H_{0,0,2} by
 //! Li₂/Clausen per edge), and [`recursion`] H_{m,n,4} for m + n ≤ 4 by Lemma 4.2 (eqs. 63–64).
+//!
+//! Scale: in f64 every entry point ([`h`], [`h00`], [`moments`], [`about_p`], [`h2::moments2`],
+//! [`h2::h002`], [`recursion::h4_table`]) computes at scale ~1 by the exact power-of-two
+//! normalisation of [`scale`] (H_{m,n,p} is homogeneous of degree m + n + 2 − p), so lengths
+//! of 1e±300 are as accurate as lengths of 1; a value beyond f64's range is
+//! [`HError::OutOfRange`].
 
 pub mod edges;
 pub mod farfield;
@@ -188,8 +194,15 @@ impl<R: Real> Moments<R> {
 
     /// From [h00, h10, h01, h11] (the order of [`Moments::into_vec`]).
     pub fn from_vec(v: Vec<R>) -> Self {
-        let [h00, h10, h01, h11]: [R; 4] = v.try_into().ok().expect("four moments");
-        Moments { h00, h10, h01, h11 }
+        assert_eq!(v.len(), 4, "four moments");
+        let mut it = v.into_iter();
+        let mut next = || it.next().expect("four moments");
+        Moments {
+            h00: next(),
+            h10: next(),
+            h01: next(),
+            h11: next(),
+        }
     }
 
     pub fn get(&self, m: u32, n: u32) -> Option<&R> {

@@ -96,7 +96,7 @@ impl Out {
     pub fn j(i: u32, j: u32, p: u32) -> Self {
         Out {
             degree: (i + j + 2) as i32 - p as i32,
-            positive: i % 2 == 0 && j % 2 == 0,
+            positive: i.is_multiple_of(2) && j.is_multiple_of(2),
         }
     }
 }
@@ -153,12 +153,20 @@ where
         .collect()
 }
 
-/// [`run`] for one output.
+/// [`run`] for one output (no allocation: [`super::h00`] is the assembly's hot path).
 pub fn run1<R: Real, F>(q: &Query<R>, out: Out, f: F) -> Result<R, HError>
 where
     F: FnOnce(&Query<R>) -> Result<R, HError>,
 {
-    Ok(run(q, &[out], |q| f(q).map(|v| vec![v]))?.swap_remove(0))
+    if R::precision_bits() > 64 {
+        return f(q);
+    }
+    let k = exponent(q);
+    let v = if k == 0 { f(q)? } else { f(&scaled(q, k))? };
+    if !R::has_f64_range() {
+        return Ok(v.ldexp(-k.saturating_mul(out.degree)));
+    }
+    back(v.to_f64(), k, out).map(R::from_f64)
 }
 
 #[cfg(test)]

@@ -228,7 +228,8 @@ impl Real for f64 {
     #[inline]
     fn ldexp(&self, e: i32) -> Self {
         if (-1022..=1023).contains(&e) {
-            self * 2f64.powi(e)
+            // 2^e built from its exponent bits (exact, and cheaper than powi)
+            self * f64::from_bits(((e + 1023) as u64) << 52)
         } else {
             // 2^e itself is not a normal f64: two steps (exact unless the result is subnormal)
             let e = e.clamp(-2200, 2200);

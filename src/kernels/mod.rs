@@ -15,6 +15,12 @@
 //!
 //! Beyond m, n ≤ 1 (one stable form each): [`h2`] gives H_{m,n,2} for m + n ≤ 2 (H_{0,0,2} by
 //! Li₂/Clausen per edge), and [`recursion`] H_{m,n,4} for m + n ≤ 4 by Lemma 4.2 (eqs. 63–64).
+//!
+//! Scale: in f64 every entry point ([`h`], [`h00`], [`moments`], [`about_p`], [`h2::moments2`],
+//! [`h2::h002`], [`recursion::h4_table`]) computes at scale ~1 by the exact power-of-two
+//! normalisation of [`scale`] (H_{m,n,p} is homogeneous of degree m + n + 2 − p), so lengths
+//! of 1e±300 are as accurate as lengths of 1; a value beyond f64's range is
+//! [`HError::OutOfRange`].
 
 pub mod edges;
 pub mod farfield;
@@ -22,6 +28,7 @@ pub mod h2;
 pub mod panels;
 pub mod paper;
 pub mod recursion;
+pub mod scale;
 pub mod stable;
 
 use crate::precision::{Precision, Real};
@@ -65,6 +72,9 @@ pub enum HError {
     Unsupported { m: u32, n: u32, p: u32 },
     /// The paper form divides by z² and has no value at z = 0.
     PaperAtZeroZ,
+    /// The value exists but lies beyond f64's range (above `f64::MAX`, or a positive value
+    /// below the smallest normal f64): `log2` is log₂ of its magnitude (see [`scale`]).
+    OutOfRange { log2: f64 },
 }
 
 impl fmt::Display for HError {
@@ -92,6 +102,11 @@ impl fmt::Display for HError {
             HError::PaperAtZeroZ => write!(
                 f,
                 "the paper form divides by z² and has no value at z = 0 (use --form stable)"
+            ),
+            HError::OutOfRange { log2 } => write!(
+                f,
+                "the value (about 2^{log2:.0} = 1e{:.0}) is beyond the range of f64 (normal numbers 2.2e-308 to 1.8e308); evaluate at higher precision",
+                log2 * std::f64::consts::LOG10_2
             ),
         }
     }
@@ -172,6 +187,24 @@ impl<R: Real> Moments<R> {
         }
     }
 
+    /// [h00, h10, h01, h11].
+    pub fn into_vec(self) -> Vec<R> {
+        vec![self.h00, self.h10, self.h01, self.h11]
+    }
+
+    /// From [h00, h10, h01, h11] (the order of [`Moments::into_vec`]).
+    pub fn from_vec(v: Vec<R>) -> Self {
+        assert_eq!(v.len(), 4, "four moments");
+        let mut it = v.into_iter();
+        let mut next = || it.next().expect("four moments");
+        Moments {
+            h00: next(),
+            h10: next(),
+            h01: next(),
+            h11: next(),
+        }
+    }
+
     pub fn get(&self, m: u32, n: u32) -> Option<&R> {
         match (m, n) {
             (0, 0) => Some(&self.h00),
@@ -212,6 +245,13 @@ where
 /// H_{0,0,4}, H_{1,0,4}, H_{0,1,4}, H_{1,1,4} at one point, sharing the edge geometry.
 pub fn moments<R: Real>(q: &Query<R>, form: Form) -> Result<Moments<R>, HError> {
     q.validate()?;
+    let outs = [(0, 0), (1, 0), (0, 1), (1, 1)].map(|(m, n)| scale::Out::h(m, n, 4));
+    let v = scale::run(q, &outs, |q| moments_at(q, form).map(|m| m.into_vec()))?;
+    Ok(Moments::from_vec(v))
+}
+
+/// [`moments`] at the caller's scale (input validated).
+fn moments_at<R: Real>(q: &Query<R>, form: Form) -> Result<Moments<R>, HError> {
     match form {
         Form::Stable => {
             if let Some(m) = farfield::moments_if_far(q) {
@@ -242,11 +282,18 @@ pub fn moments<R: Real>(q: &Query<R>, form: Form) -> Result<Moments<R>, HError> 
 /// when P is far from Δ. Stable form only.
 pub fn about_p<R: Real>(q: &Query<R>) -> Result<Moments<R>, HError> {
     q.validate()?;
+    let outs = [(0, 0), (1, 0), (0, 1), (1, 1)].map(|(i, j)| scale::Out::j(i, j, 4));
+    let v = scale::run(q, &outs, |q| Ok(about_p_at(q).into_vec()))?;
+    Ok(Moments::from_vec(v))
+}
+
+/// [`about_p`] at the caller's scale (input validated).
+fn about_p_at<R: Real>(q: &Query<R>) -> Moments<R> {
     if let Some(m) = farfield::about_p_if_far(q) {
-        return Ok(m);
+        return m;
     }
     let extra = guard_bits(q);
-    Ok(with_guard_bits(
+    with_guard_bits(
         q,
         extra,
         |q| {
@@ -262,12 +309,17 @@ pub fn about_p<R: Real>(q: &Query<R>) -> Result<Moments<R>, HError> {
             }
         },
         |m| m.to_current_precision(),
-    ))
+    )
 }
 
 /// H_{0,0,4} alone (the degree-0 collocation kernel): the cheapest entry point.
 pub fn h00<R: Real>(q: &Query<R>, form: Form) -> Result<R, HError> {
     q.validate()?;
+    scale::run1(q, scale::Out::h(0, 0, 4), |q| h00_at(q, form))
+}
+
+/// [`h00`] at the caller's scale (input validated).
+fn h00_at<R: Real>(q: &Query<R>, form: Form) -> Result<R, HError> {
     match form {
         Form::Stable => {
             if let Some(m) = farfield::h00_if_far(q) {
@@ -301,16 +353,31 @@ pub fn h00<R: Real>(q: &Query<R>, form: Form) -> Result<R, HError> {
 ///
 /// The p = 2 and recursion paths have one (stable) form; `form` only selects for m, n ≤ 1, p = 4.
 pub fn h<R: Real>(m: u32, n: u32, p: u32, q: &Query<R>, form: Form) -> Result<R, HError> {
+    let supported = match p {
+        2 => m + n <= 2,
+        4 => m + n <= 4,
+        _ => false,
+    };
+    if !supported {
+        return Err(HError::Unsupported { m, n, p });
+    }
+    q.validate()?;
+    // scaled here for this one value, so that another entry of the same table being beyond
+    // f64's range (H_{0,0,4} ~ λ⁻² beside H_{1,1,4} ~ λ⁰) does not make this one an error
+    scale::run1(q, scale::Out::h(m, n, p), |q| h_at(m, n, p, q, form))
+}
+
+/// [`h`] at the caller's scale (supported and validated).
+fn h_at<R: Real>(m: u32, n: u32, p: u32, q: &Query<R>, form: Form) -> Result<R, HError> {
     match p {
-        2 if m + n <= 2 => {
+        2 => {
             if (m, n) == (0, 0) {
                 return h2::h002(q);
             }
             return Ok(h2::moments2(q)?.swap_remove(h2::idx(m, n)));
         }
-        4 if m + n <= 4 && (m > 1 || n > 1) => return recursion::h4(m, n, q),
-        4 if m <= 1 && n <= 1 => {}
-        _ => return Err(HError::Unsupported { m, n, p }),
+        _ if m > 1 || n > 1 => return recursion::h4(m, n, q),
+        _ => {}
     }
     if (m, n) == (0, 0) {
         return h00(q, form);

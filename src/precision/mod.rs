@@ -108,6 +108,11 @@ pub trait Real:
         if n < 0 { Self::one() / acc } else { acc }
     }
     fn is_finite(&self) -> bool;
+    /// True for f64 (the exponent range of IEEE double), false for MPFR at any precision
+    /// (whose exponent range holds anything radcol computes): see `kernels::scale`.
+    fn has_f64_range() -> bool {
+        false
+    }
     /// a·b − c·d with one rounding's worth of error where the products nearly cancel
     /// (Kahan's fused-multiply-add algorithm in f64; MPFR's fused a·b − c·d in multiple
     /// precision). This default (two roundings) is for implementations without either.
@@ -222,11 +227,22 @@ impl Real for f64 {
     }
     #[inline]
     fn ldexp(&self, e: i32) -> Self {
-        self * 2f64.powi(e)
+        if (-1022..=1023).contains(&e) {
+            // 2^e built from its exponent bits (exact, and cheaper than powi)
+            self * f64::from_bits(((e + 1023) as u64) << 52)
+        } else {
+            // 2^e itself is not a normal f64: two steps (exact unless the result is subnormal)
+            let e = e.clamp(-2200, 2200);
+            let half = e / 2;
+            self * 2f64.powi(half) * 2f64.powi(e - half)
+        }
     }
     #[inline]
     fn powi(&self, n: i32) -> Self {
         f64::powi(*self, n)
+    }
+    fn has_f64_range() -> bool {
+        true
     }
     #[inline]
     fn is_finite(&self) -> bool {

@@ -3,8 +3,9 @@
 //! route named in its `provenance` column (256-bit semi-analytic quadrature for H, the power
 //! series or 512 bits for Li₂, 448/512 bits and the 7-point rule at μ = 7 for the collocation
 //! integral). Rows whose integral does not exist must give the typed error named in the file.
-//! Rows marked `exceeds` (f64 misses its documented bound today) are checked by the ignored
-//! test, which is meant to pass once the kernels are fixed.
+//! Every row must meet its bound: a catalogue regenerated with a row marked `exceeds` (f64
+//! missing its documented bound) fails this test until the code is fixed or the bound is
+//! documented as a known limit.
 
 use radcol::verify::catalogue::{self, Row};
 
@@ -49,27 +50,12 @@ fn check(r: &Row) -> Result<(), String> {
 fn catalogue_rows_within_their_bound_or_typed_error() {
     let rows = rows();
     assert!(rows.len() >= 40, "{} rows", rows.len());
-    let errs: Vec<String> = rows
-        .iter()
-        .filter(|r| r.status == "ok")
-        .filter_map(|r| check(r).err())
-        .collect();
+    let errs: Vec<String> = rows.iter().filter_map(|r| check(r).err()).collect();
     assert!(errs.is_empty(), "{errs:#?}");
-    for r in rows.iter().filter(|r| r.status != "ok") {
-        eprintln!(
-            "known: {} {} f64 error {:.2e} > {:.0e}",
-            r.id, r.kernel, r.f64_measured, r.f64_bound
-        );
-    }
-}
-
-#[test]
-#[ignore = "f64 misses its bound on these rows today"]
-fn rows_marked_exceeds_now_within_bound() {
-    let errs: Vec<String> = rows()
+    let marked: Vec<&str> = rows
         .iter()
         .filter(|r| r.status != "ok")
-        .filter_map(|r| check(r).err())
+        .map(|r| r.id.as_str())
         .collect();
-    assert!(errs.is_empty(), "{errs:#?}");
+    assert!(marked.is_empty(), "rows marked as exceeding: {marked:?}");
 }

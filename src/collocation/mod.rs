@@ -92,13 +92,45 @@ pub struct Triangle<R> {
     pub n: V3<R>,
 }
 
+/// In f64, the power of two 2^k that brings the largest coordinate of `pts` into [1, 2)
+/// when it lies outside [2⁻¹⁰⁰, 2¹⁰⁰] (0 otherwise, and always 0 in multiple precision, whose
+/// exponent range needs no help). I(p, n_p, Δ) is invariant under scaling of all positions,
+/// and the scaling is exact: this keeps squares of lengths (areas, r⁴) inside f64's range.
+fn rescale_exponent<'a, R: Real + 'a>(pts: impl Iterator<Item = &'a V3<R>>) -> i32 {
+    if !R::has_f64_range() {
+        return 0;
+    }
+    let m = pts.flatten().map(|c| c.to_f64().abs()).fold(0.0, f64::max);
+    if m == 0.0 || !m.is_finite() || (2f64.powi(-100)..=2f64.powi(100)).contains(&m) {
+        return 0;
+    }
+    -crate::kernels::scale::ilogb(m)
+}
+
+fn ldexp_v<R: Real>(v: &V3<R>, k: i32) -> V3<R> {
+    [v[0].ldexp(k), v[1].ldexp(k), v[2].ldexp(k)]
+}
+
+/// The unit normal of a triangle (right-hand rule), computed at scale ~1.
+fn unit_normal<R: Real>(v: &[V3<R>; 3]) -> Option<V3<R>> {
+    let k = rescale_exponent(v.iter());
+    if k == 0 {
+        return unit(&geometry::area_vector(v));
+    }
+    unit(&geometry::area_vector(&[
+        ldexp_v(&v[0], k),
+        ldexp_v(&v[1], k),
+        ldexp_v(&v[2], k),
+    ]))
+}
+
 impl<R: Real> Triangle<R> {
     /// Normal from the vertex order (right-hand rule: (v₁−v₀)×(v₂−v₀)).
     pub fn from_vertices(v: [V3<R>; 3]) -> Result<Self, CollocationError> {
         if v.iter().flatten().any(|c| !c.is_finite()) {
             return Err(CollocationError::NonFinite);
         }
-        let n = unit(&geometry::area_vector(&v)).ok_or(CollocationError::DegenerateTriangle)?;
+        let n = unit_normal(&v).ok_or(CollocationError::DegenerateTriangle)?;
         Ok(Triangle { v, n })
     }
     /// With an explicit normal (normalised here; assumed perpendicular to the triangle).
@@ -106,7 +138,7 @@ impl<R: Real> Triangle<R> {
         if v.iter().flatten().chain(n.iter()).any(|c| !c.is_finite()) {
             return Err(CollocationError::NonFinite);
         }
-        if unit(&geometry::area_vector(&v)).is_none() {
+        if unit_normal(&v).is_none() {
             return Err(CollocationError::DegenerateTriangle);
         }
         let n = unit(n).ok_or(CollocationError::BadNormal)?;
@@ -392,6 +424,19 @@ fn integral_impl<R: Real>(
 ) -> Result<R, CollocationError> {
     if p.iter().chain(np.iter()).any(|c| !c.is_finite()) {
         return Err(CollocationError::NonFinite);
+    }
+    let k = rescale_exponent(tri.v.iter().chain(std::iter::once(p)));
+    if k != 0 {
+        // huge or tiny scenes: the same integral at scale ~1 (exact power-of-two scaling)
+        let t = Triangle {
+            v: [
+                ldexp_v(&tri.v[0], k),
+                ldexp_v(&tri.v[1], k),
+                ldexp_v(&tri.v[2], k),
+            ],
+            n: tri.n.clone(),
+        };
+        return integral_impl(&ldexp_v(p, k), np, &t, None);
     }
     let np = unit(np).ok_or(CollocationError::BadNormal)?;
     let z = height(p, tri);

@@ -34,7 +34,8 @@ use super::{HError, Query};
 use crate::precision::Real;
 
 /// ⌊log₂ |v|⌋ for a finite nonzero f64 (subnormals included).
-fn ilogb(v: f64) -> i32 {
+/// ⌊log₂ |v|⌋ for finite non-zero v (subnormals included), from the exponent bits.
+pub fn ilogb(v: f64) -> i32 {
     let v = v.abs();
     if v < f64::MIN_POSITIVE {
         return ilogb(v * 2f64.powi(64)) - 64;

@@ -5,9 +5,12 @@
 
 use radcol::collocation::{Triangle, integral};
 
+/// p, n_p and the triangle's vertices.
+type Case = ([f64; 3], [f64; 3], [[f64; 3]; 3]);
+
 #[test]
 fn scaling_by_powers_of_two_leaves_the_integral_unchanged() {
-    let cases: [([f64; 3], [f64; 3], [[f64; 3]; 3]); 3] = [
+    let cases: [Case; 3] = [
         // over the centroid, facing
         (
             [0.4, 0.3, 0.5],

@@ -310,16 +310,17 @@ pub fn write(
     }
 
     let split = sweep::region_split(points_per_region, 0xacc0);
-    writeln!(md, "\n### Where 1e-14 is not met\n").ok();
+    writeln!(md, "\n### The former hard region\n").ok();
     writeln!(
         md,
-        "One region (`radcol::verify::sweep::in_hard_region`): P outside a thin-ish triangle \
-         (diam/width > 3.5, width = 2·area/diam) within two widths of its bounding box. Neither Gauss \
-         route applies there (the needle panels need δ ≥ 2 widths, the round bisection a round triangle) \
-         and the closed form's long edges cancel, by up to ~1/angle beside a small-angle vertex. Over \
-         {} values ({points_per_region} points per region, seed 0xacc0, all four kernels): {} lie in the \
-         region, {} of them above 1e-14, worst {:.2e} at {:?}; everywhere else the worst is {:.2e} at {:?}. \
-         tests/sweep.rs asserts 2e-13 in the region and 1e-14 elsewhere.\n",
+        "`radcol::verify::sweep::in_hard_region`: P outside a thin-ish triangle (diam/width > 3.5, \
+         width = 2·area/diam) within two widths of its bounding box, where the closed form's long \
+         edges cancel (by up to ~1/angle beside a small-angle vertex). Since the Gauss panel engine \
+         (src/kernels/panels.rs) takes over where the edge sum is ill-conditioned, this region is \
+         measured separately only to show it is no longer special. Over {} values \
+         ({points_per_region} points per region, seed 0xacc0, all four kernels): {} lie in the region, \
+         {} of them above 1e-14, worst {:.2e} at {:?}; everywhere else the worst is {:.2e} at {:?}. \
+         tests/sweep.rs asserts 1e-14 in both.\n",
         split.samples,
         split.in_region,
         split.in_region_over_1e14,

@@ -158,22 +158,43 @@ fn evaluate<R: Real>(
         }
     }
     let mut acc = Acc::new();
-    match pieces {
-        Some(pieces) if unclipped => acc.add_pieces(p, &np, &tri.n, &z, pieces)?,
-        _ => {
-            let poly = clip_front(p, &np, &tri.v);
-            for t in fan(&poly) {
-                acc.add_pieces(p, &np, &tri.n, &z, &split_right(&t))?;
-            }
+    match super::star::plan(p, &np, tri, &z) {
+        super::star::Plan::Empty => return Ok(LinearMoments::zero()),
+        super::star::Plan::Star(segs, off) => {
+            let zg = dot(&tri.n, &np) * &z;
+            super::star::for_each_part(&segs, &off, &z, |part| {
+                acc.add(&part.e1, &part.e2, &part.query, &np, &zg, part.positive)
+            })?;
         }
+        super::star::Plan::Split => match pieces {
+            Some(pieces) if unclipped => acc.add_pieces(p, &np, &tri.n, &z, pieces)?,
+            _ => {
+                // about a local origin (a vertex of Δ), as `collocation::integral`: S and M
+                // do not depend on it, and the pieces' coordinates carry errors of Δ's size
+                let o = &tri.v[0];
+                let pl = sub(p, o);
+                let vl = [sub(&tri.v[0], o), sub(&tri.v[1], o), sub(&tri.v[2], o)];
+                let poly = clip_front(&pl, &np, &vl);
+                for t in fan(&poly) {
+                    acc.add_pieces(&pl, &np, &tri.n, &z, &split_right(&t))?;
+                }
+            }
+        },
     }
     // ∇λ_k = n × (v_{k+2} − v_{k+1}) / (2|Δ|) (signed area, so either vertex order works);
-    // λ_k(p*) = ∇λ_k·(p − v_{k+1}) since λ_k(v_{k+1}) = 0 and ∇λ_k ⟂ n
+    // λ_k(p*) = ∇λ_k·(p − w) for w = v_{k+1} or v_{k+2} (λ_k = 0 there, ∇λ_k ⟂ n): the one
+    // nearer p, so that λ_k(p*) ≈ 0 near that edge is not a difference of O(1) terms
     let area2 = dot(&area_vector(&tri.v), &tri.n);
     let lambda = [0, 1, 2].map(|k| {
         let (a, b) = (&tri.v[(k + 1) % 3], &tri.v[(k + 2) % 3]);
         let grad = scale(&cross(&tri.n, &sub(b, a)), &(R::one() / &area2));
-        let foot = dot(&grad, &sub(p, a));
+        let (da, db) = (sub(p, a), sub(p, b));
+        let near = if dot(&db, &db) < dot(&da, &da) {
+            db
+        } else {
+            da
+        };
+        let foot = dot(&grad, &near);
         (foot * &acc.s + dot(&grad, &acc.m)) * &z
     });
     Ok(LinearMoments {
@@ -196,6 +217,33 @@ impl<R: Real> Acc<R> {
         }
     }
 
+    /// One (signed) right triangle with unit legs e₁, e₂ and P at the query's (x, y, z).
+    fn add(
+        &mut self,
+        e1: &V3<R>,
+        e2: &V3<R>,
+        q: &Query<R>,
+        np: &V3<R>,
+        zg: &R,
+        positive: bool,
+    ) -> Result<(), CollocationError> {
+        let j = second::about_p2(q)?;
+        let alpha = dot(e1, np);
+        let beta = dot(e2, np);
+        let k0 = alpha.clone() * &j.j10 + beta.clone() * &j.j01 - zg.clone() * &j.j00;
+        let k1 = alpha.clone() * &j.j20 + beta.clone() * &j.j11 - zg.clone() * &j.j10;
+        let k2 = alpha * &j.j11 + beta * &j.j02 - zg.clone() * &j.j01;
+        let m = add(&scale(e1, &k1), &scale(e2, &k2));
+        if positive {
+            self.s += k0;
+            self.m = add(&self.m, &m);
+        } else {
+            self.s -= k0;
+            self.m = sub(&self.m, &m);
+        }
+        Ok(())
+    }
+
     fn add_pieces(
         &mut self,
         p: &V3<R>,
@@ -208,16 +256,7 @@ impl<R: Real> Acc<R> {
         for piece in pieces {
             let (x, y) = piece.local_xy(p);
             let q = Query::new(piece.a.clone(), piece.b.clone(), x, y, z.clone());
-            let j = second::about_p2(&q)?;
-            let alpha = dot(&piece.e1, np);
-            let beta = dot(&piece.e2, np);
-            self.s += alpha.clone() * &j.j10 + beta.clone() * &j.j01 - zg.clone() * &j.j00;
-            let k1 = alpha.clone() * &j.j20 + beta.clone() * &j.j11 - zg.clone() * &j.j10;
-            let k2 = alpha * &j.j11 + beta * &j.j02 - zg.clone() * &j.j01;
-            self.m = add(
-                &self.m,
-                &add(&scale(&piece.e1, &k1), &scale(&piece.e2, &k2)),
-            );
+            self.add(&piece.e1, &piece.e2, &q, np, &zg, true)?;
         }
         Ok(())
     }

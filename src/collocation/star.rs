@@ -255,29 +255,39 @@ fn recentre<R: Real>(segs: &mut [Seg<R>], z: &R) -> V3<R> {
     off
 }
 
-/// ∫ G over the polygon of `segs` (p at height z above P*, n_p unit, n_q = tri.n).
-pub(super) fn integral<R: Real>(
+/// One signed right triangle (O, F, end) of the star: O the centre, F the foot of O on an edge
+/// line, `e1` the unit leg O → F, `e2` the unit leg F → end, and the kernel query with the
+/// legs (|a|, |t|) and P's foot at (x, y) = (off·e₁, off·e₂) in this frame (0 unless the
+/// centre was moved, and then ≤ 4z: no large local coordinate).
+pub(super) struct Part<R> {
+    pub e1: V3<R>,
+    pub e2: V3<R>,
+    pub query: Query<R>,
+    /// +1 (counter-clockwise about n̂) or −1.
+    pub positive: bool,
+}
+
+/// Visit the signed parts of the star of `segs` (see the module docs); what [`integral`] and
+/// the linear-weighted moments both sum over.
+pub(super) fn for_each_part<R: Real, E>(
     segs: &[Seg<R>],
     off: &V3<R>,
-    np: &V3<R>,
-    nq: &V3<R>,
     z: &R,
-) -> Result<R, CollocationError> {
-    let gamma = dot(nq, np);
-    let mut sum = R::zero();
+    mut visit: impl FnMut(Part<R>) -> Result<(), E>,
+) -> Result<(), E> {
     for s in segs {
         if s.a.is_zero() {
             continue; // the centre on this edge's line: its two parts have no area
         }
         let outer = s.a > R::zero();
-        // e₁: from P* to the foot F = P* − a n
+        // e₁: from the centre to the foot F = O − a n
         let e1 = if outer {
             scale(&s.n, &-R::one())
         } else {
             s.n.clone()
         };
-        let alpha = dot(&e1, np);
         let la = s.a.abs();
+        let x = dot(off, &e1);
         for (t, forward) in [(&s.t2, true), (&s.t1, false)] {
             if t.is_zero() {
                 continue;
@@ -288,24 +298,41 @@ pub(super) fn integral<R: Real>(
             } else {
                 scale(&s.tau, &-R::one())
             };
-            let beta = dot(&e2, np);
-            // P's foot at O + off: (x, y) = (off·e₁, off·e₂) in the part's frame
-            let j = kernels::about_p(&Query::new(
-                la.clone(),
-                t.abs(),
-                dot(off, &e1),
-                dot(off, &e2),
-                z.clone(),
-            ))?;
-            let part = alpha.clone() * &j.h10 + beta * &j.h01 - gamma.clone() * z * &j.h00;
-            // (P*, F, end) is counter-clockwise iff a > 0 and the end lies forward of F
+            let query = Query::new(la.clone(), t.abs(), x.clone(), dot(off, &e2), z.clone());
+            // (O, F, end) is counter-clockwise iff a > 0 and the end lies forward of F
             // along τ for the edge's far end (t₂), backward for its near end (t₁)
-            if outer == (pos == forward) {
-                sum += part;
-            } else {
-                sum -= part;
-            }
+            visit(Part {
+                e1: e1.clone(),
+                e2,
+                query,
+                positive: outer == (pos == forward),
+            })?;
         }
     }
+    Ok(())
+}
+
+/// ∫ G over the polygon of `segs` (p at height z above P*, n_p unit, n_q = tri.n).
+pub(super) fn integral<R: Real>(
+    segs: &[Seg<R>],
+    off: &V3<R>,
+    np: &V3<R>,
+    nq: &V3<R>,
+    z: &R,
+) -> Result<R, CollocationError> {
+    let gamma = dot(nq, np);
+    let mut sum = R::zero();
+    for_each_part(segs, off, z, |part| {
+        let j = kernels::about_p(&part.query)?;
+        let alpha = dot(&part.e1, np);
+        let beta = dot(&part.e2, np);
+        let k0 = alpha * &j.h10 + beta * &j.h01 - gamma.clone() * z * &j.h00;
+        if part.positive {
+            sum += k0;
+        } else {
+            sum -= k0;
+        }
+        Ok::<(), CollocationError>(())
+    })?;
     Ok(sum * z)
 }

@@ -12,13 +12,14 @@
 //! - the same generic code at 256 bits, for the f64 error;
 //! - the identity Σ_k λ_k = 1 (Σ_k ∫Gλ_k = ∫G, and ∫G = `collocation::integral`).
 //!
-//! Measured (this commit): 256-bit analytic vs the 128-bit reference ≤ 8e-37 of ∫G. f64 vs the
-//! reference: 1e-16 – 2e-15 relative over 33 configurations (interior, edges at z down to
-//! 1e-8, clipped, perpendicular walls, a needle), 4e-14 beside Δ, and up to 9e-11 within 1e-5
-//! of a vertex, where `collocation::integral` has the same error (the f64 pieces carry ε|v| of
-//! vertex rounding, felt as ε|v|/δ). 150 random configurations: f64 vs 256 bits ≤ 3.5e-11 of
-//! ∫G, always within 4× the degree-0 integral's own error; `weighted` is off by up to 1.8e-7
-//! of ∫G on 16 of 450 weights, each time farther from 256 bits than the analytic value.
+//! Measured (this commit, the star route about P* shared with `collocation::integral`):
+//! 256-bit analytic vs the 128-bit reference ≤ 8e-37 of ∫G. f64 vs the reference: ≤ 2e-15
+//! relative over 33 configurations (interior, edges at z down to 1e-8, within 1e-5 / 1e-7 of a
+//! vertex, clipped, perpendicular walls, a needle; 1.4e-14 of ∫G beside the needle), except
+//! p's foot 1e-6 outside an edge at z = 1e-8: 1.6e-13, inside the documented hard region
+//! (star.rs) where `collocation::integral` has the same error. 150 random configurations: f64
+//! vs 256 bits ≤ 1.5e-13 of ∫G; `weighted` is off by up to 1.8e-7 of ∫G on 16 of 450
+//! weights, each time farther from 256 bits than the analytic value.
 
 use radcol::collocation::linear::{lambda_moments, linear_moments};
 use radcol::collocation::{CollocationError, Phi, Triangle, integral, weighted};
@@ -154,22 +155,43 @@ fn reference_hp(p: &V3<f64>, np: &V3<f64>, tri: &Triangle<f64>) -> [Float; 4] {
     out
 }
 
-/// f64 error of the degree-0 `collocation::integral` at this point (against 256 bits). Near a
-/// vertex (distance δ) or with p nearly in Δ's plane far from it (height z), the f64 pieces and
-/// clip points carry the rounding of the geometry, ~ε·|v|, which the integral feels as ε|v|/δ
-/// or ε|v|/z: the result is backward stable but not forward accurate to ε. The linear moments
-/// share that geometry and are required to be no worse.
-fn integral_error(p: &V3<f64>, np: &V3<f64>, tri: &Triangle<f64>) -> f64 {
-    let i = integral(p, np, tri).unwrap();
-    let _g = Precision::set(256);
-    let t = Triangle::<Float>::from_f64(tri);
-    (i - integral(&lift::<Float>(p), &lift(np), &t).unwrap().to_f64()).abs()
+/// Whether p's foot on Δ's plane lies outside the closed triangle (signs of the sub-areas,
+/// computed here in f64 from the vertices).
+fn foot_outside(p: &V3<f64>, tri: &Triangle<f64>) -> bool {
+    (0..3).any(|i| {
+        let (a, b) = (&tri.v[i], &tri.v[(i + 1) % 3]);
+        dot(&cross(&sub(b, a), &sub(p, a)), &tri.n) < 0.0
+    })
 }
 
-/// The accepted f64 error of a component `want` (∫G = `g`): 1e-13 relative, 1e-14 of ∫G (a
-/// λ-weighted part can be much smaller than ∫G), plus 4× the degree-0 integral's own error.
-fn allowed(want: f64, g: f64, eint: f64) -> f64 {
-    1e-13 * want.abs() + 1e-14 * g.abs() + 4.0 * eint
+/// The accepted f64 error of a component `want` (∫G = `g`), a fixed bound: 1e-13 relative plus
+/// 1e-13 of ∫G (a λ-weighted part can be much smaller than ∫G; grazing configurations with
+/// ∫G ≪ its parts measure up to 8e-14 of ∫G, as `collocation::integral` there); with p's foot
+/// outside Δ, plus
+/// the documented hard region of the collocation integral (src/collocation/star.rs: between
+/// the star and the altitude split the loss is at most ε·(|Δ|/z)^{2/3}, taken ×4).
+fn allowed(want: f64, g: f64, p: &V3<f64>, tri: &Triangle<f64>) -> f64 {
+    let mut tol = 1e-13 * want.abs() + 1e-13 * g.abs();
+    if foot_outside(p, tri) {
+        let diam = (0..3)
+            .map(|i| radcol::geometry::norm(&sub(&tri.v[(i + 1) % 3], &tri.v[i])))
+            .fold(0.0, f64::max);
+        let z = dot(&sub(p, &tri.v[0]), &tri.n).abs();
+        tol += 4.0 * f64::EPSILON * (diam / z).powf(2.0 / 3.0) * g.abs();
+    }
+    tol
+}
+
+/// Δ at 256 bits with the exact normal of the plane through its (f64) vertices, oriented like
+/// `tri.n`: the f64 route measures heights from that plane (double-double), so a rounded unit
+/// normal lifted to 256 bits would be a different problem by ε·|p − v|/z.
+fn tri_256(tri: &Triangle<f64>) -> Triangle<Float> {
+    let v: [V3<Float>; 3] = [lift(&tri.v[0]), lift(&tri.v[1]), lift(&tri.v[2])];
+    let mut n = unit(&cross(&sub(&v[1], &v[0]), &sub(&v[2], &v[0]))).unwrap();
+    if dot(&n, &lift(&tri.n)) < Float::zero() {
+        n = scale(&n, &Float::from_f64(-1.0));
+    }
+    Triangle::with_normal(v, &n).unwrap()
 }
 
 fn analytic_f64(p: &V3<f64>, np: &V3<f64>, tri: &Triangle<f64>) -> [f64; 4] {
@@ -179,7 +201,7 @@ fn analytic_f64(p: &V3<f64>, np: &V3<f64>, tri: &Triangle<f64>) -> [f64; 4] {
 
 fn analytic_256(p: &V3<f64>, np: &V3<f64>, tri: &Triangle<f64>) -> [Float; 4] {
     let _g = Precision::set(256);
-    let t = Triangle::<Float>::from_f64(tri);
+    let t = tri_256(tri);
     let m = lambda_moments(&lift::<Float>(p), &lift(np), &t).unwrap();
     let [l0, l1, l2] = m.lambda;
     [m.g, l0, l1, l2]
@@ -290,7 +312,6 @@ fn matches_the_polar_reference_in_f64_and_at_256_bits() {
         let want = reference(&p, &np, &tri);
         let got = analytic_f64(&p, &np, &tri);
         let hp = analytic_256(&p, &np, &tri);
-        let eint = integral_error(&p, &np, &tri);
         for k in 0..4 {
             let e64 = (got[k] - want[k]).abs();
             let r64 = e64 / want[k].abs();
@@ -299,7 +320,7 @@ fn matches_the_polar_reference_in_f64_and_at_256_bits() {
             worst64 = worst64.max(r64);
             worst64_g = worst64_g.max(rg);
             worst256 = worst256.max(r256);
-            if !(e64 <= allowed(want[k], want[0], eint) && r256 < 1e-15) {
+            if !(e64 <= allowed(want[k], want[0], &p, &tri) && r256 < 1e-15) {
                 failures.push(format!(
                     "{label} [{k}]: f64 {} 256 {} reference {} (rel {r64:e}, {r256:e})",
                     got[k],
@@ -388,7 +409,6 @@ fn matches_adaptive_gauss_weighted_and_256_bits_on_random_configurations() {
         }
         count += 1;
         let hp = analytic_256(&p, &np, &tri);
-        let eint = integral_error(&p, &np, &tri);
         for k in 0..3 {
             let mut f = [0.0; 3];
             f[k] = 1.0;
@@ -415,10 +435,11 @@ fn matches_adaptive_gauss_weighted_and_256_bits_on_random_configurations() {
                 worst_hp_rel = worst_hp_rel.max(e / hp[k].to_f64().abs());
             }
             assert!(
-                e <= allowed(hp[k].to_f64(), got[0], eint),
-                "[{k}] f64 {} vs 256-bit {} p={p:?} np={np:?} tri={:?}",
+                e <= allowed(hp[k].to_f64(), got[0], &p, &tri),
+                "[{k}] f64 {} vs 256-bit {} (∫G {}) p={p:?} np={np:?} tri={:?}",
                 got[k],
                 hp[k],
+                got[0],
                 tri.v
             );
         }
@@ -440,8 +461,9 @@ fn weights_sum_to_the_plain_integral() {
             "{label}: Σ {s} vs g {}",
             m.g
         );
+        // both carry their own f64 error, each within `allowed`
         assert!(
-            (i - m.g).abs() <= 1e-13 * i,
+            (i - m.g).abs() <= 2.0 * allowed(i, i, &p, &tri),
             "{label}: integral {i} vs g {}",
             m.g
         );

@@ -20,9 +20,16 @@
 //! over the pieces, S = Σ K₀ and the in-plane vector M = Σ (K₁ e₁ + K₂ e₂) = ∫ G (q − p*)/z
 //! do not depend on the piece frames, and ∫ G λ_k = z [λ_k(p*) S + ∇λ_k · M].
 //!
-//! Clipping behind p's tangent plane, z < 0 / z = 0 and the singular case are as in
-//! [`super::integral`] (the clipped polygon is fanned and split; the weights stay those of the
-//! whole Δ). In f64, when p is at least one diameter from Δ and Δ is wholly in front, one
+//! The parts are those of [`super::integral`]: the star about P* ([`super::star::plan`] and
+//! [`super::star::for_each_part`]: signed right triangles with P* at the corner, edge
+//! distances from the double-double triple product, recentring near edges and vertices), so
+//! P is at (x, y) = (0, 0) (or a small offset ≤ 4z) in every part's frame and loses nothing
+//! to local coordinates; the altitude split ([`crate::geometry::split_right`]) where the plan
+//! falls back to it, and also where P* is outside and the star's parts cancel (Σ|K₀|/|S|)
+//! by more than the split's loss |Δ|/d (thin triangles seen from beside). Clipping behind
+//! p's tangent plane, z < 0 / z = 0 and the singular case are as in [`super::integral`] (the
+//! weights stay those of the whole Δ). In f64, when p is at least one diameter from Δ and Δ
+//! is wholly in front, one
 //! collapsed Gauss rule gives all four integrals ([`far`]). Everything else is generic over
 //! [`Real`]; multiple precision adds guard bits for the final combination (it cancels like
 //! distance/diameter).
@@ -158,15 +165,29 @@ fn evaluate<R: Real>(
         }
     }
     let mut acc = Acc::new();
-    match super::star::plan(p, &np, tri, &z) {
-        super::star::Plan::Empty => return Ok(LinearMoments::zero()),
-        super::star::Plan::Star(segs, off) => {
-            let zg = dot(&tri.n, &np) * &z;
-            super::star::for_each_part(&segs, &off, &z, |part| {
-                acc.add(&part.e1, &part.e2, &part.query, &np, &zg, part.positive)
-            })?;
+    let plan = super::star::plan(p, &np, tri, &z);
+    if matches!(plan, super::star::Plan::Empty) {
+        return Ok(LinearMoments::zero());
+    }
+    let mut split = true;
+    if let super::star::Plan::Star(segs, off, split_loss) = plan {
+        let zg = dot(&tri.n, &np) * &z;
+        super::star::for_each_part(&segs, &off, &z, |part| {
+            acc.add(&part.e1, &part.e2, &part.query, &np, &zg, part.positive)
+        })?;
+        // P* outside: the signed parts cancel, by Σ|parts|/|S| (measured here: thin polygons
+        // seen from beside cancel far more than the plan's (d/z)² model); the altitude split
+        // loses ~|Δ|/d instead, so it is taken when that is the smaller loss
+        split = split_loss.is_some_and(|loss| {
+            let cancel = acc.mag.to_f64() / acc.s.to_f64().abs();
+            cancel.is_nan() || cancel > loss
+        });
+        if split {
+            acc = Acc::new();
         }
-        super::star::Plan::Split => match pieces {
+    }
+    if split {
+        match pieces {
             Some(pieces) if unclipped => acc.add_pieces(p, &np, &tri.n, &z, pieces)?,
             _ => {
                 // about a local origin (a vertex of Δ), as `collocation::integral`: S and M
@@ -179,7 +200,7 @@ fn evaluate<R: Real>(
                     acc.add_pieces(&pl, &np, &tri.n, &z, &split_right(&t))?;
                 }
             }
-        },
+        }
     }
     // ∇λ_k = n × (v_{k+2} − v_{k+1}) / (2|Δ|) (signed area, so either vertex order works);
     // λ_k(p*) = ∇λ_k·(p − w) for w = v_{k+1} or v_{k+2} (λ_k = 0 there, ∇λ_k ⟂ n): the one
@@ -207,6 +228,8 @@ fn evaluate<R: Real>(
 struct Acc<R> {
     s: R,
     m: V3<R>,
+    /// Σ |K₀| over the parts (the cancellation in S).
+    mag: R,
 }
 
 impl<R: Real> Acc<R> {
@@ -214,6 +237,7 @@ impl<R: Real> Acc<R> {
         Acc {
             s: R::zero(),
             m: [R::zero(), R::zero(), R::zero()],
+            mag: R::zero(),
         }
     }
 
@@ -234,6 +258,7 @@ impl<R: Real> Acc<R> {
         let k1 = alpha.clone() * &j.j20 + beta.clone() * &j.j11 - zg.clone() * &j.j10;
         let k2 = alpha * &j.j11 + beta * &j.j02 - zg.clone() * &j.j01;
         let m = add(&scale(e1, &k1), &scale(e2, &k2));
+        self.mag += k0.abs();
         if positive {
             self.s += k0;
             self.m = add(&self.m, &m);

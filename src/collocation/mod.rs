@@ -415,7 +415,7 @@ fn integral_impl<R: Real>(
     }
     match star::plan(p, &np, tri, &z) {
         star::Plan::Empty => return Ok(R::zero()),
-        star::Plan::Star(segs, off) => return star::integral(&segs, &off, &np, &tri.n, &z),
+        star::Plan::Star(segs, off, _) => return star::integral(&segs, &off, &np, &tri.n, &z),
         star::Plan::Split => {}
     }
     if let Some(pieces) = pieces

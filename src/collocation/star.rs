@@ -21,6 +21,9 @@
 //! loses ε·|Δ|/d instead, and [`plan`] takes whichever is smaller: this route for
 //! d ≤ (|Δ| z²)^{1/3}. Between the two (P* outside, within ~(|Δ| z²)^{1/3} of Δ) the error is
 //! at most ε·(|Δ|/z)^{2/3}: the collocation integral's documented hard region.
+//!
+//! The parts are visited by [`for_each_part`], shared by [`integral`] (moments of degree ≤ 1)
+//! and `linear::lambda_moments` (degree ≤ 2, `linear::second::about_p2`).
 
 use super::{CollocationError, Triangle};
 use crate::geometry::{V3, area_vector, cross, dot, norm, scale, sub, unit};
@@ -82,9 +85,10 @@ pub(super) enum Plan<R> {
     Empty,
     /// P* is far from the visible polygon: use the altitude split.
     Split,
-    /// The star decomposition about a centre O, with its edges relative to O and the
-    /// in-plane offset P* − O.
-    Star(Vec<Seg<R>>, V3<R>),
+    /// The star decomposition about a centre O, with its edges relative to O, the in-plane
+    /// offset P* − O, and (P* outside the polygon) |Δ|/d for P* at distance d: the loss of
+    /// the altitude split, against which a caller can weigh the star's measured cancellation.
+    Star(Vec<Seg<R>>, V3<R>, Option<f64>),
 }
 
 /// The visible polygon's edges relative to P* and the route (see the module docs); `np` unit,
@@ -178,6 +182,7 @@ pub(super) fn plan<R: Real>(p: &V3<R>, np: &V3<R>, tri: &Triangle<R>, z: &R) -> 
     }
     // distance from P* to the polygon (0 inside)
     let inside = segs.iter().all(|s| s.a >= R::zero());
+    let mut split_loss = None;
     if !inside {
         let mut d: Option<R> = None;
         for s in &segs {
@@ -196,12 +201,13 @@ pub(super) fn plan<R: Real>(p: &V3<R>, np: &V3<R>, tri: &Triangle<R>, z: &R) -> 
         }
         let d = d.expect("three edges");
         // star for d³ ≤ |Δ| z²
-        if d.clone() * &d * &d > diam * z * z {
+        if d.clone() * &d * &d > diam.clone() * z * z {
             return Plan::Split;
         }
+        split_loss = Some(diam.to_f64() / d.to_f64());
     }
     let off = recentre(&mut segs, z);
-    Plan::Star(segs, off)
+    Plan::Star(segs, off, split_loss)
 }
 
 /// Move the centre of the star from P* onto the nearest edge line (and then onto the nearest

@@ -26,7 +26,9 @@
 //! P is at (x, y) = (0, 0) (or a small offset ≤ 4z) in every part's frame and loses nothing
 //! to local coordinates; the altitude split ([`crate::geometry::split_right`]) where the plan
 //! falls back to it, and also where P* is outside and the star's parts cancel (Σ|K₀|/|S|)
-//! by more than the split's loss |Δ|/d (thin triangles seen from beside). Clipping behind
+//! by more than the split's loss |Δ|/d (thin triangles seen from beside), and for z ≥ |Δ|/16
+//! (the split then loses ≤ 16ε and its pieces are cheaper: without that rule the star's thin
+//! far parts made the model-1 pairs 20× slower). Clipping behind
 //! p's tangent plane, z < 0 / z = 0 and the singular case are as in [`super::integral`] (the
 //! weights stay those of the whole Δ). In f64, when p is at least one diameter from Δ and Δ
 //! is wholly in front, one
@@ -165,7 +167,19 @@ fn evaluate<R: Real>(
         }
     }
     let mut acc = Acc::new();
-    let plan = super::star::plan(p, &np, tri, &z);
+    // the altitude split loses ~ε|Δ|/z in P's local coordinates: at most 16ε for z ≥ |Δ|/16,
+    // where it is kept (its per-piece moments are much cheaper than the star's thin parts)
+    let diam = (0..3)
+        .map(|i| norm(&sub(&tri.v[(i + 1) % 3], &tri.v[i])))
+        .fold(R::zero(), |a, b| a.max(b));
+    let plan = if z.clone().ldexp(4) >= diam {
+        if tri.v.iter().all(|q| dot(&sub(q, p), &np) <= R::zero()) {
+            return Ok(LinearMoments::zero());
+        }
+        super::star::Plan::Split
+    } else {
+        super::star::plan(p, &np, tri, &z)
+    };
     if matches!(plan, super::star::Plan::Empty) {
         return Ok(LinearMoments::zero());
     }

@@ -20,9 +20,18 @@
 //! over the pieces, S = Σ K₀ and the in-plane vector M = Σ (K₁ e₁ + K₂ e₂) = ∫ G (q − p*)/z
 //! do not depend on the piece frames, and ∫ G λ_k = z [λ_k(p*) S + ∇λ_k · M].
 //!
-//! Clipping behind p's tangent plane, z < 0 / z = 0 and the singular case are as in
-//! [`super::integral`] (the clipped polygon is fanned and split; the weights stay those of the
-//! whole Δ). In f64, when p is at least one diameter from Δ and Δ is wholly in front, one
+//! The parts are those of [`super::integral`]: the star about P* ([`super::star::plan`] and
+//! [`super::star::for_each_part`]: signed right triangles with P* at the corner, edge
+//! distances from the double-double triple product, recentring near edges and vertices), so
+//! P is at (x, y) = (0, 0) (or a small offset ≤ 4z) in every part's frame and loses nothing
+//! to local coordinates; the altitude split ([`crate::geometry::split_right`]) where the plan
+//! falls back to it, and also where P* is outside and the star's parts cancel (Σ|K₀|/|S|)
+//! by more than the split's loss |Δ|/d (thin triangles seen from beside), and for z ≥ |Δ|/16
+//! (the split then loses ≤ 16ε and its pieces are cheaper: without that rule the star's thin
+//! far parts made the model-1 pairs 20× slower). Clipping behind
+//! p's tangent plane, z < 0 / z = 0 and the singular case are as in [`super::integral`] (the
+//! weights stay those of the whole Δ). In f64, when p is at least one diameter from Δ and Δ
+//! is wholly in front, one
 //! collapsed Gauss rule gives all four integrals ([`far`]). Everything else is generic over
 //! [`Real`]; multiple precision adds guard bits for the final combination (it cancels like
 //! distance/diameter).
@@ -158,22 +167,69 @@ fn evaluate<R: Real>(
         }
     }
     let mut acc = Acc::new();
-    match pieces {
-        Some(pieces) if unclipped => acc.add_pieces(p, &np, &tri.n, &z, pieces)?,
-        _ => {
-            let poly = clip_front(p, &np, &tri.v);
-            for t in fan(&poly) {
-                acc.add_pieces(p, &np, &tri.n, &z, &split_right(&t))?;
+    // the altitude split loses ~ε|Δ|/z in P's local coordinates: at most 16ε for z ≥ |Δ|/16,
+    // where it is kept (its per-piece moments are much cheaper than the star's thin parts)
+    let diam = (0..3)
+        .map(|i| norm(&sub(&tri.v[(i + 1) % 3], &tri.v[i])))
+        .fold(R::zero(), |a, b| a.max(b));
+    let plan = if z.clone().ldexp(4) >= diam {
+        if tri.v.iter().all(|q| dot(&sub(q, p), &np) <= R::zero()) {
+            return Ok(LinearMoments::zero());
+        }
+        super::star::Plan::Split
+    } else {
+        super::star::plan(p, &np, tri, &z)
+    };
+    if matches!(plan, super::star::Plan::Empty) {
+        return Ok(LinearMoments::zero());
+    }
+    let mut split = true;
+    if let super::star::Plan::Star(segs, off, split_loss) = plan {
+        let zg = dot(&tri.n, &np) * &z;
+        super::star::for_each_part(&segs, &off, &z, |part| {
+            acc.add(&part.e1, &part.e2, &part.query, &np, &zg, part.positive)
+        })?;
+        // P* outside: the signed parts cancel, by Σ|parts|/|S| (measured here: thin polygons
+        // seen from beside cancel far more than the plan's (d/z)² model); the altitude split
+        // loses ~|Δ|/d instead, so it is taken when that is the smaller loss
+        split = split_loss.is_some_and(|loss| {
+            let cancel = acc.mag.to_f64() / acc.s.to_f64().abs();
+            cancel.is_nan() || cancel > loss
+        });
+        if split {
+            acc = Acc::new();
+        }
+    }
+    if split {
+        match pieces {
+            Some(pieces) if unclipped => acc.add_pieces(p, &np, &tri.n, &z, pieces)?,
+            _ => {
+                // about a local origin (a vertex of Δ), as `collocation::integral`: S and M
+                // do not depend on it, and the pieces' coordinates carry errors of Δ's size
+                let o = &tri.v[0];
+                let pl = sub(p, o);
+                let vl = [sub(&tri.v[0], o), sub(&tri.v[1], o), sub(&tri.v[2], o)];
+                let poly = clip_front(&pl, &np, &vl);
+                for t in fan(&poly) {
+                    acc.add_pieces(&pl, &np, &tri.n, &z, &split_right(&t))?;
+                }
             }
         }
     }
     // ∇λ_k = n × (v_{k+2} − v_{k+1}) / (2|Δ|) (signed area, so either vertex order works);
-    // λ_k(p*) = ∇λ_k·(p − v_{k+1}) since λ_k(v_{k+1}) = 0 and ∇λ_k ⟂ n
+    // λ_k(p*) = ∇λ_k·(p − w) for w = v_{k+1} or v_{k+2} (λ_k = 0 there, ∇λ_k ⟂ n): the one
+    // nearer p, so that λ_k(p*) ≈ 0 near that edge is not a difference of O(1) terms
     let area2 = dot(&area_vector(&tri.v), &tri.n);
     let lambda = [0, 1, 2].map(|k| {
         let (a, b) = (&tri.v[(k + 1) % 3], &tri.v[(k + 2) % 3]);
         let grad = scale(&cross(&tri.n, &sub(b, a)), &(R::one() / &area2));
-        let foot = dot(&grad, &sub(p, a));
+        let (da, db) = (sub(p, a), sub(p, b));
+        let near = if dot(&db, &db) < dot(&da, &da) {
+            db
+        } else {
+            da
+        };
+        let foot = dot(&grad, &near);
         (foot * &acc.s + dot(&grad, &acc.m)) * &z
     });
     Ok(LinearMoments {
@@ -186,6 +242,8 @@ fn evaluate<R: Real>(
 struct Acc<R> {
     s: R,
     m: V3<R>,
+    /// Σ |K₀| over the parts (the cancellation in S).
+    mag: R,
 }
 
 impl<R: Real> Acc<R> {
@@ -193,7 +251,36 @@ impl<R: Real> Acc<R> {
         Acc {
             s: R::zero(),
             m: [R::zero(), R::zero(), R::zero()],
+            mag: R::zero(),
         }
+    }
+
+    /// One (signed) right triangle with unit legs e₁, e₂ and P at the query's (x, y, z).
+    fn add(
+        &mut self,
+        e1: &V3<R>,
+        e2: &V3<R>,
+        q: &Query<R>,
+        np: &V3<R>,
+        zg: &R,
+        positive: bool,
+    ) -> Result<(), CollocationError> {
+        let j = second::about_p2(q)?;
+        let alpha = dot(e1, np);
+        let beta = dot(e2, np);
+        let k0 = alpha.clone() * &j.j10 + beta.clone() * &j.j01 - zg.clone() * &j.j00;
+        let k1 = alpha.clone() * &j.j20 + beta.clone() * &j.j11 - zg.clone() * &j.j10;
+        let k2 = alpha * &j.j11 + beta * &j.j02 - zg.clone() * &j.j01;
+        let m = add(&scale(e1, &k1), &scale(e2, &k2));
+        self.mag += k0.abs();
+        if positive {
+            self.s += k0;
+            self.m = add(&self.m, &m);
+        } else {
+            self.s -= k0;
+            self.m = sub(&self.m, &m);
+        }
+        Ok(())
     }
 
     fn add_pieces(
@@ -208,16 +295,7 @@ impl<R: Real> Acc<R> {
         for piece in pieces {
             let (x, y) = piece.local_xy(p);
             let q = Query::new(piece.a.clone(), piece.b.clone(), x, y, z.clone());
-            let j = second::about_p2(&q)?;
-            let alpha = dot(&piece.e1, np);
-            let beta = dot(&piece.e2, np);
-            self.s += alpha.clone() * &j.j10 + beta.clone() * &j.j01 - zg.clone() * &j.j00;
-            let k1 = alpha.clone() * &j.j20 + beta.clone() * &j.j11 - zg.clone() * &j.j10;
-            let k2 = alpha * &j.j11 + beta * &j.j02 - zg.clone() * &j.j01;
-            self.m = add(
-                &self.m,
-                &add(&scale(&piece.e1, &k1), &scale(&piece.e2, &k2)),
-            );
+            self.add(&piece.e1, &piece.e2, &q, np, &zg, true)?;
         }
         Ok(())
     }

@@ -180,7 +180,10 @@ mod tests {
         for e in [-1074, -1060, -1022, -3, 0, 1, 52, 1023] {
             let v = 2f64.powi(e.max(-1022)) * if e < -1022 { 2f64.powi(e + 1022) } else { 1.0 };
             assert_eq!(ilogb(v), e, "2^{e}");
-            assert_eq!(ilogb(v * 1.5), e, "1.5·2^{e}");
+            if e > -1074 {
+                // (1.5·2^-1074 is not representable: it rounds to 2^-1073)
+                assert_eq!(ilogb(v * 1.5), e, "1.5·2^{e}");
+            }
         }
     }
 

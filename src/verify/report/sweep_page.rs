@@ -105,7 +105,21 @@ pub fn write_page(
         .ok();
     }
     writeln!(md, "\n## Where the f64 closed form misses 1e-14\n").ok();
-    writeln!(md, "Every grid position where `stable-f64` exceeds 1e-14, none filtered. `hard region` = inside `radcol::verify::sweep::in_hard_region` (documented in accuracy.md). The scale 1e±150 misses of H_{{1,0}}, H_{{0,1}}, H_{{1,1}} (errors O(1), wrong signs) are an overflow/underflow in src/kernels at |P| ~ 1e150 with z ~ size, left to whoever owns src/kernels; the collocation misses at tiny heights over an edge or vertex come from p's in-plane coordinates being rounded in each piece's frame (an error ~ 1e-17/h), and at offset 1e6 from rounding the coordinates relative to a far origin.\n").ok();
+    writeln!(
+        md,
+        "Every grid position where `stable-f64` exceeds 1e-14, none filtered. `hard region` = \
+         inside `radcol::verify::sweep::in_hard_region` (documented in accuracy.md). Earlier \
+         misses found by this sweep and fixed: H_{{1,0}}, H_{{0,1}}, H_{{1,1}} and the higher kernels \
+         at scales 1e±150 (squares overflowed; every f64 entry point now computes at scale ~1 by \
+         an exact power of two, src/kernels/scale.rs), the collocation integral at tiny heights \
+         over an edge or vertex (in-plane coordinates rounded in each piece's frame; now the \
+         star decomposition about p's foot, src/collocation/star.rs), at offset 1e6 (a local \
+         origin) and at 1e±150 scales. The `fail` column of the table above counts typed errors \
+         and non-finite results: for stable-f64 these are values beyond f64's range \
+         (HError::OutOfRange, e.g. H_0_0_4 ≈ 1.6e318 over an edge of a 1e-150 triangle at \
+         z = 1e-9), not wrong numbers.\n"
+    )
+    .ok();
     writeln!(
         md,
         "| kernel | family | position | values | worst | hard region |"

@@ -193,3 +193,54 @@ fn model3_visibility_changes_the_solution() {
     // S1 (the emitter) lights S4 less when the wall is opaque
     assert!(with < without * 0.99, "{with} vs {without}");
 }
+
+#[test]
+fn degree1_closed_cube_and_plan() {
+    // Degree 1 on the closed cube: the basis sums to 1, so the exact b = E/(1 − ρ) = 2.5 is
+    // in the space and every nodal value must reproduce it (Nusselt: Σ_j ∫ G = π per node).
+    let path = write_tmp("cube1.json", &cube(0.6, 1.0));
+    let out = radcol()
+        .args(["solve", path.to_str().unwrap(), "--degree", "1", "--json"])
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["degree"], 1);
+    for e in v["radiosity"].as_array().unwrap() {
+        for b in e["nodal"].as_array().unwrap() {
+            assert!((b.as_f64().unwrap() - 2.5).abs() < 1e-12, "{b}");
+        }
+    }
+    // the degree-1 plan counts over 3 nodes per element: model 3 at k = 2 (m = 8 elements
+    // per surface) has 3·(4·m(m−1) + 2m²) coplanar node–element pairs
+    let out = radcol()
+        .args(["plan", "3", "--k", "2", "--degree", "1", "--json"])
+        .output()
+        .unwrap();
+    let p: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let m = 8;
+    assert_eq!(p["nodes"], 3 * 4 * m);
+    assert_eq!(p["pairs"], 3 * 4 * m * (4 * m - 1));
+    assert_eq!(p["coplanar"], 3 * (4 * m * (m - 1) + 2 * m * m));
+    assert!(
+        p["kernels"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .any(|k| k == "H_0_0_2")
+    );
+    // and model 3 with degree 1 solves (coincident wall faces give zero entries, not an error)
+    let out = radcol()
+        .args(["solve", "3", "--k", "2", "--degree", "1"])
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+}

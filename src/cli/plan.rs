@@ -1,7 +1,7 @@
 //! `radcol plan`: what a scene's collocation system needs and what radcol leaves out
 //! (pair classes, visibility work, kernels), as text or JSON.
 
-use crate::radiosity::plan::plan;
+use crate::radiosity::plan::plan_degree;
 use crate::radiosity::scene::Scene;
 
 /// The mesh.k that gives `n` elements: n = n₁ k² with n₁ the element count at k = 1.
@@ -47,8 +47,8 @@ pub fn run(
             }
         }
     }
-    if degree > 0 {
-        eprintln!("radcol plan: --degree {degree} is not available yet (degree 0 only)");
+    if degree > 1 {
+        eprintln!("radcol plan: --degree {degree}: radcol has degrees 0 and 1");
         return 2;
     }
     let ms = match scene.mesh() {
@@ -58,7 +58,7 @@ pub fn run(
             return 2;
         }
     };
-    let p = plan(&ms, !no_visibility);
+    let p = plan_degree(&ms, !no_visibility, degree);
     if json {
         println!("{}", serde_json::to_string(&p).expect("plan serialises"));
         return 0;

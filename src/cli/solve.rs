@@ -35,14 +35,14 @@ pub fn run(o: SolveOpts) -> i32 {
 }
 
 fn run_inner(o: &SolveOpts) -> Result<(), String> {
-    if o.degree > 0 {
-        return Err(format!(
-            "--degree {} is not available for scenes yet (degree 0)",
-            o.degree
-        ));
+    if o.degree > 1 {
+        return Err(format!("--degree {}: radcol has degrees 0 and 1", o.degree));
     }
     let scene = super::scene::load(&o.scene, o.k, o.discontinuity)?;
     let ms = scene.mesh().map_err(|e| format!("{}: {e}", o.scene))?;
+    if o.degree == 1 {
+        return run_degree1(o, &ms);
+    }
     let t = Instant::now();
     let p = plan(&ms, !o.no_visibility);
     let bar = (std::io::stderr().is_terminal() && ms.elements.len() >= 500).then(|| {
@@ -149,6 +149,107 @@ fn run_inner(o: &SolveOpts) -> Result<(), String> {
         if let Some(p) = path {
             println!("wrote {what}: {}", p.display());
         }
+    }
+    Ok(())
+}
+
+/// Degree 1: three nodes per triangle, linear on each; the visibility hook of
+/// [`crate::radiosity::degree1_tables::hook`] against the scene's surfaces. Output per
+/// element: the three nodal values and their mean (the element mean of the linear function,
+/// the nodes being an equal-weight Gauss rule).
+fn run_degree1(
+    o: &SolveOpts,
+    ms: &crate::radiosity::scene_mesh::MeshedScene,
+) -> Result<(), String> {
+    use crate::geometry::{V3, dot, norm, sub};
+    use crate::radiosity::{degree1, degree1_tables, plan};
+    let t = Instant::now();
+    let p = plan::plan_degree(ms, !o.no_visibility, 1);
+    let occ = if o.no_visibility {
+        Vec::new()
+    } else {
+        plan::occluders(ms)
+    };
+    let visible = degree1_tables::hook(&ms.elements, &occ);
+    // a node in the plane of another surface's element (coincident faces, like model 3's
+    // wall) sees nothing of it: G = 0 there (the plan's "coplanar" class)
+    let hook = |t: &V3<f64>, nt: &V3<f64>, j: usize| {
+        let tri = &ms.elements[j].tri;
+        let d = sub(t, &tri.v[0]);
+        let size = norm(&d).max(norm(&sub(&tri.v[1], &tri.v[0])));
+        if dot(&d, &tri.n).abs() <= 1e-12 * size {
+            return Some(degree1::PairOverride::Hidden);
+        }
+        if p.needs_visibility > 0 {
+            visible(t, nt, j)
+        } else {
+            None
+        }
+    };
+    let a = degree1::assemble(&ms.elements, Some(&hook)).map_err(|e| e.to_string())?;
+    let t_assemble = t.elapsed().as_secs_f64();
+    let c: Vec<f64> = ms
+        .rho
+        .iter()
+        .flat_map(|r| [r / std::f64::consts::PI; 3])
+        .collect();
+    let e: Vec<f64> = ms.emission.iter().flat_map(|x| [*x; 3]).collect();
+    let t = Instant::now();
+    let b = solve_lu(&a, &c, &e).map_err(|e| e.to_string())?;
+    let t_solve = t.elapsed().as_secs_f64();
+    let res = residual(&a, &c, &e, &b).map_err(|e| e.to_string())?;
+    let mean: Vec<f64> = b.chunks(3).map(|v| (v[0] + v[1] + v[2]) / 3.0).collect();
+    if let Some(path) = &o.vtk {
+        std::fs::write(
+            path,
+            output::vtk(&ms.elements, &mean, &format!("radcol: {}", ms.name)),
+        )
+        .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+    }
+    if let Some(path) = &o.ply {
+        std::fs::write(path, output::ply(&ms.elements, &mean))
+            .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+    }
+    if o.json {
+        let elems: Vec<_> = ms
+            .elements
+            .iter()
+            .enumerate()
+            .map(|(i, el)| {
+                json!({"surface": ms.surfaces[el.surface].name, "centroid": el.centroid,
+                       "area": el.tri.area(), "radiosity": mean[i],
+                       "nodes": degree1::nodes(&el.tri), "nodal": &b[3 * i..3 * i + 3]})
+            })
+            .collect();
+        println!(
+            "{}",
+            json!({"scene": ms.name, "elements": ms.elements.len(), "degree": 1, "plan": p,
+                   "solver": "lu", "residual_inf": res,
+                   "seconds": {"plan_and_assemble": t_assemble, "solve": t_solve},
+                   "radiosity": elems})
+        );
+        return Ok(());
+    }
+    println!(
+        "scene: {}   elements: {}   degree 1 ({} unknowns)   residual ‖M b − E‖∞ = {res:.2e}   assembly {t_assemble:.3} s, LU {t_solve:.3} s",
+        ms.name,
+        ms.elements.len(),
+        b.len()
+    );
+    println!("{:<8} {:>14} {:>14}", "surface", "mean b", "max nodal b");
+    for (si, s) in ms.surfaces.iter().enumerate() {
+        let (mut area, mut wsum, mut mx) = (0.0, 0.0, f64::NEG_INFINITY);
+        for (i, el) in ms
+            .elements
+            .iter()
+            .enumerate()
+            .filter(|(_, el)| el.surface == si)
+        {
+            area += el.tri.area();
+            wsum += el.tri.area() * mean[i];
+            mx = b[3 * i..3 * i + 3].iter().fold(mx, |m, v| m.max(*v));
+        }
+        println!("{:<8} {:>14.6e} {:>14.6e}", s.name, wsum / area, mx);
     }
     Ok(())
 }

@@ -76,7 +76,8 @@ pub struct Plan {
 }
 
 impl Plan {
-    /// The class of node i (degree 0: element i's centroid) against element j.
+    /// The class of node i (degree 0: element i's centroid; degree 1: node i % 3 of element
+    /// i / 3) against element j.
     pub fn pair(&self, i: usize, j: usize) -> Pair {
         self.class[i * self.elements + j]
     }
@@ -131,8 +132,33 @@ fn classify(
 /// The plan of a degree-0 (centroid collocation) system; `use_visibility = false` treats
 /// every surface as transparent (V = 1), to show what occlusion changes.
 pub fn plan(ms: &MeshedScene, use_visibility: bool) -> Plan {
+    plan_degree(ms, use_visibility, 0)
+}
+
+/// The collocation nodes of a degree: (point, normal, element) — the centroids for degree 0,
+/// the three Gauss points of each triangle for degree 1 ([`super::degree1::nodes`]).
+pub fn nodes(ms: &MeshedScene, degree: u32) -> Vec<(V3<f64>, V3<f64>, usize)> {
+    ms.elements
+        .iter()
+        .enumerate()
+        .flat_map(|(j, e)| {
+            let pts: Vec<V3<f64>> = if degree == 0 {
+                vec![e.centroid]
+            } else {
+                super::degree1::nodes(&e.tri).to_vec()
+            };
+            pts.into_iter().map(move |p| (p, e.tri.n, j))
+        })
+        .collect()
+}
+
+/// The plan of a degree-0 or degree-1 system (node–element pairs over that degree's nodes;
+/// a node and its own element are not a pair).
+pub fn plan_degree(ms: &MeshedScene, use_visibility: bool, degree: u32) -> Plan {
     let t0 = std::time::Instant::now();
     let n = ms.elements.len();
+    let nodes = nodes(ms, degree);
+    let nn = nodes.len();
     let occ = if use_visibility {
         occluders(ms)
     } else {
@@ -158,32 +184,29 @@ pub fn plan(ms: &MeshedScene, use_visibility: bool) -> Plan {
                 .collect();
         }
     }
-    let class: Vec<Pair> = (0..n)
-        .into_par_iter()
-        .flat_map_iter(|i| {
-            let ei = &ms.elements[i];
+    let class: Vec<Pair> = nodes
+        .par_iter()
+        .flat_map_iter(|(t, nt, i)| {
+            let si = ms.elements[*i].surface;
             let cands = &candidates;
             let occ = &occ;
             ms.elements.iter().enumerate().map(move |(j, ej)| {
-                if i == j {
+                if *i == j {
                     return Pair::SameElement;
                 }
-                let c = &cands[ei.surface * ns + ej.surface];
-                classify(&ei.centroid, &ei.tri.n, &ej.tri, c, occ)
+                let c = &cands[si * ns + ej.surface];
+                classify(t, nt, &ej.tri, c, occ)
             })
         })
         .collect();
     let count = |p: Pair| class.iter().filter(|&&c| c == p).count();
     let evaluated = |p: Pair| matches!(p, Pair::Unoccluded | Pair::Visible | Pair::Partial);
-    let far_field = (0..n * n)
+    let far_field = (0..nn * n)
         .into_par_iter()
         .filter(|&k| {
             class[k] != Pair::Partial
                 && evaluated(class[k])
-                && collocation::far_field_applies(
-                    &ms.elements[k / n].centroid,
-                    &ms.elements[k % n].tri,
-                )
+                && collocation::far_field_applies(&nodes[k / n].0, &ms.elements[k % n].tri)
         })
         .count();
     let n_eval = class.iter().filter(|&&c| evaluated(c)).count();
@@ -197,8 +220,13 @@ pub fn plan(ms: &MeshedScene, use_visibility: bool) -> Plan {
     let closed_form = n_eval - far_field;
     let mut left_out = vec![
         format!("{coplanar} coplanar and {facing_away} facing-away pairs: zero, not evaluated"),
-        "no dilogarithm and no H_{m,n,4} with m+n ≥ 2: degree 0 needs J00, J10, J01 only"
-            .to_string(),
+        if degree == 0 {
+            "no dilogarithm and no H_{m,n,4} with m+n ≥ 2: degree 0 needs J00, J10, J01 only"
+                .to_string()
+        } else {
+            "no H_{m,n,4} with m+n ≥ 3: degree 1 needs the moments about P up to degree 2"
+                .to_string()
+        },
     ];
     if !use_visibility {
         left_out
@@ -215,17 +243,21 @@ pub fn plan(ms: &MeshedScene, use_visibility: bool) -> Plan {
             "{far_field} pairs at least one diameter apart: far-field Gauss rule of G, no H function"
         ));
     }
-    let kernels = if closed_form > 0 {
-        vec!["H_0_0_4", "H_1_0_4", "H_0_1_4"]
-    } else {
-        Vec::new()
+    let kernels = match (closed_form > 0, degree) {
+        (false, _) => Vec::new(),
+        (true, 0) => vec!["H_0_0_4", "H_1_0_4", "H_0_1_4"],
+        // J20 + J02 from H_{0,0,2} (Li₂, Clausen), J20 − J02 from edge integrals
+        // (src/collocation/linear/second.rs): the m+n ≤ 2 moments of SPEC §1
+        (true, _) => vec![
+            "H_0_0_4", "H_1_0_4", "H_0_1_4", "H_1_1_4", "H_2_0_4", "H_0_2_4", "H_0_0_2",
+        ],
     };
     Plan {
         scene: ms.name.clone(),
-        degree: 0,
+        degree,
         elements: n,
-        nodes: n,
-        pairs: n * (n - 1),
+        nodes: nn,
+        pairs: nn * (n - 1),
         coplanar,
         facing_away,
         unoccluded: count(Pair::Unoccluded),

@@ -64,7 +64,8 @@ pub enum Command {
         #[arg(long, value_name = "FILE")]
         write_catalogue: Option<PathBuf>,
     },
-    /// Regenerate the accuracy pages in docs/ (Markdown + SVG plots).
+    /// Regenerate every page of docs/ (accuracy, sweep, Tables 1–6, degree 1: Markdown + SVG
+    /// plots), with a progress bar; about 2–7 minutes on two cores.
     Report {
         /// Directory to write into.
         #[arg(long, default_value = "docs")]
@@ -163,7 +164,7 @@ pub enum Command {
         /// Cells per side (overrides the file's mesh.k).
         #[arg(long)]
         k: Option<usize>,
-        /// Collocation degree (0: piecewise constant).
+        /// Collocation degree: 0 (centroids) or 1 (three nodes per triangle).
         #[arg(long, default_value_t = 0)]
         degree: u32,
         /// Model 3's discontinuity meshing (S4 cut at x = 240).
@@ -175,16 +176,18 @@ pub enum Command {
         #[arg(long)]
         json: bool,
     },
-    /// Solve the radiosity equation on a scene (centroid collocation, exact visibility, only
-    /// the pairs the plan keeps): radiosity per element as text or JSON, and a VTK (ParaView)
-    /// or PLY (MeshLab) file with per-face values.
+    /// Solve the radiosity equation on a scene (centroid collocation, or piecewise linear with
+    /// --degree 1; exact visibility; only the pairs the plan keeps): radiosity per element as
+    /// text or JSON, and a VTK (ParaView) or PLY (MeshLab) file with per-face values.
     Solve {
         /// A scene file (JSON, see `radcol scene`) or a model number (1, 2, 3).
         scene: String,
         /// Cells per side (overrides the file's mesh.k).
         #[arg(long)]
         k: Option<usize>,
-        /// Collocation degree (0: piecewise constant).
+        /// Collocation degree: 0 (piecewise constant, centroids) or 1 (piecewise linear, three
+        /// Gauss nodes per triangle; JSON adds "nodes" and "nodal" per element, files get the
+        /// element means).
         #[arg(long, default_value_t = 0)]
         degree: u32,
         /// Model 3's discontinuity meshing (S4 cut at x = 240).

@@ -217,10 +217,14 @@ mod far {
 
     /// Gauss order for distance ratio r: the Bernstein-ellipse bound ρ^(−2n) ≤ 2^(−56) with
     /// ρ = 2r + √(4r² − 1) (as in `kernels::farfield`), one more node for the linear factor
-    /// ⟨q − p, n_p⟩.
-    fn order(r: f64) -> usize {
+    /// ⟨q − p, n_p⟩, and `extra` more for weights (the linear-weighted integrals: 1).
+    pub fn order_with(r: f64, extra: usize) -> usize {
         let rho = 2.0 * r + (4.0 * r * r - 1.0).max(0.0).sqrt();
-        ((19.5 / rho.ln()).ceil() as usize + 3).clamp(5, 24)
+        ((19.5 / rho.ln()).ceil() as usize + 3 + extra).clamp(5 + extra, 24 + extra)
+    }
+
+    fn order(r: f64) -> usize {
+        order_with(r, 0)
     }
 
     /// `z` is p's height above Δ (from [`super::height`], double-double accurate).

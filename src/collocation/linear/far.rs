@@ -8,33 +8,11 @@
 use crate::geometry::{add, cross, dot, norm, scale, sub};
 use crate::quadrature::gauss::gauss_legendre;
 
-/// Distance / diameter ratio from which the Gauss rule is used (as `collocation::far`).
-const RATIO: f64 = 1.0;
+use crate::collocation::far::{RATIO, distance};
 
-/// Distance from p to the closed triangle v (unit normal nq).
-fn distance(p: &[f64; 3], v: &[[f64; 3]; 3], nq: &[f64; 3]) -> f64 {
-    let z = dot(&sub(p, &v[0]), nq);
-    let foot = sub(p, &scale(nq, &z));
-    let mut inside = true;
-    let mut best = f64::INFINITY;
-    for i in 0..3 {
-        let a = &v[i];
-        let e = sub(&v[(i + 1) % 3], a);
-        let w = sub(&foot, a);
-        if dot(&cross(&e, &w), nq) < 0.0 {
-            inside = false;
-        }
-        let t = (dot(&w, &e) / dot(&e, &e)).clamp(0.0, 1.0);
-        best = best.min(norm(&sub(&w, &scale(&e, &t))));
-    }
-    if inside { z.abs() } else { z.hypot(best) }
-}
-
-/// Gauss order for distance ratio r (Bernstein-ellipse bound 2⁻⁵⁶, plus the linear factor
-/// ⟨q − p, n_p⟩ and the linear weight).
+/// Gauss order for distance ratio r: `collocation::far`'s, one node more for the linear weight.
 fn order(r: f64) -> usize {
-    let rho = 2.0 * r + (4.0 * r * r - 1.0).max(0.0).sqrt();
-    ((19.5 / rho.ln()).ceil() as usize + 4).clamp(6, 25)
+    crate::collocation::far::order_with(r, 1)
 }
 
 /// [∫G, ∫Gλ₀, ∫Gλ₁, ∫Gλ₂] if p is far enough (else None). `z` is p's height above Δ

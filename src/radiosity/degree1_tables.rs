@@ -97,15 +97,13 @@ pub fn hook<'a>(
 ) -> impl Fn(&V3<f64>, &V3<f64>, usize) -> Option<PairOverride> + Sync + 'a {
     move |t, nt, j| {
         let ej = &elems[j];
-        let blockers: Vec<Occluder> = occ
+        if !occ
             .iter()
-            .filter(|o| visibility::may_occlude(&[*t], nt, &ej.tri.v, &ej.tri.n, o))
-            .cloned()
-            .collect();
-        if blockers.is_empty() {
+            .any(|o| visibility::may_occlude(&[*t], nt, &ej.tri.v, &ej.tri.n, o))
+        {
             return None;
         }
-        match visibility::visible_front(t, nt, &ej.tri, &blockers) {
+        match visibility::visible_front(t, nt, &ej.tri, occ) {
             Visibility::Full => None,
             Visibility::Hidden => Some(PairOverride::Hidden),
             Visibility::Partial(pieces) => Some(PairOverride::Visible(

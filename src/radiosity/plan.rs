@@ -68,11 +68,9 @@ pub struct Plan {
     pub seconds: f64,
     #[serde(skip)]
     pub class: Vec<Pair>,
-    #[serde(skip)]
-    pub occluder_list: Vec<Occluder>,
     /// Per (surface of node, surface of element): the occluders that may block that pair.
     #[serde(skip)]
-    pub candidates: Vec<Vec<usize>>,
+    pub candidates: Vec<Vec<Occluder>>,
 }
 
 impl Plan {
@@ -94,14 +92,10 @@ pub fn occluders(ms: &MeshedScene) -> Vec<Occluder> {
 /// Relative tolerance for "t lies in Δ's plane".
 const PLANE_TOL: f64 = 1e-12;
 
-/// Classify one node (point t, normal nt, on surface st) against element tri on surface sj.
-fn classify(
-    t: &V3<f64>,
-    nt: &V3<f64>,
-    tri: &Triangle<f64>,
-    cand: &[usize],
-    occ: &[Occluder],
-) -> Pair {
+/// Classify one node (point t, normal nt) against element tri; `cand` are the occluders that
+/// may block the pair's two surfaces (no allocation per pair: visibility's own cheap rejects
+/// dismiss those that cannot block this element).
+fn classify(t: &V3<f64>, nt: &V3<f64>, tri: &Triangle<f64>, cand: &[Occluder]) -> Pair {
     let diam = (0..3)
         .map(|k| norm(&sub(&tri.v[(k + 1) % 3], &tri.v[k])))
         .fold(0.0, f64::max);
@@ -113,16 +107,13 @@ fn classify(
     if z < 0.0 || tri.v.iter().all(|v| dot(&sub(v, t), nt) <= 0.0) {
         return Pair::FacingAway;
     }
-    let blockers: Vec<Occluder> = cand
+    if !cand
         .iter()
-        .map(|&k| &occ[k])
-        .filter(|o| visibility::may_occlude(&[*t], nt, &tri.v, &tri.n, o))
-        .cloned()
-        .collect();
-    if blockers.is_empty() {
+        .any(|o| visibility::may_occlude(&[*t], nt, &tri.v, &tri.n, o))
+    {
         return Pair::Unoccluded;
     }
-    match visibility::visible_front(t, nt, tri, &blockers).class() {
+    match visibility::visible_front(t, nt, tri, cand).class() {
         VisClass::Full => Pair::Visible,
         VisClass::Hidden => Pair::Hidden,
         VisClass::Partial => Pair::Partial,
@@ -181,6 +172,7 @@ pub fn plan_degree(ms: &MeshedScene, use_visibility: bool, degree: u32) -> Plan 
                         &occ[k],
                     )
                 })
+                .map(|k| occ[k].clone())
                 .collect();
         }
     }
@@ -189,13 +181,11 @@ pub fn plan_degree(ms: &MeshedScene, use_visibility: bool, degree: u32) -> Plan 
         .flat_map_iter(|(t, nt, i)| {
             let si = ms.elements[*i].surface;
             let cands = &candidates;
-            let occ = &occ;
             ms.elements.iter().enumerate().map(move |(j, ej)| {
                 if *i == j {
                     return Pair::SameElement;
                 }
-                let c = &cands[si * ns + ej.surface];
-                classify(t, nt, &ej.tri, c, occ)
+                classify(t, nt, &ej.tri, &cands[si * ns + ej.surface])
             })
         })
         .collect();
@@ -272,7 +262,6 @@ pub fn plan_degree(ms: &MeshedScene, use_visibility: bool, degree: u32) -> Plan 
         left_out,
         seconds: t0.elapsed().as_secs_f64(),
         class,
-        occluder_list: occ,
         candidates,
     }
 }
@@ -301,11 +290,8 @@ pub fn assemble_with_progress(
                         .expect("node off the element's plane")
                 }
                 Pair::Partial => {
-                    let occ: Vec<Occluder> = plan.candidates[ei.surface * ns + ej.surface]
-                        .iter()
-                        .map(|&k| plan.occluder_list[k].clone())
-                        .collect();
-                    visibility::visible_integral(&ei.centroid, &ei.tri.n, &ej.tri, &occ)
+                    let occ = &plan.candidates[ei.surface * ns + ej.surface];
+                    visibility::visible_integral(&ei.centroid, &ei.tri.n, &ej.tri, occ)
                         .expect("node off the element's plane")
                         .0
                 }

@@ -41,16 +41,14 @@ pub fn wall() -> Vec<Occluder> {
 
 /// The entry over the visible part when the wall may block the pair, `None` otherwise.
 fn occluded_entry(ei: &Element, ej: &Element, wall: &[Occluder]) -> Option<f64> {
-    let blockers: Vec<Occluder> = wall
+    if !wall
         .iter()
-        .filter(|o| visibility::may_occlude(&[ei.centroid], &ei.tri.n, &ej.tri.v, &ej.tri.n, o))
-        .cloned()
-        .collect();
-    if blockers.is_empty() {
+        .any(|o| visibility::may_occlude(&[ei.centroid], &ei.tri.n, &ej.tri.v, &ej.tri.n, o))
+    {
         return None;
     }
     Some(
-        visibility::visible_integral(&ei.centroid, &ei.tri.n, &ej.tri, &blockers)
+        visibility::visible_integral(&ei.centroid, &ei.tri.n, &ej.tri, wall)
             .expect("node off the element's plane")
             .0,
     )

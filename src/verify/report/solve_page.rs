@@ -76,7 +76,8 @@ pub fn write_pages(
          **Where the paper samples its errors.** The columns \"dense\" take the same two \
          metrics over 16 points per element (the centroids of its 16 congruent subtriangles): \
          they are 3–600× larger than the paper's numbers, while the node errors agree with the \
-         paper to 0.1–5 % (Tables 3, 4, 6) — so the paper's errors are node errors. A coefficient \
+         paper to 0.1–6 % in every row but the last of Tables 5–6 (7–17 % there, see below) — so \
+         the paper's errors are node errors. A coefficient \
          ρ/π of 0.49 or 0.51 moves the n = 4 row of Table 3 by 3 %: ½ is the paper's.\n"
     )
     .ok();

@@ -289,14 +289,19 @@ pub fn gauss_moments_near<R: Real>(
     deg: u32,
     budget: usize,
 ) -> Option<Vec<R>> {
+    // count first: a point beyond the budget then costs the subdivision only
+    if !panels::fits(q, panels::PIECE_RATIO, budget) {
+        return None;
+    }
     let mut acc = vec![R::zero(); table_len(deg)];
-    panels::integrate(
+    let ok = panels::integrate(
         q,
         p,
         Weights::Table(deg),
         panels::PIECE_RATIO,
-        budget,
+        usize::MAX,
         &mut acc,
-    )
-    .then_some(acc)
+    );
+    debug_assert!(ok, "panel route failed after fitting the budget");
+    Some(acc)
 }

@@ -177,6 +177,26 @@ pub fn integrate<R: Real>(
     acc: &mut [R],
 ) -> bool {
     debug_assert_eq!(acc.len(), w.slots());
+    walk(q, p, w, min_ratio, budget, Some(acc))
+}
+
+/// True when [`integrate`] at `min_ratio` would succeed within `budget` panels: the same
+/// subdivision, without the Gauss rules (a fraction of their cost). Callers that may fall
+/// back to another route ask this first, so that a point beyond the budget does not pay for
+/// `budget` panels it then throws away (measured: ~0.46 ms of the ~0.6 ms such a point cost).
+pub fn fits<R: Real>(q: &Query<R>, min_ratio: f64, budget: usize) -> bool {
+    walk(q, 4, Weights::H00, min_ratio, budget, None)
+}
+
+/// The subdivision of [`integrate`], integrating into `acc` when given (else only counting).
+fn walk<R: Real>(
+    q: &Query<R>,
+    p: u32,
+    w: Weights,
+    min_ratio: f64,
+    budget: usize,
+    acc: Option<&mut [R]>,
+) -> bool {
     let tall = q.a < q.b;
     let zero = R::zero();
     let (e1, e2) = if tall {
@@ -240,7 +260,7 @@ fn panel<R: Real>(
     min_ratio: f64,
     budget: usize,
     count: &mut usize,
-    acc: &mut [R],
+    mut acc: Option<&mut [R]>,
 ) -> bool {
     let c = [m.rel(r0, t0), m.rel(r1, t0), m.rel(r1, t1), m.rel(r0, t1)];
     let delta = polygon_distance(&c).hypot(&m.q.z);
@@ -260,18 +280,35 @@ fn panel<R: Real>(
         if split_r {
             let mid = (r0.clone() + r1).ldexp(-1);
             let d = (dr_depth + 1, dt_depth);
-            return panel(m, [r0, &mid, t0, t1], d, PIECE_RATIO, budget, count, acc)
-                && panel(m, [&mid, r1, t0, t1], d, PIECE_RATIO, budget, count, acc);
+            return panel(
+                m,
+                [r0, &mid, t0, t1],
+                d,
+                PIECE_RATIO,
+                budget,
+                count,
+                acc.as_deref_mut(),
+            ) && panel(m, [&mid, r1, t0, t1], d, PIECE_RATIO, budget, count, acc);
         }
         let mid = (t0.clone() + t1).ldexp(-1);
         let d = (dr_depth, dt_depth + 1);
-        return panel(m, [r0, r1, t0, &mid], d, PIECE_RATIO, budget, count, acc)
-            && panel(m, [r0, r1, &mid, t1], d, PIECE_RATIO, budget, count, acc);
+        return panel(
+            m,
+            [r0, r1, t0, &mid],
+            d,
+            PIECE_RATIO,
+            budget,
+            count,
+            acc.as_deref_mut(),
+        ) && panel(m, [r0, r1, &mid, t1], d, PIECE_RATIO, budget, count, acc);
     }
     *count += 1;
     if *count > budget {
         return false;
     }
+    let Some(acc) = acc else {
+        return true; // a dry run only counts
+    };
     let extra = m.w.extra_nodes();
     let nr = order_for_ratio((delta.clone() / &len_r).to_f64()) + extra;
     let nt = order_for_ratio((delta / &len_t).to_f64()) + extra;

@@ -11,35 +11,8 @@ use radcol::geometry::{V3, add, cross, dot, lift, norm, scale, sub, unit};
 use radcol::precision::{Precision, Real};
 use radcol::quadrature::adaptive;
 use radcol::radiosity::{self, Diagonals, Method};
+use radcol::verify::rng::SplitMix64;
 use rug::Float;
-
-/// Small deterministic generator (splitmix64).
-struct Rng(u64);
-impl Rng {
-    fn next(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9E3779B97F4A7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58476D1CE4E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D049BB133111EB);
-        z ^= z >> 31;
-        (z >> 11) as f64 / (1u64 << 53) as f64
-    }
-    fn range(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * self.next()
-    }
-    fn v3(&mut self, s: f64) -> [f64; 3] {
-        [self.range(-s, s), self.range(-s, s), self.range(-s, s)]
-    }
-    fn dir(&mut self) -> [f64; 3] {
-        loop {
-            let v = self.v3(1.0);
-            let n = norm(&v);
-            if n > 0.1 && n < 1.0 {
-                return scale(&v, &(1.0 / n));
-            }
-        }
-    }
-}
 
 /// Lambert: I = −½ Σ γ_i n_p·unit(R_i × R_{i+1}), R_i = v_i − p, vertices counter-clockwise
 /// about n_q (p in front of the polygon, polygon entirely in front of p).
@@ -83,7 +56,7 @@ fn check_lambert(p: &[f64; 3], np: &[f64; 3], tri: &Triangle<f64>) -> f64 {
 
 #[test]
 fn lambert_random_configurations() {
-    let mut rng = Rng(1);
+    let mut rng = SplitMix64::new(1);
     let mut worst: f64 = 0.0;
     let mut count = 0;
     while count < 3000 {
@@ -102,7 +75,7 @@ fn lambert_random_configurations() {
 
 #[test]
 fn lambert_nearly_coplanar_and_far() {
-    let mut rng = Rng(2);
+    let mut rng = SplitMix64::new(2);
     let (mut worst_near, mut worst_far): (f64, f64) = (0.0, 0.0);
     for _ in 0..400 {
         // triangle in z = 0 (normal +z), p beside it at tiny height, n_p tilted toward it
@@ -140,7 +113,7 @@ fn lambert_nearly_coplanar_and_far() {
 #[test]
 fn lambert_around_the_far_field_switch() {
     // p at 0.5–4 diameters from Δ: both sides of the switch to the whole-triangle Gauss rule
-    let mut rng = Rng(6);
+    let mut rng = SplitMix64::new(6);
     let mut worst: f64 = 0.0;
     let mut count = 0;
     while count < 2000 {
@@ -166,7 +139,7 @@ fn lambert_adjacent_triangles_down_to_one_degree() {
     // Δ₁ in z = 0 (normal +z) and Δ₂ sharing the edge on the x axis, folded up by the
     // dihedral opening angle θ; p = centroid of Δ₁ (n_p = +z) or of Δ₂ (n_p = n₂).
     let mut worst: f64 = 0.0;
-    let mut rng = Rng(3);
+    let mut rng = SplitMix64::new(3);
     for k in 0..300 {
         let theta = if k < 10 {
             (1.0 + k as f64).to_radians()
@@ -221,7 +194,7 @@ fn box_faces() -> Vec<Triangle<f64>> {
 #[test]
 fn closed_box_sums_to_pi() {
     let faces = box_faces();
-    let mut rng = Rng(4);
+    let mut rng = SplitMix64::new(4);
     let mut worst: f64 = 0.0;
     for k in 0..500 {
         let p = if k % 5 == 0 {
@@ -248,7 +221,7 @@ fn closed_box_sums_to_pi() {
 
 #[test]
 fn f64_path_matches_256_bit_path_with_clipping() {
-    let mut rng = Rng(5);
+    let mut rng = SplitMix64::new(5);
     let mut worst: f64 = 0.0;
     for _ in 0..200 {
         let tri = Triangle::from_vertices([rng.v3(1.0), rng.v3(1.0), rng.v3(1.0)]).unwrap();

@@ -26,6 +26,7 @@ use radcol::collocation::{CollocationError, Phi, Triangle, integral, weighted};
 use radcol::geometry::{V3, add, cross, dot, lift, scale, sub, unit};
 use radcol::precision::{Precision, Real};
 use radcol::quadrature::adaptive;
+use radcol::verify::rng::SplitMix64;
 use rug::Float;
 
 /// Radial antiderivatives F_k(r) of r^k/(r² + z²)², k = 1, 2, 3.
@@ -364,32 +365,13 @@ fn agrees_with_256_bits_far_below_f64() {
     println!("256-bit vs 128-bit polar reference: worst {worst:.2e} of ∫G");
 }
 
-/// Small deterministic generator (splitmix64).
-struct Rng(u64);
-impl Rng {
-    fn next(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9E3779B97F4A7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58476D1CE4E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D049BB133111EB);
-        z ^= z >> 31;
-        (z >> 11) as f64 / (1u64 << 53) as f64
-    }
-    fn range(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * self.next()
-    }
-    fn v3(&mut self, s: f64) -> [f64; 3] {
-        [self.range(-s, s), self.range(-s, s), self.range(-s, s)]
-    }
-}
-
 #[test]
 fn matches_adaptive_gauss_weighted_and_256_bits_on_random_configurations() {
     // `weighted` integrates the non-constant part by adaptive Gauss (tolerance 1e-13 of ∫G, an
     // estimate it does not always meet near Δ's plane): where it differs from the analytic
     // value by more than 1e-11 of ∫G, it must be the farther of the two from 256 bits
     let mut weighted_off = 0;
-    let mut rng = Rng(7);
+    let mut rng = SplitMix64::new(7);
     let (mut worst_w, mut worst_hp, mut worst_hp_rel) = (0.0f64, 0.0f64, 0.0f64);
     let mut count = 0;
     while count < 150 {

@@ -27,6 +27,20 @@ impl SplitMix64 {
     pub fn log_range(&mut self, lo: f64, hi: f64) -> f64 {
         (lo.ln() + (hi.ln() - lo.ln()) * self.uniform()).exp()
     }
+    /// A point uniform in the cube [−s, s)³.
+    pub fn v3(&mut self, s: f64) -> [f64; 3] {
+        [self.range(-s, s), self.range(-s, s), self.range(-s, s)]
+    }
+    /// A random unit vector (rejection from the cube: |v| in (0.1, 1), then normalised).
+    pub fn dir(&mut self) -> [f64; 3] {
+        loop {
+            let v = self.v3(1.0);
+            let n = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+            if n > 0.1 && n < 1.0 {
+                return [v[0] / n, v[1] / n, v[2] / n];
+            }
+        }
+    }
     pub fn below(&mut self, n: usize) -> usize {
         (self.uniform() * n as f64) as usize % n.max(1)
     }

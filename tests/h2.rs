@@ -6,6 +6,8 @@ use radcol::kernels::h2::{gauss_moments, h002, idx, moments2, moments2_closed};
 use radcol::kernels::{self, Form, HError, Query};
 use radcol::precision::{Precision, Real, rel_err, ulp_err};
 use radcol::quadrature::check2::h2_semi_analytic;
+mod common;
+use common::random_query;
 use radcol::verify::rng::SplitMix64;
 use rug::Float;
 
@@ -136,39 +138,6 @@ fn log_singularity_inside_is_minus_two_pi_ln_z() {
         let d = (f("1e-20") - f("1e-40")).abs();
         assert!(d < 1e-35, "{:?}: {}", (x, y), d.to_f64());
     }
-}
-
-/// A random query (see tests/recursion.rs): anywhere, on edges, at vertices, outside (z = 0
-/// possible), z = a·10^U(−12, 1).
-fn random_query(rng: &mut SplitMix64) -> (f64, f64, f64, f64, f64) {
-    let a = rng.log_range(0.1, 10.0);
-    let b = a * rng.log_range(0.05, 20.0);
-    let mut z = a * 10f64.powf(rng.range(-12.0, 1.0));
-    let (x, y) = match rng.below(4) {
-        0 => (a * rng.range(-1.5, 2.5), b * rng.range(-1.5, 2.5)),
-        1 => {
-            let t = rng.uniform();
-            match rng.below(3) {
-                0 => (a * t, 0.0),
-                1 => (a, b * t),
-                _ => (a * t, b * t),
-            }
-        }
-        2 => [(0.0, 0.0), (a, 0.0), (a, b)][rng.below(3)],
-        _ => {
-            let t = rng.range(-0.5, 1.5);
-            let d = rng.log_range(1e-6, 2.0);
-            if rng.below(4) == 0 {
-                z = 0.0;
-            }
-            match rng.below(3) {
-                0 => (a * t, -b * d),
-                1 => (a * (1.0 + d), b * t),
-                _ => (a * t - b * d, b * t + a * d),
-            }
-        }
-    };
-    (a, b, x, y, z)
 }
 
 fn sweep_p2(count: usize, seed: u64) -> (f64, f64, String) {

@@ -37,3 +37,37 @@ pub fn batch(args: &[&str], input: &str) -> Vec<serde_json::Value> {
     all.extend_from_slice(args);
     run_json_lines(&all, input)
 }
+
+/// A random query: kind 0 anywhere around, 1 on an edge, 2 at a vertex, 3 outside with z = 0
+/// possible; z = a·10^U(−12, 1).
+pub fn random_query(rng: &mut radcol::verify::rng::SplitMix64) -> (f64, f64, f64, f64, f64) {
+    let a = rng.log_range(0.1, 10.0);
+    let b = a * rng.log_range(0.05, 20.0);
+    let mut z = a * 10f64.powf(rng.range(-12.0, 1.0));
+    let (x, y) = match rng.below(4) {
+        0 => (a * rng.range(-1.5, 2.5), b * rng.range(-1.5, 2.5)),
+        1 => {
+            let t = rng.uniform();
+            match rng.below(3) {
+                0 => (a * t, 0.0),
+                1 => (a, b * t),
+                _ => (a * t, b * t),
+            }
+        }
+        2 => [(0.0, 0.0), (a, 0.0), (a, b)][rng.below(3)],
+        _ => {
+            // outside: beside one of the edges
+            let t = rng.range(-0.5, 1.5);
+            let d = rng.log_range(1e-6, 2.0);
+            if rng.below(4) == 0 {
+                z = 0.0;
+            }
+            match rng.below(3) {
+                0 => (a * t, -b * d),
+                1 => (a * (1.0 + d), b * t),
+                _ => (a * t - b * d, b * t + a * d),
+            }
+        }
+    };
+    (a, b, x, y, z)
+}

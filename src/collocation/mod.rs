@@ -227,6 +227,20 @@ mod far {
         order_with(r, 0)
     }
 
+    /// distance(p, Δ)/diam(Δ) when it is at least [`RATIO`] (the far-field rules apply), else
+    /// None: a quick reject by the circumscribing ball first, then the exact distance.
+    pub fn ratio_if_far(p: &[f64; 3], v: &[[f64; 3]; 3], nq: &[f64; 3]) -> Option<f64> {
+        let l = |i: usize, j: usize| norm(&sub(&v[j], &v[i]));
+        let diam = l(0, 1).max(l(1, 2)).max(l(2, 0));
+        let c = scale(&add(&add(&v[0], &v[1]), &v[2]), &(1.0 / 3.0));
+        let rmax = v.iter().map(|q| norm(&sub(q, &c))).fold(0.0, f64::max);
+        if norm(&sub(p, &c)) < (RATIO + 1.0) * diam - rmax {
+            return None;
+        }
+        let ratio = distance(p, v, nq) / diam;
+        (ratio >= RATIO).then_some(ratio)
+    }
+
     /// `z` is p's height above Δ (from [`super::height`], double-double accurate).
     pub fn integral(
         p: &[f64; 3],
@@ -235,18 +249,7 @@ mod far {
         nq: &[f64; 3],
         z: f64,
     ) -> Option<f64> {
-        let l = |i: usize, j: usize| norm(&sub(&v[j], &v[i]));
-        let diam = l(0, 1).max(l(1, 2)).max(l(2, 0));
-        let c = scale(&add(&add(&v[0], &v[1]), &v[2]), &(1.0 / 3.0));
-        let rmax = v.iter().map(|q| norm(&sub(q, &c))).fold(0.0, f64::max);
-        // quick reject, then the exact distance from p to Δ
-        if norm(&sub(p, &c)) < (RATIO + 1.0) * diam - rmax {
-            return None;
-        }
-        let ratio = distance(p, v, nq) / diam;
-        if ratio.is_nan() || ratio < RATIO {
-            return None;
-        }
+        let ratio = ratio_if_far(p, v, nq)?;
         // nodes relative to p: q − p = d(s, t) = (v₀ − p) + s e₁ + s t e₂; on Δ's plane
         // ⟨p − q, n_q⟩ = z for every node, ⟨q − p, n_p⟩ and |q − p|² are a line and a
         // parabola in t at fixed s (no cancellation: |q − p| ≥ RATIO·diam everywhere).
@@ -489,9 +492,7 @@ fn integral_impl<R: Real>(
 /// (p at least one diameter from Δ) instead of the closed-form kernels: what a scene plan
 /// reports as pairs that need no H function.
 pub fn far_field_applies(p: &V3<f64>, tri: &Triangle<f64>) -> bool {
-    let l = |i: usize, j: usize| geometry::norm(&sub(&tri.v[j], &tri.v[i]));
-    let diam = l(0, 1).max(l(1, 2)).max(l(2, 0));
-    far::distance(p, &tri.v, &tri.n) >= far::RATIO * diam
+    far::ratio_if_far(p, &tri.v, &tri.n).is_some()
 }
 
 /// The integrand G(p, q) (0 where q is behind p or p behind q).

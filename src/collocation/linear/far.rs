@@ -5,10 +5,8 @@
 //! coordinates q = v₀ + s(v₁ − v₀) + st(v₂ − v₁) the barycentric weights are exactly
 //! λ₀ = 1 − s, λ₁ = s(1 − t), λ₂ = st.
 
-use crate::geometry::{add, cross, dot, norm, scale, sub};
+use crate::geometry::{cross, dot, norm, sub};
 use crate::quadrature::gauss::gauss_legendre;
-
-use crate::collocation::far::{RATIO, distance};
 
 /// Gauss order for distance ratio r: `collocation::far`'s, one node more for the linear weight.
 fn order(r: f64) -> usize {
@@ -24,17 +22,7 @@ pub fn moments(
     nq: &[f64; 3],
     z: f64,
 ) -> Option<[f64; 4]> {
-    let l = |i: usize, j: usize| norm(&sub(&v[j], &v[i]));
-    let diam = l(0, 1).max(l(1, 2)).max(l(2, 0));
-    let c = scale(&add(&add(&v[0], &v[1]), &v[2]), &(1.0 / 3.0));
-    let rmax = v.iter().map(|q| norm(&sub(q, &c))).fold(0.0, f64::max);
-    if norm(&sub(p, &c)) < (RATIO + 1.0) * diam - rmax {
-        return None;
-    }
-    let ratio = distance(p, v, nq) / diam;
-    if ratio.is_nan() || ratio < RATIO {
-        return None;
-    }
+    let ratio = crate::collocation::far::ratio_if_far(p, v, nq)?;
     let d0 = sub(&v[0], p);
     let e1 = sub(&v[1], &v[0]);
     let e2 = sub(&v[2], &v[1]);

@@ -220,13 +220,6 @@ pub struct Polygon {
     pub emission: f64,
 }
 
-impl Polygon {
-    /// The polygon's area.
-    pub fn area(&self) -> f64 {
-        0.5 * dot(&area_vector(&self.vertices), &self.normal)
-    }
-}
-
 /// Twice the vector area of a polygon (Σ vᵢ × vᵢ₊₁).
 pub fn area_vector(v: &[V3<f64>]) -> V3<f64> {
     let mut s = [0.0; 3];

@@ -21,6 +21,11 @@
 //!   accurate (checked against Lambert's formula at 256 bits) and is what makes the analytic
 //!   assembly 3× faster than the 7-point rule with μ = 3.
 //!
+//! - near the plane (f64): p's foot within one diameter of the visible polygon, the edge-tail
+//!   form of [`tail`] (Lambert's decomposition about the foot with the wedges summed exactly,
+//!   each edge's tail beyond it in closed form or by Gauss in ln t), when its measured
+//!   cancellation is small; else the star of [`star`] or the altitude split.
+//!
 //! Everything is generic over [`Real`], so the f64 path can be rerun at 256 bits.
 //!
 //! Weighted integrals ∫_Δ G φ dS ([`weighted`]) for φ linear (3 vertex values) or quadratic
@@ -33,6 +38,7 @@
 
 pub mod linear;
 mod star;
+mod tail;
 
 use crate::geometry::{self, Piece, V3, add, cross, dot, lift, scale, split_right, sub, unit};
 use crate::kernels::{self, HError, Query};
@@ -465,6 +471,11 @@ fn integral_impl<R: Real>(
             return Ok(R::from_f64(v));
         }
     }
+    if R::precision_bits() <= 53
+        && let Some(v) = near_plane_tails(p, &np, tri, &z)
+    {
+        return Ok(R::from_f64(v));
+    }
     match star::plan(p, &np, tri, &z) {
         star::Plan::Empty => return Ok(R::zero()),
         star::Plan::Star(segs, off, _) => return star::integral(&segs, &off, &np, &tri.n, &z),
@@ -486,6 +497,38 @@ fn integral_impl<R: Real>(
         sum += over_pieces(&pl, &np, &tri.n, &z, &split_right(&t))?;
     }
     Ok(sum)
+}
+
+/// The edge-tail route of [`tail`] in f64, when P* is within diam/4 of the visible
+/// polygon and the route's measured cancellation is at most [`tail::MAX_CANCELLATION`]
+/// (p low over Δ: z ≤ diam/16, or z ≤ d/8 for P* at distance d outside the polygon) or
+/// [`tail::MAX_CANCELLATION_HIGH`] (elsewhere, where the kernel-based routes are accurate).
+fn near_plane_tails<R: Real>(p: &V3<R>, np: &V3<R>, tri: &Triangle<R>, z: &R) -> Option<f64> {
+    let f = |v: &V3<R>| [v[0].to_f64(), v[1].to_f64(), v[2].to_f64()];
+    let t = Triangle {
+        v: [f(&tri.v[0]), f(&tri.v[1]), f(&tri.v[2])],
+        n: f(&tri.n),
+    };
+    let (pf, npf, zf) = (f(p), f(np), z.to_f64());
+    let star::Edges::Polygon {
+        segs,
+        inside,
+        d,
+        diam,
+    } = star::edges(&pf, &npf, &t, &zf)
+    else {
+        return None;
+    };
+    if 4.0 * d >= diam {
+        return None;
+    }
+    let (v, cancel) = tail::integral(&segs, inside, &npf, &t.n, zf)?;
+    let limit = if 8.0 * zf <= d || 16.0 * zf <= diam {
+        tail::MAX_CANCELLATION
+    } else {
+        tail::MAX_CANCELLATION_HIGH
+    };
+    (cancel <= limit).then_some(v)
 }
 
 /// Whether the f64 [`integral`] of an unclipped triangle takes the far-field Gauss rule

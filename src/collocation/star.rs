@@ -22,6 +22,11 @@
 //! d ≤ (|Δ| z²)^{1/3}. Between the two (P* outside, within ~(|Δ| z²)^{1/3} of Δ) the error is
 //! at most ε·(|Δ|/z)^{2/3}: the collocation integral's documented hard region.
 //!
+//! In f64, [`super::tail`] takes the same edges about P* (from [`edges`], before any move of
+//! the centre) with the wedges' sum replaced by its exact value: no cancellation when P* is
+//! outside, and no kernel calls; this star remains the route where that one cancels (z large
+//! against P*'s distances) and the route of every multiple-precision evaluation.
+//!
 //! The parts are visited by [`for_each_part`], shared by [`integral`] (moments of degree ≤ 1)
 //! and `linear::lambda_moments` (degree ≤ 2, `linear::second::about_p2`).
 
@@ -33,13 +38,14 @@ use crate::precision::Real;
 /// One edge of the visible polygon, relative to P*.
 pub(super) struct Seg<R> {
     /// Inward unit normal (in Δ's plane).
-    n: V3<R>,
+    pub(super) n: V3<R>,
     /// Unit direction along the edge (counter-clockwise about n̂).
-    tau: V3<R>,
+    pub(super) tau: V3<R>,
     /// Signed distance from P* to the edge line (> 0 on the polygon's side).
-    a: R,
-    t1: R,
-    t2: R,
+    pub(super) a: R,
+    /// The edge's ends along τ, measured from the foot of P* on its line (t₁ < t₂).
+    pub(super) t1: R,
+    pub(super) t2: R,
 }
 
 /// P*'s signed distance to the line through v_i, v_j (counter-clockwise about n̂).
@@ -91,11 +97,26 @@ pub(super) enum Plan<R> {
     Star(Vec<Seg<R>>, V3<R>, Option<f64>),
 }
 
-/// The visible polygon's edges relative to P* and the route (see the module docs); `np` unit,
+/// The visible polygon as edges relative to P*, or why there is none.
+pub(super) enum Edges<R> {
+    Empty,
+    /// An ill-conditioned clip (the clip line nearly along an edge): use the altitude split.
+    Split,
+    /// `inside`: P* in the closed polygon (every a ≥ 0); `d`: the distance from P* to the
+    /// polygon (0 inside); `diam`: Δ's longest edge.
+    Polygon {
+        segs: Vec<Seg<R>>,
+        inside: bool,
+        d: R,
+        diam: R,
+    },
+}
+
+/// The visible polygon's edges relative to P*, unmoved (see the module docs); `np` unit,
 /// `z` > 0 the height of p above Δ.
-pub(super) fn plan<R: Real>(p: &V3<R>, np: &V3<R>, tri: &Triangle<R>, z: &R) -> Plan<R> {
+pub(super) fn edges<R: Real>(p: &V3<R>, np: &V3<R>, tri: &Triangle<R>, z: &R) -> Edges<R> {
     let Some(nhat) = unit(&area_vector(&tri.v)) else {
-        return Plan::Empty;
+        return Edges::Empty;
     };
     let v = &tri.v;
     let mut lines: Vec<(R, V3<R>, V3<R>)> = Vec::with_capacity(4);
@@ -114,7 +135,7 @@ pub(super) fn plan<R: Real>(p: &V3<R>, np: &V3<R>, tri: &Triangle<R>, z: &R) -> 
     }
     let g: Vec<R> = v.iter().map(|q| dot(&sub(q, p), np)).collect();
     if g.iter().all(|gi| *gi <= R::zero()) {
-        return Plan::Empty;
+        return Edges::Empty;
     }
     let clipped = g.iter().any(|gi| *gi < R::zero());
     let mut clip = None;
@@ -132,7 +153,7 @@ pub(super) fn plan<R: Real>(p: &V3<R>, np: &V3<R>, tri: &Triangle<R>, z: &R) -> 
             let gap = a.clone() - ae.clone() * dot(ne, &u);
             dot(te, &u).abs() < tol && gap.abs() <= tol.clone() * (a.abs() + ae.abs())
         }) {
-            return Plan::Split;
+            return Edges::Split;
         }
         clip = Some((a, u, tau));
     }
@@ -178,13 +199,13 @@ pub(super) fn plan<R: Real>(p: &V3<R>, np: &V3<R>, tri: &Triangle<R>, z: &R) -> 
     let touching = g.iter().any(|gi| gi.is_zero());
     let want = if clipped { front + 2 } else { 3 };
     if segs.len() != want || (clipped && touching) {
-        return Plan::Split;
+        return Edges::Split;
     }
     // distance from P* to the polygon (0 inside)
     let inside = segs.iter().all(|s| s.a >= R::zero());
-    let mut split_loss = None;
+    let mut d = R::zero();
     if !inside {
-        let mut d: Option<R> = None;
+        let mut best: Option<R> = None;
         for s in &segs {
             let along = if s.t1 > R::zero() {
                 s.t1.clone()
@@ -194,12 +215,36 @@ pub(super) fn plan<R: Real>(p: &V3<R>, np: &V3<R>, tri: &Triangle<R>, z: &R) -> 
                 R::zero()
             };
             let ds = s.a.hypot(&along);
-            d = Some(match d {
+            best = Some(match best {
                 Some(b) => b.min(ds),
                 None => ds,
             });
         }
-        let d = d.expect("three edges");
+        d = best.expect("three edges");
+    }
+    Edges::Polygon {
+        segs,
+        inside,
+        d,
+        diam,
+    }
+}
+
+/// The route of the kernel-based star (see the module docs): the edges of [`edges`], the
+/// centre moved onto a nearby edge line or vertex.
+pub(super) fn plan<R: Real>(p: &V3<R>, np: &V3<R>, tri: &Triangle<R>, z: &R) -> Plan<R> {
+    let (mut segs, inside, d, diam) = match edges(p, np, tri, z) {
+        Edges::Empty => return Plan::Empty,
+        Edges::Split => return Plan::Split,
+        Edges::Polygon {
+            segs,
+            inside,
+            d,
+            diam,
+        } => (segs, inside, d, diam),
+    };
+    let mut split_loss = None;
+    if !inside {
         // star for d³ ≤ |Δ| z²
         if d.clone() * &d * &d > diam.clone() * z * z {
             return Plan::Split;

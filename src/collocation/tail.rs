@@ -1,0 +1,209 @@
+//! The collocation integral near Δ's plane by edge tails (f64): the route for p close to the
+//! plane whose foot P* lies outside the visible polygon, on its boundary, or inside it near
+//! an edge, where the kernel-based star of [`super::star`] cancels.
+//!
+//! Write the integrand of (84) about P* in Δ's plane: q − p = w − z n_q, w ∈ plane, so
+//! `G dS = z (w·m − zγ) / (|w|² + z²)² dw` with m the in-plane part of n_p and γ = n_q·n_p.
+//! In polar coordinates about P*, the polygon is the signed sum of the wedges (P*, edge)
+//! cut at ρ(θ), the edge line. Split each radial integral as ∫₀^ρ(θ) = ∫₀^∞ − ∫_ρ(θ)^∞:
+//!
+//! ```text
+//! I = W − Σ_edges sgn(a_e) T_e,    W = Σ sgn ∫dθ ∫₀^∞ = −πγ (P* inside), 0 (outside),
+//! ```
+//!
+//! because ∫₀^∞ ρ G dρ = (π/4) û·m − γ/2 integrates over a closed loop of directions to
+//! −πγ × the winding number (∮ û dθ = 0). The tail T_e is the integral over the region beyond
+//! edge e inside its wedge, where |w| ≥ |a_e| (a_e P*'s distance to the edge line): it is
+//! O(z/|a_e|) and taken exactly, so the cancellation of the wedges (which are O(1) each and
+//! sum to 0 when P* is outside, the (d/z)² loss of the star) never happens. With the radial
+//! parts in closed form, ∫_ρ₀^∞ ρ G dρ = ½ (û·m)(atan(z/ρ₀) + zρ₀/(ρ₀² + z²)) − (γ/2) z²/(ρ₀² + z²),
+//! and the edge at distance l = |a| parametrised by t (from the foot F of P*, ρ₀² = l² + t²,
+//! dθ = l dt/ρ₀², û·m = (α l + β t)/ρ₀ with α = e₁·n_p towards F, β = τ·n_p), the tail of
+//! the right triangle (P*, F, F + uτ) is, with ρ = √(l² + u²), h = √(l² + z²):
+//!
+//! ```text
+//! 2T(u) = α [ (u/ρ) atan(z/ρ) + (z/h) atan(u/h) ]
+//!       + β [ u²/(ρ(ρ+l)) atan(z/l) + (l/ρ) atan(z u² / ((ρ+l)(lρ + z²))) ]
+//!       − γ [ atan(u z² / ((h+l)(hl + u²))) + z²/(h(h+l)) atan(u/h) ]
+//! ```
+//!
+//! (the α part by parts, ∫cosθ atan(k cosθ) = sinθ atan(k cosθ) + k∫sin²θ/(1 + k²cos²θ); the β
+//! part from ∫ (atan x + x/(1+x²)) dx = x atan x; the γ part from ∫dθ/(1 + k²cos²θ) =
+//! atan(tanθ/q)/q, q² = 1 + k²): every term a product of positive factors, no difference of
+//! nearly equal numbers. An edge whose interval [t₁, t₂] contains the foot is two such
+//! triangles; an edge seen from beyond one of its ends (t₁ t₂ > 0) is a difference of two,
+//! which cancels when the near end is far from the foot; there the tail is integrated along
+//! the edge by Gauss–Legendre in s = ln|t| (the density's singularities, at t = ±i l and
+//! t = ±i h, lie at Im s = ±π/2 whatever l, z: panels of length 3/2 with 14 nodes converge to
+//! 2⁻⁵⁶), panels added until the remaining density, which decays like e^{−2s}, is negligible.
+//!
+//! P* on the boundary (some a = 0, the others > 0): W is the sum of the wedges themselves,
+//! each by the stable differences of its closed form (π/4)(α sinθ + β(1 − cosθ)) − (γ/2)θ.
+//!
+//! The route is taken when it is accurate, which the caller measures: [`integral`] returns
+//! the value with the ratio (|W| + Σ|T_e|)/|I|, the cancellation factor of the sum; the
+//! caller accepts it up to [`MAX_CANCELLATION`] (z ≳ the distances makes the tails O(1) and
+//! the kernel-based routes are then the accurate ones).
+
+use super::star::Seg;
+use crate::geometry::{V3, dot};
+use crate::quadrature::gauss::gauss_legendre;
+use std::f64::consts::FRAC_PI_4;
+
+/// The largest cancellation factor (|W| + Σ|T|)/|I| at which the route is used: beyond it
+/// (P* high above Δ relative to its distance, where the tails are O(1) and the wedges cancel)
+/// the kernel-based star and the altitude split are the better routes. On the near-plane grid
+/// of reference/colloc.tsv the factor reaches ~100 where P* is some widths beside a needle
+/// (the tails of its two long edges nearly cancel) and the route is still the more accurate.
+pub(super) const MAX_CANCELLATION: f64 = 128.0;
+
+/// The same bound where p is not low over Δ (z > diam/16 and z > d/8): there the
+/// kernel-based routes lose little, and the route is taken only when it cancels by at most 8.
+pub(super) const MAX_CANCELLATION_HIGH: f64 = 8.0;
+
+/// 2 × the tail of the right triangle (P*, F, F + uτ) at distance l, u ≥ 0 (module docs).
+fn tail2(l: f64, u: f64, z: f64, al: f64, be: f64, ga: f64) -> f64 {
+    if u == 0.0 {
+        return 0.0;
+    }
+    let rho = l.hypot(u);
+    let h = l.hypot(z);
+    let ta = (u / rho) * (z / rho).atan() + (z / h) * (u / h).atan();
+    let tb = u * u / (rho * (rho + l)) * z.atan2(l)
+        + (l / rho) * (z * u * u / ((rho + l) * (l * rho + z * z))).atan();
+    let tg =
+        (u * z * z / ((h + l) * (h * l + u * u))).atan() + z * z / (h * (h + l)) * (u / h).atan();
+    al * ta + be * tb - ga * tg
+}
+
+/// The tail density along the edge at u ≥ 0 (the integrand of [`tail2`]'s u-integral, ×2).
+fn density2(l: f64, u: f64, z: f64, al: f64, be: f64, ga: f64) -> f64 {
+    let r2 = l * l + u * u;
+    let rho = r2.sqrt();
+    let q = r2 + z * z;
+    l / r2 * ((al * l + be * u) / rho * ((z / rho).atan() + z * rho / q) - ga * z * z / q)
+}
+
+/// 2 × the tail over u ∈ [u1, u2], 0 < u1 < u2: a difference of [`tail2`] when the near end
+/// is close to the foot (cancellation ≤ 2), else Gauss in s = ln u (module docs).
+fn tail2_between(l: f64, u1: f64, u2: f64, z: f64, al: f64, be: f64, ga: f64) -> f64 {
+    if u1 <= 0.5 * u2.min(l) {
+        return tail2(l, u2, z, al, be, ga) - tail2(l, u1, z, al, be, ga);
+    }
+    const PANEL: f64 = 1.5;
+    let rule = gauss_legendre::<f64>(14);
+    // s = ln(u/u₁) ∈ [0, ln(u₂/u₁)], u = u₁ + u₁ expm1(s): exact ends however narrow the
+    // interval (ln u itself would shift them by |ln u|·ε, a large part of a narrow interval)
+    let (s1, s2) = (0.0, ((u2 - u1) / u1).ln_1p());
+    let scale = l.max(z);
+    let (mut sum, mut mass) = (0.0, 0.0);
+    let mut lo = s1;
+    while lo < s2 {
+        let hi = (lo + PANEL).min(s2);
+        let (c, r) = (0.5 * (lo + hi), 0.5 * (hi - lo));
+        let mut part = 0.0;
+        let mut part_abs = 0.0;
+        for (x, w) in rule {
+            let u = u1 + u1 * (c + r * x).exp_m1();
+            let g = density2(l, u, z, al, be, ga) * u;
+            part += w * g;
+            part_abs += w * g.abs();
+        }
+        sum += part * r;
+        mass += part_abs * r;
+        // beyond the scale the density decays like e^{−2s}: the rest is below 2⁻⁶⁰ of it
+        if u1 * lo.exp() > 4.0 * scale && part_abs * r < mass * 1e-18 {
+            break;
+        }
+        lo = hi;
+    }
+    sum
+}
+
+/// 2 × the wedge (P*, F, F + uτ) integrated to infinity, u ≥ 0.
+fn wedge2(l: f64, u: f64, al: f64, be: f64, ga: f64) -> f64 {
+    let rho = l.hypot(u);
+    2.0 * FRAC_PI_4 * (al * u / rho + be * u * u / (rho * (rho + l))) - ga * u.atan2(l)
+}
+
+/// 2 × the wedge over u ∈ [u1, u2], 0 ≤ u1 < u2, by stable differences of sinθ, 1 − cosθ, θ.
+fn wedge2_between(l: f64, u1: f64, u2: f64, al: f64, be: f64, ga: f64) -> f64 {
+    let (r1, r2) = (l.hypot(u1), l.hypot(u2));
+    let du = u2 - u1;
+    let dsin = l * l * du * (u2 + u1) / ((u2 * r1 + u1 * r2) * r1 * r2);
+    let dcos = l * (du * (u2 + u1) / (r1 + r2)) / (r1 * r2);
+    let dth = (l * du).atan2(l * l + u1 * u2);
+    2.0 * FRAC_PI_4 * (al * dsin + be * dcos) - ga * dth
+}
+
+/// The integral from the edges of [`super::star::edges`] (relative to P*, n_p unit, n_q the
+/// triangle's normal, z > 0): `(value, cancellation factor)`, or None when no edge is usable.
+pub(super) fn integral(
+    segs: &[Seg<f64>],
+    inside: bool,
+    np: &V3<f64>,
+    nq: &V3<f64>,
+    z: f64,
+) -> Option<(f64, f64)> {
+    let ga = dot(nq, np);
+    let strict = inside && segs.iter().all(|s| s.a > 0.0);
+    let boundary = inside && !strict;
+    let mut w2 = if strict {
+        -2.0 * std::f64::consts::PI * ga
+    } else {
+        0.0
+    };
+    let (mut t2sum, mut mag) = (0.0, w2.abs());
+    for s in segs {
+        if s.a == 0.0 {
+            continue;
+        }
+        let l = s.a.abs();
+        let sign = s.a.signum();
+        // e₁ from P* towards the foot F = P* − a n
+        let al = -sign * dot(&s.n, np);
+        let bt = dot(&s.tau, np);
+        let (t1, t2) = (s.t1, s.t2);
+        let (tail, wedge) = if t1 >= 0.0 {
+            (
+                tail2_between_or_foot(l, t1, t2, z, al, bt, ga),
+                boundary.then(|| wedge2_between(l, t1, t2, al, bt, ga)),
+            )
+        } else if t2 <= 0.0 {
+            (
+                tail2_between_or_foot(l, -t2, -t1, z, al, -bt, ga),
+                boundary.then(|| wedge2_between(l, -t2, -t1, al, -bt, ga)),
+            )
+        } else {
+            (
+                tail2(l, t2, z, al, bt, ga) + tail2(l, -t1, z, al, -bt, ga),
+                boundary.then(|| wedge2(l, t2, al, bt, ga) + wedge2(l, -t1, al, -bt, ga)),
+            )
+        };
+        t2sum += sign * tail;
+        mag += tail.abs();
+        if let Some(wv) = wedge {
+            w2 += sign * wv;
+            mag += wv.abs();
+        }
+    }
+    let v2 = w2 - t2sum;
+    let value = 0.5 * v2;
+    if !value.is_finite() {
+        return None;
+    }
+    let cancel = if v2 == 0.0 {
+        f64::INFINITY
+    } else {
+        mag / v2.abs()
+    };
+    Some((value, cancel))
+}
+
+fn tail2_between_or_foot(l: f64, u1: f64, u2: f64, z: f64, al: f64, be: f64, ga: f64) -> f64 {
+    if u1 == 0.0 {
+        tail2(l, u2, z, al, be, ga)
+    } else {
+        tail2_between(l, u1, u2, z, al, be, ga)
+    }
+}

@@ -3,11 +3,12 @@
 //! within one run is what matters.
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use radcol::radiosity::{self, Method, PAPER_PATTERN};
+use radcol::paper::models::PAPER_PATTERN;
+use radcol::radiosity::{self, Method};
 use std::hint::black_box;
 
 fn assembly(c: &mut Criterion) {
-    let rects = radiosity::model(1).unwrap();
+    let rects = radcol::paper::models::model(1).unwrap();
     let elems = radiosity::mesh(&rects, 8, &PAPER_PATTERN);
     let mut g = c.benchmark_group("model1-n256-1thread");
     g.sample_size(10);

@@ -8,13 +8,14 @@ use criterion::{Criterion, criterion_group, criterion_main};
 use radcol::collocation::linear::lambda_moments;
 use radcol::collocation::{Phi, Triangle, integral, weighted};
 use radcol::geometry::V3;
-use radcol::radiosity::{self, PAPER_PATTERN, degree1};
+use radcol::paper::models::PAPER_PATTERN;
+use radcol::radiosity::{self, degree1};
 use std::hint::black_box;
 
 type Case = (V3<f64>, V3<f64>, Triangle<f64>);
 
 fn model1_pairs() -> Vec<Case> {
-    let elems = radiosity::mesh(&radiosity::model(1).unwrap(), 4, &PAPER_PATTERN);
+    let elems = radiosity::mesh(&radcol::paper::models::model(1).unwrap(), 4, &PAPER_PATTERN);
     let mut out = Vec::new();
     for ei in &elems {
         for t in degree1::nodes(&ei.tri) {
@@ -80,7 +81,7 @@ fn bench(c: &mut Criterion) {
 
 /// Whole matrices, one thread: degree 0 (n×n, centroids) against degree 1 (3n×3n).
 fn assembly(c: &mut Criterion) {
-    let elems = radiosity::mesh(&radiosity::model(1).unwrap(), 8, &PAPER_PATTERN);
+    let elems = radiosity::mesh(&radcol::paper::models::model(1).unwrap(), 8, &PAPER_PATTERN);
     let mut g = c.benchmark_group("assembly-model1-n256-1thread");
     g.sample_size(10);
     g.bench_function("degree 0 (n×n)", |b| {

@@ -13,6 +13,7 @@ pub mod cli;
 pub mod collocation;
 pub mod geometry;
 pub mod kernels;
+pub mod paper;
 pub mod precision;
 pub mod quadrature;
 pub mod radiosity;

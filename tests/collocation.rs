@@ -370,7 +370,7 @@ fn weighted_integrals_against_128_bit_quadrature() {
 #[test]
 fn stroud_converges_to_analytic_on_the_models() {
     for model in [1, 2] {
-        let rects = radiosity::model(model).unwrap();
+        let rects = radcol::paper::models::model(model).unwrap();
         let elems = radiosity::mesh(&rects, 2, &[Diagonals::Main, Diagonals::Main]);
         let a = radiosity::assemble(&elems, Method::Analytic);
         let s = radiosity::assemble(&elems, Method::Stroud(7));

@@ -17,10 +17,11 @@ use faer::Mat;
 use faer::linalg::solvers::Solve;
 use radcol::collocation::{Phi, weighted};
 use radcol::geometry::{V3, add, scale};
+use radcol::paper::models::PAPER_PATTERN;
 use radcol::radiosity::degree1::{
     Degree1Error, NODES, PairOverride, assemble, basis, interpolate, nodes,
 };
-use radcol::radiosity::{self, Diagonals, Element, PAPER_PATTERN, Rect};
+use radcol::radiosity::{self, Diagonals, Element, Rect};
 use std::f64::consts::PI;
 
 fn cube(k: usize) -> Vec<Element> {
@@ -120,7 +121,7 @@ fn basis_is_lagrange_on_the_nodes_and_interpolation_reproduces_linear_functions(
 
 #[test]
 fn model2_linear_solution_is_reproduced() {
-    let rects = radiosity::model(2).unwrap();
+    let rects = radcol::paper::models::model(2).unwrap();
     let elems = radiosity::mesh(&rects, 2, &PAPER_PATTERN);
     let n = elems.len();
     let dim = 3 * n;

@@ -2,10 +2,10 @@
 //! quadrature accuracy) when the true solution is linear on every element, and more accurate
 //! than centroid collocation on the paper's problems.
 
+use radcol::paper::degree1_tables::{model2_row, model3_row};
+use radcol::paper::tables::table34_row;
+use radcol::paper::tables56::table56_row;
 use radcol::radiosity::Diagonals;
-use radcol::radiosity::degree1_tables::{model2_row, model3_row};
-use radcol::radiosity::tables::table34_row;
-use radcol::radiosity::tables56::table56_row;
 
 const PATTERN: [Diagonals; 2] = [Diagonals::Main, Diagonals::Checker0];
 

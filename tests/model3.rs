@@ -1,9 +1,10 @@
-//! Model 3's geometry (radiosity::model3) and the assembly's visibility hook. Independent
+//! Model 3's geometry (paper::model3) and the assembly's visibility hook. Independent
 //! routes: the areas of the printed rectangles (SPEC §3), the element counts n = 8k² and 10k²,
 //! Nusselt-type bounds (a row of A sums to at most π, the whole hemisphere) and the geometry
 //! of which surfaces face each other.
 
-use radcol::radiosity::{self, Diagonals, Method, model3};
+use radcol::paper::model3;
+use radcol::radiosity::{self, Diagonals, Method};
 
 #[test]
 fn counts_areas_and_normals() {

@@ -3,8 +3,8 @@
 //! planned assembly against the plain one.
 
 use radcol::collocation;
+use radcol::paper::models::builtin;
 use radcol::radiosity::plan::{Pair, assemble, plan};
-use radcol::radiosity::scene::builtin;
 use radcol::radiosity::visibility::segment_visible;
 
 #[test]

@@ -1,7 +1,8 @@
 //! Scene files: the paper's models as data (SPEC §3), meshing counts and areas, and a clear
 //! typed error for each kind of bad input.
 
-use radcol::radiosity::scene::{Scene, SceneError, builtin};
+use radcol::paper::models::builtin;
+use radcol::radiosity::scene::{Scene, SceneError};
 
 const GOOD: &str = r#"{"name": "two squares",
   "surfaces": [

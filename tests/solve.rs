@@ -93,8 +93,8 @@ fn closed_cube_has_row_sums_pi_and_the_constant_solution() {
 /// bound holds at a loose tolerance (true error against LU ≤ bound).
 #[test]
 fn lu_and_iteration_agree_on_model2() {
-    let rects = radiosity::model(2).unwrap();
-    let elems = radiosity::mesh(&rects, 8, &radiosity::PAPER_PATTERN);
+    let rects = radcol::paper::models::model(2).unwrap();
+    let elems = radiosity::mesh(&rects, 8, &radcol::paper::models::PAPER_PATTERN);
     let n = elems.len();
     let a = radiosity::assemble(&elems, Method::Analytic);
     let c = vec![0.5; n];

@@ -7,11 +7,11 @@
 use radcol::radiosity::{self, Diagonals, Method};
 
 fn e_n(model: u32, k: usize, diag: [Diagonals; 2], mu: u32) -> f64 {
-    let rects = radiosity::model(model).unwrap();
+    let rects = radcol::paper::models::model(model).unwrap();
     let elems = radiosity::mesh(&rects, k, &diag);
     let a = radiosity::assemble(&elems, Method::Analytic);
     let s = radiosity::assemble(&elems, Method::Stroud(mu));
-    radiosity::e_n(&a, &s, elems.len())
+    radcol::paper::models::e_n(&a, &s, elems.len())
 }
 
 #[test]
@@ -34,9 +34,9 @@ fn n4_rows_match_the_paper() {
 #[test]
 fn mesh_counts_and_areas() {
     for model in [1, 2] {
-        let rects = radiosity::model(model).unwrap();
+        let rects = radcol::paper::models::model(model).unwrap();
         for k in [1, 2, 4] {
-            let elems = radiosity::mesh(&rects, k, &radiosity::PAPER_PATTERN);
+            let elems = radiosity::mesh(&rects, k, &radcol::paper::models::PAPER_PATTERN);
             assert_eq!(elems.len(), 4 * k * k);
             let area: f64 = elems.iter().map(|e| e.tri.area()).sum();
             let want = 200.0 * 100.0
@@ -55,7 +55,7 @@ fn mesh_counts_and_areas() {
 /// μ = 3 column ×10).
 #[test]
 fn larger_rows_match_the_paper_with_the_fitted_meshing() {
-    use radcol::cli::tables::{FIT_256, PAPER};
+    use radcol::paper::printed::{FIT_256, PAPER12 as PAPER};
     for model in [1u32, 2] {
         for (k, row) in [(2usize, 1usize), (4, 2), (8, 3)] {
             let p = PAPER[model as usize - 1][row];

@@ -1,9 +1,9 @@
 //! Tables 5–6 (model 3, exact visibility) against the paper's printed numbers (an
 //! independent source: Seol & Atkinson's own code), and what visibility changes.
 
-use radcol::cli::tables_solve::{paper_corrected, paper_ratios, paper_rows};
+use radcol::paper::printed::{paper_corrected, paper_ratios, paper_rows};
+use radcol::paper::tables56::table56_row;
 use radcol::radiosity::Diagonals;
-use radcol::radiosity::tables56::table56_row;
 
 fn rel(a: f64, b: f64) -> f64 {
     (a / b - 1.0).abs()

@@ -5,9 +5,9 @@
 
 mod common;
 
-use radcol::cli::tables_solve::{PAPER, PAPER_RATIOS};
+use radcol::paper::printed::{PAPER, PAPER_RATIOS};
+use radcol::paper::tables::{PAPER_16, table34_row};
 use radcol::radiosity::Diagonals;
-use radcol::radiosity::tables::{PAPER_16, table34_row};
 
 /// n = 4 with parallel diagonals: every printed digit (8 significant) except Table 3's
 /// ‖·‖∞, printed 1.1241126 for 1.1251126 (the documented misprint, one digit). Note: the
@@ -45,7 +45,7 @@ fn n4_matches_the_printed_digits() {
     assert!((1.1251126 / p1 - 1.0986).abs() < 1e-4);
 }
 
-/// n = 16 with the paper's meshing (radiosity::tables::PAPER_16, found by searching all 2⁸
+/// n = 16 with the paper's meshing (paper::tables::PAPER_16, found by searching all 2⁸
 /// diagonal choices against these very digits — so this pins the pattern, and checks that the
 /// found pattern is the one in the library): all four printed numbers are radcol's truncated to
 /// 7 decimals (0 ≤ radcol − paper < 1e-7; rounding would give 0.2097840 and 6.5596010 where the

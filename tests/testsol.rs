@@ -1,4 +1,4 @@
-//! The test solutions' emission integrals ∫_S G u dS (radiosity::testsol), each against an
+//! The test solutions' emission integrals ∫_S G u dS (paper::testsol), each against an
 //! independent route:
 //! - a 2-D composite Gauss–Legendre tensor rule on G itself (kernel_g, no closed form inside),
 //!   panels graded geometrically toward the singular edge of u's support and toward p's foot;
@@ -12,9 +12,9 @@
 
 use radcol::collocation::{self, Phi, Triangle, kernel_g};
 use radcol::geometry::V3;
+use radcol::paper::model3::{self, segment_hits_rect, shadow_edge};
+use radcol::paper::testsol::{self, Profile, TestSolError};
 use radcol::quadrature::gauss::gauss_legendre;
-use radcol::radiosity::model3::{self, segment_hits_rect, shadow_edge};
-use radcol::radiosity::testsol::{self, Profile, TestSolError};
 use radcol::radiosity::{self, Diagonals};
 
 /// Panel ends on [lo, hi]: graded toward `sing` (u's singular endpoint) down to 2⁻⁶⁰ of the
@@ -80,7 +80,7 @@ fn rel(a: f64, b: f64) -> f64 {
 /// nearer the edge (y down to 1e-3).
 fn model2_points() -> Vec<V3<f64>> {
     let mut pts = Vec::new();
-    let rects = radiosity::model(2).unwrap();
+    let rects = radcol::paper::models::model(2).unwrap();
     let elems = radiosity::mesh(&rects, 16, &[Diagonals::Main, Diagonals::Checker0]);
     for e in elems.iter().filter(|e| e.rect == 0).take(5) {
         pts.push(e.centroid);

@@ -13,7 +13,7 @@ pub fn run(
     diag: [Diagonals; 2],
     json_out: bool,
 ) -> i32 {
-    let Some(rects) = radiosity::model(model) else {
+    let Some(rects) = crate::paper::models::model(model) else {
         eprintln!("radcol assemble: --model must be 1 or 2");
         return 2;
     };

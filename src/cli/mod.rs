@@ -469,3 +469,21 @@ fn run_eval(args: EvalArgs) -> i32 {
         }
     }
 }
+
+/// A progress bar of `len` steps on stderr, hidden when stderr is not a terminal.
+pub(crate) fn progress_bar(len: u64, what: &str) -> indicatif::ProgressBar {
+    use std::io::IsTerminal;
+    let b = if std::io::stderr().is_terminal() {
+        indicatif::ProgressBar::new(len)
+    } else {
+        indicatif::ProgressBar::hidden()
+    };
+    b.set_message(what.to_string());
+    b
+}
+
+/// One step of a [`progress_bar`], announced by `msg`.
+pub(crate) fn advance(bar: &indicatif::ProgressBar, msg: &str) {
+    bar.set_message(msg.to_string());
+    bar.inc(1);
+}

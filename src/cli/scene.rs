@@ -1,8 +1,9 @@
-//! `radcol scene`: print a built-in scene (the paper's models 1–3, SPEC §3) as a scene file,
+//! `radcol scene`: print a built-in scene (the paper's models 1–3, docs/conventions.md §4) as a scene file,
 //! and the shared loader that `radcol plan` and `radcol solve` use for their scene argument
 //! (a model number or a JSON file).
 
-use crate::radiosity::scene::{Scene, builtin};
+use crate::paper::models::builtin;
+use crate::radiosity::scene::Scene;
 
 /// A model number (`1`, `2`, `3`, also `model3`) or a path to a scene file. `k` overrides the
 /// file's mesh.k; `discontinuity` asks for model 3's discontinuity meshing.

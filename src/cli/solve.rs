@@ -154,7 +154,7 @@ fn run_inner(o: &SolveOpts) -> Result<(), String> {
 }
 
 /// Degree 1: three nodes per triangle, linear on each; the visibility hook of
-/// [`crate::radiosity::degree1_tables::hook`] against the scene's surfaces. Output per
+/// [`crate::paper::degree1_tables::hook`] against the scene's surfaces. Output per
 /// element: the three nodal values and their mean (the element mean of the linear function,
 /// the nodes being an equal-weight Gauss rule).
 fn run_degree1(
@@ -162,7 +162,8 @@ fn run_degree1(
     ms: &crate::radiosity::scene_mesh::MeshedScene,
 ) -> Result<(), String> {
     use crate::geometry::{V3, dot, norm, sub};
-    use crate::radiosity::{degree1, degree1_tables, plan};
+    use crate::paper::degree1_tables;
+    use crate::radiosity::{degree1, plan};
     let t = Instant::now();
     let p = plan::plan_degree(ms, !o.no_visibility, 1);
     let occ = if o.no_visibility {

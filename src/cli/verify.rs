@@ -1,12 +1,9 @@
 //! `radcol verify` and `radcol reference`: the reference table and the accuracy sweep, as
 //! terminal or JSON reports.
 
-use crate::kernels::{self, Form};
-use crate::precision::{Precision, Real, rel_err, ulp_err};
-use crate::verify::reference::{self, RefRow};
+use crate::verify::reference;
 use crate::verify::sweep::{self, REGIONS};
 use indicatif::{ProgressBar, ProgressStyle};
-use rug::Float;
 use serde::Serialize;
 use std::path::Path;
 use std::time::Instant;
@@ -44,41 +41,9 @@ pub fn write_reference(out: &Path, prec: u32) -> i32 {
     0
 }
 
-/// f64 errors of one reference row.
-#[derive(Serialize, Debug, Clone)]
-pub struct RowCheck {
-    pub id: String,
-    pub kernel: String,
-    pub stable_rel_err: f64,
-    pub stable_ulps: f64,
-    pub paper_rel_err: Option<f64>,
-    /// Digits on which radcol's 256-bit closed form matches the 512-bit table value.
-    pub mp256_digits: f64,
-}
-
-pub fn check_reference(rows: &[RefRow]) -> Vec<RowCheck> {
-    let _g = Precision::set(256);
-    rows.iter()
-        .map(|r| {
-            let want = r.value_mp();
-            let st = kernels::h(r.m, r.n, 4, &r.query(), Form::Stable).expect("valid");
-            let pp = kernels::h(r.m, r.n, 4, &r.query(), Form::Paper).ok();
-            let mp = kernels::h(r.m, r.n, 4, &r.query_mp(), Form::Stable).expect("valid");
-            RowCheck {
-                id: r.id.clone(),
-                kernel: sweep::kernel_name(r.m, r.n),
-                stable_rel_err: rel_err(&<Float as Real>::from_f64(st), &want),
-                stable_ulps: ulp_err(st, &want),
-                paper_rel_err: pp.map(|p| rel_err(&<Float as Real>::from_f64(p), &want)),
-                mp256_digits: reference::agree_digits(&mp, &want),
-            }
-        })
-        .collect()
-}
-
 #[derive(Serialize)]
 struct Summary {
-    reference: Vec<RowCheck>,
+    reference: Vec<reference::RowCheck>,
     sweep: Vec<sweep::Stats>,
     sweep_points_per_region: usize,
     seconds: f64,
@@ -86,7 +51,7 @@ struct Summary {
 
 pub fn run(points: usize, json: bool) -> i32 {
     let t = Instant::now();
-    let checks = check_reference(&reference::shipped());
+    let checks = reference::check_reference(&reference::shipped());
     let pb = bar(REGIONS.len() as u64, "sweep");
     let mut stats = Vec::new();
     for (i, r) in REGIONS.iter().enumerate() {
@@ -170,28 +135,7 @@ pub fn run(points: usize, json: bool) -> i32 {
 }
 
 pub fn write_report(out: &Path, points: usize, quick: bool) -> i32 {
-    let steps = [
-        "reference table",
-        "random sweep",
-        "higher moments",
-        "error against z",
-        "thin triangles",
-        "cost",
-        "tables 1-2",
-        "sweep",
-        "assembly",
-        "sweep plots",
-        "table 3",
-        "table 4",
-        "table 5",
-        "table 6",
-        "solution plots",
-        "visibility",
-        "degree 1, table 3",
-        "degree 1, table 4",
-        "degree 1, table 5",
-        "degree 1, table 6",
-    ];
+    let steps = crate::verify::report::STEPS;
     let pb = bar(steps.len() as u64, "report");
     let r = crate::verify::report::write(out, points, quick, |step| {
         pb.set_message(step.to_string());

@@ -7,11 +7,7 @@
 //! [`solve`] (the system M b = E, LU and fixed-point), [`testsol`] (the test solutions u and
 //! their emission E = u − c K u), [`tables`] (the collocation errors of Tables 3–4).
 
-pub mod model3;
 pub mod solve;
-pub mod tables;
-pub mod tables56;
-pub mod testsol;
 
 pub mod output;
 pub mod plan;
@@ -20,7 +16,6 @@ pub mod scene_mesh;
 pub mod visibility;
 
 pub mod degree1;
-pub mod degree1_tables;
 
 use crate::collocation::{self, Triangle, kernel_g};
 use crate::geometry::{V3, add, scale, sub};
@@ -37,34 +32,6 @@ pub struct Rect {
     pub eu: V3<f64>,
     pub ev: V3<f64>,
     pub normal: V3<f64>,
-}
-
-/// Models 1 and 2 of the paper: [S1, S2], both with u along x (0..200) and v away from the
-/// shared edge (the x axis).
-pub fn model(m: u32) -> Option<Vec<Rect>> {
-    let s5 = 5f64.sqrt();
-    let s1 = Rect {
-        corner: [0.0, 0.0, 0.0],
-        eu: [200.0, 0.0, 0.0],
-        ev: [0.0, 100.0, 0.0],
-        normal: [0.0, 0.0, 1.0],
-    };
-    let s2 = match m {
-        1 => Rect {
-            corner: [0.0, 0.0, 0.0],
-            eu: [200.0, 0.0, 0.0],
-            ev: [0.0, 200.0, 100.0],
-            normal: [0.0, 1.0 / s5, -2.0 / s5],
-        },
-        2 => Rect {
-            corner: [0.0, 0.0, 0.0],
-            eu: [200.0, 0.0, 0.0],
-            ev: [0.0, 0.0, 200.0],
-            normal: [0.0, 1.0, 0.0],
-        },
-        _ => return None,
-    };
-    Some(vec![s1, s2])
 }
 
 /// How the cells of a k×k grid are cut. Cell (i, j): i along e_u, j along e_v (j = 0 at the
@@ -193,10 +160,6 @@ impl fmt::Display for Diagonals {
         })
     }
 }
-
-/// The pattern that reproduces the paper's Tables 1–2 best (SPEC §3): S1 all one way, S2 in
-/// a checkerboard.
-pub const PAPER_PATTERN: [Diagonals; 2] = [Diagonals::Main, Diagonals::Checker0];
 
 /// A mesh element: its triangle and the surface it lies on.
 #[derive(Clone, Debug)]
@@ -365,17 +328,4 @@ pub fn with_threads<T: Send>(threads: usize, f: impl FnOnce() -> T + Send) -> T 
         .build()
         .expect("thread pool")
         .install(f)
-}
-
-/// E_n = (1/n) Σ_ij |A_ij − B_ij|.
-pub fn e_n(a: &[f64], b: &[f64], n: usize) -> f64 {
-    a.iter().zip(b).map(|(x, y)| (x - y).abs()).sum::<f64>() / n as f64
-}
-
-/// Number of columns along the shared edge whose two edge cells (j = 0 on both surfaces)
-/// are cut the same way ("matched", SPEC §3).
-pub fn matched_columns(k: usize, diag: &[Diagonals; 2]) -> usize {
-    (0..k)
-        .filter(|&i| diag[0].main_at(i, 0) == diag[1].main_at(i, 0))
-        .count()
 }

@@ -459,65 +459,6 @@ pub fn split_polygon(v: &[V3<f64>], point: &V3<f64>, n: &V3<f64>) -> Option<Halv
     Some((lo, hi))
 }
 
-fn from_rect(name: &str, r: &super::Rect) -> Surface {
-    let c = r.corner;
-    Surface {
-        name: name.into(),
-        vertices: vec![
-            c,
-            add(&c, &r.eu),
-            add(&add(&c, &r.eu), &r.ev),
-            add(&c, &r.ev),
-        ],
-        normal: Some(r.normal),
-        rho: 0.5,
-        emission: 0.0,
-    }
-}
-
-/// The paper's models 1–3 (SPEC §3) as scenes, from the same rectangles as
-/// [`super::model`] and [`super::model3::model3`], with k×k cells per rectangle and main
-/// diagonals; `discontinuity` (model 3 only) cuts S4 at x = 240. ρ = 0.5 and emission 1 on
-/// S1 are illustrative (the paper's Tables 3–6 use test solutions, not these values).
-pub fn builtin(model: u32, k: usize, discontinuity: bool) -> Option<Scene> {
-    let rects = match model {
-        1 | 2 => super::model(model)?,
-        3 => super::model3::model3(false).0,
-        _ => return None,
-    };
-    let mut surfaces: Vec<Surface> = rects
-        .iter()
-        .enumerate()
-        .map(|(i, r)| from_rect(&format!("S{}", i + 1), r))
-        .collect();
-    surfaces[0].emission = 1.0;
-    let cuts = if model == 3 && discontinuity {
-        vec![Cut {
-            surface: "S4".into(),
-            point: [super::model3::D, 0.0, 0.0],
-            normal: [1.0, 0.0, 0.0],
-        }]
-    } else {
-        Vec::new()
-    };
-    Some(Scene {
-        name: format!(
-            "model {model}{}",
-            if cuts.is_empty() {
-                ""
-            } else {
-                ", discontinuity meshing"
-            }
-        ),
-        surfaces,
-        mesh: MeshRule {
-            k,
-            diagonals: "main".into(),
-            cuts,
-        },
-    })
-}
-
 /// Compact JSON of a part of a scene (for [`Scene::to_json`]).
 fn compact<T: Serialize>(v: &T) -> String {
     serde_json::to_string(v).expect("a scene serialises")

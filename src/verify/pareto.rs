@@ -4,7 +4,8 @@
 //! against the **analytic f64 assembly** (whose entries `radcol sweep` measures against
 //! 384-bit values); its cost is the wall time of the assembly on all cores.
 
-use crate::radiosity::{self, Method, PAPER_PATTERN};
+use crate::paper::models::PAPER_PATTERN;
+use crate::radiosity::{self, Method};
 use serde::Serialize;
 use std::time::Instant;
 
@@ -21,7 +22,7 @@ pub struct AssemblyPoint {
 
 /// Assemble model 1 with k×k cells per surface (n = 4k²) by every method, timing each.
 pub fn assembly_points(k: usize, max_mu: u32) -> Vec<AssemblyPoint> {
-    let rects = radiosity::model(1).expect("model 1");
+    let rects = crate::paper::models::model(1).expect("model 1");
     let elems = radiosity::mesh(&rects, k, &PAPER_PATTERN);
     let n = elems.len();
     let _ = crate::quadrature::gauss::gauss_legendre::<f64>(2);
@@ -45,7 +46,7 @@ pub fn assembly_points(k: usize, max_mu: u32) -> Vec<AssemblyPoint> {
             n,
             seconds: t,
             cost_ratio: t / ta,
-            e_n: radiosity::e_n(&a, &reference, n),
+            e_n: crate::paper::models::e_n(&a, &reference, n),
         });
     }
     out

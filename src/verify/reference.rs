@@ -6,9 +6,10 @@
 //! Regenerate with `radcol reference --out reference/h4.tsv` (takes about a minute).
 
 use crate::kernels::{self, Form, Query};
-use crate::precision::{Precision, Real};
+use crate::precision::{Precision, Real, rel_err, ulp_err};
 use crate::quadrature::check::h_semi_analytic;
 use rug::Float;
+use serde::Serialize;
 
 /// One reference case: inputs as f64 (exactly representable), and why it is in the table.
 #[derive(Clone, Debug)]
@@ -483,4 +484,36 @@ pub fn parse_tsv(text: &str) -> Result<Vec<RefRow>, String> {
 /// The table shipped in the repository.
 pub fn shipped() -> Vec<RefRow> {
     parse_tsv(include_str!("../../reference/h4.tsv")).expect("reference/h4.tsv parses")
+}
+
+/// f64 errors of one reference row.
+#[derive(Serialize, Debug, Clone)]
+pub struct RowCheck {
+    pub id: String,
+    pub kernel: String,
+    pub stable_rel_err: f64,
+    pub stable_ulps: f64,
+    pub paper_rel_err: Option<f64>,
+    /// Digits on which radcol's 256-bit closed form matches the 512-bit table value.
+    pub mp256_digits: f64,
+}
+
+pub fn check_reference(rows: &[RefRow]) -> Vec<RowCheck> {
+    let _g = Precision::set(256);
+    rows.iter()
+        .map(|r| {
+            let want = r.value_mp();
+            let st = kernels::h(r.m, r.n, 4, &r.query(), Form::Stable).expect("valid");
+            let pp = kernels::h(r.m, r.n, 4, &r.query(), Form::Paper).ok();
+            let mp = kernels::h(r.m, r.n, 4, &r.query_mp(), Form::Stable).expect("valid");
+            RowCheck {
+                id: r.id.clone(),
+                kernel: super::sweep::kernel_name(r.m, r.n),
+                stable_rel_err: rel_err(&<Float as Real>::from_f64(st), &want),
+                stable_ulps: ulp_err(st, &want),
+                paper_rel_err: pp.map(|p| rel_err(&<Float as Real>::from_f64(p), &want)),
+                mp256_digits: agree_digits(&mp, &want),
+            }
+        })
+        .collect()
 }

@@ -206,6 +206,30 @@ fn ns_per_eval(mut f: impl FnMut(usize)) -> f64 {
     t.elapsed().as_secs_f64() * 1e9 / n as f64
 }
 
+/// The steps of [`write`], in order: each is announced to its `progress` callback.
+pub const STEPS: [&str; 20] = [
+    "reference table",
+    "random sweep",
+    "higher moments",
+    "error against z",
+    "thin triangles",
+    "cost",
+    "tables 1-2",
+    "sweep",
+    "assembly",
+    "sweep plots",
+    "table 3",
+    "table 4",
+    "table 5",
+    "table 6",
+    "solution plots",
+    "visibility",
+    "degree 1, table 3",
+    "degree 1, table 4",
+    "degree 1, table 5",
+    "degree 1, table 6",
+];
+
 /// Write docs/accuracy.md and its plots under `dir`; `progress` gets a message per step.
 /// Write every page under `dir` (`quick`: the sweep page on the reduced grid and kernels);
 /// returns the page file names. `progress` gets a message per step.
@@ -242,7 +266,7 @@ pub fn write(
     .ok();
 
     progress("reference table");
-    let checks = crate::cli::verify::check_reference(&reference::shipped());
+    let checks = reference::check_reference(&reference::shipped());
     writeln!(md, "## Reference table (`reference/h4.tsv`)\n").ok();
     writeln!(md, "{} values on {} hand-picked adversarial cases (z = 1e-12 inside and outside, edges, vertices, edge extensions, thin triangles b/a = 1e-6, offsets 1e4, z up to 1e4).\n", checks.len(), checks.len() / 4).ok();
     writeln!(md, "| kernel | stable f64: worst rel. error | worst ulps | at | paper f64: worst rel. error | at |").ok();

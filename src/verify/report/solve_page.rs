@@ -3,11 +3,11 @@
 //! on the same problems), each with its convergence plots.
 
 use super::{COLORS, Curve, machine_and_date, plot_loglog};
-use crate::cli::tables_deg1;
-use crate::cli::tables_solve::{self, paper_corrected, paper_ratios, paper_rows, rate};
+use crate::paper::printed::{paper_corrected, paper_ratios, paper_rows, rate};
+use crate::paper::rows;
+use crate::paper::tables::Errors;
+use crate::paper::tables56::table56_row;
 use crate::radiosity::Diagonals;
-use crate::radiosity::tables::Errors;
-use crate::radiosity::tables56::table56_row;
 use plotters::prelude::SeriesLabelPosition;
 use std::fmt::Write as _;
 use std::path::Path;
@@ -86,7 +86,14 @@ pub fn write_pages(
     for table in 3..=6u32 {
         progress(&format!("table {table}"));
         let t0 = Instant::now();
-        let rows = tables_solve::compute(table, &PATTERN, 0.5, if quick { 4 } else { 16 }, false)?;
+        let rows = rows::compute(
+            table,
+            &PATTERN,
+            0.5,
+            if quick { 4 } else { 16 },
+            false,
+            &|_| (),
+        )?;
         let secs = t0.elapsed().as_secs_f64();
         let paper = paper_rows(table);
         let corr = paper_corrected(table);
@@ -251,7 +258,7 @@ pub fn write_pages(
     }
     // visibility: what the plan keeps and what occlusion changes
     progress("visibility");
-    let ms = crate::radiosity::scene::builtin(3, 8, true)
+    let ms = crate::paper::models::builtin(3, 8, true)
         .expect("model 3")
         .mesh()
         .map_err(|e| e.to_string())?;
@@ -319,8 +326,8 @@ pub fn write_pages(
     for table in 3..=6u32 {
         progress(&format!("degree 1, table {table}"));
         let t0 = Instant::now();
-        let kmax = if quick { 4 } else { tables_deg1::kmax(table) };
-        let rows = tables_deg1::compute(table, &PATTERN, 0.5, kmax)?;
+        let kmax = if quick { 4 } else { rows::kmax(table) };
+        let rows = rows::compute_degree1(table, &PATTERN, 0.5, kmax, &|_| ())?;
         writeln!(md, "## The problem of Table {table}\n").ok();
         writeln!(md, "| n | unknowns | degree 1 e₁ | ratio | degree 1 e∞ | ratio | degree 0 e₁ | ratio | degree 0 e∞ | ratio |").ok();
         writeln!(md, "|---|---|---|---|---|---|---|---|---|---|").ok();

@@ -6,8 +6,9 @@ use std::path::Path;
 
 /// docs/tables.md: the paper's Tables 1–2 beside radcol's, with the meshing that matters.
 pub fn tables_page(dir: &Path) -> String {
-    use crate::cli::tables::{FIT_256, PAPER, row};
-    use crate::radiosity::{PAPER_PATTERN, matched_columns};
+    use crate::paper::models::{PAPER_PATTERN, matched_columns};
+    use crate::paper::printed::{FIT_256, PAPER12 as PAPER};
+    use crate::paper::rows::row12 as row;
     let mut md = String::new();
     writeln!(
         md,

@@ -10,8 +10,8 @@
 
 use super::model3::{mesh3, model3};
 use super::tables::{Errors, TableError, errors};
-use super::visibility::{self, Occluder};
-use super::{Diagonals, Element};
+use crate::radiosity::visibility::{self, Occluder};
+use crate::radiosity::{Diagonals, Element};
 
 /// One row of Table 5 (`discontinuity = false`) or 6 (`true`) at k cells per rectangle side.
 pub fn table56_row(

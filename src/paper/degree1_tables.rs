@@ -9,14 +9,14 @@
 //! exactly ([`super::visibility`]): hidden pairs are 0, partial ones are integrated over the
 //! visible triangles with the element's own basis.
 
-use super::degree1::{self, PairOverride};
 use super::model3::mesh3;
-use super::solve;
 use super::tables::TableError;
 use super::testsol::TestSolution;
-use super::visibility::{self, Occluder, Visibility, polygon};
-use super::{Diagonals, Element};
 use crate::geometry::V3;
+use crate::radiosity::degree1::{self, PairOverride};
+use crate::radiosity::solve;
+use crate::radiosity::visibility::{self, Occluder, Visibility, polygon};
+use crate::radiosity::{Diagonals, Element};
 use rayon::prelude::*;
 use std::time::Instant;
 
@@ -123,7 +123,7 @@ pub fn model2_row(
     diag: &[Diagonals; 2],
     coef: f64,
 ) -> Result<Errors1, TableError> {
-    let elems = super::mesh(&super::model(2).expect("model 2"), k, diag);
+    let elems = crate::radiosity::mesh(&super::models::model(2).expect("model 2"), k, diag);
     errors1(&super::testsol::model2(beta), &elems, coef, None)
 }
 

@@ -11,10 +11,10 @@
 //! SPEC §3). Tables 3–4 are [`table34_row`] (model 2); model 3 (Tables 5–6) needs an occlusion
 //! override for the S1–S4 entries, which [`errors`] accepts but this module does not provide.
 
-use super::solve::{self, SolveError};
 use super::testsol::{TestSolError, TestSolution};
-use super::{Diagonals, Element, Method, Override};
 use crate::geometry::V3;
+use crate::radiosity::solve::{self, SolveError};
+use crate::radiosity::{Diagonals, Element, Method, Override};
 use rayon::prelude::*;
 use std::fmt;
 use std::time::Instant;
@@ -153,7 +153,7 @@ pub fn errors(
     }
     let n = elems.len();
     let t0 = Instant::now();
-    let a = super::assemble_with(elems, Method::Analytic, vis);
+    let a = crate::radiosity::assemble_with(elems, Method::Analytic, vis);
     let t_assemble = t0.elapsed().as_secs_f64();
     let t0 = Instant::now();
     let (u, e) = nodes(sol, elems, coef)?;
@@ -196,7 +196,7 @@ pub fn table34_row(
     diag: &[Diagonals; 2],
     coef: f64,
 ) -> Result<Errors, TableError> {
-    let rects = super::model(2).expect("model 2");
-    let elems = super::mesh(&rects, k, diag);
+    let rects = super::models::model(2).expect("model 2");
+    let elems = crate::radiosity::mesh(&rects, k, diag);
     errors(&super::testsol::model2(beta), &elems, coef, None)
 }

@@ -32,9 +32,9 @@
 //! Gauss rule on G itself (no closed form inside) and, for β = 0 and β = 1, against the analytic
 //! collocation integrals of [`crate::collocation`].
 
-use super::Rect;
 use crate::geometry::{V3, dot, norm, positive, scale, sub};
 use crate::quadrature::adaptive;
+use crate::radiosity::Rect;
 use std::fmt;
 
 /// Why E(p) has no value.
@@ -118,7 +118,7 @@ pub struct TestSolution {
 /// Model 2's test solution u = z^β on S2.
 pub fn model2(beta: f64) -> TestSolution {
     TestSolution {
-        rects: super::model(2).expect("model 2"),
+        rects: super::models::model(2).expect("model 2"),
         sources: vec![1],
         axis: [0.0, 0.0, 1.0],
         profile: Profile {

@@ -21,8 +21,8 @@
 //! [`super::assemble`] knows no visibility: the S1–S4 entries need an occlusion override
 //! ([`super::assemble_with`]) before model 3's system means anything.
 
-use super::{Diagonals, Element, Rect, mesh_grouped};
 use crate::geometry::{V3, add, dot, scale, sub};
+use crate::radiosity::{Diagonals, Element, Rect, mesh_grouped};
 
 /// The discontinuity line x = d on S4.
 pub const D: f64 = 240.0;

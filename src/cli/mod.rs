@@ -5,6 +5,7 @@
 pub mod assemble;
 pub mod collocate;
 pub mod eval;
+pub mod hunt;
 pub mod plan;
 pub mod scene;
 pub mod solve;
@@ -63,6 +64,28 @@ pub enum Command {
         /// Instead of the sweep, write the extreme-case catalogue to this file.
         #[arg(long, value_name = "FILE")]
         write_catalogue: Option<PathBuf>,
+    },
+    /// Search each kernel's input space (log-scales of sizes, distances and heights, positions
+    /// relative to vertices, edges and tips, the normal) for the worst f64 error against the
+    /// 384-bit closed form: random starts plus local search; the worst find's reference is
+    /// checked by an independent route. Exit code 1 if a find exceeds --bound.
+    Hunt {
+        /// Only this kernel (H_m_n_p or collocation).
+        #[arg(long)]
+        kernel: Option<String>,
+        /// Evaluations per kernel.
+        #[arg(long, default_value_t = 2000)]
+        budget: usize,
+        #[arg(long, default_value_t = 1)]
+        seed: u64,
+        /// Relative error above which a find counts.
+        #[arg(long, default_value_t = 1e-14)]
+        bound: f64,
+        #[arg(long)]
+        json: bool,
+        /// Append finds above the bound to this catalogue (reference/extreme.tsv).
+        #[arg(long, value_name = "FILE")]
+        catalogue: Option<PathBuf>,
     },
     /// Regenerate every page of docs/ (accuracy, sweep, Tables 1–6, degree 1: Markdown + SVG
     /// plots), with a progress bar; about 2–7 minutes on two cores.
@@ -303,6 +326,14 @@ pub fn run(cli: Cli) -> i32 {
             Some(f) => sweep::write_catalogue(&f),
             None => sweep::run(quick, json, csv, kernel),
         },
+        Command::Hunt {
+            kernel,
+            budget,
+            seed,
+            bound,
+            json,
+            catalogue,
+        } => hunt::run(kernel, budget, seed, bound, json, catalogue),
         Command::Reference { out, prec } => verify::write_reference(&out, prec),
         Command::Report { out, points, quick } => verify::write_report(&out, points, quick),
         Command::Tables {

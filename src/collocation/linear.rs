@@ -112,7 +112,7 @@ fn guarded<R: Real>(
     if p.iter().chain(np.iter()).any(|c| !c.is_finite()) {
         return Err(CollocationError::NonFinite);
     }
-    if R::precision_bits() <= 64 {
+    if R::has_f64_range() {
         return evaluate(p, np, tri, pieces);
     }
     let diam = (0..3)
@@ -156,7 +156,7 @@ fn evaluate<R: Real>(
         };
     }
     let unclipped = tri.v.iter().all(|q| dot(&sub(q, p), &np) >= R::zero());
-    if unclipped && R::precision_bits() <= 53 {
+    if unclipped && R::has_f64_range() {
         let f = |v: &V3<R>| [v[0].to_f64(), v[1].to_f64(), v[2].to_f64()];
         let t = [f(&tri.v[0]), f(&tri.v[1]), f(&tri.v[2])];
         if let Some([g, l0, l1, l2]) = far::moments(&f(p), &f(&np), &t, &f(&tri.n), z.to_f64()) {

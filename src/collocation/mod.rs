@@ -181,7 +181,7 @@ fn height<R: Real>(p: &V3<R>, tri: &Triangle<R>) -> R {
         }
     }
     let k = best.expect("three vertices").1;
-    if R::precision_bits() <= 53 {
+    if R::has_f64_range() {
         let f = |v: &V3<R>| [v[0].to_f64(), v[1].to_f64(), v[2].to_f64()];
         let v = [f(&tri.v[k]), f(&tri.v[(k + 1) % 3]), f(&tri.v[(k + 2) % 3])];
         let z = dd::height(&f(p), &v, &f(&tri.n));
@@ -464,14 +464,14 @@ fn integral_impl<R: Real>(
         };
     }
     let unclipped = tri.v.iter().all(|q| dot(&sub(q, p), &np) >= R::zero());
-    if unclipped && R::precision_bits() <= 53 {
+    if unclipped && R::has_f64_range() {
         let f = |v: &V3<R>| [v[0].to_f64(), v[1].to_f64(), v[2].to_f64()];
         let t = [f(&tri.v[0]), f(&tri.v[1]), f(&tri.v[2])];
         if let Some(v) = far::integral(&f(p), &f(&np), &t, &f(&tri.n), z.to_f64()) {
             return Ok(R::from_f64(v));
         }
     }
-    if R::precision_bits() <= 53
+    if R::has_f64_range()
         && let Some(v) = near_plane_tails(p, &np, tri, &z)
     {
         return Ok(R::from_f64(v));
@@ -528,7 +528,8 @@ fn near_plane_tails<R: Real>(p: &V3<R>, np: &V3<R>, tri: &Triangle<R>, z: &R) ->
     } else {
         tail::MAX_CANCELLATION_HIGH
     };
-    (cancel <= limit).then_some(v)
+    // G ≥ 0 on the visible polygon, so a negative sum is a cancellation the measure missed
+    (cancel <= limit && v >= 0.0).then_some(v)
 }
 
 /// Whether the f64 [`integral`] of an unclipped triangle takes the far-field Gauss rule

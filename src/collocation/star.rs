@@ -19,8 +19,8 @@
 //! Where P* is outside the polygon the signed parts cancel: their subtended angles sum to 0
 //! and I ~ (z/d)² for P* at distance d, so this route loses (d/z)²·ε. The altitude split
 //! loses ε·|Δ|/d instead, and [`plan`] takes whichever is smaller: this route for
-//! d ≤ (|Δ| z²)^{1/3}. Between the two (P* outside, within ~(|Δ| z²)^{1/3} of Δ) the error is
-//! at most ε·(|Δ|/z)^{2/3}: the collocation integral's documented hard region.
+//! d ≤ (|Δ| z²)^{1/3}. Between the two (P* outside, within ~(|Δ| z²)^{1/3} of Δ) either
+//! would lose up to ε·(|Δ|/z)^{2/3}; that region is what the edge-tail route covers.
 //!
 //! In f64, [`super::tail`] takes the same edges about P* (from [`edges`], before any move of
 //! the centre) with the wedges' sum replaced by its exact value: no cancellation when P* is
@@ -50,7 +50,7 @@ pub(super) struct Seg<R> {
 
 /// P*'s signed distance to the line through v_i, v_j (counter-clockwise about n̂).
 fn line_distance<R: Real>(p: &V3<R>, vi: &V3<R>, vj: &V3<R>, nhat: &V3<R>, len: &R) -> R {
-    if R::precision_bits() <= 53 {
+    if R::has_f64_range() {
         let f = |v: &V3<R>| [v[0].to_f64(), v[1].to_f64(), v[2].to_f64()];
         let det = super::dd::det_relative(&f(p), &f(vi), &f(vj), &f(nhat));
         return R::from_f64(det / len.to_f64());

@@ -84,7 +84,7 @@ pub enum Route {
 
 /// The route the stable form takes (closed form at > 64 bits).
 pub fn route<R: Real>(q: &Query<R>) -> Route {
-    if R::precision_bits() > 64 {
+    if !R::has_f64_range() {
         return Route::ClosedForm;
     }
     geometric_route(q)
@@ -186,7 +186,7 @@ pub fn refine<R: Real>(
     j: &Moments<R>,
     h00_mag: Option<&R>,
 ) -> Moments<R> {
-    if R::precision_bits() > 64 {
+    if !R::has_f64_range() {
         return h;
     }
     if let Some(mag) = h00_mag
@@ -281,7 +281,7 @@ pub fn moments_gauss<R: Real>(q: &Query<R>) -> Option<Moments<R>> {
 /// H_{0,0} in f64: the closed form's value `v`, or the panels' where its edge sum (terms of
 /// magnitude `mag`) is ill-conditioned (see [`EDGE_KAPPA`]) and the budget allows.
 pub fn refine_h00<R: Real>(q: &Query<R>, v: R, mag: &R) -> R {
-    if R::precision_bits() > 64 || mag.to_f64() <= EDGE_KAPPA * v.to_f64().abs() {
+    if !R::has_f64_range() || mag.to_f64() <= EDGE_KAPPA * v.to_f64().abs() {
         return v;
     }
     let mut acc = [R::zero()];

@@ -194,7 +194,7 @@ pub(crate) fn guarded<R: Real, F: FnOnce(&Query<R>) -> Vec<R>>(
     extra: u32,
     f: F,
 ) -> Vec<R> {
-    if R::precision_bits() <= 64 {
+    if R::has_f64_range() {
         return f(q);
     }
     let wide = {
@@ -217,7 +217,7 @@ pub(crate) fn guard_bits<R: Real>(q: &Query<R>, deg: u32) -> u32 {
 
 /// True when f64 should take the Gauss route for this point.
 pub(crate) fn use_gauss<R: Real>(q: &Query<R>) -> bool {
-    R::precision_bits() <= 64 && farfield::geometric_route(q) != Route::ClosedForm
+    R::has_f64_range() && farfield::geometric_route(q) != Route::ClosedForm
 }
 
 /// H_{m,n,2} for m + n ≤ 2, in the order of [`idx`]: closed forms (with guard bits at multiple
@@ -239,7 +239,7 @@ fn moments2_at<R: Real>(q: &Query<R>) -> Vec<R> {
     if use_gauss(q) {
         return gauss_moments(q, 2, 2);
     }
-    if R::precision_bits() <= 64 {
+    if R::has_f64_range() {
         return super::recursion::moments2_checked(q);
     }
     let extra = guard_bits(q, 2).max(super::recursion::estimated_loss_bits(q, 0));

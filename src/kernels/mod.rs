@@ -218,7 +218,7 @@ impl<R: Real> Moments<R> {
 
 /// Guard bits for a multiple-precision closed-form evaluation at `q` (0 in f64).
 fn guard_bits<R: Real>(q: &Query<R>) -> u32 {
-    if R::precision_bits() > 64 {
+    if !R::has_f64_range() {
         farfield::cancellation_bits(q)
     } else {
         0
@@ -231,7 +231,7 @@ where
     F: FnOnce(&Query<R>) -> T,
     B: FnOnce(T) -> T,
 {
-    if extra == 0 || R::precision_bits() <= 64 {
+    if extra == 0 || R::has_f64_range() {
         return f(q);
     }
     let wide = {
@@ -257,7 +257,7 @@ fn moments_at<R: Real>(q: &Query<R>, form: Form) -> Result<Moments<R>, HError> {
             if let Some(m) = farfield::moments_if_far(q) {
                 return Ok(m);
             }
-            if R::precision_bits() <= 64 {
+            if R::has_f64_range() {
                 let (h, j, mag) = stable::moments_about_p_and_magnitude(q);
                 return Ok(farfield::refine(q, h, &j, Some(&mag)));
             }

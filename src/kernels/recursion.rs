@@ -224,7 +224,7 @@ fn h4_table_at<R: Real>(q: &Query<R>, deg: u32) -> Vec<R> {
             h4_table_closed(q, deg, Order::XiFirst)
         })
     };
-    if R::precision_bits() <= 64 {
+    if R::has_f64_range() {
         let qf = to_f64_query(q);
         let h2 = if deg >= 2 {
             moments2_closed(&qf)

@@ -134,7 +134,7 @@ pub fn run<R: Real, F>(q: &Query<R>, outs: &[Out], f: F) -> Result<Vec<R>, HErro
 where
     F: FnOnce(&Query<R>) -> Result<Vec<R>, HError>,
 {
-    if R::precision_bits() > 64 {
+    if !R::has_f64_range() {
         return f(q);
     }
     let k = exponent(q);
@@ -159,7 +159,7 @@ pub fn run1<R: Real, F>(q: &Query<R>, out: Out, f: F) -> Result<R, HError>
 where
     F: FnOnce(&Query<R>) -> Result<R, HError>,
 {
-    if R::precision_bits() > 64 {
+    if !R::has_f64_range() {
         return f(q);
     }
     let k = exponent(q);

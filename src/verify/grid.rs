@@ -299,6 +299,97 @@ pub fn colloc_triangles() -> Vec<(&'static str, [V; 3], f64)> {
     ]
 }
 
+/// Family "near-plane outside": p's foot at in-plane distance d just outside an edge's
+/// midpoint, outside a vertex along its outer bisector and beyond a vertex on an edge's
+/// extension (offset d/1000 off the line), at heights z ≪ d and z ~ d, facing and tilted
+/// normals, on the unit right triangle and the thin 1e-4 triangle (where the signed parts
+/// of Lambert's decomposition about the foot cancel as (d/z)²).
+fn near_plane_outside(quick: bool, out: &mut Vec<CollocCase>) {
+    let ds: &[f64] = if quick {
+        &[1e-12, 1e-8, 1e-4]
+    } else {
+        &[1e-12, 1e-10, 1e-8, 1e-6, 1e-4, 1e-3]
+    };
+    let zs: &[f64] = if quick {
+        &[1e-14, 1e-10, 1e-6]
+    } else {
+        &[1e-14, 1e-12, 1e-10, 1e-8, 1e-6, 1e-4]
+    };
+    let tris: [(&str, [V; 3], f64); 2] = [
+        (
+            "unit right",
+            [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]],
+            1.0,
+        ),
+        (
+            "thin 1e-4",
+            [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.5, 1e-4, 0.0]],
+            1e-4,
+        ),
+    ];
+    for (tname, t, width) in tris {
+        // (label, base point, outward direction, sideways offset direction)
+        let e1 = [t[2][0] - t[1][0], t[2][1] - t[1][1]];
+        let l1 = e1[0].hypot(e1[1]);
+        let feet: [(&str, [f64; 2], [f64; 2], [f64; 2]); 4] = [
+            (
+                "outside edge 0's midpoint",
+                [0.5, 0.0],
+                [0.0, -1.0],
+                [0.0, 0.0],
+            ),
+            (
+                "outside edge 1's midpoint",
+                [0.5 * (t[1][0] + t[2][0]), 0.5 * (t[1][1] + t[2][1])],
+                [e1[1] / l1, -e1[0] / l1],
+                [0.0, 0.0],
+            ),
+            (
+                "outside vertex (0,0), bisector",
+                [0.0, 0.0],
+                [
+                    -std::f64::consts::FRAC_1_SQRT_2,
+                    -std::f64::consts::FRAC_1_SQRT_2,
+                ],
+                [0.0, 0.0],
+            ),
+            (
+                "beyond vertex (1,0) on edge 0's extension",
+                [1.0, 0.0],
+                [1.0, 0.0],
+                [0.0, -1.0],
+            ),
+        ];
+        for (fname, b, o, side) in feet {
+            for &d in ds {
+                for &z in zs {
+                    for np in [[0.0, 0.0, -1.0], unit([0.5, 0.2, -1.0])] {
+                        out.push(CollocCase {
+                            p: [
+                                b[0] + d * o[0] + 1e-3 * d * side[0],
+                                b[1] + d * o[1] + 1e-3 * d * side[1],
+                                z,
+                            ],
+                            np,
+                            tri: t,
+                            nq: [0.0, 0.0, 1.0],
+                            meta: Meta {
+                                family: "near-plane outside",
+                                position: format!(
+                                    "{tname}: {fname}, d = {d:e}, {}",
+                                    if np[0] == 0.0 { "facing" } else { "tilted" }
+                                ),
+                                z_over_size: z,
+                                aspect: width,
+                            },
+                        });
+                    }
+                }
+            }
+        }
+    }
+}
+
 fn unit(v: V) -> V {
     let n = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
     [v[0] / n, v[1] / n, v[2] / n]
@@ -364,6 +455,7 @@ pub fn colloc_cases(quick: bool) -> Vec<CollocCase> {
             });
         }
     }
+    near_plane_outside(quick, &mut out);
     // offsets (triangle 1e6 sizes from the origin) and scales 1e±150, on the acute triangle
     let (_, t, _) = colloc_triangles()[0];
     let base: Vec<(&str, V, V)> = vec![

@@ -3,6 +3,7 @@
 pub mod catalogue;
 pub mod grid;
 pub mod grid_sweep;
+pub mod hunt;
 pub mod methods;
 pub mod pareto;
 pub mod reference;

@@ -129,7 +129,7 @@ pub fn about_p2<R: Real>(q: &Query<R>) -> Result<J2<R>, HError> {
 
 /// [`about_p2`] at the caller's scale (input validated).
 fn about_p2_at<R: Real>(q: &Query<R>) -> Result<J2<R>, HError> {
-    if R::precision_bits() > 64 {
+    if !R::has_f64_range() {
         return Ok(closed_guarded(q, farfield::cancellation_bits(q) + 16));
     }
     match farfield::geometric_route(q) {

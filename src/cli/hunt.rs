@@ -1,0 +1,95 @@
+//! `radcol hunt [--kernel K] [--budget N] [--seed S] [--bound B] [--json] [--catalogue FILE]`:
+//! search each kernel's input space for the worst f64 error against the 384-bit closed form
+//! (see `radcol::verify::hunt`), check the worst find's reference by an independent route, and
+//! print one line per kernel (or JSON). With `--catalogue FILE`, finds above the bound are
+//! appended to that catalogue (reference/extreme.tsv) with their check. Exit code 1 when a
+//! find exceeds the bound (default 1e-14 relative).
+
+use crate::verify::hunt;
+use crate::verify::methods::{self, Kernel};
+use std::io::Write;
+
+pub fn run(
+    kernel: Option<String>,
+    budget: usize,
+    seed: u64,
+    bound: f64,
+    json: bool,
+    catalogue: Option<std::path::PathBuf>,
+) -> i32 {
+    let kernels: Vec<Kernel> = match &kernel {
+        Some(k) => {
+            let v: Vec<Kernel> = methods::all_kernels()
+                .into_iter()
+                .filter(|x| &x.name() == k && *x != Kernel::Li2)
+                .collect();
+            if v.is_empty() {
+                eprintln!("radcol hunt: unknown kernel '{k}' (e.g. H_0_0_4, H_1_1_2, collocation)");
+                return 2;
+            }
+            v
+        }
+        None => methods::all_kernels()
+            .into_iter()
+            .filter(|x| *x != Kernel::Li2)
+            .collect(),
+    };
+    if budget == 0 {
+        eprintln!("radcol hunt: --budget must be at least 1");
+        return 2;
+    }
+    let mut out = Vec::new();
+    let mut above = 0;
+    let mut rows = String::new();
+    for k in kernels {
+        let h = hunt::hunt(k, budget, seed);
+        let Some(w) = h.worst else {
+            out.push(serde_json::json!({"kernel": h.kernel, "evaluations": h.evaluations, "worst": null}));
+            continue;
+        };
+        let (how, digits) = hunt::independent_check(k, &w);
+        let exceeds = w.rel > bound;
+        if exceeds {
+            above += 1;
+            rows.push_str(&format!(
+                "hunt-{}-{}\t{}\t{}\tfound by `radcol hunt --seed {seed}` ({} evaluations)\tvalue\t{}\tclosed form at 384 bits; {how} agrees to {digits:.0} digits\t{bound:e}\t{:e}\texceeds\n",
+                h.kernel, seed, h.kernel, w.inputs, h.evaluations, w.reference, w.rel
+            ));
+        }
+        if !json {
+            println!(
+                "{:<12} {:>8} evals  worst rel {:.2e}{}  at {}  (reference checked: {how}, {digits:.0} digits)",
+                h.kernel,
+                h.evaluations,
+                w.rel,
+                if exceeds { " > bound" } else { "" },
+                w.inputs
+            );
+        }
+        let mut j = w.to_json();
+        j["evaluations"] = h.evaluations.into();
+        j["check"] = serde_json::json!({"how": how, "digits": digits});
+        j["exceeds"] = exceeds.into();
+        out.push(j);
+    }
+    if json {
+        println!(
+            "{}",
+            serde_json::to_string_pretty(&serde_json::json!({"bound": bound, "results": out}))
+                .expect("serializable")
+        );
+    }
+    if let Some(path) = catalogue
+        && !rows.is_empty()
+    {
+        let r = std::fs::OpenOptions::new()
+            .append(true)
+            .open(&path)
+            .and_then(|mut f| f.write_all(rows.as_bytes()));
+        if let Err(e) = r {
+            eprintln!("radcol hunt: cannot append to {}: {e}", path.display());
+            return 1;
+        }
+    }
+    i32::from(above > 0)
+}

@@ -1,0 +1,288 @@
+//! The worst-case hunter behind `radcol hunt`: a search of the whole input space of a kernel
+//! for the inputs that maximise the error of its f64 route against the 384-bit closed form,
+//! because every grid (the sweep's included) has blind spots between its points.
+//!
+//! Parameters are searched on log scales, relative to the features where the formulas are
+//! weak: for H_{m,n,p} on the standard triangle (0,0), (a,0), (a,b): log₁₀ a ∈ [−3, 14],
+//! log₁₀ b/a ∈ [−12, 1], the point placed at log₁₀(distance/size) ∈ [−14, 1] from a vertex,
+//! an edge's midpoint or the centroid in a direction θ, height log₁₀(z/size) ∈ [−15, 1] (or
+//! z = 0); for the collocation integral (84): the triangle (0,0,0), (1,0,0), (s, w, 0) with
+//! log₁₀ w ∈ [−8, 0], the point's foot at a distance from a vertex or an edge's midpoint,
+//! height, and the normal −e_z tilted by log₁₀ angle ∈ [−8, 0.2] in an azimuth. Search:
+//! random starts (a fifth of the budget), then a local search from the worst starts (steps on
+//! one coordinate at a time, widened on success and halved on failure), keeping the overall
+//! worst. Everything is deterministic given the seed.
+//!
+//! Each find carries an independent check of its reference: Lambert's point-to-polygon
+//! formula at 512 bits for the collocation integral, the semi-analytic adaptive quadrature of
+//! `quadrature::check` (p = 4) or `check2` (p = 2) at 128 bits, tolerance 1e-24, for H.
+
+use super::grid::{CollocCase, HCase, Meta};
+use super::methods::{self, Case, Kernel, Method, Val};
+use super::rng::SplitMix64;
+use crate::geometry::{V3, cross, dot, lift, norm, sub, unit};
+use crate::precision::{Precision, Real};
+use rug::Float;
+use serde_json::{Value, json};
+
+/// One evaluated point of the search.
+#[derive(Clone, Debug)]
+pub struct Find {
+    pub kernel: String,
+    pub params: Vec<f64>,
+    pub inputs: Value,
+    pub f64_value: f64,
+    pub reference: String,
+    /// |f64 − reference| / |reference|.
+    pub rel: f64,
+}
+
+/// The result of a hunt on one kernel.
+#[derive(Clone, Debug)]
+pub struct Hunt {
+    pub kernel: String,
+    pub evaluations: usize,
+    pub worst: Option<Find>,
+}
+
+const H_LO: [f64; 6] = [-3.0, -12.0, 0.0, -14.0, 0.0, -16.0];
+const H_HI: [f64; 6] = [14.0, 1.0, 7.0, 1.0, 1.0, 1.0];
+const C_LO: [f64; 8] = [0.0, -8.0, 0.0, -12.0, 0.0, -14.0, -8.0, 0.0];
+const C_HI: [f64; 8] = [1.0, 0.0, 6.0, 0.0, 1.0, 1.0, 0.2, 1.0];
+
+fn bounds(k: Kernel) -> (&'static [f64], &'static [f64]) {
+    match k {
+        Kernel::Colloc => (&C_LO, &C_HI),
+        _ => (&H_LO, &H_HI),
+    }
+}
+
+/// The case of H parameters: [log a, log b/a, feature, log d/size, θ/2π, log z/size (< −15: 0)].
+fn h_case(x: &[f64]) -> HCase {
+    let a = 10f64.powf(x[0]);
+    let b = a * 10f64.powf(x[1]);
+    let size = a.max(b);
+    let feats = [
+        (0.0, 0.0),
+        (a, 0.0),
+        (a, b),
+        (0.5 * a, 0.0),
+        (a, 0.5 * b),
+        (0.5 * a, 0.5 * b),
+        (2.0 * a / 3.0, b / 3.0),
+    ];
+    let (fx, fy) = feats[(x[2].floor() as usize).min(6)];
+    let d = size * 10f64.powf(x[3]);
+    let th = std::f64::consts::TAU * x[4];
+    let z = if x[5] < -15.0 {
+        0.0
+    } else {
+        size * 10f64.powf(x[5])
+    };
+    HCase {
+        a,
+        b,
+        x: fx + d * th.cos(),
+        y: fy + d * th.sin(),
+        z,
+        meta: meta("hunt"),
+    }
+}
+
+fn meta(family: &'static str) -> Meta {
+    Meta {
+        family,
+        position: String::new(),
+        z_over_size: 0.0,
+        aspect: 0.0,
+    }
+}
+
+/// The case of collocation parameters: [s, log w, feature, log d, θ/2π, log z, log tilt,
+/// azimuth/2π].
+fn colloc_case(x: &[f64]) -> CollocCase {
+    let w = 10f64.powf(x[1]);
+    let t = [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [x[0], w, 0.0]];
+    let feats = [
+        (0.0, 0.0),
+        (1.0, 0.0),
+        (x[0], w),
+        (0.5, 0.0),
+        (0.5 * (1.0 + x[0]), 0.5 * w),
+        (0.5 * x[0], 0.5 * w),
+    ];
+    let (fx, fy) = feats[(x[2].floor() as usize).min(5)];
+    let d = 10f64.powf(x[3]);
+    let th = std::f64::consts::TAU * x[4];
+    let tilt = 10f64.powf(x[6]);
+    let az = std::f64::consts::TAU * x[7];
+    CollocCase {
+        p: [fx + d * th.cos(), fy + d * th.sin(), 10f64.powf(x[5])],
+        np: [tilt.sin() * az.cos(), tilt.sin() * az.sin(), -tilt.cos()],
+        tri: t,
+        nq: [0.0, 0.0, 1.0],
+        meta: meta("hunt"),
+    }
+}
+
+fn case_of(k: Kernel, x: &[f64]) -> Case {
+    match k {
+        Kernel::Colloc => Case::Colloc(colloc_case(x)),
+        _ => Case::H(h_case(x)),
+    }
+}
+
+/// The f64 route's relative error at x (None where the integral has no value).
+fn evaluate(k: Kernel, x: &[f64]) -> Option<Find> {
+    let c = case_of(k, x);
+    let want = methods::reference(k, &c)?;
+    let got = methods::evaluate(k, Method::StableF64, &c)?;
+    let (Val::F(g), Val::M(w)) = (&got, &want) else {
+        return None;
+    };
+    if w.is_zero() || !g.is_finite() {
+        return None;
+    }
+    let _p = Precision::set(methods::REF_BITS);
+    let rel = ((Float::with_val(methods::REF_BITS, *g) - w).abs() / w.clone().abs()).to_f64();
+    Some(Find {
+        kernel: k.name(),
+        params: x.to_vec(),
+        inputs: c.inputs(),
+        f64_value: *g,
+        reference: w.to_string_radix(10, Some(40)),
+        rel,
+    })
+}
+
+/// Hunt on `k` with `budget` evaluations from `seed`.
+pub fn hunt(k: Kernel, budget: usize, seed: u64) -> Hunt {
+    let (lo, hi) = bounds(k);
+    let dim = lo.len();
+    let mut rng = SplitMix64::new(seed ^ 0x5eed_0f_4a11);
+    let mut evals = 0;
+    let mut starts: Vec<Find> = Vec::new();
+    let n_random = (budget / 5).max(1);
+    while evals < n_random {
+        let x: Vec<f64> = (0..dim).map(|i| rng.range(lo[i], hi[i])).collect();
+        evals += 1;
+        if let Some(f) = evaluate(k, &x) {
+            starts.push(f);
+        }
+    }
+    starts.sort_by(|a, b| b.rel.total_cmp(&a.rel));
+    let mut worst = starts.first().cloned();
+    let n_local = starts.len().min(8);
+    let per_start = (budget.saturating_sub(evals)) / n_local.max(1);
+    for s in starts.into_iter().take(n_local) {
+        let mut cur = s;
+        let mut step: Vec<f64> = (0..dim).map(|i| (hi[i] - lo[i]) / 16.0).collect();
+        for _ in 0..per_start {
+            let i = (rng.next_u64() % dim as u64) as usize;
+            let dir = if rng.uniform() < 0.5 { -1.0 } else { 1.0 };
+            let mut x = cur.params.clone();
+            x[i] = (x[i] + dir * step[i] * (0.5 + rng.uniform())).clamp(lo[i], hi[i]);
+            evals += 1;
+            match evaluate(k, &x) {
+                Some(f) if f.rel > cur.rel => {
+                    cur = f;
+                    step[i] *= 1.5;
+                }
+                _ => step[i] = (step[i] * 0.7).max(1e-6),
+            }
+        }
+        if worst.as_ref().is_none_or(|w| cur.rel > w.rel) {
+            worst = Some(cur);
+        }
+    }
+    Hunt {
+        kernel: k.name(),
+        evaluations: evals,
+        worst,
+    }
+}
+
+/// Lambert's point-to-polygon formula at the current precision (the collocation integral's
+/// independent check): −½ Σ β_i n_p·unit(R_i × R_{i+1}) over Δ clipped by p's tangent plane.
+fn lambert(c: &CollocCase) -> Float {
+    let v: Vec<V3<Float>> = c.tri.iter().map(lift).collect();
+    let p = lift::<Float>(&c.p);
+    let np = unit(&lift::<Float>(&c.np)).expect("unit normal");
+    let nq = lift::<Float>(&c.nq);
+    if dot(&sub(&p, &v[0]), &nq) <= Float::zero() {
+        return Float::zero();
+    }
+    let mut poly =
+        crate::collocation::clip_front(&p, &np, &[v[0].clone(), v[1].clone(), v[2].clone()]);
+    if poly.len() >= 3
+        && dot(
+            &cross(&sub(&poly[1], &poly[0]), &sub(&poly[2], &poly[0])),
+            &nq,
+        ) < Float::zero()
+    {
+        poly.reverse();
+    }
+    let mut s = Float::zero();
+    for i in 0..poly.len() {
+        let a = sub(&poly[i], &p);
+        let b = sub(&poly[(i + 1) % poly.len()], &p);
+        let cr = cross(&a, &b);
+        let cn = norm(&cr);
+        if cn.is_zero() {
+            continue;
+        }
+        s += Real::atan2(&cn, &dot(&a, &b)) * dot(&np, &cr) / &cn;
+    }
+    -s.ldexp(-1)
+}
+
+/// The independent check of a find's reference: (how, digits agreeing with the reference).
+pub fn independent_check(k: Kernel, f: &Find) -> (String, f64) {
+    let c = case_of(k, &f.params);
+    let _p = Precision::set(methods::REF_BITS);
+    let want = Float::with_val(
+        methods::REF_BITS,
+        Float::parse(&f.reference).expect("digits"),
+    );
+    let digits = |other: &Float| -> f64 {
+        let d = (other.clone() - &want).abs() / want.clone().abs();
+        if d.is_zero() {
+            40.0
+        } else {
+            -d.to_f64().log10()
+        }
+    };
+    match (k, &c) {
+        (Kernel::Colloc, Case::Colloc(cc)) => {
+            let _q = Precision::set(512);
+            let l = lambert(cc);
+            ("Lambert's formula at 512 bits".into(), digits(&l))
+        }
+        (Kernel::H { m, n, p }, Case::H(h)) => {
+            let _q = Precision::set(128);
+            let f = |v: f64| <Float as Real>::from_f64(v);
+            let q = crate::kernels::Query::new(f(h.a), f(h.b), f(h.x), f(h.y), f(h.z));
+            let tol = f(1e-24);
+            let e = if p == 4 {
+                crate::quadrature::check::h_semi_analytic(m, n, &q, &tol).map(|e| e.value)
+            } else {
+                crate::quadrature::check2::h2_semi_analytic(m, n, &q, &tol).map(|e| e.value)
+            };
+            match e {
+                Ok(v) => (
+                    "semi-analytic adaptive quadrature (128 bits, tol 1e-24)".into(),
+                    digits(&Float::with_val(methods::REF_BITS, &v)),
+                ),
+                Err(e) => (format!("quadrature failed: {e}"), 0.0),
+            }
+        }
+        _ => ("none".into(), 0.0),
+    }
+}
+
+impl Find {
+    pub fn to_json(&self) -> Value {
+        json!({"kernel": self.kernel, "inputs": self.inputs, "f64": self.f64_value,
+               "reference": self.reference, "rel": self.rel})
+    }
+}

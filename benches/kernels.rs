@@ -5,7 +5,7 @@
 use criterion::{Criterion, criterion_group, criterion_main};
 use radcol::kernels::{self, Form, Query};
 use radcol::precision::{Precision, Real};
-use radcol::quadrature::check::{h_numerical_f64, h_semi_analytic};
+use radcol::verify::hquad::{h_numerical_f64, h_semi_analytic};
 use rug::Float;
 use std::hint::black_box;
 

@@ -1,4 +1,4 @@
-//! Cost of the visibility-aware collocation integral on model 3 (SPEC §3) from the node
+//! Cost of the visibility-aware collocation integral on model 3 (docs/conventions.md §4) from the node
 //! p = (100, 240, 140) on S1, against the plain analytic integral of the same element:
 //! Full (beyond the shadow line x = 140), Partial (straddling it), Hidden (behind the wall),
 //! and a pair no occluder can touch (S1 → S2). Occluders are either the 4 scene rectangles

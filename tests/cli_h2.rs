@@ -15,9 +15,9 @@ fn quad(m: u32, n: u32, p: u32, (a, b, x, y, z): (f64, f64, f64, f64, f64)) -> f
     let q = Query::new(c(a), c(b), c(x), c(y), c(z));
     let tol = c(1e-40);
     let e = if p == 2 {
-        radcol::quadrature::check2::h2_semi_analytic(m, n, &q, &tol).unwrap()
+        radcol::verify::hquad::h2_semi_analytic(m, n, &q, &tol).unwrap()
     } else {
-        radcol::quadrature::check::h_semi_analytic(m, n, &q, &tol).unwrap()
+        radcol::verify::hquad::h_semi_analytic(m, n, &q, &tol).unwrap()
     };
     e.value.to_f64()
 }
@@ -96,7 +96,7 @@ fn batch_p2_with_prec_gives_all_digits() {
         let _g = Precision::set(300);
         let c = |v: f64| <rug::Float as Real>::from_f64(v);
         let q = radcol::kernels::Query::new(c(2.0), c(1.0), c(1.5), c(0.25), c(0.5));
-        radcol::quadrature::check2::h2_semi_analytic(0, 0, &q, &c(1e-70))
+        radcol::verify::hquad::h2_semi_analytic(0, 0, &q, &c(1e-70))
             .unwrap()
             .value
     };

@@ -150,7 +150,7 @@ fn model2_linear_solution_is_reproduced() {
         let s: f64 = (0..dim).map(|c| a[r * dim + c] * unodes[c]).sum();
         worst_mv = worst_mv.max((s - ku[r]).abs() / scale_ku);
     }
-    // solve (I − ½A) b = E, E = u − ½Ku (the paper's coefficient ρ/π = 1/2, SPEC §3)
+    // solve (I − ½A) b = E, E = u − ½Ku (the paper's coefficient ρ/π = 1/2, docs/conventions.md §4)
     let m = Mat::<f64>::from_fn(dim, dim, |i, j| {
         (if i == j { 1.0 } else { 0.0 }) - 0.5 * a[i * dim + j]
     });

@@ -1,11 +1,13 @@
 //! H_{m,n,2} (m + n ≤ 2): the closed forms of `kernels::h2` against quadrature of the area
-//! integral (`quadrature::check2`, the inner η integral analytic, adaptive Gauss–Legendre in ξ)
+//! integral (`verify::hquad`, the inner η integral analytic, adaptive Gauss–Legendre in ξ)
 //! at 256 bits; f64 against 256 bits; z → 0 behaviour; typed errors.
 
-use radcol::kernels::h2::{gauss_moments, h002, idx, moments2, moments2_closed};
+use radcol::kernels::h2::{gauss_moments, moments2_closed};
+use radcol::kernels::table::idx;
 use radcol::kernels::{self, Form, HError, Query};
+use radcol::kernels::{h002, moments2};
 use radcol::precision::{Precision, Real, rel_err, ulp_err};
-use radcol::quadrature::check2::h2_semi_analytic;
+use radcol::verify::hquad::h2_semi_analytic;
 mod common;
 use common::random_query;
 use radcol::verify::rng::SplitMix64;

@@ -1,5 +1,5 @@
 //! Model 3's geometry (paper::model3) and the assembly's visibility hook. Independent
-//! routes: the areas of the printed rectangles (SPEC §3), the element counts n = 8k² and 10k²,
+//! routes: the areas of the printed rectangles (docs/conventions.md §4), the element counts n = 8k² and 10k²,
 //! Nusselt-type bounds (a row of A sums to at most π, the whole hemisphere) and the geometry
 //! of which surfaces face each other.
 

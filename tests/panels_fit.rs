@@ -1,8 +1,9 @@
 //! `panels::fits` (the dry subdivision count) against the route it predicts: `integrate` with
 //! the same budget succeeds exactly where `fits` says so, and `gauss_moments_near` returns
 //! what an unbudgeted `integrate` gives (independent route: the wet subdivision itself).
-use radcol::kernels::h2::{gauss_moments_near, table_len};
+use radcol::kernels::h2::gauss_moments_near;
 use radcol::kernels::panels::{PIECE_RATIO, Weights, fits, integrate};
+use radcol::kernels::table::table_len;
 use radcol::verify::rng::SplitMix64;
 use radcol::verify::sweep::{REGIONS, sample};
 

@@ -1,4 +1,4 @@
-//! Scene plans: the pair counts against counts derived by hand from the geometry (SPEC §3),
+//! Scene plans: the pair counts against counts derived by hand from the geometry (docs/conventions.md §4),
 //! the zero classes against the unplanned integral, hidden pairs against ray tests, and the
 //! planned assembly against the plain one.
 

@@ -4,7 +4,7 @@
 use proptest::prelude::*;
 use radcol::kernels::{self, Form, Moments, Query};
 use radcol::precision::{Precision, Real, rel_err};
-use radcol::quadrature::check::{h_numerical_f64, h_semi_analytic};
+use radcol::verify::hquad::{h_numerical_f64, h_semi_analytic};
 use rug::Float;
 use rug::ops::Pow;
 

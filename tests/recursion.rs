@@ -1,15 +1,17 @@
 //! H_{m,n,4} for m + n ≤ 4 by Lemma 4.2 (eqs. 63–64): against quadrature of the area
-//! integral (`quadrature::check`) at 256 bits; the two climbing orders against each other; each
+//! integral (`verify::hquad`) at 256 bits; the two climbing orders against each other; each
 //! side of (63) and (64) on its own (boundary integrals by 1-D adaptive Gauss–Legendre along the
 //! edges, area terms by the closed forms); f64 against 256 bits; typed errors.
 
 use proptest::prelude::*;
-use radcol::kernels::h2::{idx, moments2_closed};
-use radcol::kernels::recursion::{Order, h4_table, h4_table_closed};
+use radcol::kernels::h2::moments2_closed;
+use radcol::kernels::h4_table;
+use radcol::kernels::recursion::{Order, h4_table_closed};
+use radcol::kernels::table::idx;
 use radcol::kernels::{self, Form, HError, Query};
 use radcol::precision::{Precision, Real, rel_err, ulp_err};
 use radcol::quadrature::adaptive::{integrate, order_for_precision};
-use radcol::quadrature::check::h_semi_analytic;
+use radcol::verify::hquad::h_semi_analytic;
 mod common;
 use common::random_query;
 use radcol::verify::rng::SplitMix64;

@@ -5,7 +5,7 @@
 
 use radcol::kernels::{self, Form};
 use radcol::precision::{Precision, Real, rel_err};
-use radcol::quadrature::check::h_semi_analytic;
+use radcol::verify::hquad::h_semi_analytic;
 use radcol::verify::reference::{agree_digits, shipped};
 use rayon::prelude::*;
 use rug::Float;

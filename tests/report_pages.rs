@@ -97,7 +97,7 @@ fn solution_pages_are_well_formed() {
     for t in 3..=6 {
         assert!(md.contains(&format!("## Table {t}")), "Table {t} missing");
     }
-    // the paper's printed n = 4 row of Table 4 (SPEC §4) is on the page beside radcol's
+    // the paper's printed n = 4 row of Table 4 (docs/conventions.md §5) is on the page beside radcol's
     assert!(md.contains("4.1403802") && md.contains("8.5621539"));
     std::fs::remove_dir_all(&dir).ok();
 }

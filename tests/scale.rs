@@ -9,7 +9,7 @@
 //! of the raw inputs, so it computes with the raw huge or tiny numbers).
 
 use proptest::prelude::*;
-use radcol::kernels::{self, Form, HError, Query, h2, recursion};
+use radcol::kernels::{self, Form, HError, Query};
 use radcol::precision::{Precision, Real, rel_err};
 use rug::Float;
 
@@ -38,16 +38,16 @@ fn config() -> impl Strategy<Value = (f64, f64, f64, f64, f64)> {
 type Entry<R> = (String, i32, bool, u8, Result<R, HError>);
 
 /// Every value radcol evaluates at one point: `kernels::h` for H_{m,n,4} (m+n ≤ 4) and
-/// H_{m,n,2} (m+n ≤ 2), the tables of `recursion::h4_table` and `h2::moments2`, `h2::h002`,
+/// H_{m,n,2} (m+n ≤ 2), the tables of `kernels::h4_table` and `kernels::moments2`, `kernels::h002`,
 /// `kernels::h00`, the moments of `kernels::moments` and those about P of `kernels::about_p`.
 fn all_values<R: Real>(q: &Query<R>) -> Vec<Entry<R>> {
     let mut out = Vec::new();
     let table = |deg: u32| (0..=deg).flat_map(move |d| (0..=d).map(move |n| (d - n, n)));
     for (p, deg, group) in [(4u32, 4u32, 1u8), (2, 2, 2)] {
         let t = if p == 4 {
-            recursion::h4_table(q, deg)
+            kernels::h4_table(q, deg)
         } else {
-            h2::moments2(q)
+            kernels::moments2(q)
         };
         for (i, (m, n)) in table(deg).enumerate() {
             let d = (m + n + 2) as i32 - p as i32;
@@ -57,7 +57,7 @@ fn all_values<R: Real>(q: &Query<R>) -> Vec<Entry<R>> {
             out.push((format!("table H{m}{n}{p}"), d, true, group, v));
         }
     }
-    out.push(("h002".into(), 0, true, 0, h2::h002(q)));
+    out.push(("h002".into(), 0, true, 0, kernels::h002(q)));
     out.push(("h00".into(), -2, true, 0, kernels::h00(q, Form::Stable)));
     let mo = kernels::moments(q, Form::Stable);
     let ab = kernels::about_p(q);
@@ -160,7 +160,7 @@ proptest! {
     }
 }
 
-/// The catalogue's points (SPEC §2's standard triangle a = 2, b = 1 seen from above the
+/// The catalogue's points (docs/conventions.md §3's standard triangle a = 2, b = 1 seen from above the
 /// centroid at z = 1) at 2^±1000: H_{0,0,4} ~ λ^{−2} overflows at λ = 2^-1000 and underflows at
 /// 2^1000; H_{1,1,4} (degree 0) is the same number at every scale. Reference: 256-bit closed
 /// form at scale 1 (the identity carries it to any λ).

@@ -1,4 +1,4 @@
-//! Scene files: the paper's models as data (SPEC §3), meshing counts and areas, and a clear
+//! Scene files: the paper's models as data (docs/conventions.md §4), meshing counts and areas, and a clear
 //! typed error for each kind of bad input.
 
 use radcol::paper::models::builtin;
@@ -42,8 +42,8 @@ fn good_file_meshes_with_the_given_orientation() {
 
 #[test]
 fn builtin_models_have_the_paper_counts_and_areas() {
-    // SPEC §3: n = 4k² for models 1–2, 8k² for model 3, 10k² with discontinuity meshing;
-    // areas from the SPEC's dimensions (model 1: 200×100 + 200×√(200²+100²)).
+    // docs/conventions.md §4: n = 4k² for models 1–2, 8k² for model 3, 10k² with discontinuity meshing;
+    // areas from the printed dimensions (docs/conventions.md §4) (model 1: 200×100 + 200×√(200²+100²)).
     let area_1 = 200.0 * 100.0 + 200.0 * (200f64.powi(2) + 100f64.powi(2)).sqrt();
     let cases = [
         (1, false, 4, area_1),
@@ -86,7 +86,7 @@ fn builtin_models_have_the_paper_counts_and_areas() {
 #[test]
 fn shipped_scene_files_are_the_builtin_models() {
     // reference/scenes/*.json are what users copy and edit; they must stay the same scenes
-    // as the built-in constructors (SPEC §3 geometry).
+    // as the built-in constructors (the printed geometry, docs/conventions.md §4).
     for (file, model, dm) in [
         ("model1.json", 1, false),
         ("model2.json", 2, false),

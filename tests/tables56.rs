@@ -11,7 +11,7 @@ fn rel(a: f64, b: f64) -> f64 {
 
 #[test]
 fn smallest_meshes_match_the_paper() {
-    // n = 8 (uniform) and n = 10 (discontinuity meshing), ρ/π = 1/2 (SPEC §3). Measured:
+    // n = 8 (uniform) and n = 10 (discontinuity meshing), ρ/π = 1/2 (docs/conventions.md §4). Measured:
     // e₁ off by 0.07 % and 1.6 %, e∞ by 0.24 % and 2.3 % (the paper's visibility or emission
     // quadrature is not stated; no variant tried — centroid-ray visibility, V = 1, other
     // coefficients — comes closer).

@@ -1,4 +1,4 @@
-//! Tables 3–4 of the paper (model 2, u = z^β on S2, ρ/π = 1/2, errors at the nodes; SPEC §3–4).
+//! Tables 3–4 of the paper (model 2, u = z^β on S2, ρ/π = 1/2, errors at the nodes; docs/conventions.md §4–5).
 //! Independent sources: the paper's printed digits (n = 4 is fully determined by the geometry
 //! when both cells are cut along parallel diagonals) and the theory (‖u − u_n‖∞ = O(h^β): the
 //! ratio E_{n/4}/E_n of the ∞-norm tends to 2^β).
@@ -69,7 +69,7 @@ fn n16_with_the_paper_meshing_matches_every_printed_digit() {
 
 /// The CLI's JSON for Table 4 (n = 4 … 1024): its shape, the ratios null in the first row, the
 /// ∞-norm ratios approaching 2^β = 1.866 monotonically (1.29, 1.66, 1.84, 1.86 measured), and
-/// every row within 3% of the paper (the meshing beyond n = 4 is not known, SPEC §3).
+/// every row within 3% of the paper (the meshing beyond n = 4 is not known, docs/conventions.md §4).
 #[test]
 fn cli_json_table4_shape_and_rate() {
     let out = common::radcol()

@@ -7,7 +7,7 @@
 //!   collapsed Gauss rules on quadrisected cells, refined where the samples disagree), with
 //!   an error estimate from two refinements of every unresolved cell;
 //! - partition: ∫ over the visible pieces + ∫ over the hidden pieces = ∫ over Δ;
-//! - model 3 of the paper (SPEC §3): the shadow line x = 240 − x₁ of the wall, and the
+//! - model 3 of the paper (docs/conventions.md §4): the shadow line x = 240 − x₁ of the wall, and the
 //!   visible part of a straddling element against Lambert's closed form for the polygon
 //!   worked out by hand;
 //! - bad occluder input gives a typed error.
@@ -398,7 +398,7 @@ fn an_occluder_sharing_an_edge_with_the_triangle() {
     }
 }
 
-/// Model 3 (SPEC §3) as triangles: each rectangle c + u·eu + v·ev cut along its diagonal,
+/// Model 3 (docs/conventions.md §4) as triangles: each rectangle c + u·eu + v·ev cut along its diagonal,
 /// counter-clockwise about its normal.
 fn rect_tris(c: V3<f64>, eu: V3<f64>, ev: V3<f64>, n: V3<f64>) -> Vec<Triangle<f64>> {
     let (a, b, d, e) = (c, add(&c, &eu), add(&add(&c, &eu), &ev), add(&c, &ev));

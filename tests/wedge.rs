@@ -6,13 +6,13 @@
 //! The reference is the 256-bit stable closed form. It is not the same arithmetic as the f64
 //! value: the cancellations that cost f64 its digits cost 256 bits the same few digits of 77.
 //! Every reference used here is also confirmed independently, by the semi-analytic quadrature of
-//! `quadrature::check::h_semi_analytic` (inner η integral in closed form, outer ξ integral by
+//! `verify::hquad::h_semi_analytic` (inner η integral in closed form, outer ξ integral by
 //! adaptive Gauss–Legendre at 256 bits, no edge decomposition), to 1e-40.
 
 use radcol::kernels::edges::{Edges, line_a};
 use radcol::kernels::{Form, Query, moments};
 use radcol::precision::{Precision, Real, rel_err};
-use radcol::quadrature::check::h_semi_analytic;
+use radcol::verify::hquad::h_semi_analytic;
 use rug::Float;
 
 const KERNELS: [(u32, u32); 4] = [(0, 0), (1, 0), (0, 1), (1, 1)];

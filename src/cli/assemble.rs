@@ -1,6 +1,6 @@
 //! `radcol assemble --model 1|2 --n N --method analytic|stroud:MU [--threads T] --json`:
 //! assemble the n×n collocation entries I_ij once and print
-//! {"seconds": <wall time of the assembly>, "entries": <n²>, "sum": <Σ_ij I_ij>}.
+//! {"seconds": \<wall time of the assembly>, "entries": <n²>, "sum": <Σ_ij I_ij>}.
 
 use crate::radiosity::{self, Diagonals, Method};
 use std::time::Instant;

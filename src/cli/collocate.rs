@@ -1,11 +1,11 @@
 //! `radcol collocate --batch`: JSON lines in, JSON lines out, in order.
 //!
-//! Input: {"p":[x,y,z],"np":[…],"tri":[[…],[…],[…]],"f":[…]} — the triangle's normal is
+//! Input: {"p":\[x,y,z\],"np":[…],"tri":[[…],[…],[…]],"f":[…]} — the triangle's normal is
 //! (v₁−v₀)×(v₂−v₀) normalised; `f` is optional: absent = 1 (analytic), 3 values = linear φ
 //! (at v₀, v₁, v₂), 6 values = quadratic φ (v₀, v₁, v₂, then the midpoints of v₀v₁, v₁v₂,
 //! v₂v₀). Linear and quadratic weights take the constant part analytically and the rest by
 //! adaptive Gauss quadrature (J₂₀, J₀₂ are not available analytically yet).
-//! Output: {"value": <number>} or {"error": "<message>"}.
+//! Output: {"value": \<number>} or {"error": "\<message>"}.
 
 use crate::collocation::{self, Phi, Triangle};
 use serde::Deserialize;

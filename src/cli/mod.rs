@@ -97,7 +97,7 @@ pub enum Command {
         #[arg(long, default_value_t = 0, value_parser = clap::value_parser!(u32).range(0..=1))]
         degree: u32,
         /// Tables 3–6: the kernel coefficient ρ/π of the solved equation u − (ρ/π) K u = E
-        /// (the paper's is 1/2, SPEC §3).
+        /// (the paper's is 1/2, docs/conventions.md §5).
         #[arg(long, default_value_t = 0.5, allow_hyphen_values = true)]
         rho_over_pi: f64,
         /// Tables 1–2: threads for the timed assemblies (0 = all cores; default 1, as the
@@ -221,8 +221,8 @@ pub enum Command {
 #[derive(Args, Debug)]
 pub struct EvalArgs {
     /// Read JSON lines {"m":0,"n":0,"p":4,"a":2,"b":1,"x":0.5,"y":0.2,"z":1e-6} from stdin and
-    /// write one line per input, in order: {"value": <number>} (f64), {"value": "<digits>"}
-    /// (with --prec), or {"error": "<message>"}.
+    /// write one line per input, in order: {"value": \<number>} (f64), {"value": "\<digits>"}
+    /// (with --prec), or {"error": "\<message>"}.
     #[arg(long)]
     pub batch: bool,
     /// Working precision in bits (MPFR); without it, f64.
@@ -473,7 +473,7 @@ fn run_eval(args: EvalArgs) -> i32 {
 /// A progress bar of `len` steps on stderr, hidden when stderr is not a terminal.
 pub(crate) fn progress_bar(len: u64, what: &str) -> indicatif::ProgressBar {
     use std::io::IsTerminal;
-    let b = if std::io::stderr().is_terminal() {
+    let b = if len > 0 && std::io::stderr().is_terminal() {
         indicatif::ProgressBar::new(len)
     } else {
         indicatif::ProgressBar::hidden()

@@ -1,15 +1,13 @@
-//! `radcol solve`: the radiosity of a user's scene (or a built-in model) by centroid
-//! collocation with exact visibility: plan, assemble only what the plan keeps, solve
-//! M b = E (eq. (22)) by dense LU, cross-checked by the contraction iteration; write the
-//! radiosity per element as JSON and, on request, a VTK or PLY file for ParaView/MeshLab.
+//! `radcol solve`: the radiosity of a user's scene (or a built-in model) through the library's
+//! one call ([`crate::radiosity::pipeline::solve_meshed`]: plan, assemble only what the plan
+//! keeps, solve M b = E by dense LU, cross-checked by the contraction iteration); this file
+//! only formats the [`Solution`]: JSON, a table per surface, and on request VTK or PLY files
+//! for ParaView/MeshLab.
 
 use crate::radiosity::output;
-use crate::radiosity::plan::{assemble_with_progress, plan};
-use crate::radiosity::solve::{residual, solve_iterative, solve_lu};
+use crate::radiosity::pipeline::{Options, Solution, solve_meshed};
 use serde_json::json;
-use std::io::IsTerminal;
 use std::path::PathBuf;
-use std::time::Instant;
 
 /// Options of `radcol solve`.
 #[derive(Debug, Clone)]
@@ -40,76 +38,80 @@ fn run_inner(o: &SolveOpts) -> Result<(), String> {
     }
     let scene = super::scene::load(&o.scene, o.k, o.discontinuity)?;
     let ms = scene.mesh().map_err(|e| format!("{}: {e}", o.scene))?;
-    if o.degree == 1 {
-        return run_degree1(o, &ms);
-    }
-    let t = Instant::now();
-    let p = plan(&ms, !o.no_visibility);
-    let bar = (std::io::stderr().is_terminal() && ms.elements.len() >= 500).then(|| {
-        let b = indicatif::ProgressBar::new(ms.elements.len() as u64);
-        b.set_message("assembling rows");
-        b
-    });
-    let tick = || {
-        if let Some(b) = &bar {
-            b.inc(1);
-        }
+    let bar = super::progress_bar(
+        if ms.elements.len() >= 500 {
+            ms.elements.len() as u64
+        } else {
+            0
+        },
+        "assembling rows",
+    );
+    let tick = || bar.inc(1);
+    let options = Options {
+        degree: o.degree,
+        visibility: !o.no_visibility,
+        iteration_check: o.degree == 0,
     };
-    let a = assemble_with_progress(&ms, &p, Some(&tick));
-    if let Some(b) = &bar {
-        b.finish_and_clear();
-    }
-    let t_assemble = t.elapsed().as_secs_f64();
-    let c: Vec<f64> = ms.rho.iter().map(|r| r / std::f64::consts::PI).collect();
-    let t = Instant::now();
-    let b = solve_lu(&a, &c, &ms.emission).map_err(|e| e.to_string())?;
-    let t_solve = t.elapsed().as_secs_f64();
-    let res = residual(&a, &c, &ms.emission, &b).map_err(|e| e.to_string())?;
-    // independent check: the fixed-point iteration (‖K‖∞ ≤ max ρ < 1 for a physical scene)
-    let check = solve_iterative(&a, &c, &ms.emission, 1e-14, 10_000)
-        .map(|it| {
-            let d =
-                it.b.iter()
-                    .zip(&b)
-                    .map(|(x, y)| (x - y).abs())
-                    .fold(0.0, f64::max);
-            json!({"iterations": it.iterations, "norm": it.norm, "max_abs_difference": d})
-        })
-        .unwrap_or_else(|e| json!({"error": e.to_string()}));
+    let sol = solve_meshed(ms, &options, &tick).map_err(|e| e.to_string())?;
+    bar.finish_and_clear();
+    let ms = &sol.meshed;
+    let title = format!("radcol: {}", ms.name);
     if let Some(path) = &o.vtk {
-        std::fs::write(
-            path,
-            output::vtk(&ms.elements, &b, &format!("radcol: {}", ms.name)),
-        )
-        .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+        std::fs::write(path, output::vtk(&ms.elements, &sol.element_mean, &title))
+            .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
     }
     if let Some(path) = &o.ply {
-        std::fs::write(path, output::ply(&ms.elements, &b))
+        std::fs::write(path, output::ply(&ms.elements, &sol.element_mean))
             .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
     }
     if o.json {
-        let elems: Vec<_> = ms
-            .elements
-            .iter()
-            .zip(&b)
-            .map(|(e, v)| {
-                json!({"surface": ms.surfaces[e.surface].name, "centroid": e.centroid,
-                       "area": e.tri.area(), "radiosity": v})
-            })
-            .collect();
-        let out = json!({
-            "scene": ms.name, "elements": ms.elements.len(), "degree": 0,
-            "plan": p, "solver": "lu", "residual_inf": res, "iteration_check": check,
-            "seconds": {"plan_and_assemble": t_assemble, "solve": t_solve},
-            "radiosity": elems,
-        });
-        println!("{out}");
+        println!("{}", to_json(&sol));
         return Ok(());
     }
+    print_table(o, &sol);
+    Ok(())
+}
+
+/// The JSON document of a solution (the contract scripts rely on).
+fn to_json(sol: &Solution) -> serde_json::Value {
+    let ms = &sol.meshed;
+    let check = sol.iteration_check.as_ref().map(|c| match c {
+        Ok(it) => json!(it),
+        Err(e) => json!({"error": e}),
+    });
+    let elems: Vec<_> = ms
+        .elements
+        .iter()
+        .enumerate()
+        .map(|(i, e)| {
+            let mut v = json!({"surface": ms.surfaces[e.surface].name, "centroid": e.centroid,
+                               "area": e.tri.area(), "radiosity": sol.element_mean[i]});
+            if sol.degree == 1 {
+                v["nodes"] = json!(crate::radiosity::degree1::nodes(&e.tri));
+                v["nodal"] = json!(&sol.values[3 * i..3 * i + 3]);
+            }
+            v
+        })
+        .collect();
+    let mut out = json!({
+        "scene": ms.name, "elements": ms.elements.len(), "degree": sol.degree,
+        "plan": sol.plan, "solver": "lu", "residual_inf": sol.residual_inf,
+        "seconds": sol.seconds, "surfaces": sol.surfaces, "radiosity": elems,
+    });
+    if let Some(c) = check {
+        out["iteration_check"] = c;
+    }
+    out
+}
+
+fn print_table(o: &SolveOpts, sol: &Solution) {
+    let (ms, p) = (&sol.meshed, &sol.plan);
     println!(
-        "scene: {}   elements: {}   degree 0   visibility: {}",
+        "scene: {}   elements: {}   degree {} ({} unknowns)   visibility: {}",
         ms.name,
         ms.elements.len(),
+        sol.degree,
+        sol.values.len(),
         if o.no_visibility {
             "off (V = 1)"
         } else {
@@ -123,26 +125,26 @@ fn run_inner(o: &SolveOpts) -> Result<(), String> {
         p.needs_visibility,
         p.fully_hidden
     );
+    let check = match &sol.iteration_check {
+        Some(Ok(it)) => format!(
+            "iteration check: {} iterations, ‖K‖∞ {:.3}, max |Δb| {:.2e}",
+            it.iterations, it.norm, it.max_abs_difference
+        ),
+        Some(Err(e)) => format!("iteration check: {e}"),
+        None => String::new(),
+    };
     println!(
-        "plan + assembly {t_assemble:.3} s, LU {t_solve:.3} s, residual ‖M b − E‖∞ = {res:.2e}, iteration check {check}"
+        "plan + assembly {:.3} s, LU {:.3} s, residual ‖M b − E‖∞ = {:.2e}; {check}",
+        sol.seconds.plan_and_assemble, sol.seconds.solve, sol.residual_inf
     );
     println!(
         "{:<8} {:>14} {:>14} {:>14}",
         "surface", "area", "mean b", "max b"
     );
-    for (si, s) in ms.surfaces.iter().enumerate() {
-        let (mut area, mut wsum, mut mx) = (0.0, 0.0, f64::NEG_INFINITY);
-        for (e, v) in ms.elements.iter().zip(&b).filter(|(e, _)| e.surface == si) {
-            area += e.tri.area();
-            wsum += e.tri.area() * v;
-            mx = mx.max(*v);
-        }
+    for s in &sol.surfaces {
         println!(
             "{:<8} {:>14.6e} {:>14.6e} {:>14.6e}",
-            s.name,
-            area,
-            wsum / area,
-            mx
+            s.name, s.area, s.mean, s.max
         );
     }
     for (what, path) in [("VTK", &o.vtk), ("PLY", &o.ply)] {
@@ -150,107 +152,4 @@ fn run_inner(o: &SolveOpts) -> Result<(), String> {
             println!("wrote {what}: {}", p.display());
         }
     }
-    Ok(())
-}
-
-/// Degree 1: three nodes per triangle, linear on each; the visibility hook of
-/// [`crate::paper::degree1_tables::hook`] against the scene's surfaces. Output per
-/// element: the three nodal values and their mean (the element mean of the linear function,
-/// the nodes being an equal-weight Gauss rule).
-fn run_degree1(
-    o: &SolveOpts,
-    ms: &crate::radiosity::scene_mesh::MeshedScene,
-) -> Result<(), String> {
-    use crate::geometry::{V3, dot, norm, sub};
-    use crate::paper::degree1_tables;
-    use crate::radiosity::{degree1, plan};
-    let t = Instant::now();
-    let p = plan::plan_degree(ms, !o.no_visibility, 1);
-    let occ = if o.no_visibility {
-        Vec::new()
-    } else {
-        plan::occluders(ms)
-    };
-    let visible = degree1_tables::hook(&ms.elements, &occ);
-    // a node in the plane of another surface's element (coincident faces, like model 3's
-    // wall) sees nothing of it: G = 0 there (the plan's "coplanar" class)
-    let hook = |t: &V3<f64>, nt: &V3<f64>, j: usize| {
-        let tri = &ms.elements[j].tri;
-        let d = sub(t, &tri.v[0]);
-        let size = norm(&d).max(norm(&sub(&tri.v[1], &tri.v[0])));
-        if dot(&d, &tri.n).abs() <= 1e-12 * size {
-            return Some(degree1::PairOverride::Hidden);
-        }
-        if p.needs_visibility > 0 {
-            visible(t, nt, j)
-        } else {
-            None
-        }
-    };
-    let a = degree1::assemble(&ms.elements, Some(&hook)).map_err(|e| e.to_string())?;
-    let t_assemble = t.elapsed().as_secs_f64();
-    let c: Vec<f64> = ms
-        .rho
-        .iter()
-        .flat_map(|r| [r / std::f64::consts::PI; 3])
-        .collect();
-    let e: Vec<f64> = ms.emission.iter().flat_map(|x| [*x; 3]).collect();
-    let t = Instant::now();
-    let b = solve_lu(&a, &c, &e).map_err(|e| e.to_string())?;
-    let t_solve = t.elapsed().as_secs_f64();
-    let res = residual(&a, &c, &e, &b).map_err(|e| e.to_string())?;
-    let mean: Vec<f64> = b.chunks(3).map(|v| (v[0] + v[1] + v[2]) / 3.0).collect();
-    if let Some(path) = &o.vtk {
-        std::fs::write(
-            path,
-            output::vtk(&ms.elements, &mean, &format!("radcol: {}", ms.name)),
-        )
-        .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
-    }
-    if let Some(path) = &o.ply {
-        std::fs::write(path, output::ply(&ms.elements, &mean))
-            .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
-    }
-    if o.json {
-        let elems: Vec<_> = ms
-            .elements
-            .iter()
-            .enumerate()
-            .map(|(i, el)| {
-                json!({"surface": ms.surfaces[el.surface].name, "centroid": el.centroid,
-                       "area": el.tri.area(), "radiosity": mean[i],
-                       "nodes": degree1::nodes(&el.tri), "nodal": &b[3 * i..3 * i + 3]})
-            })
-            .collect();
-        println!(
-            "{}",
-            json!({"scene": ms.name, "elements": ms.elements.len(), "degree": 1, "plan": p,
-                   "solver": "lu", "residual_inf": res,
-                   "seconds": {"plan_and_assemble": t_assemble, "solve": t_solve},
-                   "radiosity": elems})
-        );
-        return Ok(());
-    }
-    println!(
-        "scene: {}   elements: {}   degree 1 ({} unknowns)   residual ‖M b − E‖∞ = {res:.2e}   assembly {t_assemble:.3} s, LU {t_solve:.3} s",
-        ms.name,
-        ms.elements.len(),
-        b.len()
-    );
-    println!("{:<8} {:>14} {:>14}", "surface", "mean b", "max nodal b");
-    for (si, s) in ms.surfaces.iter().enumerate() {
-        let (mut area, mut wsum, mut mx) = (0.0, 0.0, f64::NEG_INFINITY);
-        for (i, el) in ms
-            .elements
-            .iter()
-            .enumerate()
-            .filter(|(_, el)| el.surface == si)
-        {
-            area += el.tri.area();
-            wsum += el.tri.area() * mean[i];
-            mx = b[3 * i..3 * i + 3].iter().fold(mx, |m, v| m.max(*v));
-        }
-        println!("{:<8} {:>14.6e} {:>14.6e}", s.name, wsum / area, mx);
-    }
-    Ok(())
 }

@@ -154,7 +154,9 @@ pub fn run(table: u32, json_out: bool, diag: [Diagonals; 2], coef: f64, fit: boo
         if table >= 5 { "2^1.5" } else { "2^β" }
     );
     if table == 3 {
-        println!("(paper's n = 4 ‖·‖∞ 1.1241126 is a misprint of 1.1251126, SPEC §3)");
+        println!(
+            "(paper's n = 4 ‖·‖∞ 1.1241126 is a misprint of 1.1251126, docs/conventions.md §6)"
+        );
     }
     if table >= 5 {
         println!(

@@ -1,4 +1,4 @@
-//! Linear-weighted collocation integrals, fully analytic (SPEC §1 end: degree r = 1 needs
+//! Linear-weighted collocation integrals, fully analytic (docs/conventions.md §2: degree r = 1 needs
 //! H_{m,n,4} with m + n ≤ 2; the paper's (84) with a linear weight):
 //!
 //! ```text
@@ -20,8 +20,8 @@
 //! over the pieces, S = Σ K₀ and the in-plane vector M = Σ (K₁ e₁ + K₂ e₂) = ∫ G (q − p*)/z
 //! do not depend on the piece frames, and ∫ G λ_k = z [λ_k(p*) S + ∇λ_k · M].
 //!
-//! The parts are those of [`super::integral`]: the star about P* ([`super::star::plan`] and
-//! [`super::star::for_each_part`]: signed right triangles with P* at the corner, edge
+//! The parts are those of [`super::integral`]: the star about P* (`super::star::plan` and
+//! `super::star::for_each_part`: signed right triangles with P* at the corner, edge
 //! distances from the double-double triple product, recentring near edges and vertices), so
 //! P is at (x, y) = (0, 0) (or a small offset ≤ 4z) in every part's frame and loses nothing
 //! to local coordinates; the altitude split ([`crate::geometry::split_right`]) where the plan
@@ -32,19 +32,20 @@
 //! p's tangent plane, z < 0 / z = 0 and the singular case are as in [`super::integral`] (the
 //! weights stay those of the whole Δ). In f64, when p is at least one diameter from Δ and Δ
 //! is wholly in front, one
-//! collapsed Gauss rule gives all four integrals ([`far`]). Everything else is generic over
+//! collapsed Gauss rule gives all four integrals (`far`). Everything else is generic over
 //! [`Real`]; multiple precision adds guard bits for the final combination (it cancels like
 //! distance/diameter).
 
 mod far;
 pub mod second;
 
-use super::{CollocationError, Triangle, clip_front, fan, height, in_closed};
+use super::{CollocationError, Triangle, clip_front, height, in_closed};
+use crate::geometry::polygon::fan;
 use crate::geometry::{
     Piece, V3, add, area_vector, cross, dot, norm, scale, split_right, sub, unit,
 };
 use crate::kernels::Query;
-use crate::precision::{Precision, Real};
+use crate::precision::{Real, with_guard_bits};
 
 /// ∫_Δ G and ∫_Δ G λ_k for the three barycentric coordinates of Δ (Σ_k λ_k = 1, so the three
 /// weighted integrals sum to `g` up to rounding; `g` itself is formed directly).
@@ -112,7 +113,7 @@ fn guarded<R: Real>(
     if p.iter().chain(np.iter()).any(|c| !c.is_finite()) {
         return Err(CollocationError::NonFinite);
     }
-    if R::precision_bits() <= 64 {
+    if R::FIXED {
         return evaluate(p, np, tri, pieces);
     }
     let diam = (0..3)
@@ -120,20 +121,26 @@ fn guarded<R: Real>(
         .fold(0.0, f64::max);
     let dist = norm(&sub(p, &tri.centroid())).to_f64();
     let lev = (dist / diam).max(1.0).log2().ceil().min(1024.0) as u32;
-    let bits = R::precision_bits();
-    let wide = {
-        let _g = Precision::set(bits + 2 * lev + 16);
-        let w = |v: &V3<R>| [0, 1, 2].map(|k| v[k].to_current_precision());
-        let t = Triangle {
-            v: [w(&tri.v[0]), w(&tri.v[1]), w(&tri.v[2])],
-            n: w(&tri.n),
+    let input = (p.clone(), np.clone(), (tri.v.clone(), tri.n.clone()));
+    // the prepared pieces are at the working precision: split again at the wide one
+    let wide = with_guard_bits::<R, _, _>(2 * lev + 16, &input, |(p, np, t)| {
+        let tri = Triangle {
+            v: t.0.clone(),
+            n: t.1.clone(),
         };
-        // the prepared pieces are at the working precision: split again at the wide one
-        evaluate(&w(p), &w(np), &t, None)?
-    };
+        evaluate(p, np, &tri, None).map(|m| {
+            [
+                m.g,
+                m.lambda[0].clone(),
+                m.lambda[1].clone(),
+                m.lambda[2].clone(),
+            ]
+        })
+    });
+    let [g, l0, l1, l2] = wide?;
     Ok(LinearMoments {
-        g: wide.g.to_current_precision(),
-        lambda: [0, 1, 2].map(|k| wide.lambda[k].to_current_precision()),
+        g,
+        lambda: [l0, l1, l2],
     })
 }
 
@@ -156,7 +163,7 @@ fn evaluate<R: Real>(
         };
     }
     let unclipped = tri.v.iter().all(|q| dot(&sub(q, p), &np) >= R::zero());
-    if unclipped && R::precision_bits() <= 53 {
+    if unclipped && R::FIXED {
         let f = |v: &V3<R>| [v[0].to_f64(), v[1].to_f64(), v[2].to_f64()];
         let t = [f(&tri.v[0]), f(&tri.v[1]), f(&tri.v[2])];
         if let Some([g, l0, l1, l2]) = far::moments(&f(p), &f(&np), &t, &f(&tri.n), z.to_f64()) {
@@ -268,9 +275,9 @@ impl<R: Real> Acc<R> {
         let j = second::about_p2(q)?;
         let alpha = dot(e1, np);
         let beta = dot(e2, np);
-        let k0 = alpha.clone() * &j.j10 + beta.clone() * &j.j01 - zg.clone() * &j.j00;
-        let k1 = alpha.clone() * &j.j20 + beta.clone() * &j.j11 - zg.clone() * &j.j10;
-        let k2 = alpha * &j.j11 + beta * &j.j02 - zg.clone() * &j.j01;
+        let k0 = super::piece_kernel(&alpha, &beta, zg, &j.j10, &j.j01, &j.j00);
+        let k1 = super::piece_kernel(&alpha, &beta, zg, &j.j20, &j.j11, &j.j10);
+        let k2 = super::piece_kernel(&alpha, &beta, zg, &j.j11, &j.j02, &j.j01);
         let m = add(&scale(e1, &k1), &scale(e2, &k2));
         self.mag += k0.abs();
         if positive {

@@ -1,4 +1,4 @@
-//! The collocation integral (SPEC §1–2, the paper's (84)):
+//! The collocation integral (docs/conventions.md §1–3, the paper's (84)):
 //!
 //! ```text
 //! I(p, n_p, Δ) = ∫_Δ G(p,q) dS_q,   G = ⟨q−p, n_p⟩ ⟨p−q, n_q⟩ / |p−q|⁴
@@ -97,7 +97,7 @@ pub struct Triangle<R> {
 /// exponent range needs no help). I(p, n_p, Δ) is invariant under scaling of all positions,
 /// and the scaling is exact: this keeps squares of lengths (areas, r⁴) inside f64's range.
 fn rescale_exponent<'a, R: Real + 'a>(pts: impl Iterator<Item = &'a V3<R>>) -> i32 {
-    if !R::has_f64_range() {
+    if !R::FIXED {
         return 0;
     }
     let m = pts.flatten().map(|c| c.to_f64().abs()).fold(0.0, f64::max);
@@ -175,7 +175,7 @@ fn height<R: Real>(p: &V3<R>, tri: &Triangle<R>) -> R {
         }
     }
     let k = best.expect("three vertices").1;
-    if R::precision_bits() <= 53 {
+    if R::FIXED {
         let f = |v: &V3<R>| [v[0].to_f64(), v[1].to_f64(), v[2].to_f64()];
         let v = [f(&tri.v[k]), f(&tri.v[(k + 1) % 3]), f(&tri.v[(k + 2) % 3])];
         let z = dd::height(&f(p), &v, &f(&tri.n));
@@ -219,8 +219,7 @@ mod far {
     /// ρ = 2r + √(4r² − 1) (as in `kernels::farfield`), one more node for the linear factor
     /// ⟨q − p, n_p⟩, and `extra` more for weights (the linear-weighted integrals: 1).
     pub fn order_with(r: f64, extra: usize) -> usize {
-        let rho = 2.0 * r + (4.0 * r * r - 1.0).max(0.0).sqrt();
-        ((19.5 / rho.ln()).ceil() as usize + 3 + extra).clamp(5 + extra, 24 + extra)
+        (crate::quadrature::gauss::order_for_ratio(r) + 3 + extra).clamp(5 + extra, 24 + extra)
     }
 
     fn order(r: f64) -> usize {
@@ -354,31 +353,16 @@ pub fn clip_front<R: Real>(p: &V3<R>, np: &V3<R>, v: &[V3<R>; 3]) -> Vec<V3<R>> 
     if g.iter().all(|gi| *gi >= R::zero()) {
         return v.to_vec(); // vertices on the tangent plane bound a null set
     }
-    let mut out = Vec::with_capacity(4);
-    for i in 0..3 {
-        let j = (i + 1) % 3;
-        let (gi, gj) = (&g[i], &g[j]);
-        if *gi > R::zero() {
-            out.push(v[i].clone());
-        }
-        if (*gi > R::zero()) != (*gj > R::zero()) {
-            // crossing point, interpolated from the vertex on the front side for accuracy
-            let (from, to, gf, gt) = if *gi > R::zero() {
-                (&v[i], &v[j], gi, gj)
-            } else {
-                (&v[j], &v[i], gj, gi)
-            };
-            let t = gf.clone() / (gf.clone() - gt);
-            out.push(add(from, &scale(&sub(to, from), &t)));
-        }
-    }
-    if out.len() < 3 { Vec::new() } else { out }
+    geometry::polygon::split(v, &g, &R::zero()).1
 }
 
-/// Fan a convex polygon into triangles.
-fn fan<R: Real>(poly: &[V3<R>]) -> impl Iterator<Item = [V3<R>; 3]> + '_ {
-    (1..poly.len().saturating_sub(1))
-        .map(move |k| [poly[0].clone(), poly[k].clone(), poly[k + 1].clone()])
+/// The paper's (84) on one standard piece, before its outer factor z: with (u, v) the piece's
+/// coordinates about P, α = ⟨e₁, n_p⟩, β = ⟨e₂, n_p⟩ and zγ = z⟨n_q, n_p⟩, the numerator of G
+/// is z(αu + βv − zγ), so ∫ w G = z (α J_u + β J_v − zγ J_1) for the moments about P of any
+/// weight w: J_1 = ∫ w/D², J_u = ∫ w u/D², J_v = ∫ w v/D² (w = 1 for the plain integral; w = u
+/// or v for the linear-weighted ones). The one place this combination is written.
+pub fn piece_kernel<R: Real>(alpha: &R, beta: &R, zgamma: &R, j_u: &R, j_v: &R, j_1: &R) -> R {
+    alpha.clone() * j_u + beta.clone() * j_v - zgamma.clone() * j_1
 }
 
 /// Integral over the standard pieces of one front-side triangle in Δ's plane, p at height z > 0.
@@ -402,7 +386,7 @@ fn over_pieces<R: Real>(
         ))?;
         let alpha = dot(&piece.e1, np);
         let beta = dot(&piece.e2, np);
-        sum += alpha * &j.h10 + beta * &j.h01 - gamma.clone() * z * &j.h00;
+        sum += piece_kernel(&alpha, &beta, &(gamma.clone() * z), &j.h10, &j.h01, &j.h00);
     }
     Ok(sum * z)
 }
@@ -458,7 +442,7 @@ fn integral_impl<R: Real>(
         };
     }
     let unclipped = tri.v.iter().all(|q| dot(&sub(q, p), &np) >= R::zero());
-    if unclipped && R::precision_bits() <= 53 {
+    if unclipped && R::FIXED {
         let f = |v: &V3<R>| [v[0].to_f64(), v[1].to_f64(), v[2].to_f64()];
         let t = [f(&tri.v[0]), f(&tri.v[1]), f(&tri.v[2])];
         if let Some(v) = far::integral(&f(p), &f(&np), &t, &f(&tri.n), z.to_f64()) {
@@ -482,7 +466,7 @@ fn integral_impl<R: Real>(
     let vl = [sub(&tri.v[0], o), sub(&tri.v[1], o), sub(&tri.v[2], o)];
     let poly = clip_front(&pl, &np, &vl);
     let mut sum = R::zero();
-    for t in fan(&poly) {
+    for t in geometry::polygon::fan(&poly) {
         sum += over_pieces(&pl, &np, &tri.n, &z, &split_right(&t))?;
     }
     Ok(sum)
@@ -573,7 +557,7 @@ pub fn weighted(
     let f = |q: &V3<f64>| (phi.at(barycentric(tri, q)) - phi0) * kernel_g(p, &npu, q, &tri.n);
     let scale_ref = base.abs().max(1e-300);
     let mut rest = 0.0;
-    for t in fan(&poly) {
+    for t in geometry::polygon::fan(&poly) {
         rest += adaptive_triangle(&f, &t, 1e-13 * scale_ref, 0);
     }
     Ok(phi0 * base + rest)

@@ -1,4 +1,4 @@
-//! The P-centred ("star") decomposition of the collocation integral (SPEC §2, the paper's (84)
+//! The P-centred ("star") decomposition of the collocation integral (docs/conventions.md §3, the paper's (84)
 //! through the H functions of (49)), for p whose foot P* on Δ's plane lies in the visible
 //! polygon or close to it.
 //!
@@ -44,7 +44,7 @@ pub(super) struct Seg<R> {
 
 /// P*'s signed distance to the line through v_i, v_j (counter-clockwise about n̂).
 fn line_distance<R: Real>(p: &V3<R>, vi: &V3<R>, vj: &V3<R>, nhat: &V3<R>, len: &R) -> R {
-    if R::precision_bits() <= 53 {
+    if R::FIXED {
         let f = |v: &V3<R>| [v[0].to_f64(), v[1].to_f64(), v[2].to_f64()];
         let det = super::dd::det_relative(&f(p), &f(vi), &f(vj), &f(nhat));
         return R::from_f64(det / len.to_f64());
@@ -332,7 +332,7 @@ pub(super) fn integral<R: Real>(
         let j = kernels::about_p(&part.query)?;
         let alpha = dot(&part.e1, np);
         let beta = dot(&part.e2, np);
-        let k0 = alpha * &j.h10 + beta * &j.h01 - gamma.clone() * z * &j.h00;
+        let k0 = super::piece_kernel(&alpha, &beta, &(gamma.clone() * z), &j.h10, &j.h01, &j.h00);
         if part.positive {
             sum += k0;
         } else {

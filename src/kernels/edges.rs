@@ -8,7 +8,7 @@
 //! to eq. 49). The quantities are formed directly from x, y, a, b (no subtraction of
 //! transformed vertex coordinates), so h is exact on the axis-parallel edges.
 
-use super::Query;
+use super::query::Query;
 use crate::precision::Real;
 
 #[derive(Clone, Debug)]
@@ -273,7 +273,7 @@ impl<R: Real> WedgePair<R> {
     /// - T = γ/s with γ = atan2(s, e) the angle at the far end, e = ℓ − c, and
     ///   s_p e_h − s_h e_p = δ(2ρ² − g − ℓ(c_p + c_h))/(s_p + s_h). Both far ends at a small
     ///   angle (q = s/e ≤ ¾): T = atanc(q)/e, 1/e_p − 1/e_h = δ/(e_p e_h) and
-    ///   q_p − q_h = (s_p e_h − s_h e_p)/(e_p e_h) into [`atanc_difference`]. Both at a wide
+    ///   q_p − q_h = (s_p e_h − s_h e_p)/(e_p e_h) into `atanc_difference`. Both at a wide
     ///   angle (q ≥ ½): γ_p − γ_h = atan2(s_p e_h − s_h e_p, e_p e_h + s_p s_h) and
     ///   T_p − T_h = [(γ_p − γ_h)·s_h − γ_h·σ]/(s_p s_h). One of each: the plain difference,
     ///   which then does not cancel.

@@ -13,7 +13,7 @@
 //! form (which is what makes f64-vs-256-bit comparisons independent here).
 
 use super::panels::{self, PIECE_RATIO, Weights};
-use super::{Moments, Query};
+use super::query::{Moments, Query};
 use crate::precision::Real;
 
 /// Distance ratio δ/diam at and above which a piece is integrated by the Gauss rule.
@@ -84,7 +84,7 @@ pub enum Route {
 
 /// The route the stable form takes (closed form at > 64 bits).
 pub fn route<R: Real>(q: &Query<R>) -> Route {
-    if R::precision_bits() > 64 {
+    if !R::FIXED {
         return Route::ClosedForm;
     }
     geometric_route(q)
@@ -126,7 +126,7 @@ pub(crate) fn far_ratio<R: Real>(q: &Query<R>) -> Option<f64> {
 }
 
 /// The route by geometry alone (what f64 takes). "Far" is decided on the distance from P to
-/// the triangle's bounding box [0,a]×[0,b] (within `width` of the true distance, and cheap:
+/// the triangle's bounding box \[0,a\]×\[0,b\] (within `width` of the true distance, and cheap:
 /// this test runs on every evaluation); the thin-triangle test, rarer, uses the true distance.
 pub fn geometric_route<R: Real>(q: &Query<R>) -> Route {
     if far_ratio(q).is_some() {
@@ -186,7 +186,7 @@ pub fn refine<R: Real>(
     j: &Moments<R>,
     h00_mag: Option<&R>,
 ) -> Moments<R> {
-    if R::precision_bits() > 64 {
+    if !R::FIXED {
         return h;
     }
     if let Some(mag) = h00_mag
@@ -281,7 +281,7 @@ pub fn moments_gauss<R: Real>(q: &Query<R>) -> Option<Moments<R>> {
 /// H_{0,0} in f64: the closed form's value `v`, or the panels' where its edge sum (terms of
 /// magnitude `mag`) is ill-conditioned (see [`EDGE_KAPPA`]) and the budget allows.
 pub fn refine_h00<R: Real>(q: &Query<R>, v: R, mag: &R) -> R {
-    if R::precision_bits() > 64 || mag.to_f64() <= EDGE_KAPPA * v.to_f64().abs() {
+    if !R::FIXED || mag.to_f64() <= EDGE_KAPPA * v.to_f64().abs() {
         return v;
     }
     let mut acc = [R::zero()];

@@ -44,36 +44,24 @@
 //! J₂₀ − J₀₂ = ½ ∮ (u ν_u − v ν_v) λ,   J₂₀ + J₀₂ = |Δ| − z² H_{0,0,2}
 //! ```
 //!
-//! with the elementary ∫ λ dt = [tλ] − 2 len + 2s² ∫dt/(s²+t²), ∫ tλ dt = ½[Dλ − D], and then
+//! with the elementary ∫ λ dt = \[tλ\] − 2 len + 2s² ∫dt/(s²+t²), ∫ tλ dt = ½[Dλ − D], and then
 //! H_{1,0,2} = xH + J₁₀, H_{2,0,2} = x²H + 2xJ₁₀ + J₂₀, H_{1,1,2} = xyH + xJ₀₁ + yJ₁₀ + J₁₁, etc.
 //! That assembly cancels when |x| (or |y|) is large against where the weight sits; in f64 a
 //! running error estimate ([`super::recursion::f64_error_estimates`]) sends such points to
 //! the Gauss panels of [`super::panels`] (or, too close to Δ for them, to MPFR at the precision
 //! it asks for), and at multiple precision it sets the guard bits.
 //!
-//! Verified: against [`crate::quadrature::check2`] at 256 bits (tests/h2.rs: ≤ 1e-50 relative
+//! Verified: against [`crate::verify::hquad`] at 256 bits (tests/h2.rs: ≤ 1e-50 relative
 //! on inside, edge, vertex, outside and z = 0 points); f64 against 256 bits over 1e5 random
 //! points: worst 3.5e-15 relative (23 ulps).
 
 use super::edges::{Edge, Edges, line_a};
-use super::farfield::{self, Route};
+use super::farfield;
 use super::panels::{self, Weights};
-use super::{HError, Query};
-use crate::precision::{Complex, Precision, Real};
+use super::query::Query;
+use super::table::table_len;
+use crate::precision::{Complex, Real};
 use crate::special::{cl2, li2};
-
-/// Index of (m, n), m + n ≤ deg, in the triangular tables of this module and
-/// [`super::recursion`]: ordered by total degree, then by decreasing m.
-pub fn idx(m: u32, n: u32) -> usize {
-    let d = (m + n) as usize;
-    d * (d + 1) / 2 + n as usize
-}
-
-/// The table length for degree ≤ deg.
-pub fn table_len(deg: u32) -> usize {
-    let d = deg as usize + 1;
-    d * (d + 1) / 2
-}
 
 /// F(ψ; q) = Cl₂(ψ) − Im Li₂(q e^{iψ}) at ψ = 2 atan2(|h|, −t) (taken in (−π, π]).
 fn f_edge<R: Real>(t: &R, ha: &R, q: &R) -> R {
@@ -154,7 +142,7 @@ fn log_moments<R: Real>(e: &Edge<R>, s: &R, ell2: &R) -> (R, R) {
     (m0, m1)
 }
 
-/// [H_{0,0,2}, H_{1,0,2}, H_{0,1,2}, H_{2,0,2}, H_{1,1,2}, H_{0,2,2}] (order of [`idx`]) by the
+/// [H_{0,0,2}, H_{1,0,2}, H_{0,1,2}, H_{2,0,2}, H_{1,1,2}, H_{0,2,2}] (order of [`super::table::idx`]) by the
 /// closed forms (input validated; no far-field switch, no guard bits).
 pub fn moments2_closed<R: Real>(q: &Query<R>) -> Vec<R> {
     let e = Edges::new(q);
@@ -188,79 +176,7 @@ pub fn moments2_closed<R: Real>(q: &Query<R>) -> Vec<R> {
     ]
 }
 
-/// Run `f` with `extra` guard bits (multiple precision only), rounding each entry back.
-pub(crate) fn guarded<R: Real, F: FnOnce(&Query<R>) -> Vec<R>>(
-    q: &Query<R>,
-    extra: u32,
-    f: F,
-) -> Vec<R> {
-    if R::precision_bits() <= 64 {
-        return f(q);
-    }
-    let wide = {
-        let _g = Precision::set(R::precision_bits() + extra + 16);
-        let w = |v: &R| v.to_current_precision();
-        f(&Query::new(w(&q.a), w(&q.b), w(&q.x), w(&q.y), w(&q.z)))
-    };
-    wide.iter().map(|v| v.to_current_precision()).collect()
-}
-
-/// Guard bits for the closed forms at multiple precision: the edge cancellation of
-/// [`farfield::cancellation_bits`] plus what the x, y factors of the moment assembly and the
-/// recursion can lose (|P|/diam per degree).
-pub(crate) fn guard_bits<R: Real>(q: &Query<R>, deg: u32) -> u32 {
-    let diam = q.a.hypot(&q.b).to_f64();
-    let pn = (q.x.to_f64().abs() + q.y.to_f64().abs() + q.z.to_f64()) / diam;
-    let lev = pn.max(1.0).log2().ceil().min(1024.0) as u32;
-    farfield::cancellation_bits(q) + deg * (lev + 2) + 8
-}
-
-/// True when f64 should take the Gauss route for this point.
-pub(crate) fn use_gauss<R: Real>(q: &Query<R>) -> bool {
-    R::precision_bits() <= 64 && farfield::geometric_route(q) != Route::ClosedForm
-}
-
-/// H_{m,n,2} for m + n ≤ 2, in the order of [`idx`]: closed forms (with guard bits at multiple
-/// precision), or the Gauss route in f64 far from Δ.
-pub fn moments2<R: Real>(q: &Query<R>) -> Result<Vec<R>, HError> {
-    q.validate()?;
-    super::scale::run(q, &table_outs(2, 2), |q| Ok(moments2_at(q)))
-}
-
-/// The scaling of each entry of a table of degree `deg` for power p (order of [`idx`]).
-pub(crate) fn table_outs(p: u32, deg: u32) -> Vec<super::scale::Out> {
-    (0..=deg)
-        .flat_map(|d| (0..=d).map(move |n| super::scale::Out::h(d - n, n, p)))
-        .collect()
-}
-
-/// [`moments2`] at the caller's scale (input validated).
-fn moments2_at<R: Real>(q: &Query<R>) -> Vec<R> {
-    if use_gauss(q) {
-        return gauss_moments(q, 2, 2);
-    }
-    if R::precision_bits() <= 64 {
-        return super::recursion::moments2_checked(q);
-    }
-    let extra = guard_bits(q, 2).max(super::recursion::estimated_loss_bits(q, 0));
-    guarded(q, extra, moments2_closed)
-}
-
-/// H_{0,0,2} alone.
-pub fn h002<R: Real>(q: &Query<R>) -> Result<R, HError> {
-    q.validate()?;
-    super::scale::run(q, &table_outs(2, 0), |q| {
-        if use_gauss(q) {
-            return Ok(gauss_moments(q, 2, 0));
-        }
-        Ok(guarded(q, guard_bits(q, 0), |q| {
-            vec![h002_closed(&Edges::new(q), q)]
-        }))
-    })
-    .map(|mut v| v.swap_remove(0))
-}
-
-/// ∫∫_Δ ξ^m η^n / D^{p/2} for every m + n ≤ deg (order of [`idx`]) by the Gauss panels of
+/// ∫∫_Δ ξ^m η^n / D^{p/2} for every m + n ≤ deg (order of [`super::table::idx`]) by the Gauss panels of
 /// [`super::panels`]: one panel when P is far by the bounding-box test, else panels at
 /// [`panels::PIECE_RATIO`]. Meant for points the geometric test sends there (or, with
 /// [`gauss_moments_near`], points off Δ); `None` when the panel budget is exceeded.

@@ -6,11 +6,11 @@
 //! ```
 //!
 //! with the weights of [`Weights`]: 1, the bilinear set (1, ξ, η, ξη), the moments about P
-//! (1, u, v, uv) or the table ξ^m η^n, m + n ≤ deg (order of [`super::h2::idx`]).
+//! (1, u, v, uv) or the table ξ^m η^n, m + n ≤ deg (order of [`super::table::idx`]).
 //!
 //! One Duffy map from the triangle's smallest-angle vertex A (V0 = (0,0) when b ≤ a, V2 =
 //! (a,b) otherwise) over the opposite edge B₁B₂: q = A + r·(E₁ + t·E₂), E₁ = B₁ − A,
-//! E₂ = B₂ − B₁, (r, t) ∈ [0,1]², dS = ab·r dr dt. The unit square is cut into dyadic panels
+//! E₂ = B₂ − B₁, (r, t) ∈ \[0,1\]², dS = ab·r dr dt. The unit square is cut into dyadic panels
 //! (exact corners), each halved across its longer physical side until it lies at least
 //! `min_ratio` of its diameter away from P. A thin triangle far from P along its length needs
 //! halving in r only (about 2·log₂(diam/δ) panels); a point within a width of it is approached
@@ -27,8 +27,8 @@
 //! (Longest-edge bisection of the triangle, used before, keeps a needle's aspect at every
 //! scale: a thin triangle seen from close by took ~10⁵ pieces and tens of milliseconds.)
 
-use super::Query;
-use super::h2::{idx, table_len};
+use super::query::Query;
+use super::table::{idx, table_len};
 use crate::precision::Real;
 use crate::quadrature::gauss::gauss_legendre;
 
@@ -37,11 +37,11 @@ use crate::quadrature::gauss::gauss_legendre;
 pub enum Weights {
     /// 1 only (one slot).
     H00,
-    /// 1, ξ, η, ξη (four slots: the H functions of [`super::Moments`]).
+    /// 1, ξ, η, ξη (four slots: the H functions of [`super::query::Moments`]).
     Bilinear,
     /// 1, u, v, uv with u = ξ − x, v = η − y (four slots: moments about P).
     AboutP,
-    /// ξ^m η^n for m + n ≤ deg, in the order of [`super::h2::idx`].
+    /// ξ^m η^n for m + n ≤ deg, in the order of [`super::table::idx`].
     Table(u32),
 }
 
@@ -82,8 +82,7 @@ const MAX_DEPTH: u32 = 26;
 /// Gauss order for a distance ratio r = δ/extent: the Bernstein-ellipse bound
 /// ρ^(−2n) ≤ 2^(−56) with ρ = 2r + √(4r² − 1).
 pub fn order_for_ratio(r: f64) -> usize {
-    let rho = 2.0 * r + (4.0 * r * r - 1.0).max(0.0).sqrt();
-    ((19.5 / rho.ln()).ceil() as usize + 1).clamp(5, 20)
+    (crate::quadrature::gauss::order_for_ratio(r) + 1).clamp(5, 20)
 }
 
 /// The Duffy map of the module comment, in unit coordinates (α, β) with ξ = αa, η = βb.
@@ -166,7 +165,7 @@ fn polygon_distance<R: Real>(c: &[(R, R)]) -> R {
 
 /// Integrate the weights `w` against D^{−p/2} over Δ by panels at least `min_ratio` diameters
 /// from P (at most [`PIECE_RATIO`]), adding into `acc` (length `w.len()`). Returns false,
-/// leaving `acc` unspecified, when more than `budget` panels (or more than [`MAX_DEPTH`]
+/// leaving `acc` unspecified, when more than `budget` panels (or more than `MAX_DEPTH`
 /// halvings) would be needed: P is then too close for the panel route to pay.
 pub fn integrate<R: Real>(
     q: &Query<R>,

@@ -12,7 +12,7 @@
 //! - H_{1,1} from (61)–(62): H_{1,1} = (61) − xy H_{0,0} + x H_{0,1} + y H_{1,0}.
 
 use super::edges::Edges;
-use super::{Moments, Query};
+use super::query::{Moments, Query};
 use crate::precision::Real;
 
 /// [atan(t₂/s) − atan(t₁/s)]/s, as two arctangents (the textbook way).

@@ -1,4 +1,4 @@
-//! H_{m,n,4} for every m + n ≤ 4 through Lemma 4.2 (SPEC §2, eqs. 63–64):
+//! H_{m,n,4} for every m + n ≤ 4 through Lemma 4.2 (docs/conventions.md §3, eqs. 63–64):
 //!
 //! ```text
 //! L^ξ_{m−1,n} := ∮_∂Δ ξ^{m−1} η^n / D · ν_ξ dl = (m−1) H_{m−2,n,2} + 2x H_{m−1,n} − 2 H_{m,n}   (63)
@@ -34,11 +34,10 @@
 //! count, budget 256 serves 79 more points at ~0.8 ms each, MPFR takes ~0.2 ms for them.
 
 use super::edges::{Edges, line_a, line_b};
-use super::h2::{
-    gauss_moments, gauss_moments_near, guard_bits, guarded, idx, moments2_closed, table_len,
-    table_outs, use_gauss,
-};
-use super::{HError, Query, stable};
+use super::h2::moments2_closed;
+use super::query::Query;
+use super::stable;
+use super::table::{idx, table_len};
 use crate::precision::Real;
 
 /// Which identity climbs first.
@@ -204,50 +203,6 @@ pub fn h4_table_closed_with<R: Real>(q: &Query<R>, deg: u32, order: Order, h2: &
     h4
 }
 
-/// All H_{m,n,4} with m + n ≤ deg ≤ 4: the recursion (with guard bits at multiple precision),
-/// or the Gauss route in f64 far from Δ.
-pub fn h4_table<R: Real>(q: &Query<R>, deg: u32) -> Result<Vec<R>, HError> {
-    q.validate()?;
-    if deg > 4 {
-        return Err(HError::Unsupported { m: deg, n: 0, p: 4 });
-    }
-    super::scale::run(q, &table_outs(4, deg), |q| Ok(h4_table_at(q, deg)))
-}
-
-/// [`h4_table`] at the caller's scale (input validated, deg ≤ 4).
-fn h4_table_at<R: Real>(q: &Query<R>, deg: u32) -> Vec<R> {
-    if use_gauss(q) {
-        return gauss_moments(q, 4, deg);
-    }
-    let mp = |q: &Query<rug::Float>| {
-        guarded(q, guard_bits(q, deg + 2), |q| {
-            h4_table_closed(q, deg, Order::XiFirst)
-        })
-    };
-    if R::precision_bits() <= 64 {
-        let qf = to_f64_query(q);
-        let h2 = if deg >= 2 {
-            moments2_closed(&qf)
-        } else {
-            vec![0.0; 6]
-        };
-        let h4 = h4_table_closed_with(&qf, deg, Order::XiFirst, &h2);
-        let (_, e4) = f64_error_estimates(&qf, &h2, &h4, deg);
-        let rel = worst_relative(&h4, &e4);
-        if rel > F64_TOL {
-            if let Some(v) = gauss_moments_near(q, 4, deg, NEAR_BUDGET) {
-                return v;
-            }
-            return via_mp(q, fallback_bits(rel), mp);
-        }
-        return h4.into_iter().map(R::from_f64).collect();
-    }
-    // multiple precision: the geometric guard bits, or what the f64 error estimate says the
-    // closed forms lose here, whichever is more
-    let extra = guard_bits(q, deg + 2).max(estimated_loss_bits(q, deg));
-    guarded(q, extra, |q| h4_table_closed(q, deg, Order::XiFirst))
-}
-
 /// Bits the closed forms lose at this point by the f64 running error estimate (8 more for
 /// margin; 2048 when the f64 evaluation itself is not finite).
 pub fn estimated_loss_bits<R: Real>(q: &Query<R>, deg: u32) -> u32 {
@@ -268,7 +223,7 @@ pub fn estimated_loss_bits<R: Real>(q: &Query<R>, deg: u32) -> u32 {
     ((rel / U).max(1.0).log2().ceil() as u32 + 8).min(2048)
 }
 
-fn to_f64_query<R: Real>(q: &Query<R>) -> Query<f64> {
+pub(crate) fn to_f64_query<R: Real>(q: &Query<R>) -> Query<f64> {
     Query::new(
         q.a.to_f64(),
         q.b.to_f64(),
@@ -276,32 +231,6 @@ fn to_f64_query<R: Real>(q: &Query<R>) -> Query<f64> {
         q.y.to_f64(),
         q.z.to_f64(),
     )
-}
-
-/// H_{m,n,2} for m + n ≤ 2 in f64 precision: the closed forms with the error estimate of
-/// [`f64_error_estimates`], recomputed in MPFR where it exceeds [`F64_TOL`].
-pub fn moments2_checked<R: Real>(q: &Query<R>) -> Vec<R> {
-    let qf = to_f64_query(q);
-    let h2 = moments2_closed(&qf);
-    let (e2, _) = f64_error_estimates(&qf, &h2, &[0.0], 0);
-    let rel = worst_relative(&h2, &e2);
-    if rel > F64_TOL {
-        if let Some(v) = gauss_moments_near(q, 2, 2, NEAR_BUDGET) {
-            return v;
-        }
-        return via_mp(q, fallback_bits(rel), |q| {
-            guarded(q, guard_bits(q, 2), moments2_closed)
-        });
-    }
-    h2.into_iter().map(R::from_f64).collect()
-}
-
-/// H_{m,n,4} (m + n ≤ 4).
-pub fn h4<R: Real>(m: u32, n: u32, q: &Query<R>) -> Result<R, HError> {
-    if m + n > 4 {
-        return Err(HError::Unsupported { m, n, p: 4 });
-    }
-    Ok(h4_table(q, m + n)?.swap_remove(idx(m, n)))
 }
 
 // ---------------------------------------------------------------------------------------------

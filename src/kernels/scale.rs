@@ -9,8 +9,8 @@
 //!
 //! and the moments about P, J_{i,j} = ∫∫ (ξ−x)^i (η−y)^j / D^{p/2}, scale the same way with
 //! degree i + j + 2 − p. Every f64 entry point ([`super::h00`], [`super::moments`],
-//! [`super::about_p`], [`super::h2::moments2`], [`super::h2::h002`],
-//! [`super::recursion::h4_table`], and the linear collocation's `about_p2`) runs its
+//! [`super::about_p`], [`super::moments2`], [`super::h002`],
+//! [`super::h4_table`], and the linear collocation's `about_p2`) runs its
 //! computation on the query scaled by λ = 2^k, k chosen so that the largest of |a|, |b|, |x|,
 //! |y|, z lies in [1, 2). With λ a power of two the scaling is exact in binary, and so is the
 //! way back (ldexp by −k·(m+n+2−p)): wherever nothing over- or underflows, the scaled and the
@@ -30,7 +30,7 @@
 //! the range check. A value that is exactly 0 at scale ~1 (the paper form cancelling, a
 //! point ≳ 2^500 diameters away) is returned as 0.
 
-use super::{HError, Query};
+use super::query::{HError, Query};
 use crate::precision::Real;
 
 /// ⌊log₂ |v|⌋ for a finite nonzero f64 (subnormals included).
@@ -134,20 +134,12 @@ pub fn run<R: Real, F>(q: &Query<R>, outs: &[Out], f: F) -> Result<Vec<R>, HErro
 where
     F: FnOnce(&Query<R>) -> Result<Vec<R>, HError>,
 {
-    if R::precision_bits() > 64 {
+    if !R::FIXED {
         return f(q);
     }
     let k = exponent(q);
     let v = if k == 0 { f(q)? } else { f(&scaled(q, k))? };
     debug_assert_eq!(v.len(), outs.len());
-    if !R::has_f64_range() {
-        // MPFR at ≤ 64 bits takes the f64 routes (so it is scaled like f64) but has the range
-        return Ok(v
-            .into_iter()
-            .zip(outs)
-            .map(|(v, o)| v.ldexp(-k.saturating_mul(o.degree)))
-            .collect());
-    }
     v.iter()
         .zip(outs)
         .map(|(v, o)| back(v.to_f64(), k, *o).map(R::from_f64))
@@ -159,14 +151,11 @@ pub fn run1<R: Real, F>(q: &Query<R>, out: Out, f: F) -> Result<R, HError>
 where
     F: FnOnce(&Query<R>) -> Result<R, HError>,
 {
-    if R::precision_bits() > 64 {
+    if !R::FIXED {
         return f(q);
     }
     let k = exponent(q);
     let v = if k == 0 { f(q)? } else { f(&scaled(q, k))? };
-    if !R::has_f64_range() {
-        return Ok(v.ldexp(-k.saturating_mul(out.degree)));
-    }
     back(v.to_f64(), k, out).map(R::from_f64)
 }
 

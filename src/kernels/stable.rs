@@ -19,7 +19,7 @@
 //! [`super::edges::line_a`], [`super::edges::line_b`]), never a difference of two arctangents.
 
 use super::edges::{Edge, Edges, WedgePair, line_a, line_b, upper_angle};
-use super::{Moments, Query};
+use super::query::{Moments, Query};
 use crate::precision::Real;
 
 /// H_{0,0,4} by the stable edge decomposition (input already validated).
@@ -69,7 +69,7 @@ pub fn h00_and_magnitude<R: Real>(edges: &Edges<R>, q: &Query<R>) -> (R, R) {
 /// - the foot of the perpendicular off the edge and s ≤ min|t|/2: the series
 ///   Σ_n (−1)^n e_n ∫ t^{−4−2n}, e_n = Σ_j h^{2j} s^{2(n−j)} (terms falling by ≥ 4 from
 ///   n ≈ 2: about 27 terms at the threshold in f64). Below it the third form would lose
-///   ~1.5·(t/s)² to the cancellation of θ_s/(s(s+|h|)) against [W] (24 at t/s = 4, where
+///   ~1.5·(t/s)² to the cancellation of θ_s/(s(s+|h|)) against \[W\] (24 at t/s = 4, where
 ///   the threshold used to be: 68 ulps measured beside V0 on the hypotenuse's extension);
 ///   at t/s < 2 that factor is below 6;
 /// - z ≥ |h|: (Δφ − |h| A_s)/z², with A_s = ∫ dt/(s²+t²);

@@ -1,21 +1,19 @@
-//! Beyond the paper: piecewise linear collocation ([`super::degree1`], three nodes inside each
+//! Beyond the paper: piecewise linear collocation ([`crate::radiosity::degree1`], three nodes inside each
 //! triangle) on the test problems of Tables 3–6 (model 2 with u = z^β; model 3 with exact
 //! visibility), errors at the 3n nodes in the paper's two metrics,
 //! (1/N) Σ |u(t) − b_t| and max |u(t) − b_t| over the N = 3n nodes.
 //!
 //! The emission E = u − c K u at each node comes from [`super::testsol`] (V = 1 is exact
 //! for it); the matrix from the analytic linear-weighted integrals; the system is solved by
-//! LU ([`super::solve::solve_lu`]). On model 3 the wall's shadow is cut out of each S1–S4 pair
-//! exactly ([`super::visibility`]): hidden pairs are 0, partial ones are integrated over the
+//! LU ([`crate::radiosity::solve::solve_lu`]). On model 3 the wall's shadow is cut out of each S1–S4 pair
+//! exactly ([`crate::radiosity::visibility`]): hidden pairs are 0, partial ones are integrated over the
 //! visible triangles with the element's own basis.
 
 use super::model3::mesh3;
 use super::tables::TableError;
 use super::testsol::TestSolution;
-use crate::geometry::V3;
-use crate::radiosity::degree1::{self, PairOverride};
+use crate::radiosity::degree1;
 use crate::radiosity::solve;
-use crate::radiosity::visibility::{self, Occluder, Visibility, polygon};
 use crate::radiosity::{Diagonals, Element};
 use rayon::prelude::*;
 use std::time::Instant;
@@ -89,33 +87,6 @@ pub fn errors1(
     })
 }
 
-/// The exact-visibility hook for degree 1 against `occ`: `None` when no occluder can block
-/// the pair or the front part is fully visible.
-pub fn hook<'a>(
-    elems: &'a [Element],
-    occ: &'a [Occluder],
-) -> impl Fn(&V3<f64>, &V3<f64>, usize) -> Option<PairOverride> + Sync + 'a {
-    move |t, nt, j| {
-        let ej = &elems[j];
-        if !occ
-            .iter()
-            .any(|o| visibility::may_occlude(&[*t], nt, &ej.tri.v, &ej.tri.n, o))
-        {
-            return None;
-        }
-        match visibility::visible_front(t, nt, &ej.tri, occ) {
-            Visibility::Full => None,
-            Visibility::Hidden => Some(PairOverride::Hidden),
-            Visibility::Partial(pieces) => Some(PairOverride::Visible(
-                pieces
-                    .iter()
-                    .flat_map(|p| polygon::fan(p).collect::<Vec<_>>())
-                    .collect(),
-            )),
-        }
-    }
-}
-
 /// Model 2, u = z^β, uniform k×k meshing with the given diagonals.
 pub fn model2_row(
     beta: f64,
@@ -136,7 +107,7 @@ pub fn model3_row(
 ) -> Result<Errors1, TableError> {
     let elems = mesh3(k, discontinuity, diag);
     let wall = super::tables56::wall();
-    let h = hook(&elems, &wall);
+    let h = degree1::visibility_hook(&elems, &wall);
     errors1(
         &super::testsol::model3(discontinuity),
         &elems,

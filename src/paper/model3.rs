@@ -1,4 +1,4 @@
-//! Model 3 of the paper (SPEC §3; Tables 5–6): a room corner with a thin wall.
+//! Model 3 of the paper (docs/conventions.md §4; Tables 5–6): a room corner with a thin wall.
 //!
 //! ```text
 //! S1 = {(x,240,z): 0≤x≤120, 0≤z≤280}   n = (0,−1,0)
@@ -16,10 +16,10 @@
 //!
 //! Uniform meshing: every rectangle a k×k grid (n = 8k²). Discontinuity meshing: S4 first cut
 //! at x = 240 into two rectangles, each a k×k grid (n = 10k²). S2/S3 and the halves of S4 share
-//! a plane group ([`super::Element::surface`]), so their pairs are 0 as they must be (coplanar).
+//! a plane group ([`crate::radiosity::Element::surface`]), so their pairs are 0 as they must be (coplanar).
 //!
-//! [`super::assemble`] knows no visibility: the S1–S4 entries need an occlusion override
-//! ([`super::assemble_with`]) before model 3's system means anything.
+//! [`crate::radiosity::assemble`] knows no visibility: the S1–S4 entries need an occlusion override
+//! ([`crate::radiosity::assemble_with`]) before model 3's system means anything.
 
 use crate::geometry::{V3, add, dot, scale, sub};
 use crate::radiosity::{Diagonals, Element, Rect, mesh_grouped};

@@ -148,7 +148,7 @@ pub fn beta(table: u32) -> f64 {
 }
 
 /// The theoretical ratio of ‖·‖∞ per row (n × 4, h / 2): 2^β on model 2, 2^1.5 on model 3
-/// (the paper's O(h^1.5), its reference [3]).
+/// (the paper's O(h^1.5), its reference \[3\]).
 pub fn rate(table: u32) -> f64 {
     if table >= 5 {
         2f64.powf(1.5)

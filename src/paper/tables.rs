@@ -1,6 +1,6 @@
-//! The centroid-collocation errors of the paper's Tables 3–6 (SPEC §3–4): for a test solution
-//! u ([`super::testsol`]) and a mesh, assemble A_ij ([`super::assemble_with`]), take the
-//! emission E_i = E(t_i), solve (I − c A) b = E ([`super::solve::solve_lu`]) and measure at the
+//! The centroid-collocation errors of the paper's Tables 3–6 (docs/conventions.md §4–5): for a test solution
+//! u ([`super::testsol`]) and a mesh, assemble A_ij ([`crate::radiosity::assemble_with`]), take the
+//! emission E_i = E(t_i), solve (I − c A) b = E ([`crate::radiosity::solve::solve_lu`]) and measure at the
 //! nodes
 //!
 //! ```text
@@ -8,7 +8,7 @@
 //! ```
 //!
 //! The coefficient c = ρ/π is one number for every node (the paper's Tables 3–4 need c = 1/2,
-//! SPEC §3). Tables 3–4 are [`table34_row`] (model 2); model 3 (Tables 5–6) needs an occlusion
+//! docs/conventions.md §5). Tables 3–4 are [`table34_row`] (model 2); model 3 (Tables 5–6) needs an occlusion
 //! override for the S1–S4 entries, which [`errors`] accepts but this module does not provide.
 
 use super::testsol::{TestSolError, TestSolution};
@@ -183,7 +183,7 @@ pub fn errors(
 /// 2⁸ diagonal choices of the 2×2 grids: S1 Main except cell (0,1), S2 Main except cell (1,0)
 /// (up to the mirror x ↦ 200 − x). It reproduces all eight printed digits of e₁ and e∞ of both
 /// tables; no other choice comes within 0.8%. Its shared edge has 1 of 2 columns matched,
-/// like [`super::PAPER_PATTERN`].
+/// like [`super::models::PAPER_PATTERN`].
 pub const PAPER_16: [Diagonals; 2] = [
     Diagonals::Cells { bits: 0b1011, k: 2 },
     Diagonals::Cells { bits: 0b1101, k: 2 },

@@ -1,9 +1,9 @@
-//! The paper's Tables 5–6 (SPEC §3–4): centroid collocation on model 3 with the test
+//! The paper's Tables 5–6 (docs/conventions.md §4–5): centroid collocation on model 3 with the test
 //! solution u = e^{−γ(x−d)}(x−d)^β on S4 (β = 0.5, γ = 0.02, d = 240), uniform meshing
 //! (Table 5, n = 8k²) and discontinuity meshing (Table 6, S4 cut at x = 240, n = 10k²).
 //!
 //! The wall S2/S3 hides part of S4 from S1, so the S1–S4 entries are the integrals over the
-//! visible part of each element ([`super::visibility::visible_integral`], exact for planar
+//! visible part of each element ([`crate::radiosity::visibility::visible_integral`], exact for planar
 //! occluders); every other pair is unoccluded. `visibility = false` treats the wall as glass
 //! (V = 1), to show what occlusion changes. The emission E = u − cKu needs no visibility
 //! (u's support is seen whole from every node, [`super::testsol`]).

@@ -1,4 +1,4 @@
-//! The paper's test solutions (SPEC §3) and their emission, for Tables 3–6:
+//! The paper's test solutions (docs/conventions.md §4) and their emission, for Tables 3–6:
 //!
 //! ```text
 //! u(q) = e^{−γ(s−d)} (s−d)^β  for s = ⟨q, axis⟩ > d,  0 otherwise      (on the source rectangles)

@@ -100,6 +100,12 @@ impl<R: Real> Neg for Complex<R> {
     }
 }
 
+impl<R: Real> super::Rounded for Complex<R> {
+    fn rounded(&self) -> Self {
+        Complex::new(self.re.rounded(), self.im.rounded())
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

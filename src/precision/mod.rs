@@ -23,7 +23,8 @@ use std::ops::{Add, AddAssign, Div, DivAssign, Mul, MulAssign, Neg, Sub, SubAssi
 /// Operations are by value (cloning is free for f64); the `&Self` right-hand sides avoid clones
 /// in multiple precision.
 pub trait Real:
-    Clone
+    Rounded
+    + Clone
     + Debug
     + Display
     + PartialOrd
@@ -67,6 +68,12 @@ pub trait Real:
     }
     /// Mantissa bits of this type at the current precision (53 for f64).
     fn precision_bits() -> u32;
+    /// True for a type whose precision and exponent range are fixed by the type (f64: IEEE
+    /// double); false for MPFR, whose precision is chosen at run time — so a computation can
+    /// add guard bits ([`with_guard_bits`]) — and whose exponent range holds anything radcol
+    /// computes. Generic code asks this, never the type or its precision, to choose between a
+    /// route that needs no extra precision and one that buys it.
+    const FIXED: bool;
     /// Unit roundoff 2^(1−p).
     fn epsilon() -> Self {
         let p = Self::precision_bits() as i32;
@@ -108,11 +115,6 @@ pub trait Real:
         if n < 0 { Self::one() / acc } else { acc }
     }
     fn is_finite(&self) -> bool;
-    /// True for f64 (the exponent range of IEEE double), false for MPFR at any precision
-    /// (whose exponent range holds anything radcol computes): see `kernels::scale`.
-    fn has_f64_range() -> bool {
-        false
-    }
     /// a·b − c·d with one rounding's worth of error where the products nearly cancel
     /// (Kahan's fused-multiply-add algorithm in f64; MPFR's fused a·b − c·d in multiple
     /// precision). This default (two roundings) is for implementations without either.
@@ -151,6 +153,7 @@ pub trait Real:
 }
 
 impl Real for f64 {
+    const FIXED: bool = true;
     #[inline]
     fn from_f64(v: f64) -> Self {
         v
@@ -241,9 +244,6 @@ impl Real for f64 {
     fn powi(&self, n: i32) -> Self {
         f64::powi(*self, n)
     }
-    fn has_f64_range() -> bool {
-        true
-    }
     #[inline]
     fn is_finite(&self) -> bool {
         f64::is_finite(*self)
@@ -320,6 +320,73 @@ pub fn ulp_of(w: f64) -> f64 {
     } else {
         f64::from_bits(1u64 << (k + 1074))
     }
+}
+
+/// Values carried from one working precision to another: every number rounded to the
+/// thread's current precision (the identity in f64).
+pub trait Rounded {
+    fn rounded(&self) -> Self;
+}
+
+impl Rounded for f64 {
+    fn rounded(&self) -> Self {
+        *self
+    }
+}
+
+impl Rounded for rug::Float {
+    fn rounded(&self) -> Self {
+        self.to_current_precision()
+    }
+}
+
+impl<T: Rounded> Rounded for Vec<T> {
+    fn rounded(&self) -> Self {
+        self.iter().map(Rounded::rounded).collect()
+    }
+}
+
+impl<T: Rounded, const N: usize> Rounded for [T; N] {
+    fn rounded(&self) -> Self {
+        std::array::from_fn(|i| self[i].rounded())
+    }
+}
+
+impl<T: Rounded, E: Clone> Rounded for Result<T, E> {
+    fn rounded(&self) -> Self {
+        self.as_ref().map(Rounded::rounded).map_err(Clone::clone)
+    }
+}
+
+impl<A: Rounded, B: Rounded> Rounded for (A, B) {
+    fn rounded(&self) -> Self {
+        (self.0.rounded(), self.1.rounded())
+    }
+}
+
+impl<A: Rounded, B: Rounded, C: Rounded> Rounded for (A, B, C) {
+    fn rounded(&self) -> Self {
+        (self.0.rounded(), self.1.rounded(), self.2.rounded())
+    }
+}
+
+/// The one way radcol buys precision: evaluate `f` on `input` carried to the working
+/// precision of `R` plus `extra` bits, and carry the result back rounded to the working
+/// precision. For a type of fixed precision ([`Real::FIXED`], f64), or `extra = 0`, it is
+/// `f(input)`.
+pub fn with_guard_bits<R: Real, I: Rounded, O: Rounded>(
+    extra: u32,
+    input: &I,
+    f: impl FnOnce(&I) -> O,
+) -> O {
+    if R::FIXED || extra == 0 {
+        return f(input);
+    }
+    let wide = {
+        let _g = Precision::set(R::precision_bits() + extra);
+        f(&input.rounded())
+    };
+    wide.rounded()
 }
 
 #[cfg(test)]

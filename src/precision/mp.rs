@@ -51,6 +51,7 @@ pub fn decimal_digits(bits: u32) -> usize {
 }
 
 impl Real for Float {
+    const FIXED: bool = false;
     fn from_f64(v: f64) -> Self {
         Float::with_val(bits().max(53), v)
     }

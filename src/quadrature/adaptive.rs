@@ -70,7 +70,7 @@ fn panel<R: Real, F: FnMut(&R) -> R>(
     }
 }
 
-/// ∫ f over [points[0], points[last]] with the given interior breakpoints (sorted, duplicates
+/// ∫ f over [points\[0\], points\[last\]] with the given interior breakpoints (sorted, duplicates
 /// and out-of-range points ignored), to relative tolerance `tol`.
 pub fn integrate<R: Real, F: FnMut(&R) -> R>(
     mut f: F,

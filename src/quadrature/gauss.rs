@@ -13,7 +13,7 @@ const F64_TABLE: usize = 64;
 /// Nodes and weights of the n-point Gauss–Legendre rule on [−1, 1], at the current precision.
 pub fn gauss_legendre<R: Real>(n: usize) -> &'static [(R, R)] {
     assert!(n >= 1, "a Gauss rule needs at least one node");
-    if TypeId::of::<R>() == TypeId::of::<f64>() && n <= F64_TABLE {
+    if R::FIXED && n <= F64_TABLE {
         // one lazily built rule per order: building all 64 at 128 bits up front costs ~0.1 s
         static TABLE: [OnceLock<&'static [(f64, f64)]>; F64_TABLE + 1] =
             [const { OnceLock::new() }; F64_TABLE + 1];
@@ -133,6 +133,15 @@ pub fn triangle_nodes<R: Real, F: FnMut(&R, &R, &R)>(v: &[(R, R); 3], n: usize, 
             f(&xi, &eta, &(ws.clone() * wt));
         }
     }
+}
+
+/// The one order rule of radcol's Gauss routes: the number of Gauss–Legendre nodes n with
+/// ρ^(−2n) ≤ 2^(−56) (19.5 ≈ 28 ln 2), ρ = 2r + √(4r² − 1) the Bernstein-ellipse parameter of
+/// an integrand whose nearest singularity lies at r interval lengths from the interval's
+/// centre (r ≥ ½). Callers add the nodes their weights need and clamp to their range.
+pub fn order_for_ratio(r: f64) -> usize {
+    let rho = 2.0 * r + (4.0 * r * r - 1.0).max(0.0).sqrt();
+    (19.5 / rho.ln()).ceil() as usize
 }
 
 #[cfg(test)]

@@ -1,4 +1,4 @@
-//! Piecewise linear discontinuous collocation (degree r = 1 of SPEC §1, end): on each
+//! Piecewise linear discontinuous collocation (degree r = 1 of docs/conventions.md §2): on each
 //! triangle Δ_j the approximation is linear, with its own three nodes inside Δ_j, and the
 //! collocation matrix (no ρ/π factor, same-surface pairs 0, as [`super::assemble`]) is
 //!
@@ -23,6 +23,7 @@
 //! written separately), or given directly.
 
 use super::Element;
+use super::visibility::{self, Occluder, polygon};
 use crate::collocation::linear::{LinearMoments, lambda_moments, lambda_moments_prepared};
 use crate::collocation::{CollocationError, Triangle, barycentric};
 use crate::geometry::{V3, add, dot, norm, scale, sub};
@@ -232,4 +233,31 @@ pub fn interpolate(
     }
     let phi = basis(l);
     Ok((0..3).map(|b| coeffs[3 * element + b] * phi[b]).sum())
+}
+
+/// The exact-visibility hook for degree 1 against `occ`: `None` when no occluder can block
+/// the pair or the front part is fully visible.
+pub fn visibility_hook<'a>(
+    elems: &'a [Element],
+    occ: &'a [Occluder],
+) -> impl Fn(&V3<f64>, &V3<f64>, usize) -> Option<PairOverride> + Sync + 'a {
+    move |t, nt, j| {
+        let ej = &elems[j];
+        if !occ
+            .iter()
+            .any(|o| visibility::may_occlude(&[*t], nt, &ej.tri.v, &ej.tri.n, o))
+        {
+            return None;
+        }
+        match visibility::visible_front(t, nt, &ej.tri, occ) {
+            visibility::Visibility::Full => None,
+            visibility::Visibility::Hidden => Some(PairOverride::Hidden),
+            visibility::Visibility::Partial(pieces) => Some(PairOverride::Visible(
+                pieces
+                    .iter()
+                    .flat_map(|p| polygon::fan(p).collect::<Vec<_>>())
+                    .collect(),
+            )),
+        }
+    }
 }

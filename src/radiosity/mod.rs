@@ -1,21 +1,34 @@
-//! The paper's scenes (SPEC §3), uniform meshing and the assembly of the collocation matrix
-//! entries I_ij = ∫_{Δ_j} G(t_i, q) dS_q (t_i the centroid of Δ_i, no ρ/π factor, V = 1,
-//! same-surface pairs 0), analytically ([`Method::Analytic`]) or by the composite Stroud
-//! T2:5-1 rule over 4^μ subtriangles ([`Method::Stroud`]), in parallel with rayon.
+//! The radiosity engine: scenes, meshes, plans, visibility, assembly, solve and output, for
+//! any scene of planar convex polygons. The whole path in one call is [`solve()`]
+//! ([`pipeline`]); its stages are public for those who need one of them:
 //!
-//! Submodules: [`model3`] (model 3's four rectangles, uniform and discontinuity meshing),
-//! [`solve`] (the system M b = E, LU and fixed-point), [`testsol`] (the test solutions u and
-//! their emission E = u − c K u), [`tables`] (the collocation errors of Tables 3–4).
+//! - [`scene`]: the scene file format and its validation (docs/scenes.md);
+//! - [`scene_mesh`]: meshing into triangle elements (k×k cells, discontinuity cuts);
+//! - this module: the mesh element ([`Element`]), the rectangle grid mesher ([`mesh`]) and
+//!   the plain assembly of I_ij = ∫_{Δ_j} G(t_i, q) dS_q over every pair of elements on
+//!   different surfaces, analytically ([`Method::Analytic`]) or by the composite Stroud T2:5-1
+//!   rule over 4^μ subtriangles ([`Method::Stroud`]), in parallel with rayon;
+//! - [`visibility`]: exact visibility against planar convex occluders;
+//! - [`plan`]: which node–element pairs a scene needs, and the assembly of only those
+//!   (degree 0 and 1);
+//! - [`degree1`]: piecewise linear collocation, three nodes per triangle;
+//! - [`solve`](mod@solve): the system M b = E of eq. (22), LU and the contraction iteration;
+//! - [`output`]: VTK and PLY files.
+//!
+//! Conventions (normals, kernel, units): docs/conventions.md.
 
 pub mod solve;
 
 pub mod output;
+pub mod pipeline;
 pub mod plan;
 pub mod scene;
 pub mod scene_mesh;
 pub mod visibility;
 
 pub mod degree1;
+
+pub use pipeline::{Error, Options, Solution, SurfaceSummary, solve};
 
 use crate::collocation::{self, Triangle, kernel_g};
 use crate::geometry::{V3, add, scale, sub};
@@ -24,7 +37,7 @@ use rayon::prelude::*;
 use std::fmt;
 use std::str::FromStr;
 
-/// A planar rectangle {c + u e_u + v e_v : u, v ∈ [0,1]} with its normal (into the room).
+/// A planar rectangle {c + u e_u + v e_v : u, v ∈ \[0,1\]} with its normal (into the room).
 /// The side v = 0 is the edge shared with the other surface in models 1–2.
 #[derive(Clone, Debug)]
 pub struct Rect {

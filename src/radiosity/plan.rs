@@ -4,7 +4,7 @@
 //! Every ordered node–element pair (node t_i of element i, element Δ_j, i ≠ j) is put in one
 //! class, with the cheapest test that decides it:
 //! - **coplanar**: t_i lies in Δ_j's plane (z = 0; same surface, or coplanar surfaces): the
-//!   entry is 0 (SPEC §1, G = 0 there);
+//!   entry is 0 (docs/conventions.md §1, G = 0 there);
 //! - **facing away**: t_i behind Δ_j (z < 0), or Δ_j wholly behind t_i's tangent plane: 0;
 //! - **unoccluded**: no surface can block a segment from t_i to Δ_j
 //!   ([`visibility::may_occlude`], decided first per surface pair, then per element pair):
@@ -19,6 +19,7 @@
 //! eq. (84) per piece, no dilogarithm); pairs at least one diameter apart take the far-field
 //! Gauss rule of G and need no H function at all.
 
+use super::degree1::{self, PairOverride};
 use super::scene_mesh::MeshedScene;
 use super::visibility::{self, Occluder, VisClass};
 use crate::collocation::{self, Triangle};
@@ -237,7 +238,7 @@ pub fn plan_degree(ms: &MeshedScene, use_visibility: bool, degree: u32) -> Plan 
         (false, _) => Vec::new(),
         (true, 0) => vec!["H_0_0_4", "H_1_0_4", "H_0_1_4"],
         // J20 + J02 from H_{0,0,2} (Li₂, Clausen), J20 − J02 from edge integrals
-        // (src/collocation/linear/second.rs): the m+n ≤ 2 moments of SPEC §1
+        // (src/collocation/linear/second.rs): the m+n ≤ 2 moments of docs/conventions.md §1
         (true, _) => vec![
             "H_0_0_4", "H_1_0_4", "H_0_1_4", "H_1_1_4", "H_2_0_4", "H_0_2_4", "H_0_0_2",
         ],
@@ -267,40 +268,90 @@ pub fn plan_degree(ms: &MeshedScene, use_visibility: bool, degree: u32) -> Plan 
 }
 
 /// The n×n matrix of I_ij = ∫_{Δ_j} V(t_i, q) G(t_i, q) dS_q (no ρ/π), computing only the
-/// pairs the plan keeps.
+/// pairs the plan keeps (degree 0).
+///
+/// # Panics
+/// If a node lies in the closed triangle of another surface's element (intersecting
+/// surfaces); [`assemble_system`] reports that as an error instead.
 pub fn assemble(ms: &MeshedScene, plan: &Plan) -> Vec<f64> {
-    assemble_with_progress(ms, plan, None)
+    assemble_system(ms, plan, None).expect("node off the element's plane")
 }
 
-/// [`assemble`], calling `row_done` after each finished row (for a progress bar).
-pub fn assemble_with_progress(
+/// The collocation matrix of the plan's degree, row-major, computing only the pairs the plan
+/// keeps: n×n entries I_ij for degree 0; for degree 1, 3n×3n entries ∫_{Δ_j} V G ℓ_{jb}
+/// (row 3i + a: node a of element i; column 3j + b: basis function b of element j,
+/// [`super::degree1`]). `row_done` is called after each element's rows (for a progress bar).
+/// An error names the pair that has no integral (a node in the closed triangle of another
+/// surface's element: the surfaces intersect).
+pub fn assemble_system(
     ms: &MeshedScene,
     plan: &Plan,
     row_done: Option<&(dyn Fn() + Sync)>,
-) -> Vec<f64> {
+) -> Result<Vec<f64>, String> {
     let n = ms.elements.len();
     let ns = ms.surfaces.len();
-    let mut out = vec![0.0; n * n];
-    out.par_chunks_mut(n).enumerate().for_each(|(i, row)| {
-        let ei = &ms.elements[i];
-        for (j, ej) in ms.elements.iter().enumerate() {
-            row[j] = match plan.pair(i, j) {
-                Pair::Unoccluded | Pair::Visible => {
-                    collocation::integral_prepared(&ei.centroid, &ei.tri.n, &ej.tri, &ej.pieces)
-                        .expect("node off the element's plane")
-                }
-                Pair::Partial => {
+    let per = if plan.degree == 0 { 1 } else { 3 };
+    let dim = per * n;
+    let mut out = vec![0.0; dim * dim];
+    out.par_chunks_mut(per * dim)
+        .enumerate()
+        .try_for_each(|(i, rows)| -> Result<(), String> {
+            let ei = &ms.elements[i];
+            let nodes = plan_nodes(ei, plan.degree);
+            for (a, t) in nodes.iter().enumerate() {
+                let row = &mut rows[a * dim..(a + 1) * dim];
+                let node = per * i + a;
+                for (j, ej) in ms.elements.iter().enumerate() {
+                    let class = plan.pair(node, j);
+                    if !matches!(class, Pair::Unoccluded | Pair::Visible | Pair::Partial) {
+                        continue;
+                    }
                     let occ = &plan.candidates[ei.surface * ns + ej.surface];
-                    visibility::visible_integral(&ei.centroid, &ei.tri.n, &ej.tri, occ)
-                        .expect("node off the element's plane")
-                        .0
+                    let fail = |e: &dyn std::fmt::Display| {
+                        format!("node {a} of element {i} over element {j}: {e}")
+                    };
+                    if plan.degree == 0 {
+                        row[j] = match class {
+                            Pair::Partial => {
+                                visibility::visible_integral(t, &ei.tri.n, &ej.tri, occ)
+                                    .map_err(|e| fail(&e))?
+                                    .0
+                            }
+                            _ => collocation::integral_prepared(t, &ei.tri.n, &ej.tri, &ej.pieces)
+                                .map_err(|e| fail(&e))?,
+                        };
+                        continue;
+                    }
+                    let entries = match class {
+                        Pair::Partial => {
+                            match degree1::visibility_hook(&ms.elements, occ)(t, &ei.tri.n, j) {
+                                Some(PairOverride::Visible(parts)) => {
+                                    degree1::partial_entries(t, &ei.tri.n, ej, &parts)
+                                }
+                                Some(PairOverride::Hidden) => Ok([0.0; 3]),
+                                Some(PairOverride::Values(v)) => Ok(v),
+                                None => degree1::pair_entries(t, &ei.tri.n, ej),
+                            }
+                        }
+                        _ => degree1::pair_entries(t, &ei.tri.n, ej),
+                    }
+                    .map_err(|e| fail(&e))?;
+                    row[3 * j..3 * j + 3].copy_from_slice(&entries);
                 }
-                _ => 0.0,
-            };
-        }
-        if let Some(f) = row_done {
-            f();
-        }
-    });
-    out
+            }
+            if let Some(f) = row_done {
+                f();
+            }
+            Ok(())
+        })?;
+    Ok(out)
+}
+
+/// The collocation nodes of one element for a degree (see [`nodes`]).
+fn plan_nodes(e: &super::Element, degree: u32) -> Vec<V3<f64>> {
+    if degree == 0 {
+        vec![e.centroid]
+    } else {
+        super::degree1::nodes(&e.tri).to_vec()
+    }
 }

@@ -1,6 +1,6 @@
 //! Scenes as data: a JSON format of planar convex polygons with normals, reflectivity ρ and
 //! emission (constant per surface), and a meshing rule; its validation; the paper's models
-//! 1–3 (SPEC §3) built in.
+//! 1–3 (docs/conventions.md §4) built in.
 //!
 //! ```json
 //! {
@@ -24,13 +24,13 @@
 //!   Tables 3–6); a triangle becomes k² congruent triangles; any other convex polygon is fanned
 //!   from its first vertex and each triangle refined likewise.
 //! - `mesh.cuts`: discontinuity meshing — the named surface is first cut into two polygons by
-//!   the plane through `point` with normal `normal` (model 3 cuts S4 at x = 240, SPEC §3).
+//!   the plane through `point` with normal `normal` (model 3 cuts S4 at x = 240, docs/conventions.md §4).
 //!
 //! Unknown fields are errors (a misspelt key must not be silently ignored), as are non-finite
 //! numbers, non-planar or non-convex polygons, zero area, and ρ outside [0, 1): each with a
 //! [`SceneError`] naming the surface and the problem.
 
-use crate::geometry::{V3, add, cross, dot, norm, scale, sub, unit};
+use crate::geometry::{V3, cross, dot, norm, scale, sub, unit};
 use serde::{Deserialize, Serialize};
 use std::fmt;
 
@@ -220,14 +220,7 @@ pub struct Polygon {
     pub emission: f64,
 }
 
-/// Twice the vector area of a polygon (Σ vᵢ × vᵢ₊₁).
-pub fn area_vector(v: &[V3<f64>]) -> V3<f64> {
-    let mut s = [0.0; 3];
-    for i in 0..v.len() {
-        s = add(&s, &cross(&v[i], &v[(i + 1) % v.len()]));
-    }
-    s
-}
+pub use crate::geometry::area_vector;
 
 fn surface_label(s: &Surface, i: usize) -> String {
     if s.name.is_empty() {
@@ -438,25 +431,7 @@ pub fn split_polygon(v: &[V3<f64>], point: &V3<f64>, n: &V3<f64>) -> Option<Halv
     if d.iter().all(|&x| x >= -eps) || d.iter().all(|&x| x <= eps) {
         return None;
     }
-    let (mut lo, mut hi) = (Vec::new(), Vec::new());
-    for i in 0..v.len() {
-        let j = (i + 1) % v.len();
-        let (a, b) = (&v[i], &v[j]);
-        let (da, db) = (d[i], d[j]);
-        if da <= eps {
-            lo.push(*a);
-        }
-        if da >= -eps {
-            hi.push(*a);
-        }
-        if (da < -eps && db > eps) || (da > eps && db < -eps) {
-            let t = da / (da - db);
-            let x = add(a, &scale(&sub(b, a), &t));
-            lo.push(x);
-            hi.push(x);
-        }
-    }
-    Some((lo, hi))
+    Some(crate::geometry::polygon::split(v, &d, &eps))
 }
 
 /// Compact JSON of a part of a scene (for [`Scene::to_json`]).

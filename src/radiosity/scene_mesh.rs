@@ -1,4 +1,4 @@
-//! Meshing a validated [`Scene`](super::scene::Scene) into triangle elements (SPEC §3):
+//! Meshing a validated [`Scene`] into triangle elements (docs/conventions.md §4):
 //! discontinuity cuts first, then each parallelogram into a k×k grid of cells cut along one
 //! diagonal (the paper's uniform meshing: n = 2k² per rectangle), each triangle into k²
 //! congruent triangles, other convex polygons fanned and refined likewise.

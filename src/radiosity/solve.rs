@@ -1,4 +1,4 @@
-//! The collocation system of the radiosity equation (SPEC §1, the paper's (22)):
+//! The collocation system of the radiosity equation (docs/conventions.md §1, the paper's (22)):
 //!
 //! ```text
 //! M b = E,   M = I − diag(c) A,   A_ij = ∫_{Δ_j} V G(t_i, q) dS_q,   c_i = ρ(t_i)/π

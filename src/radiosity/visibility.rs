@@ -7,7 +7,7 @@
 //! convex polygons in Δ's plane; ∫_{Δ} V G dS is the sum of the analytic
 //! [`collocation::integral`] over their fans, so visibility adds no quadrature error.
 //!
-//! Cheap rejects come first ([`reject`]): bounding boxes, the occluder's plane separating
+//! Cheap rejects come first (`reject`): bounding boxes, the occluder's plane separating
 //! p from Δ, Δ's side planes through p, and the slab test, so that a scene with no possible
 //! occluder costs a few dot products per occluder on top of the plain integral. All decisions
 //! use a relative tolerance ([`shadow::REL_TOL`] = 1e-12): pieces of relative area ≤ 1e-12
@@ -16,7 +16,7 @@
 //! occluders whose plane contains p or coincides with Δ's cast no shadow.
 
 pub mod occluder;
-pub mod polygon;
+pub use crate::geometry::polygon;
 pub mod shadow;
 
 pub use occluder::{Occluder, OccluderError};

@@ -7,7 +7,7 @@
 //! tests/extreme.rs, which reruns every row in f64.
 //!
 //! Independent checks recorded in `provenance`: H by the semi-analytic quadrature of
-//! [`crate::quadrature::check`] / [`crate::quadrature::check2`] at 256 bits; Li₂ by the
+//! [`crate::verify::hquad`] at 256 bits; Li₂ by the
 //! defining power series at 384 bits (|z| < 0.9), else by radcol's Li₂ at 512 bits; the
 //! collocation integral by the closed form at 448 and 512 bits and the 7-point rule at μ = 7.
 
@@ -33,7 +33,7 @@ pub struct Row {
     /// JSON object: {"m","n","p","a","b","x","y","z"} | {"re","im"} | {"p","np","tri","nq"}.
     pub inputs: Value,
     pub why: String,
-    /// "value", "nan" or "error:<Variant>".
+    /// "value", "nan" or "error:\<Variant>".
     pub expected: String,
     pub reference: String,
     pub provenance: String,
@@ -549,9 +549,9 @@ pub fn generate(progress: impl Fn(usize, usize) + Sync) -> Vec<Row> {
                         );
                         let tol = Float::with_val(256, 1e-32);
                         let est = if p == 4 {
-                            crate::quadrature::check::h_semi_analytic(m, n, &q, &tol)
+                            crate::verify::hquad::h_semi_analytic(m, n, &q, &tol)
                         } else {
-                            crate::quadrature::check2::h2_semi_analytic(m, n, &q, &tol)
+                            crate::verify::hquad::h2_semi_analytic(m, n, &q, &tol)
                         };
                         let d = est.map(|e| digits(&e.value, &Float::with_val(256, w))).unwrap_or(0.0);
                         (w.to_decimal(), format!("closed form at {REF_BITS} bits; semi-analytic quadrature at 256 bits (tol 1e-32) agrees to {d:.0} digits"))

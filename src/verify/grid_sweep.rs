@@ -30,7 +30,7 @@ pub struct KernelRun {
     pub kernel: Kernel,
     pub methods: Vec<Method>,
     pub cases: Vec<Case>,
-    /// recs[case][method]
+    /// recs\[case\]\[method\]
     pub recs: Vec<Vec<Rec>>,
     /// Grid points where the reference itself has no value (none expected on the grid).
     pub no_reference: usize,

@@ -16,7 +16,8 @@ use crate::collocation::{self, Triangle};
 use crate::geometry::V3;
 use crate::kernels::{self, Form, Query};
 use crate::precision::{Complex, Precision, Real};
-use crate::quadrature::{check, check2, stroud};
+use crate::quadrature::stroud;
+use crate::verify::hquad;
 use rug::Float;
 use serde_json::Value;
 use std::sync::OnceLock;
@@ -235,9 +236,9 @@ pub fn evaluate(k: Kernel, method: Method, c: &Case) -> Option<Val> {
                 Method::Stroud(mu) => Some(Val::F(h_stroud(m, n, p, h, mu))),
                 Method::Adaptive(tol) => {
                     let e = if p == 4 {
-                        check::h_semi_analytic(m, n, &q, &tol).ok()?
+                        hquad::h_semi_analytic(m, n, &q, &tol).ok()?
                     } else {
-                        check2::h2_semi_analytic(m, n, &q, &tol).ok()?
+                        hquad::h2_semi_analytic(m, n, &q, &tol).ok()?
                     };
                     Some(Val::F(e.value))
                 }

@@ -1,8 +1,13 @@
-//! Verification: reference data and error measurement.
+//! Verification: the independent routes and what they measure. H by quadrature ([`hquad`]),
+//! reference tables with their provenance ([`reference`](mod@reference), `reference/`), error measures and
+//! sweeps (random [`sweep`], grids [`grid`], [`grid_sweep`], every method [`methods`]), the
+//! extreme-case catalogue ([`catalogue`]), cost against accuracy ([`pareto`]), a seeded
+//! generator ([`rng`]) and the pages of docs/ ([`report`]).
 
 pub mod catalogue;
 pub mod grid;
 pub mod grid_sweep;
+pub mod hquad;
 pub mod methods;
 pub mod pareto;
 pub mod reference;

@@ -1,13 +1,13 @@
 //! The reference table `reference/h4.tsv`: high-precision values of H_{m,n,4} (m, n ≤ 1) on a
 //! fixed, documented set of adversarial cases, each produced by the 512-bit closed form AND
-//! confirmed by the 512-bit quadrature of [`crate::quadrature::check::h_semi_analytic`]; the
+//! confirmed by the 512-bit quadrature of [`crate::verify::hquad::h_semi_analytic`]; the
 //! number of digits on which the two agree is stored in the row.
 //!
 //! Regenerate with `radcol reference --out reference/h4.tsv` (takes about a minute).
 
 use crate::kernels::{self, Form, Query};
 use crate::precision::{Precision, Real, rel_err, ulp_err};
-use crate::quadrature::check::h_semi_analytic;
+use crate::verify::hquad::h_semi_analytic;
 use rug::Float;
 use serde::Serialize;
 

@@ -205,7 +205,7 @@ pub fn sweep(per_region: usize, seed: u64, regions: &[Region]) -> Vec<Stats> {
 
 /// The region that used to be the one where the f64 stable form did not meet 1e-14: a
 /// thin-ish triangle (diam/width > 3.5, width = 2·area/diam) and P outside it, within two
-/// widths of its bounding box [0,a]×[0,b]. It is kept as a named region because it is still
+/// widths of its bounding box \[0,a\]×\[0,b\]. It is kept as a named region because it is still
 /// the hardest: the closed form's long edges cancel there, by up to ~1/(angle) beside a
 /// small-angle vertex, and the shifted moments H_{1,0} = x·H_{0,0} + J_{1,0} (and the like)
 /// have condition numbers of 10–40. Since the shifted moments are recomputed there by the

@@ -1,4 +1,4 @@
-//! Moments about P of degree ≤ 2 on one standard piece (SPEC §2, the paper's (49) with the
+//! Moments about P of degree ≤ 2 on one standard piece (docs/conventions.md §3, the paper's (49) with the
 //! weights shifted to P): J_{i,j} = ∫∫_Δ u^i v^j / D², (u, v) = (ξ − x, η − y),
 //! D = u² + v² + z², for i + j ≤ 2. The linear-weighted collocation integral needs them.
 //!
@@ -21,7 +21,7 @@ use crate::kernels::farfield::{self, Route};
 use crate::kernels::recursion::via_mp;
 use crate::kernels::scale::{self, Out};
 use crate::kernels::{HError, Query, h2, stable};
-use crate::precision::Real;
+use crate::precision::{Real, with_guard_bits};
 use crate::quadrature::gauss::gauss_legendre;
 
 /// The six moments about P of degree ≤ 2.
@@ -106,7 +106,7 @@ fn closed<R: Real>(q: &Query<R>) -> (J2<R>, R) {
 
 /// The closed form at multiple precision with `extra` guard bits (rounded back).
 fn closed_guarded<R: Real>(q: &Query<R>, extra: u32) -> J2<R> {
-    let v = h2::guarded(q, extra, |q| closed(q).0.to_vec());
+    let v = with_guard_bits::<R, _, _>(extra + 16, q, |q| closed(q).0.to_vec());
     J2::from_slice(&v, |x: &R| x.clone())
 }
 
@@ -129,7 +129,7 @@ pub fn about_p2<R: Real>(q: &Query<R>) -> Result<J2<R>, HError> {
 
 /// [`about_p2`] at the caller's scale (input validated).
 fn about_p2_at<R: Real>(q: &Query<R>) -> Result<J2<R>, HError> {
-    if R::precision_bits() > 64 {
+    if !R::FIXED {
         return Ok(closed_guarded(q, farfield::cancellation_bits(q) + 16));
     }
     match farfield::geometric_route(q) {
@@ -156,8 +156,7 @@ const MAX_LOSS: f64 = 4096.0;
 /// Gauss order for bounding-box distance ratio r: the Bernstein-ellipse bound of
 /// `kernels::farfield` (ρ^(−2n) ≤ 2⁻⁵⁶), two more nodes for the weights of degree 2.
 fn order_for_ratio(r: f64) -> usize {
-    let rho = 2.0 * r + (4.0 * r * r - 1.0).max(0.0).sqrt();
-    ((19.5 / rho.ln()).ceil() as usize + 3).clamp(7, 24)
+    (crate::quadrature::gauss::order_for_ratio(r) + 3).clamp(7, 24)
 }
 
 /// The collapsed Gauss product rule on the standard triangle, nodes relative to P:

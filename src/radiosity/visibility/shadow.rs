@@ -60,12 +60,12 @@ pub fn cast(t: &Target, occ: &Occluder) -> Option<Shadow> {
     // clip to 0 ≤ h ≤ h(p): keep h ≥ 0 (the s ≥ 0 part of s = h) ...
     let mut poly: Poly = occ.vertices.clone();
     if h.iter().any(|&x| x < 0.0) {
-        poly = polygon::split(&poly, &h, 0.0).1;
+        poly = polygon::split(&poly, &h, &0.0).1;
     }
     // ... and h ≤ h(p) (the s ≤ 0 part of s = h − h(p))
     let s: Vec<f64> = poly.iter().map(|v| t.height(v) - t.hp).collect();
     if s.iter().any(|&x| x > 0.0) {
-        poly = polygon::split(&poly, &s, 0.0).0;
+        poly = polygon::split(&poly, &s, &0.0).0;
     }
     let poly = polygon::dedup(poly, REL_TOL * occ.diam);
     if poly.is_empty() || polygon::area(&poly) <= REL_TOL * occ.area {
@@ -111,7 +111,7 @@ pub fn subtract(
         let mut rest = piece;
         for m in &sh.planes {
             let (s, scale) = polygon::affine_values(&rest, m, p);
-            let (outside, inside) = polygon::split(&rest, &s, REL_TOL * scale);
+            let (outside, inside) = polygon::split(&rest, &s, &(REL_TOL * scale));
             if !outside.is_empty() && polygon::area(&outside) > min_area {
                 out.push(outside);
             }

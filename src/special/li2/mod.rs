@@ -1,6 +1,6 @@
 //! The complex dilogarithm Li₂(z) = −∫_0^z ln(1−t)/t dt and the Clausen function
 //! Cl₂(θ) = Im Li₂(e^{iθ}), generic over [`Real`]: f64, and `rug::Float` at the thread's
-//! precision ([`Precision::set`]).
+//! precision ([`crate::precision::Precision::set`]).
 //!
 //! # Branch convention
 //!
@@ -65,70 +65,29 @@ pub mod real;
 pub mod reflection;
 pub mod series;
 
-use crate::precision::{Complex, Precision, Real};
-use std::any::TypeId;
-
-fn is_f64<R: Real>() -> bool {
-    TypeId::of::<R>() == TypeId::of::<f64>()
-}
-
-/// Runs `f` GUARD_BITS above the thread precision (not for f64), `lift` rounding the inputs to
-/// that precision and `down` rounding the outputs back.
-fn guarded<R: Real, I, O>(
-    input: &I,
-    lift: impl Fn(&I) -> I,
-    f: impl FnOnce(&I) -> O,
-    down: impl Fn(&O) -> O,
-) -> O {
-    if is_f64::<R>() {
-        return f(input);
-    }
-    let bits = R::precision_bits();
-    let out = {
-        let _g = Precision::set(bits + coeffs::GUARD_BITS);
-        f(&lift(input))
-    };
-    down(&out)
-}
-
-/// x rounded to the thread precision.
-fn round<R: Real>(x: &R) -> R {
-    R::zero() + x
-}
-
-fn round_c<R: Real>(z: &Complex<R>) -> Complex<R> {
-    Complex::new(round(&z.re), round(&z.im))
-}
+use crate::precision::{Complex, Real, with_guard_bits};
 
 /// Li₂(z), principal branch, z = x ± 0i with x > 1 taken from below (see the module docs).
 pub fn li2<R: Real>(z: &Complex<R>) -> Complex<R> {
-    guarded::<R, _, _>(z, round_c, li2_core, round_c)
+    with_guard_bits::<R, _, _>(coeffs::GUARD_BITS, z, li2_core)
 }
 
 /// Li₂(x) for real x as (Re, Im): Im = −π ln x for x > 1 (from below), 0 otherwise.
 pub fn li2_real<R: Real>(x: &R) -> Complex<R> {
-    guarded::<R, _, _>(
-        x,
-        round,
-        |x| {
-            if !x.is_finite() {
-                return nan();
-            }
-            let (re, im) = coeffs::with_tables(|t| real::li2(x, t));
-            Complex::new(re, im)
-        },
-        round_c,
-    )
+    with_guard_bits::<R, _, _>(coeffs::GUARD_BITS, x, |x| {
+        if !x.is_finite() {
+            return nan();
+        }
+        let (re, im) = coeffs::with_tables(|t| real::li2(x, t));
+        Complex::new(re, im)
+    })
 }
 
 /// Cl₂(θ) = Im Li₂(e^{iθ}) = Σ sin(kθ)/k².
 pub fn cl2<R: Real>(theta: &R) -> R {
-    guarded::<R, _, _>(
-        theta,
-        round,
-        |th| coeffs::with_tables(|t| clausen::cl2(th, t)),
-        round,
-    )
+    with_guard_bits::<R, _, _>(coeffs::GUARD_BITS, theta, |th| {
+        coeffs::with_tables(|t| clausen::cl2(th, t))
+    })
 }
 
 /// Region A: 0.3 ≤ |1−z| ≤ 3 and |arg(1−z)| ≤ 110° (cos² 110° = 0.117).

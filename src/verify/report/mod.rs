@@ -16,7 +16,7 @@ use super::reference;
 use super::sweep::{self, REGIONS};
 use crate::kernels::{self, Form, Query};
 use crate::precision::{Precision, Real, rel_err};
-use crate::quadrature::check::h_semi_analytic;
+use crate::verify::hquad::h_semi_analytic;
 use plotters::prelude::*;
 use rug::Float;
 use std::fmt::Write as _;
@@ -206,7 +206,7 @@ fn ns_per_eval(mut f: impl FnMut(usize)) -> f64 {
     t.elapsed().as_secs_f64() * 1e9 / n as f64
 }
 
-/// The steps of [`write`], in order: each is announced to its `progress` callback.
+/// The steps of [`write()`], in order: each is announced to its `progress` callback.
 pub const STEPS: [&str; 20] = [
     "reference table",
     "random sweep",

@@ -66,7 +66,7 @@ pub fn write_pages(
         md,
         "The same numbers, one table at a time: `radcol tables --table 3|4|5|6 [--json]`.\n\n\
          **Setting.** The solved equation is u − (ρ/π) K u = E with **ρ/π = 1/2** (the paper's \
-         code; SPEC §3: not a physical reflectivity, but a contraction on these scenes — ‖K‖∞ is \
+         code; docs/conventions.md §5: not a physical reflectivity, but a contraction on these scenes — ‖K‖∞ is \
          given per row), E = u − ½Ku computed from the test solution by adaptive quadrature \
          tested to 1e-10 relative against independent quadratures (measured agreement below 1e-14, tests/testsol.rs), and the errors are taken **at the nodes** \
          (centroids): e₁ = (1/n) Σ|u(tᵢ) − bᵢ|, e∞ = max|u(tᵢ) − bᵢ|. Meshing: S1 main \
@@ -163,7 +163,7 @@ pub fn write_pages(
         )
         .ok();
         if table == 3 {
-            writeln!(md, "The paper's n = 4 e∞ 1.1241126 is a misprint of 1.1251126 (SPEC §3; every other digit of the row matches).\n").ok();
+            writeln!(md, "The paper's n = 4 e∞ 1.1241126 is a misprint of 1.1251126 (docs/conventions.md §6; every other digit of the row matches).\n").ok();
         }
         if table >= 5 {
             writeln!(

@@ -1,4 +1,4 @@
-//! docs/tables.md: the paper's Tables 1–2 (SPEC §4) beside radcol's numbers.
+//! docs/tables.md: the paper's Tables 1–2 (docs/conventions.md §5) beside radcol's numbers.
 
 use super::machine;
 use std::fmt::Write as _;
@@ -25,7 +25,7 @@ pub fn tables_page(dir: &Path) -> String {
     writeln!(
         md,
         "E_n = (1/n) Σ_ij |I_ij(analytic) − I_ij(7-point)| over node–element pairs, I_ij the integral (84) \
-         (SPEC §4). Meshing: S1's cells all cut along the main diagonal, S2's in a checkerboard \
+         (docs/conventions.md §5). Meshing: S1's cells all cut along the main diagonal, S2's in a checkerboard \
          (reproduces n = 4, 16, 64); at n = 256 S2's edge row is cut so that 5 of the 8 columns along \
          the shared edge are matched, the meshing the paper's n = 256 entries need (no structured \
          pattern gives it). Times: the paper's on a 2004 Pentium 4 (C++ analytic, Fortran 7-point); \

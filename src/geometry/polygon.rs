@@ -1,16 +1,21 @@
-//! Convex polygons in R³ as ordered vertex lists, and the one operation exact visibility needs
-//! on them: cutting a convex polygon by an affine function (Sutherland–Hodgman with a
-//! tolerance band, so that vertices on the cut line go to both sides and no sliver vertex is
-//! invented). No paper equation: this is the polygon clipping behind V(p, q) of eq. (1).
+//! Convex polygons in R³ as ordered vertex lists: their area vector, and the one clipping
+//! operation radcol has — cutting a convex polygon by an affine function (Sutherland–Hodgman
+//! with a tolerance band, so that vertices on the cut line go to both sides and no sliver
+//! vertex is invented). Every clip in radcol is this one: the part of a triangle in front of
+//! p's tangent plane (the clipping of eq. (1)'s kernel, `collocation::clip_front`), the
+//! shadows cut out by exact visibility (`radiosity::visibility`), and the discontinuity cuts
+//! of a scene (`radiosity::scene::split_polygon`).
 
-use crate::geometry::{V3, add, cross, dot, norm, scale, sub};
+use super::{V3, add, cross, dot, norm, scale, sub};
+use crate::precision::Real;
 
 /// A convex polygon (vertices in order, ≥ 3 when non-empty).
 pub type Poly = Vec<V3<f64>>;
 
-/// Twice the area vector Σ (vᵢ − v₀) × (vᵢ₊₁ − v₀).
-pub fn area_vector(poly: &[V3<f64>]) -> V3<f64> {
-    let mut a = [0.0; 3];
+/// Twice the area vector Σ (vᵢ − v₀) × (vᵢ₊₁ − v₀) of a planar polygon (for a triangle,
+/// (v₁ − v₀) × (v₂ − v₀)); relative to v₀, so polygons far from the origin lose nothing.
+pub fn area_vector<R: Real>(poly: &[V3<R>]) -> V3<R> {
+    let mut a = [R::zero(), R::zero(), R::zero()];
     for k in 1..poly.len().saturating_sub(1) {
         a = add(
             &a,
@@ -56,13 +61,13 @@ pub fn dedup(poly: Poly, tol: f64) -> Poly {
 /// both parts); new vertices are made only on edges whose ends are strictly on opposite sides.
 /// If every vertex is on the cut (a polygon of no width across it) all of it goes to the
 /// s ≤ 0 part, so that nothing is counted twice.
-pub fn split(poly: &[V3<f64>], s: &[f64], eps: f64) -> (Poly, Poly) {
+pub fn split<R: Real>(poly: &[V3<R>], s: &[R], eps: &R) -> (Vec<V3<R>>, Vec<V3<R>>) {
     let class: Vec<i8> = s
         .iter()
-        .map(|&v| {
+        .map(|v| {
             if v > eps {
                 1
-            } else if v < -eps {
+            } else if *v < -eps.clone() {
                 -1
             } else {
                 0
@@ -80,31 +85,32 @@ pub fn split(poly: &[V3<f64>], s: &[f64], eps: f64) -> (Poly, Poly) {
     for i in 0..n {
         let j = (i + 1) % n;
         if class[i] <= 0 {
-            neg.push(poly[i]);
+            neg.push(poly[i].clone());
         }
         if class[i] >= 0 {
-            pos.push(poly[i]);
+            pos.push(poly[i].clone());
         }
         if class[i] * class[j] < 0 {
             // interpolate from the end with the smaller |s| for accuracy
             let (a, b, sa, sb) = if s[i].abs() <= s[j].abs() {
-                (&poly[i], &poly[j], s[i], s[j])
+                (&poly[i], &poly[j], &s[i], &s[j])
             } else {
-                (&poly[j], &poly[i], s[j], s[i])
+                (&poly[j], &poly[i], &s[j], &s[i])
             };
-            let t = sa / (sa - sb);
+            let t = sa.clone() / (sa.clone() - sb);
             let x = add(a, &scale(&sub(b, a), &t));
-            neg.push(x);
+            neg.push(x.clone());
             pos.push(x);
         }
     }
-    let tidy = |p: Poly| if p.len() < 3 { Vec::new() } else { p };
+    let tidy = |p: Vec<V3<R>>| if p.len() < 3 { Vec::new() } else { p };
     (tidy(neg), tidy(pos))
 }
 
 /// Fan a convex polygon into triangles (v₀, vₖ, vₖ₊₁).
-pub fn fan(poly: &[V3<f64>]) -> impl Iterator<Item = [V3<f64>; 3]> + '_ {
-    (1..poly.len().saturating_sub(1)).map(move |k| [poly[0], poly[k], poly[k + 1]])
+pub fn fan<R: Real>(poly: &[V3<R>]) -> impl Iterator<Item = [V3<R>; 3]> + '_ {
+    (1..poly.len().saturating_sub(1))
+        .map(move |k| [poly[0].clone(), poly[k].clone(), poly[k + 1].clone()])
 }
 
 /// Values of q ↦ ⟨m, q − o⟩ at the vertices, with the scale |m| · max|q − o| that a relative

@@ -1,0 +1,280 @@
+//! The one dispatcher of the H functions: every public entry point ([`h`], [`h00`],
+//! [`moments`], [`about_p`], [`moments2`], [`h002`], [`h4_table`], [`h4`]) validates its
+//! query, normalises the scale ([`super::scale`]) and chooses the route — the far-field Gauss
+//! rule ([`super::farfield`]), the stable closed forms ([`super::stable`], [`super::h2`]), the
+//! recursion of Lemma 4.2 ([`super::recursion`]), the Gauss panels ([`super::panels`]) or the
+//! paper's textbook form ([`super::paper`]) — at the working precision, with guard bits where
+//! multiple precision needs them. The route files never call back into this one.
+
+use super::edges::{self, Edges};
+use super::farfield::{self, Route};
+use super::h2::{gauss_moments, gauss_moments_near, h002_closed, moments2_closed};
+use super::query::{Form, HError, Moments, Query};
+use super::recursion::{
+    F64_TOL, NEAR_BUDGET, Order, estimated_loss_bits, f64_error_estimates, fallback_bits,
+    h4_table_closed, h4_table_closed_with, to_f64_query, via_mp, worst_relative,
+};
+use super::table::{idx, table_outs};
+use super::{paper, scale, stable};
+use crate::precision::{Real, with_guard_bits};
+
+/// Guard bits for a multiple-precision closed-form evaluation at `q` (0 in f64).
+fn guard_bits4<R: Real>(q: &Query<R>) -> u32 {
+    let c = if R::FIXED {
+        0
+    } else {
+        farfield::cancellation_bits(q)
+    };
+    if c == 0 { 0 } else { c + 16 }
+}
+
+/// H_{0,0,4}, H_{1,0,4}, H_{0,1,4}, H_{1,1,4} at one point, sharing the edge geometry.
+pub fn moments<R: Real>(q: &Query<R>, form: Form) -> Result<Moments<R>, HError> {
+    q.validate()?;
+    let outs = [(0, 0), (1, 0), (0, 1), (1, 1)].map(|(m, n)| scale::Out::h(m, n, 4));
+    let v = scale::run(q, &outs, |q| moments_at(q, form).map(|m| m.into_vec()))?;
+    Ok(Moments::from_vec(v))
+}
+
+/// [`moments`] at the caller's scale (input validated).
+fn moments_at<R: Real>(q: &Query<R>, form: Form) -> Result<Moments<R>, HError> {
+    match form {
+        Form::Stable => {
+            if let Some(m) = farfield::moments_if_far(q) {
+                return Ok(m);
+            }
+            if R::FIXED {
+                let (h, j, mag) = stable::moments_about_p_and_magnitude(q);
+                return Ok(farfield::refine(q, h, &j, Some(&mag)));
+            }
+            Ok(with_guard_bits::<R, _, _>(guard_bits4(q), q, |q| {
+                stable::moments(q)
+            }))
+        }
+        Form::Paper => {
+            if q.z.is_zero() {
+                return Err(HError::PaperAtZeroZ);
+            }
+            Ok(paper::moments(q))
+        }
+    }
+}
+
+/// The moments about P, J_{i,j} = ∫∫_Δ (ξ−x)^i (η−y)^j / D² (i, j ≤ 1), stored in a
+/// [`Moments`] as (h00, h10, h01, h11) = (J00, J10, J01, J11). This is what the collocation
+/// integral of docs/conventions.md §3 needs, and it is computed directly (edge line integrals, or the Gauss
+/// rule with relative weights far away) rather than as H_{1,0} − x·H_{0,0}, which cancels
+/// when P is far from Δ. Stable form only.
+pub fn about_p<R: Real>(q: &Query<R>) -> Result<Moments<R>, HError> {
+    q.validate()?;
+    let outs = [(0, 0), (1, 0), (0, 1), (1, 1)].map(|(i, j)| scale::Out::j(i, j, 4));
+    let v = scale::run(q, &outs, |q| Ok(about_p_at(q).into_vec()))?;
+    Ok(Moments::from_vec(v))
+}
+
+/// [`about_p`] at the caller's scale (input validated).
+fn about_p_at<R: Real>(q: &Query<R>) -> Moments<R> {
+    if let Some(m) = farfield::about_p_if_far(q) {
+        return m;
+    }
+    let extra = guard_bits4(q);
+    with_guard_bits::<R, _, _>(extra, q, |q| {
+        let e = edges::Edges::new(q);
+        let (h00, mag) = stable::h00_and_magnitude(&e, q);
+        let h00 = farfield::refine_h00(q, h00, &mag);
+        let (j10, j01, j11) = stable::moments_about_p(&e, q);
+        Moments {
+            h00,
+            h10: j10,
+            h01: j01,
+            h11: j11,
+        }
+    })
+}
+
+/// H_{0,0,4} alone (the degree-0 collocation kernel): the cheapest entry point.
+pub fn h00<R: Real>(q: &Query<R>, form: Form) -> Result<R, HError> {
+    q.validate()?;
+    scale::run1(q, scale::Out::h(0, 0, 4), |q| h00_at(q, form))
+}
+
+/// [`h00`] at the caller's scale (input validated).
+fn h00_at<R: Real>(q: &Query<R>, form: Form) -> Result<R, HError> {
+    match form {
+        Form::Stable => {
+            if let Some(m) = farfield::h00_if_far(q) {
+                return Ok(m);
+            }
+            let extra = guard_bits4(q);
+            Ok(with_guard_bits::<R, _, _>(extra, q, |q| {
+                let (v, mag) = stable::h00_and_magnitude(&edges::Edges::new(q), q);
+                farfield::refine_h00(q, v, &mag)
+            }))
+        }
+        Form::Paper => {
+            if q.z.is_zero() {
+                return Err(HError::PaperAtZeroZ);
+            }
+            Ok(paper::h00(&edges::Edges::new(q), q))
+        }
+    }
+}
+
+/// H_{m,n,p}(x, y, z) on the standard triangle with legs a, b.
+///
+/// - p = 4, m, n ≤ 1: [`h00`] / [`moments`] in the requested form;
+/// - p = 4, m + n ≤ 4 otherwise: the recursion of Lemma 4.2 ([`super::recursion`]);
+/// - p = 2, m + n ≤ 2: the closed forms of [`super::h2`].
+///
+/// The p = 2 and recursion paths have one (stable) form; `form` only selects for m, n ≤ 1, p = 4.
+pub fn h<R: Real>(m: u32, n: u32, p: u32, q: &Query<R>, form: Form) -> Result<R, HError> {
+    let supported = match p {
+        2 => m + n <= 2,
+        4 => m + n <= 4,
+        _ => false,
+    };
+    if !supported {
+        return Err(HError::Unsupported { m, n, p });
+    }
+    q.validate()?;
+    // scaled here for this one value, so that another entry of the same table being beyond
+    // f64's range (H_{0,0,4} ~ λ⁻² beside H_{1,1,4} ~ λ⁰) does not make this one an error
+    scale::run1(q, scale::Out::h(m, n, p), |q| h_at(m, n, p, q, form))
+}
+
+/// [`h`] at the caller's scale (supported and validated).
+fn h_at<R: Real>(m: u32, n: u32, p: u32, q: &Query<R>, form: Form) -> Result<R, HError> {
+    match p {
+        2 => {
+            if (m, n) == (0, 0) {
+                return h002(q);
+            }
+            return Ok(moments2(q)?.swap_remove(idx(m, n)));
+        }
+        _ if m > 1 || n > 1 => return h4(m, n, q),
+        _ => {}
+    }
+    if (m, n) == (0, 0) {
+        return h00(q, form);
+    }
+    let all = moments(q, form)?;
+    Ok(all.get(m, n).cloned().expect("m, n checked above"))
+}
+
+/// Guard bits for the closed forms at multiple precision: the edge cancellation of
+/// [`farfield::cancellation_bits`] plus what the x, y factors of the moment assembly and the
+/// recursion can lose (|P|/diam per degree).
+fn guard_bits<R: Real>(q: &Query<R>, deg: u32) -> u32 {
+    let diam = q.a.hypot(&q.b).to_f64();
+    let pn = (q.x.to_f64().abs() + q.y.to_f64().abs() + q.z.to_f64()) / diam;
+    let lev = pn.max(1.0).log2().ceil().min(1024.0) as u32;
+    farfield::cancellation_bits(q) + deg * (lev + 2) + 8 + 16
+}
+
+/// True when f64 should take the Gauss route for this point.
+pub(crate) fn use_gauss<R: Real>(q: &Query<R>) -> bool {
+    R::FIXED && farfield::geometric_route(q) != Route::ClosedForm
+}
+
+/// H_{m,n,2} for m + n ≤ 2, in the order of [`idx`]: closed forms (with guard bits at multiple
+/// precision), or the Gauss route in f64 far from Δ.
+pub fn moments2<R: Real>(q: &Query<R>) -> Result<Vec<R>, HError> {
+    q.validate()?;
+    scale::run(q, &table_outs(2, 2), |q| Ok(moments2_at(q)))
+}
+
+/// [`moments2`] at the caller's scale (input validated).
+fn moments2_at<R: Real>(q: &Query<R>) -> Vec<R> {
+    if use_gauss(q) {
+        return gauss_moments(q, 2, 2);
+    }
+    if R::FIXED {
+        return moments2_checked(q);
+    }
+    let extra = guard_bits(q, 2).max(estimated_loss_bits(q, 0));
+    with_guard_bits::<R, _, _>(extra, q, moments2_closed)
+}
+
+/// H_{0,0,2} alone.
+pub fn h002<R: Real>(q: &Query<R>) -> Result<R, HError> {
+    q.validate()?;
+    scale::run(q, &table_outs(2, 0), |q| {
+        if use_gauss(q) {
+            return Ok(gauss_moments(q, 2, 0));
+        }
+        Ok(with_guard_bits::<R, _, _>(guard_bits(q, 0), q, |q| {
+            vec![h002_closed(&Edges::new(q), q)]
+        }))
+    })
+    .map(|mut v| v.swap_remove(0))
+}
+
+/// All H_{m,n,4} with m + n ≤ deg ≤ 4: the recursion (with guard bits at multiple precision),
+/// or the Gauss route in f64 far from Δ.
+pub fn h4_table<R: Real>(q: &Query<R>, deg: u32) -> Result<Vec<R>, HError> {
+    q.validate()?;
+    if deg > 4 {
+        return Err(HError::Unsupported { m: deg, n: 0, p: 4 });
+    }
+    scale::run(q, &table_outs(4, deg), |q| Ok(h4_table_at(q, deg)))
+}
+
+/// [`h4_table`] at the caller's scale (input validated, deg ≤ 4).
+fn h4_table_at<R: Real>(q: &Query<R>, deg: u32) -> Vec<R> {
+    if use_gauss(q) {
+        return gauss_moments(q, 4, deg);
+    }
+    let mp = |q: &Query<rug::Float>| {
+        with_guard_bits::<rug::Float, _, _>(guard_bits(q, deg + 2), q, |q| {
+            h4_table_closed(q, deg, Order::XiFirst)
+        })
+    };
+    if R::FIXED {
+        let qf = to_f64_query(q);
+        let h2 = if deg >= 2 {
+            moments2_closed(&qf)
+        } else {
+            vec![0.0; 6]
+        };
+        let h4 = h4_table_closed_with(&qf, deg, Order::XiFirst, &h2);
+        let (_, e4) = f64_error_estimates(&qf, &h2, &h4, deg);
+        let rel = worst_relative(&h4, &e4);
+        if rel > F64_TOL {
+            if let Some(v) = gauss_moments_near(q, 4, deg, NEAR_BUDGET) {
+                return v;
+            }
+            return via_mp(q, fallback_bits(rel), mp);
+        }
+        return h4.into_iter().map(R::from_f64).collect();
+    }
+    // multiple precision: the geometric guard bits, or what the f64 error estimate says the
+    // closed forms lose here, whichever is more
+    let extra = guard_bits(q, deg + 2).max(estimated_loss_bits(q, deg));
+    with_guard_bits::<R, _, _>(extra, q, |q| h4_table_closed(q, deg, Order::XiFirst))
+}
+
+/// H_{m,n,2} for m + n ≤ 2 in f64 precision: the closed forms with the error estimate of
+/// [`f64_error_estimates`], recomputed in MPFR where it exceeds [`F64_TOL`].
+pub fn moments2_checked<R: Real>(q: &Query<R>) -> Vec<R> {
+    let qf = to_f64_query(q);
+    let h2 = moments2_closed(&qf);
+    let (e2, _) = f64_error_estimates(&qf, &h2, &[0.0], 0);
+    let rel = worst_relative(&h2, &e2);
+    if rel > F64_TOL {
+        if let Some(v) = gauss_moments_near(q, 2, 2, NEAR_BUDGET) {
+            return v;
+        }
+        return via_mp(q, fallback_bits(rel), |q| {
+            with_guard_bits::<rug::Float, _, _>(guard_bits(q, 2), q, moments2_closed)
+        });
+    }
+    h2.into_iter().map(R::from_f64).collect()
+}
+
+/// H_{m,n,4} (m + n ≤ 4).
+pub fn h4<R: Real>(m: u32, n: u32, q: &Query<R>) -> Result<R, HError> {
+    if m + n > 4 {
+        return Err(HError::Unsupported { m, n, p: 4 });
+    }
+    Ok(h4_table(q, m + n)?.swap_remove(idx(m, n)))
+}

@@ -1,3 +1,6 @@
+//! The `radcol` binary: parses the command line ([`radcol::cli::Cli`]) and runs it; every
+//! computation is in the library.
+
 use clap::Parser;
 
 fn main() {

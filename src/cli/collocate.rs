@@ -4,7 +4,8 @@
 //! (v₁−v₀)×(v₂−v₀) normalised; `f` is optional: absent = 1 (analytic), 3 values = linear φ
 //! (at v₀, v₁, v₂), 6 values = quadratic φ (v₀, v₁, v₂, then the midpoints of v₀v₁, v₁v₂,
 //! v₂v₀). Linear and quadratic weights take the constant part analytically and the rest by
-//! adaptive Gauss quadrature (J₂₀, J₀₂ are not available analytically yet).
+//! adaptive Gauss quadrature (the closed-form linear-weighted integrals of
+//! `collocation::linear` serve the degree-1 assembly; a quadratic φ needs degree-3 moments).
 //! Output: {"value": \<number>} or {"error": "\<message>"}.
 
 use crate::collocation::{self, Phi, Triangle};

@@ -25,11 +25,13 @@
 //!
 //! Weighted integrals ∫_Δ G φ dS ([`weighted`]) for φ linear (3 vertex values) or quadratic
 //! (3 vertex values, then the midpoints of edges v₀v₁, v₁v₂, v₂v₀): the constant part φ(p*)
-//! (p* the foot of p on Δ's plane) is taken analytically; the rest, ∫ G (φ − φ(p*)), needs
-//! J₂₀ and J₀₂ (equivalently H_{0,0,2}), which the kernels do not provide yet, so it is
+//! (p* the foot of p on Δ's plane) is taken analytically; the rest, ∫ G (φ − φ(p*)), is
 //! integrated by **adaptive Gauss quadrature** (collapsed Gauss rules of orders 8 and 12
-//! compared on recursively quartered triangles, tolerance 1e-13 of the constant part). This is stated in the output
-//! contract of `radcol collocate`.
+//! compared on recursively quartered triangles, tolerance 1e-13 of the constant part), as the
+//! output contract of `radcol collocate` states. For linear φ the same integral is also
+//! available in closed form ([`linear::lambda_moments`]: ∫ G λ_k, which the degree-1 assembly
+//! uses); a quadratic φ would need the moments about P of degree 3, which the kernels do not
+//! provide.
 
 pub mod linear;
 mod star;

@@ -28,10 +28,9 @@
 //! seed 0x5eed + region): 864 take the far/needle panel route, 478 need the fallback, of which
 //! the panels serve 208 within 64 panels and 335 within 256 (NEAR_BUDGET is 128), MPFR the rest (P over Δ or within ~1e-4 diam of it at small z,
 //! 0.2–10 ms each); worst f64 error over m + n ≤ 4 then 1.1e-14 (5e-15 for all but H_{1,3}).
-//! The panel count is checked by a dry subdivision first ([`super::panels::fits`]): an MPFR
-//! point no longer pays ~0.46 ms for 128 panels it throws away (mean cost of the 222 MPFR
-//! points of h4_table(deg 4) 0.61 → 0.23 ms). Raising the budget does not pay: with the dry
-//! count, budget 256 serves 79 more points at ~0.8 ms each, MPFR takes ~0.2 ms for them.
+//! The panel count is checked by a dry subdivision first ([`super::panels::fits`]), so that a
+//! point beyond the budget does not pay for panels it throws away. Raising the budget does not
+//! pay: budget 256 serves 79 more points at ~0.8 ms each, MPFR takes ~0.2 ms for them.
 
 use super::edges::{Edges, line_a, line_b};
 use super::h2::moments2_closed;

@@ -16,7 +16,10 @@ fn hunt_reference_agrees_with_lambert() {
     let w = h.worst.expect("some point has a value");
     let (how, digits) = hunt::independent_check(Kernel::Colloc, &w);
     assert!(h.evaluations >= 200);
-    assert!(digits >= 30.0, "reference disagrees with {how}: {digits} digits");
+    assert!(
+        digits >= 30.0,
+        "reference disagrees with {how}: {digits} digits"
+    );
 }
 
 #[test]

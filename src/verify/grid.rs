@@ -299,6 +299,9 @@ pub fn colloc_triangles() -> Vec<(&'static str, [V; 3], f64)> {
     ]
 }
 
+/// (label, base point, outward direction, sideways offset direction) of a foot.
+type Foot = (&'static str, [f64; 2], [f64; 2], [f64; 2]);
+
 /// Family "near-plane outside": p's foot at in-plane distance d just outside an edge's
 /// midpoint, outside a vertex along its outer bisector and beyond a vertex on an edge's
 /// extension (offset d/1000 off the line), at heights z ≪ d and z ~ d, facing and tilted
@@ -331,7 +334,7 @@ fn near_plane_outside(quick: bool, out: &mut Vec<CollocCase>) {
         // (label, base point, outward direction, sideways offset direction)
         let e1 = [t[2][0] - t[1][0], t[2][1] - t[1][1]];
         let l1 = e1[0].hypot(e1[1]);
-        let feet: [(&str, [f64; 2], [f64; 2], [f64; 2]); 4] = [
+        let feet: [Foot; 4] = [
             (
                 "outside edge 0's midpoint",
                 [0.5, 0.0],

@@ -15,7 +15,7 @@
 //!
 //! Each find carries an independent check of its reference: Lambert's point-to-polygon
 //! formula at 512 bits for the collocation integral, the semi-analytic adaptive quadrature of
-//! `quadrature::check` (p = 4) or `check2` (p = 2) at 128 bits, tolerance 1e-24, for H.
+//! `verify::hquad` (p = 4 and p = 2) at 128 bits, tolerance 1e-24, for H.
 
 use super::grid::{CollocCase, HCase, Meta};
 use super::methods::{self, Case, Kernel, Method, Val};
@@ -159,7 +159,7 @@ fn evaluate(k: Kernel, x: &[f64]) -> Option<Find> {
 pub fn hunt(k: Kernel, budget: usize, seed: u64) -> Hunt {
     let (lo, hi) = bounds(k);
     let dim = lo.len();
-    let mut rng = SplitMix64::new(seed ^ 0x5eed_0f_4a11);
+    let mut rng = SplitMix64::new(seed ^ 0x005e_ed0f_4a11);
     let mut evals = 0;
     let mut starts: Vec<Find> = Vec::new();
     let n_random = (budget / 5).max(1);
@@ -264,9 +264,9 @@ pub fn independent_check(k: Kernel, f: &Find) -> (String, f64) {
             let q = crate::kernels::Query::new(f(h.a), f(h.b), f(h.x), f(h.y), f(h.z));
             let tol = f(1e-24);
             let e = if p == 4 {
-                crate::quadrature::check::h_semi_analytic(m, n, &q, &tol).map(|e| e.value)
+                crate::verify::hquad::h_semi_analytic(m, n, &q, &tol).map(|e| e.value)
             } else {
-                crate::quadrature::check2::h2_semi_analytic(m, n, &q, &tol).map(|e| e.value)
+                crate::verify::hquad::h2_semi_analytic(m, n, &q, &tol).map(|e| e.value)
             };
             match e {
                 Ok(v) => (

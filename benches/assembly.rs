@@ -1,6 +1,7 @@
-//! Assembly of the collocation entries of model 1 at n = 256, single-threaded: analytic
-//! against the composite 7-point rule with μ = 3 (the paper's Table 1, last row). The ratio
-//! within one run is what matters.
+//! Assembly of the collocation entries of model 1, single-threaded: the default analytic
+//! route, Lambert's formula in plain f64 (the cost baseline), the closed forms for every pair,
+//! and the composite 7-point rule with μ = 3 (the paper's Table 1), at n = 256 and n = 1024.
+//! The ratios within one run are what matter.
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use radcol::radiosity::{self, Method, PAPER_PATTERN};
@@ -8,18 +9,25 @@ use std::hint::black_box;
 
 fn assembly(c: &mut Criterion) {
     let rects = radiosity::model(1).unwrap();
-    let elems = radiosity::mesh(&rects, 8, &PAPER_PATTERN);
-    let mut g = c.benchmark_group("model1-n256-1thread");
-    g.sample_size(10);
-    for (name, m) in [
-        ("analytic", Method::Analytic),
-        ("stroud-mu3", Method::Stroud(3)),
-    ] {
-        g.bench_function(name, |b| {
-            b.iter(|| radiosity::with_threads(1, || radiosity::assemble(black_box(&elems), m)))
-        });
+    for k in [8, 16] {
+        let elems = radiosity::mesh(&rects, k, &PAPER_PATTERN);
+        let mut g = c.benchmark_group(format!("model1-n{}-1thread", 4 * k * k));
+        g.sample_size(10);
+        let mut methods = vec![
+            ("analytic", Method::Analytic),
+            ("lambert", Method::Lambert),
+            ("closed", Method::Closed),
+        ];
+        if k == 8 {
+            methods.push(("stroud-mu3", Method::Stroud(3)));
+        }
+        for (name, m) in methods {
+            g.bench_function(name, |b| {
+                b.iter(|| radiosity::with_threads(1, || radiosity::assemble(black_box(&elems), m)))
+            });
+        }
+        g.finish();
     }
-    g.finish();
 }
 
 criterion_group!(benches, assembly);

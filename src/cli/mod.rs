@@ -120,7 +120,9 @@ pub enum Command {
         /// Number of elements, 4k².
         #[arg(long)]
         n: usize,
-        /// analytic or stroud:MU.
+        /// analytic (default: far-field Gauss, stable Lambert or closed forms, whichever is
+        /// accurate and cheapest), closed (the closed forms for every pair), lambert (plain
+        /// f64 Lambert formula, a cost baseline) or stroud:MU.
         #[arg(long, default_value = "analytic", value_parser = parse_method)]
         method: crate::radiosity::Method,
         /// Threads (0 = all cores).
@@ -130,6 +132,9 @@ pub enum Command {
         diagonals: [crate::radiosity::Diagonals; 2],
         #[arg(long)]
         json: bool,
+        /// Assemble this many times and report the best time (wall and CPU separately).
+        #[arg(long, default_value_t = 1)]
+        repeat: usize,
     },
     /// Collocation integrals ∫_Δ G φ dS from JSON lines on stdin (see `radcol collocate --help`):
     /// {"p":[..],"np":[..],"tri":[[..],[..],[..]],"f":[..]} → {"value":..} or {"error":".."}.
@@ -344,7 +349,8 @@ pub fn run(cli: Cli) -> i32 {
             threads,
             diagonals,
             json,
-        } => assemble::run(model, n, method, threads, diagonals, json),
+            repeat,
+        } => assemble::run(model, n, method, threads, diagonals, json, repeat),
         Command::Scene {
             model,
             k,

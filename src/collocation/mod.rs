@@ -31,6 +31,7 @@
 //! compared on recursively quartered triangles, tolerance 1e-13 of the constant part). This is stated in the output
 //! contract of `radcol collocate`.
 
+pub mod lambert;
 pub mod linear;
 mod star;
 

@@ -22,7 +22,7 @@ pub mod visibility;
 pub mod degree1;
 pub mod degree1_tables;
 
-use crate::collocation::{self, Triangle, kernel_g};
+use crate::collocation::{self, Triangle, kernel_g, lambert};
 use crate::geometry::{V3, add, scale, sub};
 use crate::quadrature::stroud;
 use rayon::prelude::*;
@@ -270,7 +270,13 @@ pub fn mesh_grouped(
 /// How I_ij is evaluated.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Method {
+    /// The default degree-0 route: far-field Gauss rule, stable Lambert, or the closed forms,
+    /// whichever keeps f64 accuracy at the least cost ([`collocation::lambert::integral_fast`]).
     Analytic,
+    /// The closed forms of the paper for every pair ([`collocation::integral_prepared`]).
+    Closed,
+    /// Lambert's formula in plain f64 ([`collocation::lambert::lambert`]): a cost baseline.
+    Lambert,
     /// Composite T2:5-1 over 4^μ subtriangles.
     Stroud(u32),
 }
@@ -278,8 +284,11 @@ pub enum Method {
 impl FromStr for Method {
     type Err = String;
     fn from_str(s: &str) -> Result<Self, String> {
-        if s == "analytic" {
-            return Ok(Method::Analytic);
+        match s {
+            "analytic" => return Ok(Method::Analytic),
+            "closed" => return Ok(Method::Closed),
+            "lambert" => return Ok(Method::Lambert),
+            _ => {}
         }
         if let Some(m) = s.strip_prefix("stroud:") {
             return m
@@ -289,7 +298,20 @@ impl FromStr for Method {
                 .map(Method::Stroud)
                 .ok_or_else(|| format!("bad μ in '{s}' (0..=8)"));
         }
-        Err(format!("unknown method '{s}' (analytic or stroud:MU)"))
+        Err(format!(
+            "unknown method '{s}' (analytic, closed, lambert or stroud:MU)"
+        ))
+    }
+}
+
+impl fmt::Display for Method {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Method::Analytic => f.write_str("analytic"),
+            Method::Closed => f.write_str("closed"),
+            Method::Lambert => f.write_str("lambert"),
+            Method::Stroud(mu) => write!(f, "stroud:{mu}"),
+        }
     }
 }
 
@@ -330,11 +352,19 @@ pub fn assemble_with(elems: &[Element], method: Method, vis: Option<Override<'_>
     let n = elems.len();
     let rule = match method {
         Method::Stroud(mu) => stroud::composite(mu),
-        Method::Analytic => Vec::new(),
+        _ => Vec::new(),
+    };
+    let prep: Vec<lambert::Prepared> = match method {
+        Method::Analytic => elems
+            .iter()
+            .map(|e| lambert::Prepared::new(&e.tri))
+            .collect(),
+        _ => Vec::new(),
     };
     let mut out = vec![0.0; n * n];
     out.par_chunks_mut(n).enumerate().for_each(|(i, row)| {
         let ei = &elems[i];
+        let node = lambert::Node::new(&ei.centroid, &ei.tri.n).expect("mesh node");
         for (j, ej) in elems.iter().enumerate() {
             if ej.surface == ei.surface {
                 continue;
@@ -344,10 +374,13 @@ pub fn assemble_with(elems: &[Element], method: Method, vis: Option<Override<'_>
                 continue;
             }
             row[j] = match method {
-                Method::Analytic => {
+                Method::Analytic => lambert::integral_fast(&node, &prep[j], &ej.pieces)
+                    .expect("centroid off the other surface's plane"),
+                Method::Closed => {
                     collocation::integral_prepared(&ei.centroid, &ei.tri.n, &ej.tri, &ej.pieces)
                         .expect("centroid off the other surface's plane")
                 }
+                Method::Lambert => lambert::lambert_node(&node, &ej.tri),
                 Method::Stroud(_) => stroud_integral(&ei.centroid, &ei.tri.n, &ej.tri, &rule),
             };
         }

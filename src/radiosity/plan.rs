@@ -21,7 +21,7 @@
 
 use super::scene_mesh::MeshedScene;
 use super::visibility::{self, Occluder, VisClass};
-use crate::collocation::{self, Triangle};
+use crate::collocation::{self, Triangle, lambert};
 use crate::geometry::{V3, dot, norm, sub};
 use rayon::prelude::*;
 use serde::Serialize;
@@ -280,13 +280,19 @@ pub fn assemble_with_progress(
 ) -> Vec<f64> {
     let n = ms.elements.len();
     let ns = ms.surfaces.len();
+    let prep: Vec<lambert::Prepared> = ms
+        .elements
+        .iter()
+        .map(|e| lambert::Prepared::new(&e.tri))
+        .collect();
     let mut out = vec![0.0; n * n];
     out.par_chunks_mut(n).enumerate().for_each(|(i, row)| {
         let ei = &ms.elements[i];
+        let node = lambert::Node::new(&ei.centroid, &ei.tri.n).expect("mesh node");
         for (j, ej) in ms.elements.iter().enumerate() {
             row[j] = match plan.pair(i, j) {
                 Pair::Unoccluded | Pair::Visible => {
-                    collocation::integral_prepared(&ei.centroid, &ei.tri.n, &ej.tri, &ej.pieces)
+                    lambert::integral_fast(&node, &prep[j], &ej.pieces)
                         .expect("node off the element's plane")
                 }
                 Pair::Partial => {

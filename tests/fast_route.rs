@@ -1,0 +1,253 @@
+//! The default degree-0 assembly route (`collocation::lambert::integral_fast`: far-field
+//! Gauss rule, stable Lambert, closed-form fallback) against an independent value: Lambert's
+//! formula at 256 bits on the clipped polygon (the reference of tests/colloc_grid.rs), on every
+//! node–element pair of models 1–3 on small meshes and on the sweep's collocation grid.
+//!
+//! `cargo test --release --test fast_route -- --ignored --nocapture` runs the survey behind
+//! the performance page's accuracy table (larger meshes, and where plain Lambert loses digits).
+
+use radcol::collocation::clip_front;
+use radcol::collocation::lambert::{
+    Node, Prepared, Route, integral_route, lambert, lambert_stable,
+};
+use radcol::collocation::{Triangle, integral};
+use radcol::geometry::{V3, cross, dot, lift, norm, sub, unit};
+use radcol::precision::Precision;
+use radcol::precision::Real;
+use radcol::radiosity::{self, Element, PAPER_PATTERN, model3};
+use radcol::verify::grid::colloc_cases;
+use rug::Float;
+
+/// Lambert's formula at 256 bits on Δ clipped by p's tangent plane (the route of
+/// tests/colloc_grid.rs): exact, and at 256 bits its cancellation costs nothing that shows.
+fn reference(p: &[f64; 3], np: &[f64; 3], tri: &Triangle<f64>) -> Float {
+    let _g = Precision::set(256);
+    let (p, np) = (lift::<Float>(p), lift::<Float>(&unit(np).unwrap()));
+    let v: Vec<V3<Float>> = tri.v.iter().map(lift).collect();
+    let nq = lift::<Float>(&tri.n);
+    if dot(&sub(&p, &v[0]), &nq) <= Float::zero() {
+        return Float::zero();
+    }
+    let mut poly = clip_front(&p, &np, &[v[0].clone(), v[1].clone(), v[2].clone()]);
+    if poly.len() < 3 {
+        return Float::zero();
+    }
+    if dot(
+        &cross(&sub(&poly[1], &poly[0]), &sub(&poly[2], &poly[0])),
+        &nq,
+    ) < Float::zero()
+    {
+        poly.reverse();
+    }
+    let mut s = Float::zero();
+    for i in 0..poly.len() {
+        let a = sub(&poly[i], &p);
+        let b = sub(&poly[(i + 1) % poly.len()], &p);
+        let c = cross(&a, &b);
+        let cn = norm(&c);
+        if cn.is_zero() {
+            continue;
+        }
+        s += Real::atan2(&cn, &dot(&a, &b)) * dot(&np, &c) / cn;
+    }
+    -s.ldexp(-1)
+}
+
+/// The closed forms at 256 bits (for the survey: how far they are from Lambert at 256 bits).
+fn closed_mp(p: &[f64; 3], np: &[f64; 3], tri: &Triangle<f64>) -> Float {
+    let _g = Precision::set(256);
+    integral(
+        &lift::<Float>(p),
+        &lift(np),
+        &Triangle::<Float>::from_f64(tri),
+    )
+    .unwrap()
+}
+
+fn rel(got: f64, want: &Float, floor: f64) -> f64 {
+    let scale = want.to_f64().abs().max(floor);
+    ((Float::with_val(256, got) - want).abs() / scale).to_f64()
+}
+
+/// Worst relative error of the fast route and of plain Lambert over every pair on
+/// different surfaces, and the route counts.
+struct Survey {
+    worst_fast: (f64, String),
+    worst_lambert: (f64, String),
+    worst_closed_mp: (f64, String),
+    routes: [usize; 4],
+    pairs: usize,
+    /// (Σγ/|I|, error of the stable Lambert sum) for every pair it applies to.
+    cond: Vec<(f64, f64, f64)>,
+}
+
+fn survey(name: &str, elems: &[Element], stride: usize, mp_check: bool) -> Survey {
+    let prep: Vec<Prepared> = elems.iter().map(|e| Prepared::new(&e.tri)).collect();
+    let mut s = Survey {
+        worst_fast: (0.0, String::new()),
+        worst_lambert: (0.0, String::new()),
+        worst_closed_mp: (0.0, String::new()),
+        routes: [0; 4],
+        pairs: 0,
+        cond: Vec::new(),
+    };
+    let mut k = 0usize;
+    for (i, ei) in elems.iter().enumerate() {
+        let node = Node::new(&ei.centroid, &ei.tri.n).unwrap();
+        for (j, ej) in elems.iter().enumerate() {
+            if ei.surface == ej.surface {
+                continue;
+            }
+            k += 1;
+            if !k.is_multiple_of(stride) {
+                continue;
+            }
+            let (got, route) = integral_route(&node, &prep[j], &ej.pieces).unwrap();
+            s.routes[route as usize] += 1;
+            s.pairs += 1;
+            let want = reference(&ei.centroid, &ei.tri.n, &ej.tri);
+            // relative error; a pair whose value is 0 (facing away) must come out 0
+            let e = rel(got, &want, f64::MIN_POSITIVE);
+            if e > s.worst_fast.0 {
+                s.worst_fast = (e, format!("{name} node {i} element {j} ({route:?})"));
+            }
+            if mp_check {
+                let cm = closed_mp(&ei.centroid, &ei.tri.n, &ej.tri);
+                let e = ((cm - &want).abs()
+                    / want.clone().abs().max(&Float::with_val(256, 1e-300)))
+                .to_f64();
+                if e > s.worst_closed_mp.0 {
+                    s.worst_closed_mp = (e, format!("{name} node {i} element {j}"));
+                }
+            }
+            if let Some((v, c)) = lambert_stable(&node, &prep[j]) {
+                let zr =
+                    radcol::geometry::dot(
+                        &radcol::geometry::sub(&ei.centroid, &ej.tri.v[0]),
+                        &ej.tri.n,
+                    ) / radcol::geometry::norm(&radcol::geometry::sub(&ei.centroid, &ej.centroid));
+                s.cond.push((c, rel(v, &want, f64::MIN_POSITIVE), zr));
+            }
+            let el = rel(
+                lambert(&ei.centroid, &ei.tri.n, &ej.tri),
+                &want,
+                f64::MIN_POSITIVE,
+            );
+            if el > s.worst_lambert.0 {
+                s.worst_lambert = (el, format!("{name} node {i} element {j}"));
+            }
+        }
+    }
+    s
+}
+
+fn model_meshes(k12: usize, k3: usize) -> Vec<(String, Vec<Element>)> {
+    let mut out = Vec::new();
+    for m in [1, 2] {
+        let rects = radiosity::model(m).unwrap();
+        out.push((
+            format!("model {m}, n = {}", 4 * k12 * k12),
+            radiosity::mesh(&rects, k12, &PAPER_PATTERN),
+        ));
+    }
+    for disc in [false, true] {
+        let e = model3::mesh3(k3, disc, radiosity::Diagonals::Main);
+        out.push((format!("model 3 (disc {disc}), n = {}", e.len()), e));
+    }
+    out
+}
+
+#[test]
+fn every_pair_of_models_1_to_3_to_1e_14() {
+    for (name, elems) in model_meshes(4, 2) {
+        let s = survey(&name, &elems, 1, false);
+        eprintln!(
+            "{name}: {} pairs (zero/far/lambert/closed {:?}), worst {:.2e} at {}",
+            s.pairs, s.routes, s.worst_fast.0, s.worst_fast.1
+        );
+        assert!(
+            s.worst_fast.0 <= 1e-14,
+            "{name}: {:.2e} at {}",
+            s.worst_fast.0,
+            s.worst_fast.1
+        );
+        // the cheap branches are taken (else this checks only the fallback)
+        assert!(s.routes[Route::Far as usize] > 0 && s.routes[Route::Lambert as usize] > 0);
+    }
+}
+
+#[test]
+fn sweep_grid_to_1e_14() {
+    // the grid's criterion (tests/colloc_grid.rs): relative to max(|I|, π/10)
+    let mut worst = 0.0f64;
+    let mut n = 0;
+    let mut routes = [0usize; 4];
+    for c in colloc_cases(false) {
+        let Ok(tri) = Triangle::with_normal(c.tri, &c.nq) else {
+            continue;
+        };
+        let Ok(node) = Node::new(&c.p, &c.np) else {
+            continue;
+        };
+        let pieces = radcol::geometry::split_right(&tri.v);
+        let Ok((got, route)) = integral_route(&node, &Prepared::new(&tri), &pieces) else {
+            assert!(integral(&c.p, &c.np, &tri).is_err(), "{}", c.meta.position);
+            continue;
+        };
+        routes[route as usize] += 1;
+        let want = reference(&c.p, &c.np, &tri);
+        let e = rel(got, &want, std::f64::consts::PI / 10.0);
+        assert!(
+            e <= 1e-14,
+            "{} {} ({route:?}): {got} vs {want:.20}: {e:.2e}",
+            c.meta.position,
+            c.meta.z_over_size
+        );
+        worst = worst.max(e);
+        n += 1;
+    }
+    eprintln!("{n} grid cases (zero/far/lambert/closed {routes:?}): worst {worst:.2e}");
+    assert!(n > 690);
+}
+
+/// Larger meshes, sampled: the numbers behind the performance page.
+#[test]
+#[ignore]
+fn survey_larger_meshes() {
+    for (k12, k3, stride) in [(8, 4, 1), (16, 8, 7), (32, 16, 97)] {
+        for (name, elems) in model_meshes(k12, k3) {
+            let s = survey(&name, &elems, stride, true);
+            eprintln!(
+                "{name}: {} pairs sampled (zero/far/lambert/closed {:?}); fast route worst {:.2e} at {}; plain Lambert worst {:.2e} at {}",
+                s.pairs,
+                s.routes,
+                s.worst_fast.0,
+                s.worst_fast.1,
+                s.worst_lambert.0,
+                s.worst_lambert.1
+            );
+            eprintln!(
+                "   256-bit closed forms vs 256-bit Lambert: worst {:.2e} at {}",
+                s.worst_closed_mp.0, s.worst_closed_mp.1
+            );
+            let mut c = s.cond.clone();
+            c.sort_by(|a, b| a.0.total_cmp(&b.0));
+            for lim in [2.0, 4.0, 8.0, 16.0, 32.0, 64.0, 128.0, 1e9] {
+                let w = c
+                    .iter()
+                    .filter(|x| x.0 <= lim)
+                    .map(|x| x.1)
+                    .fold(0.0, f64::max);
+                let cnt = c.iter().filter(|x| x.0 <= lim).count();
+                let wz = c
+                    .iter()
+                    .filter(|x| x.0 <= lim && x.2 >= 0.05)
+                    .map(|x| x.1)
+                    .fold(0.0, f64::max);
+                eprintln!(
+                    "   stable Lambert, Σγ/|I| ≤ {lim}: {cnt} pairs, worst {w:.2e} (z/d ≥ 0.05: {wz:.2e})"
+                );
+            }
+        }
+    }
+}

@@ -4,11 +4,12 @@
 //! The ratios within one run are what matter.
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use radcol::radiosity::{self, Method, PAPER_PATTERN};
+use radcol::paper::models::PAPER_PATTERN;
+use radcol::radiosity::{self, Method};
 use std::hint::black_box;
 
 fn assembly(c: &mut Criterion) {
-    let rects = radiosity::model(1).unwrap();
+    let rects = radcol::paper::models::model(1).unwrap();
     for k in [8, 16] {
         let elems = radiosity::mesh(&rects, k, &PAPER_PATTERN);
         let mut g = c.benchmark_group(format!("model1-n{}-1thread", 4 * k * k));

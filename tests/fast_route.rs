@@ -12,9 +12,11 @@ use radcol::collocation::lambert::{
 };
 use radcol::collocation::{Triangle, integral};
 use radcol::geometry::{V3, cross, dot, lift, norm, sub, unit};
+use radcol::paper::model3;
+use radcol::paper::models::PAPER_PATTERN;
 use radcol::precision::Precision;
 use radcol::precision::Real;
-use radcol::radiosity::{self, Element, PAPER_PATTERN, model3};
+use radcol::radiosity::{self, Element};
 use radcol::verify::grid::colloc_cases;
 use rug::Float;
 
@@ -144,7 +146,7 @@ fn survey(name: &str, elems: &[Element], stride: usize, mp_check: bool) -> Surve
 fn model_meshes(k12: usize, k3: usize) -> Vec<(String, Vec<Element>)> {
     let mut out = Vec::new();
     for m in [1, 2] {
-        let rects = radiosity::model(m).unwrap();
+        let rects = radcol::paper::models::model(m).unwrap();
         out.push((
             format!("model {m}, n = {}", 4 * k12 * k12),
             radiosity::mesh(&rects, k12, &PAPER_PATTERN),

@@ -20,7 +20,7 @@ pub fn run(
     json_out: bool,
     repeat: usize,
 ) -> i32 {
-    let Some(rects) = radiosity::model(model) else {
+    let Some(rects) = crate::paper::models::model(model) else {
         eprintln!("radcol assemble: --model must be 1 or 2");
         return 2;
     };

@@ -351,6 +351,13 @@ fn far_dispatch<const SIMD: bool>(
     far_sum(e, d0, n0, g1, g2, m)
 }
 
+/// Whether a pair is far enough for the far-field rule without trying Lambert first
+/// (the distance lower bound |p − c| − r_c at least [`FAR_RATIO`] diameters): what a plan
+/// counts as far-field pairs.
+pub fn far_applies(p: &V3<f64>, el: &Prepared) -> bool {
+    norm(&sub(&el.centroid, p)) - el.radius >= FAR_RATIO * el.diam
+}
+
 /// Which branch [`integral_fast`] takes for a pair (for plans and reports).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Route {

@@ -7,6 +7,8 @@
 //! [`solve`] (the system M b = E, LU and fixed-point), [`testsol`] (the test solutions u and
 //! their emission E = u − c K u), [`tables`] (the collocation errors of Tables 3–4).
 
+pub mod iterative;
+pub mod memory;
 pub mod solve;
 
 pub mod output;

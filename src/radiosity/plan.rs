@@ -16,8 +16,11 @@
 //!
 //! The kernels listed are those the degree needs for the pairs that are evaluated in closed
 //! form: degree 0 uses the moments about P, J₀₀, J₁₀, J₀₁ (H_{0,0,4}, H_{1,0,4}, H_{0,1,4};
-//! eq. (84) per piece, no dilogarithm); pairs at least one diameter apart take the far-field
-//! Gauss rule of G and need no H function at all.
+//! eq. (84) per piece, no dilogarithm); far pairs take the far-field Gauss rule of G and need
+//! no H function at all (degree 0: at least two diameters by the distance lower bound of
+//! [`lambert::far_applies`]; degree 1: one diameter). Degree-0 near pairs take Lambert's
+//! formula where its error bound allows, the closed forms otherwise
+//! ([`lambert::integral_fast`]).
 
 use super::scene_mesh::MeshedScene;
 use super::visibility::{self, Occluder, VisClass};
@@ -57,7 +60,8 @@ pub struct Plan {
     pub partial: usize,
     /// Evaluated pairs that take the far-field Gauss rule (no H function).
     pub far_field: usize,
-    /// Evaluated pairs that need the closed-form kernels.
+    /// The other evaluated pairs (degree 0: Lambert's formula or the closed-form kernels,
+    /// whichever [`lambert::integral_fast`] admits; degree 1: the closed-form kernels).
     pub closed_form: usize,
     pub kernels: Vec<&'static str>,
     /// Occluders (surfaces) the visibility work was done against.
@@ -191,12 +195,26 @@ pub fn plan_degree(ms: &MeshedScene, use_visibility: bool, degree: u32) -> Plan 
         .collect();
     let count = |p: Pair| class.iter().filter(|&&c| c == p).count();
     let evaluated = |p: Pair| matches!(p, Pair::Unoccluded | Pair::Visible | Pair::Partial);
+    // degree 0: the far-field test of the assembly route (lambert::far_applies, one square
+    // root per pair); degree 1: that of the linear moments
+    let prep: Vec<lambert::Prepared> = if degree == 0 {
+        ms.elements
+            .iter()
+            .map(|e| lambert::Prepared::new(&e.tri))
+            .collect()
+    } else {
+        Vec::new()
+    };
     let far_field = (0..nn * n)
         .into_par_iter()
         .filter(|&k| {
             class[k] != Pair::Partial
                 && evaluated(class[k])
-                && collocation::far_field_applies(&nodes[k / n].0, &ms.elements[k % n].tri)
+                && if degree == 0 {
+                    lambert::far_applies(&nodes[k / n].0, &prep[k % n])
+                } else {
+                    collocation::far_field_applies(&nodes[k / n].0, &ms.elements[k % n].tri)
+                }
         })
         .count();
     let n_eval = class.iter().filter(|&&c| evaluated(c)).count();
@@ -230,7 +248,7 @@ pub fn plan_degree(ms: &MeshedScene, use_visibility: bool, degree: u32) -> Plan 
     }
     if far_field > 0 {
         left_out.push(format!(
-            "{far_field} pairs at least one diameter apart: far-field Gauss rule of G, no H function"
+            "{far_field} pairs far apart (degree 0: two diameters; degree 1: one): far-field Gauss rule of G, no H function"
         ));
     }
     let kernels = match (closed_form > 0, degree) {

@@ -70,7 +70,7 @@ impl fmt::Display for SolveError {
 impl std::error::Error for SolveError {}
 
 /// Check lengths and finiteness; returns n.
-fn validate(a: &[f64], c: &[f64], e: &[f64]) -> Result<usize, SolveError> {
+pub(crate) fn validate(a: &[f64], c: &[f64], e: &[f64]) -> Result<usize, SolveError> {
     let n = c.len();
     if a.len() != n * n || e.len() != n {
         return Err(SolveError::Dimension {

@@ -1,12 +1,12 @@
 //! `radcol assemble --model 1|2 --n N --method analytic|closed|lambert|stroud:MU [--threads T] --json`:
 //! assemble the n×n collocation entries I_ij once and print
-//! {"method", "n", "threads", "seconds": <wall time of the assembly>, "entries": <n²>,
-//! "pairs": <node–element pairs on different surfaces, the ones evaluated>,
-//! "ns_per_pair": <wall ns per evaluated pair; with --threads 1 the cost of one pair>,
-//! "repeat": <runs; times are the best of them>,
-//! "cpu_seconds", "ns_per_pair_cpu": <the same from the process's CPU time (Linux, 10 ms
+//! {"method", "n", "threads", "seconds": \<wall time of the assembly>, "entries": \<n²>,
+//! "pairs": \<node–element pairs on different surfaces, the ones evaluated>,
+//! "ns_per_pair": \<wall ns per evaluated pair; with --threads 1 the cost of one pair>,
+//! "repeat": \<runs; times are the best of them>,
+//! "cpu_seconds", "ns_per_pair_cpu": \<the same from the process's CPU time (Linux, 10 ms
 //! resolution; null elsewhere): on a loaded machine the better measure of one thread's cost>,
-//! "sum": <Σ_ij I_ij>}.
+//! "sum": \<Σ_ij I_ij>}.
 
 use crate::radiosity::{self, Diagonals, Method};
 use std::time::Instant;

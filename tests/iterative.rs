@@ -112,3 +112,43 @@ fn memory_need_and_refusal() {
     );
     assert!("gmres".parse::<Solver>().is_ok() && "qr".parse::<Solver>().is_err());
 }
+
+#[test]
+fn pipeline_refuses_before_meshing_and_picks_the_solver() {
+    use radcol::paper::models::builtin;
+    use radcol::radiosity::{Error, Options, solve};
+    // k = 256 on model 1: 262 144 elements, a 512 GiB matrix: refused at once
+    let big = builtin(1, 256, false).unwrap();
+    assert_eq!(big.element_count().unwrap(), 4 * 256 * 256);
+    let opts = Options::default();
+    match radcol::radiosity::pipeline::check_memory(&big, &opts) {
+        Err(Error::Memory(e)) => assert!(e.to_string().contains("matrix 512.00 GiB")),
+        // a machine with more than 576 GiB available accepts it (the check is not the test)
+        other => assert!(other.is_ok()),
+    }
+    // a small scene: element_count matches the mesh; auto = LU, gmres on request agrees
+    let small = builtin(1, 4, false).unwrap();
+    assert_eq!(
+        small.element_count().unwrap(),
+        small.mesh().unwrap().elements.len()
+    );
+    let lu = solve(&small, &opts).unwrap();
+    assert_eq!(lu.solver, "lu");
+    let g = solve(
+        &small,
+        &Options {
+            solver: Solver::Gmres,
+            ..Options::default()
+        },
+    )
+    .unwrap();
+    assert_eq!(g.solver, "gmres");
+    assert!(g.residual_inf <= 1e-12);
+    let d = g
+        .values
+        .iter()
+        .zip(&lu.values)
+        .map(|(x, y)| (x - y).abs())
+        .fold(0.0, f64::max);
+    assert!(d <= 1e-12, "{d}");
+}

@@ -211,6 +211,10 @@ pub enum Command {
         /// Write an ASCII PLY file (per-face quality and grey colour).
         #[arg(long)]
         ply: Option<PathBuf>,
+        /// auto (LU up to 2048 unknowns, GMRES above), lu, or gmres (on the matrix in place,
+        /// with the a-posteriori error bound).
+        #[arg(long, default_value = "auto", value_parser = parse_solver)]
+        solver: crate::radiosity::memory::Solver,
     },
     /// Regenerate the reference table (512-bit closed form, confirmed by 512-bit quadrature).
     Reference {
@@ -241,6 +245,10 @@ pub struct EvalArgs {
 }
 
 fn parse_form(s: &str) -> Result<Form, String> {
+    s.parse()
+}
+
+fn parse_solver(s: &str) -> Result<crate::radiosity::memory::Solver, String> {
     s.parse()
 }
 
@@ -374,6 +382,7 @@ pub fn run(cli: Cli) -> i32 {
             json,
             vtk,
             ply,
+            solver,
         } => solve::run(solve::SolveOpts {
             scene,
             k,
@@ -383,6 +392,7 @@ pub fn run(cli: Cli) -> i32 {
             json,
             vtk,
             ply,
+            solver,
         }),
         Command::Collocate { batch } => {
             if !batch {

@@ -1,11 +1,12 @@
 //! `radcol solve`: the radiosity of a user's scene (or a built-in model) through the library's
 //! one call ([`crate::radiosity::pipeline::solve_meshed`]: plan, assemble only what the plan
-//! keeps, solve M b = E by dense LU, cross-checked by the contraction iteration); this file
+//! keeps, solve M b = E by dense LU cross-checked by the contraction iteration, or by GMRES
+//! above 2048 unknowns; the memory check before any work); this file
 //! only formats the [`Solution`]: JSON, a table per surface, and on request VTK or PLY files
 //! for ParaView/MeshLab.
 
 use crate::radiosity::output;
-use crate::radiosity::pipeline::{Options, Solution, solve_meshed};
+use crate::radiosity::pipeline::{Options, Solution, check_memory, solve_meshed_progress};
 use serde_json::json;
 use std::path::PathBuf;
 
@@ -20,6 +21,7 @@ pub struct SolveOpts {
     pub json: bool,
     pub vtk: Option<PathBuf>,
     pub ply: Option<PathBuf>,
+    pub solver: crate::radiosity::memory::Solver,
 }
 
 pub fn run(o: SolveOpts) -> i32 {
@@ -37,6 +39,14 @@ fn run_inner(o: &SolveOpts) -> Result<(), String> {
         return Err(format!("--degree {}: radcol has degrees 0 and 1", o.degree));
     }
     let scene = super::scene::load(&o.scene, o.k, o.discontinuity)?;
+    let options = Options {
+        degree: o.degree,
+        visibility: !o.no_visibility,
+        iteration_check: o.degree == 0,
+        solver: o.solver,
+    };
+    // before any work: refuse a system that would not fit in memory
+    check_memory(&scene, &options).map_err(|e| format!("{}: {e}", o.scene))?;
     let ms = scene.mesh().map_err(|e| format!("{}: {e}", o.scene))?;
     let bar = super::progress_bar(
         if ms.elements.len() >= 500 {
@@ -47,12 +57,9 @@ fn run_inner(o: &SolveOpts) -> Result<(), String> {
         "assembling rows",
     );
     let tick = || bar.inc(1);
-    let options = Options {
-        degree: o.degree,
-        visibility: !o.no_visibility,
-        iteration_check: o.degree == 0,
-    };
-    let sol = solve_meshed(ms, &options, &tick).map_err(|e| e.to_string())?;
+    let step =
+        |k: usize, r: f64| bar.set_message(format!("GMRES: {k} products, residual ~{r:.1e}"));
+    let sol = solve_meshed_progress(ms, &options, &tick, &step).map_err(|e| e.to_string())?;
     bar.finish_and_clear();
     let ms = &sol.meshed;
     let title = format!("radcol: {}", ms.name);
@@ -95,7 +102,8 @@ fn to_json(sol: &Solution) -> serde_json::Value {
         .collect();
     let mut out = json!({
         "scene": ms.name, "elements": ms.elements.len(), "degree": sol.degree,
-        "plan": sol.plan, "solver": "lu", "residual_inf": sol.residual_inf,
+        "plan": sol.plan, "solver": sol.solver, "gmres": sol.gmres, "memory": sol.memory,
+        "residual_inf": sol.residual_inf,
         "seconds": sol.seconds, "surfaces": sol.surfaces, "radiosity": elems,
     });
     if let Some(c) = check {
@@ -131,11 +139,23 @@ fn print_table(o: &SolveOpts, sol: &Solution) {
             it.iterations, it.norm, it.max_abs_difference
         ),
         Some(Err(e)) => format!("iteration check: {e}"),
-        None => String::new(),
+        None => match &sol.gmres {
+            Some(g) => format!(
+                "{} products with A, ‖K‖∞ {:.3}, error bound {}",
+                g.matvecs,
+                g.norm,
+                g.error_bound
+                    .map_or("none (not a contraction)".into(), |b| format!("{b:.2e}"))
+            ),
+            None => String::new(),
+        },
     };
     println!(
-        "plan + assembly {:.3} s, LU {:.3} s, residual ‖M b − E‖∞ = {:.2e}; {check}",
-        sol.seconds.plan_and_assemble, sol.seconds.solve, sol.residual_inf
+        "plan + assembly {:.3} s, {} {:.3} s, residual ‖M b − E‖∞ = {:.2e}; {check}",
+        sol.seconds.plan_and_assemble,
+        sol.solver.to_uppercase(),
+        sol.seconds.solve,
+        sol.residual_inf
     );
     println!(
         "{:<8} {:>14} {:>14} {:>14}",

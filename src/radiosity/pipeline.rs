@@ -1,7 +1,10 @@
 //! The scene pipeline in one call: scene → meshed scene ([`Scene::mesh`]) → plan
 //! ([`super::plan::plan_degree`]) → collocation system ([`super::plan::assemble_system`], only
 //! the pairs the plan keeps) → solution of M b = E (eq. (22): dense LU, cross-checked by the
-//! contraction iteration of [`super::solve`](mod@super::solve)).
+//! contraction iteration of [`super::solve`](mod@super::solve), up to [`memory::LU_MAX`]
+//! unknowns; restarted GMRES on the assembled matrix in place above, with its a-posteriori
+//! bound, [`super::iterative`]). Before any work the memory the system needs is compared with
+//! what the machine has ([`check_memory`], [`memory::check`]): a clear refusal, not a crash.
 //!
 //! ```no_run
 //! use radcol::radiosity::{self, Options, scene::Scene};
@@ -17,6 +20,8 @@
 //! the iteration check and the timings. Degree 0 has one unknown per element (its centroid);
 //! degree 1 three per element (the nodes of [`super::degree1::NODES`]).
 
+use super::iterative::solve_gmres;
+use super::memory::{self, MemoryError, Need, Solver};
 use super::plan::{self, Plan};
 use super::scene::{Scene, SceneError};
 use super::scene_mesh::MeshedScene;
@@ -31,8 +36,10 @@ pub struct Options {
     pub degree: u32,
     /// Exact visibility (true) or every surface treated as transparent (V = 1).
     pub visibility: bool,
-    /// Run the contraction iteration beside LU as an independent check.
+    /// Run the contraction iteration beside LU as an independent check (LU solves only).
     pub iteration_check: bool,
+    /// LU, GMRES, or by size ([`Solver::Auto`]: LU up to [`memory::LU_MAX`] unknowns).
+    pub solver: Solver,
 }
 
 impl Default for Options {
@@ -41,6 +48,7 @@ impl Default for Options {
             degree: 0,
             visibility: true,
             iteration_check: true,
+            solver: Solver::Auto,
         }
     }
 }
@@ -57,6 +65,8 @@ pub enum Error {
     Assembly(String),
     /// The system could not be solved.
     Solve(SolveError),
+    /// The system would not fit in memory (found before any work).
+    Memory(MemoryError),
 }
 
 impl fmt::Display for Error {
@@ -66,6 +76,7 @@ impl fmt::Display for Error {
             Error::Degree(d) => write!(f, "degree {d}: radcol has degrees 0 and 1"),
             Error::Assembly(e) => write!(f, "assembly: {e}"),
             Error::Solve(e) => write!(f, "solve: {e}"),
+            Error::Memory(e) => write!(f, "{e}"),
         }
     }
 }
@@ -130,11 +141,40 @@ pub struct Solution {
     pub residual_inf: f64,
     /// The independent check by the contraction iteration, or why it did not run to the end.
     pub iteration_check: Option<Result<IterationCheck, String>>,
+    /// The solver used ("lu" or "gmres").
+    pub solver: &'static str,
+    /// GMRES: products with A, and the a-posteriori bound on ‖b* − b‖∞ (when ‖K‖∞ < 1).
+    pub gmres: Option<GmresInfo>,
+    /// The memory the solve was estimated to need (checked before any work).
+    pub memory: Need,
     pub seconds: Timings,
+}
+
+/// What GMRES did.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct GmresInfo {
+    pub matvecs: usize,
+    pub restarts: usize,
+    pub norm: f64,
+    pub error_bound: Option<f64>,
+}
+
+/// Refuse, before any meshing, a scene whose system would not fit in memory.
+pub fn check_memory(scene: &Scene, options: &Options) -> Result<Need, Error> {
+    let n = scene.element_count()?;
+    let per = if options.degree == 0 { 1 } else { 3 };
+    memory::check(
+        n.saturating_mul(per),
+        n,
+        options.solver,
+        memory::available_bytes(),
+    )
+    .map_err(Error::Memory)
 }
 
 /// Mesh, plan, assemble and solve a scene.
 pub fn solve(scene: &Scene, options: &Options) -> Result<Solution, Error> {
+    check_memory(scene, options)?;
     let ms = scene.mesh()?;
     solve_meshed(ms, options, &|| ())
 }
@@ -146,14 +186,34 @@ pub fn solve_meshed(
     options: &Options,
     row_done: &(dyn Fn() + Sync),
 ) -> Result<Solution, Error> {
+    solve_meshed_progress(ms, options, row_done, &|_, _| ())
+}
+
+/// [`solve_meshed`] with a second progress hook, `solver_step(products, residual estimate)`
+/// after each GMRES product with A.
+pub fn solve_meshed_progress(
+    ms: MeshedScene,
+    options: &Options,
+    row_done: &(dyn Fn() + Sync),
+    solver_step: &(dyn Fn(usize, f64) + Sync),
+) -> Result<Solution, Error> {
     if options.degree > 1 {
         return Err(Error::Degree(options.degree));
     }
+    let per = if options.degree == 0 { 1 } else { 3 };
+    let dim = per * ms.elements.len();
+    let need = memory::check(
+        dim,
+        ms.elements.len(),
+        options.solver,
+        memory::available_bytes(),
+    )
+    .map_err(Error::Memory)?;
+    let solver = options.solver.resolve(dim);
     let t = Instant::now();
     let plan = plan::plan_degree(&ms, options.visibility, options.degree);
     let a = plan::assemble_system(&ms, &plan, Some(row_done)).map_err(Error::Assembly)?;
     let t_assemble = t.elapsed().as_secs_f64();
-    let per = if options.degree == 0 { 1 } else { 3 };
     let c: Vec<f64> = ms
         .rho
         .iter()
@@ -165,10 +225,21 @@ pub fn solve_meshed(
         .flat_map(|x| std::iter::repeat_n(*x, per))
         .collect();
     let t = Instant::now();
-    let b = solve_lu(&a, &c, &e)?;
+    let (b, gmres) = if solver == Solver::Gmres {
+        let g = solve_gmres(&a, &c, &e, 1e-13, 4000, Some(solver_step))?;
+        let info = GmresInfo {
+            matvecs: g.matvecs,
+            restarts: g.restarts,
+            norm: g.norm,
+            error_bound: g.error_bound,
+        };
+        (g.b, Some(info))
+    } else {
+        (solve_lu(&a, &c, &e)?, None)
+    };
     let t_solve = t.elapsed().as_secs_f64();
     let residual_inf = residual(&a, &c, &e, &b)?;
-    let iteration_check = options.iteration_check.then(|| {
+    let iteration_check = (options.iteration_check && solver == Solver::Lu).then(|| {
         solve_iterative(&a, &c, &e, 1e-14, 10_000)
             .map(|it| IterationCheck {
                 iterations: it.iterations,
@@ -182,6 +253,7 @@ pub fn solve_meshed(
             })
             .map_err(|e| e.to_string())
     });
+    drop(a);
     let element_mean: Vec<f64> = b
         .chunks(per)
         .map(|v| v.iter().sum::<f64>() / per as f64)
@@ -218,6 +290,9 @@ pub fn solve_meshed(
         surfaces,
         residual_inf,
         iteration_check,
+        solver: solver.name(),
+        gmres,
+        memory: need,
         seconds: Timings {
             plan_and_assemble: t_assemble,
             solve: t_solve,

@@ -128,3 +128,30 @@ impl Scene {
         })
     }
 }
+
+impl Scene {
+    /// The number of elements [`Scene::mesh`] would make, without making them (for the
+    /// memory check before any work); saturates instead of overflowing.
+    pub fn element_count(&self) -> Result<usize, SceneError> {
+        let surfaces = self.validate()?;
+        let k2 = self.mesh.k.saturating_mul(self.mesh.k);
+        let mut n = 0usize;
+        for s in &surfaces {
+            let mut parts = vec![s.vertices.clone()];
+            for c in self.mesh.cuts.iter().filter(|c| c.surface == s.name) {
+                parts = parts
+                    .into_iter()
+                    .flat_map(|p| match split_polygon(&p, &c.point, &c.normal) {
+                        Some((a, b)) => vec![a, b],
+                        None => vec![p],
+                    })
+                    .collect();
+            }
+            for p in parts {
+                let per = if is_parallelogram(&p) { 2 } else { p.len() - 2 };
+                n = n.saturating_add(per.saturating_mul(k2));
+            }
+        }
+        Ok(n)
+    }
+}

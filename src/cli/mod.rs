@@ -120,7 +120,9 @@ pub enum Command {
         /// Number of elements, 4k².
         #[arg(long)]
         n: usize,
-        /// analytic or stroud:MU.
+        /// analytic (default: far-field Gauss, stable Lambert or closed forms, whichever is
+        /// accurate and cheapest), closed (the closed forms for every pair), lambert (plain
+        /// f64 Lambert formula, a cost baseline) or stroud:MU.
         #[arg(long, default_value = "analytic", value_parser = parse_method)]
         method: crate::radiosity::Method,
         /// Threads (0 = all cores).
@@ -130,6 +132,9 @@ pub enum Command {
         diagonals: [crate::radiosity::Diagonals; 2],
         #[arg(long)]
         json: bool,
+        /// Assemble this many times and report the best time (wall and CPU separately).
+        #[arg(long, default_value_t = 1)]
+        repeat: usize,
     },
     /// Collocation integrals ∫_Δ G φ dS from JSON lines on stdin (see `radcol collocate --help`):
     /// {"p":[..],"np":[..],"tri":[[..],[..],[..]],"f":[..]} → {"value":..} or {"error":".."}.
@@ -206,6 +211,10 @@ pub enum Command {
         /// Write an ASCII PLY file (per-face quality and grey colour).
         #[arg(long)]
         ply: Option<PathBuf>,
+        /// auto (LU up to 2048 unknowns, GMRES above), lu, or gmres (on the matrix in place,
+        /// with the a-posteriori error bound).
+        #[arg(long, default_value = "auto", value_parser = parse_solver)]
+        solver: crate::radiosity::memory::Solver,
     },
     /// Regenerate the reference table (512-bit closed form, confirmed by 512-bit quadrature).
     Reference {
@@ -236,6 +245,10 @@ pub struct EvalArgs {
 }
 
 fn parse_form(s: &str) -> Result<Form, String> {
+    s.parse()
+}
+
+fn parse_solver(s: &str) -> Result<crate::radiosity::memory::Solver, String> {
     s.parse()
 }
 
@@ -344,7 +357,8 @@ pub fn run(cli: Cli) -> i32 {
             threads,
             diagonals,
             json,
-        } => assemble::run(model, n, method, threads, diagonals, json),
+            repeat,
+        } => assemble::run(model, n, method, threads, diagonals, json, repeat),
         Command::Scene {
             model,
             k,
@@ -368,6 +382,7 @@ pub fn run(cli: Cli) -> i32 {
             json,
             vtk,
             ply,
+            solver,
         } => solve::run(solve::SolveOpts {
             scene,
             k,
@@ -377,6 +392,7 @@ pub fn run(cli: Cli) -> i32 {
             json,
             vtk,
             ply,
+            solver,
         }),
         Command::Collocate { batch } => {
             if !batch {

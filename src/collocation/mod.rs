@@ -38,6 +38,7 @@
 //! uses); a quadratic φ would need the moments about P of degree 3, which the kernels do not
 //! provide.
 
+pub mod lambert;
 pub mod linear;
 mod star;
 mod tail;

@@ -8,6 +8,7 @@ pub mod catalogue;
 pub mod grid;
 pub mod grid_sweep;
 pub mod hquad;
+pub mod hunt;
 pub mod methods;
 pub mod pareto;
 pub mod reference;

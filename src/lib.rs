@@ -18,3 +18,4 @@ pub mod quadrature;
 pub mod radiosity;
 pub mod special;
 pub mod verify;
+pub mod viewfactor;

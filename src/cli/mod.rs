@@ -13,6 +13,7 @@ pub mod tables;
 pub mod tables_deg1;
 pub mod tables_solve;
 pub mod verify;
+pub mod viewfactor;
 
 use crate::kernels::Form;
 use clap::{Args, Parser, Subcommand};
@@ -207,6 +208,21 @@ pub enum Command {
         #[arg(long)]
         ply: Option<PathBuf>,
     },
+    /// Exact view factors between planar convex polygons, JSON lines on stdin:
+    /// {"a": [[x,y,z],…], "b": [[x,y,z],…]} → {"f_ab": …, "f_ba": …, "bits": …} or {"error": …}.
+    /// Vertices in order; each polygon's normal is the right-hand one of its order, the two
+    /// facing each other; the part of each polygon behind the other's plane is clipped away.
+    /// Closed form (contour integral, dilogarithms per edge pair); f64 falls back to MPFR
+    /// where its own error bound exceeds 1e-13 ("bits" says which ran).
+    Viewfactor {
+        /// Read JSON lines from stdin (the only mode).
+        #[arg(long)]
+        batch: bool,
+        /// Working precision in bits (MPFR; values printed as strings with all digits);
+        /// without it, f64.
+        #[arg(long, value_name = "BITS", value_parser = clap::value_parser!(u32).range(16..=100_000))]
+        prec: Option<u32>,
+    },
     /// Regenerate the reference table (512-bit closed form, confirmed by 512-bit quadrature).
     Reference {
         /// Where to write the table.
@@ -378,6 +394,21 @@ pub fn run(cli: Cli) -> i32 {
             vtk,
             ply,
         }),
+        Command::Viewfactor { batch, prec } => {
+            if !batch {
+                eprintln!("radcol viewfactor: only --batch (JSON lines on stdin) is supported");
+                return 2;
+            }
+            let stdin = std::io::stdin();
+            let stdout = std::io::stdout();
+            match viewfactor::run_batch(stdin.lock(), stdout.lock(), prec) {
+                Ok(()) => 0,
+                Err(e) => {
+                    eprintln!("radcol: {e}");
+                    1
+                }
+            }
+        }
         Command::Collocate { batch } => {
             if !batch {
                 eprintln!("radcol collocate: only --batch (JSON lines on stdin) is supported");

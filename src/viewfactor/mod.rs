@@ -1,0 +1,277 @@
+//! Exact view factors between two planar convex polygons.
+//!
+//! ```text
+//! F_AB = (1/A_A) ∫_A ∫_B cos θ_a cos θ_b / (π r²) dB dA,   A_A F_AB = A_B F_BA,
+//! ```
+//!
+//! evaluated as the contour double integral of Stokes' theorem, one closed form per edge
+//! pair ([`edges`]; Narayanaswamy 2015, Schröder & Hanrahan 1993). It is the collocation
+//! integral of the paper's eq. (84) integrated over the emitter: π F_AB = (1/A_A) ∫_A I(p, n_A, B) dA_p
+//! (`tests/viewfactor.rs` checks exactly that, by quadrature of radcol's collocation integral).
+//!
+//! - **Input**: each polygon's vertices in order; its normal is the right-hand one of that
+//!   order. Polygons must be planar (every vertex within 1e-9 of the diameter of the mean
+//!   plane) and convex, with non-zero area ([`ViewFactorError`] otherwise).
+//! - **Clipping**, as the collocation integral clips: the integrand is cos θ_a cos θ_b clipped
+//!   at zero, so only the part of A in front of B's plane and the part of B in front of A's
+//!   plane count, and those are the polygons the contour sum runs over (a product domain:
+//!   the condition on a point of A does not depend on the point of B). Vertices on the other
+//!   plane are kept; a pair with nothing in front gives 0.
+//! - **Precision**: [`exchange`] runs at the precision of its `Real` (f64, or MPFR at the
+//!   thread's precision). [`view_factors`] (f64) adds up the error scale of every term
+//!   (see [`edges`]) and, where ε·scale is more than [`F64_TOLERANCE`] of the result, computes
+//!   the pair again with MPFR at as many bits as that estimate asks for (the contour sum adds
+//!   terms of size L² ln r to get A_A F_AB ~ L⁴/r², so f64 loses about (r/L)² ε ; nearly parallel
+//!   skew edges lose ε d²/sin α); [`ViewFactors::bits`] says which ran.
+
+pub mod edges;
+
+use crate::geometry::{V3, cross, dot, lift, norm, sub};
+use crate::precision::{Precision, Real};
+use std::fmt;
+
+/// Bound on the relative error of an f64 result (ε·Σ|term| / |result|) above which the pair is
+/// recomputed with MPFR. The bound is pessimistic: on random triangle pairs the measured f64
+/// error was 0.004–0.2 of it.
+pub const F64_TOLERANCE: f64 = 1e-13;
+
+/// Why a pair of polygons has no view factor.
+#[derive(Clone, Debug, PartialEq)]
+pub enum ViewFactorError {
+    /// Fewer than three vertices.
+    TooFewVertices { which: char, n: usize },
+    /// A coordinate is NaN or infinite.
+    NonFinite { which: char },
+    /// Zero area (collinear or coincident vertices).
+    Degenerate { which: char },
+    /// A vertex off the polygon's plane by more than the tolerance (relative to the diameter).
+    NotPlanar { which: char, off: f64 },
+    /// The vertices do not turn one way (or repeat).
+    NotConvex { which: char },
+}
+
+impl fmt::Display for ViewFactorError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            ViewFactorError::TooFewVertices { which, n } => {
+                write!(
+                    f,
+                    "polygon {which} has {n} vertices; a polygon needs at least 3"
+                )
+            }
+            ViewFactorError::NonFinite { which } => {
+                write!(
+                    f,
+                    "polygon {which} has a coordinate that is not a finite number"
+                )
+            }
+            ViewFactorError::Degenerate { which } => {
+                write!(f, "polygon {which} has zero area (collinear vertices)")
+            }
+            ViewFactorError::NotPlanar { which, off } => write!(
+                f,
+                "polygon {which} is not planar: a vertex is {off:.3e} (relative to its diameter) off its plane"
+            ),
+            ViewFactorError::NotConvex { which } => write!(
+                f,
+                "polygon {which} is not convex (vertices must be in order around a convex polygon, none repeated)"
+            ),
+        }
+    }
+}
+
+impl std::error::Error for ViewFactorError {}
+
+/// F_AB, F_BA and how they were computed.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ViewFactors {
+    pub f_ab: f64,
+    pub f_ba: f64,
+    /// A_A F_AB (= A_B F_BA).
+    pub exchange: f64,
+    pub area_a: f64,
+    pub area_b: f64,
+    /// 53 when f64 sufficed, else the MPFR precision used.
+    pub bits: u32,
+}
+
+/// A validated polygon: vertices, unit normal, area.
+#[derive(Clone, Debug)]
+pub struct Polygon<R> {
+    pub v: Vec<V3<R>>,
+    pub n: V3<R>,
+    pub area: R,
+}
+
+/// Twice the area vector Σ (vₖ − v₀) × (vₖ₊₁ − v₀).
+fn area_vector<R: Real>(v: &[V3<R>]) -> V3<R> {
+    let mut a = [R::zero(), R::zero(), R::zero()];
+    for k in 1..v.len() - 1 {
+        let c = cross(&sub(&v[k], &v[0]), &sub(&v[k + 1], &v[0]));
+        for i in 0..3 {
+            a[i] += &c[i];
+        }
+    }
+    a
+}
+
+/// Check planarity and convexity (f64 geometry) and build the polygon at precision R.
+pub fn polygon<R: Real>(v: &[[f64; 3]], which: char) -> Result<Polygon<R>, ViewFactorError> {
+    if v.len() < 3 {
+        return Err(ViewFactorError::TooFewVertices { which, n: v.len() });
+    }
+    if v.iter().flatten().any(|x| !x.is_finite()) {
+        return Err(ViewFactorError::NonFinite { which });
+    }
+    let av = area_vector(v);
+    let an = norm(&av);
+    let mut diam: f64 = 0.0;
+    for (i, a) in v.iter().enumerate() {
+        for b in &v[i + 1..] {
+            diam = diam.max(norm(&sub(a, b)));
+        }
+    }
+    if !(an > 0.0) || an <= 1e-14 * diam * diam || !an.is_finite() {
+        return Err(ViewFactorError::Degenerate { which });
+    }
+    let n = [av[0] / an, av[1] / an, av[2] / an];
+    let k = v.len();
+    let mut off: f64 = 0.0;
+    for p in v {
+        off = off.max(dot(&sub(p, &v[0]), &n).abs() / diam);
+    }
+    if off > 1e-9 {
+        return Err(ViewFactorError::NotPlanar { which, off });
+    }
+    for i in 0..k {
+        let (a, b, c) = (&v[i], &v[(i + 1) % k], &v[(i + 2) % k]);
+        let t = dot(&cross(&sub(b, a), &sub(c, b)), &n);
+        if t < -1e-12 * diam * diam || norm(&sub(b, a)) == 0.0 {
+            return Err(ViewFactorError::NotConvex { which });
+        }
+    }
+    // winding number 1: the turning angles add up to 2π (a star would give 4π, …)
+    let mut turn = 0.0;
+    for i in 0..k {
+        let (a, b, c) = (&v[i], &v[(i + 1) % k], &v[(i + 2) % k]);
+        let e1 = sub(b, a);
+        let e2 = sub(c, b);
+        turn += dot(&cross(&e1, &e2), &n).atan2(dot(&e1, &e2));
+    }
+    if (turn - 2.0 * std::f64::consts::PI).abs() > 1e-6 {
+        return Err(ViewFactorError::NotConvex { which });
+    }
+    let vr: Vec<V3<R>> = v.iter().map(lift).collect();
+    let avr = area_vector(&vr);
+    let anr = norm(&avr);
+    let nr = [
+        avr[0].clone() / &anr,
+        avr[1].clone() / &anr,
+        avr[2].clone() / &anr,
+    ];
+    Ok(Polygon {
+        v: vr,
+        n: nr,
+        area: anr.ldexp(-1),
+    })
+}
+
+/// The part of `poly` with ⟨q − o, n⟩ ≥ 0 (Sutherland–Hodgman, one plane; vertices on the
+/// plane kept, crossing points interpolated from the front vertex).
+pub fn clip_front<R: Real>(poly: &[V3<R>], o: &V3<R>, n: &V3<R>) -> Vec<V3<R>> {
+    let g: Vec<R> = poly.iter().map(|q| dot(&sub(q, o), n)).collect();
+    if g.iter().all(|x| *x >= R::zero()) {
+        return poly.to_vec();
+    }
+    let k = poly.len();
+    let mut out = Vec::with_capacity(k + 1);
+    for i in 0..k {
+        let j = (i + 1) % k;
+        let (gi, gj) = (&g[i], &g[j]);
+        if *gi >= R::zero() {
+            out.push(poly[i].clone());
+        }
+        if (*gi > R::zero() && *gj < R::zero()) || (*gi < R::zero() && *gj > R::zero()) {
+            let (from, to, gf, gt) = if *gi > R::zero() {
+                (&poly[i], &poly[j], gi, gj)
+            } else {
+                (&poly[j], &poly[i], gj, gi)
+            };
+            let t = gf.clone() / (gf.clone() - gt);
+            let d = sub(to, from);
+            out.push([
+                from[0].clone() + d[0].clone() * &t,
+                from[1].clone() + d[1].clone() * &t,
+                from[2].clone() + d[2].clone() * &t,
+            ]);
+        }
+    }
+    if out.len() < 3 { Vec::new() } else { out }
+}
+
+/// A_A F_AB at the precision of R, and the error scale (Σ |term| / 4π).
+pub fn exchange<R: Real>(a: &Polygon<R>, b: &Polygon<R>) -> (R, f64) {
+    let ca = clip_front(&a.v, &b.v[0], &b.n);
+    let cb = clip_front(&b.v, &a.v[0], &a.n);
+    if ca.is_empty() || cb.is_empty() {
+        return (R::zero(), 0.0);
+    }
+    let mut sum = R::zero();
+    let mut scale = 0.0;
+    for i in 0..ca.len() {
+        let (a0, a1) = (&ca[i], &ca[(i + 1) % ca.len()]);
+        for j in 0..cb.len() {
+            let (b0, b1) = (&cb[j], &cb[(j + 1) % cb.len()]);
+            let e = edges::edge_pair(a0, a1, b0, b1);
+            sum += e.value;
+            scale += e.scale;
+        }
+    }
+    let four_pi = R::pi().ldexp(2);
+    // with the contours counter-clockwise about normals that face each other,
+    // ∮∮ ln r² da·db = 4π A_A F_AB
+    (sum / &four_pi, scale / (4.0 * std::f64::consts::PI))
+}
+
+/// F_AB and F_BA at the thread's precision of R (no fallback): (A_A F_AB, A_A, A_B).
+pub fn view_factors_at<R: Real>(
+    a: &[[f64; 3]],
+    b: &[[f64; 3]],
+) -> Result<(R, R, R), ViewFactorError> {
+    let pa = polygon::<R>(a, 'a')?;
+    let pb = polygon::<R>(b, 'b')?;
+    let (x, _) = exchange(&pa, &pb);
+    Ok((x, pa.area, pb.area))
+}
+
+/// F_AB and F_BA in f64, recomputed with MPFR where the f64 error scale says f64 cannot
+/// deliver [`F64_TOLERANCE`] (see the module docs).
+pub fn view_factors(a: &[[f64; 3]], b: &[[f64; 3]]) -> Result<ViewFactors, ViewFactorError> {
+    let pa = polygon::<f64>(a, 'a')?;
+    let pb = polygon::<f64>(b, 'b')?;
+    let (x, scale) = exchange(&pa, &pb);
+    let est = f64::EPSILON * scale;
+    let (x, bits) = if est <= F64_TOLERANCE * x.abs() || (x == 0.0 && scale == 0.0) {
+        (x, 53)
+    } else {
+        // bits so that 2^(1−bits)·scale ≤ 1e-17·|x| (|x| from f64, or a tiny fraction of
+        // the scale when f64 lost everything), plus a margin
+        let want = 1e-17 * x.abs().max(est * 1e-30);
+        let bits = (1.0 + (scale / want).log2()).ceil() as i64 + 16;
+        let bits = bits.clamp(113, 4096) as u32;
+        let _g = Precision::set(bits);
+        let pa = polygon::<rug::Float>(a, 'a')?;
+        let pb = polygon::<rug::Float>(b, 'b')?;
+        let (xm, _) = exchange(&pa, &pb);
+        (xm.to_f64(), bits)
+    };
+    let x = x.max(0.0);
+    Ok(ViewFactors {
+        f_ab: x / pa.area,
+        f_ba: x / pb.area,
+        exchange: x,
+        area_a: pa.area,
+        area_b: pb.area,
+        bits,
+    })
+}

@@ -1,0 +1,418 @@
+//! Exact polygon-to-polygon view factors (`radcol::viewfactor`) against independent routes:
+//!
+//! - the classical closed forms for rectangles, written out here from the heat-transfer
+//!   literature (Howell's catalogue C-11 and C-14; Gross, Spindler & Hahne 1981 for parallel
+//!   rectangles at any offset), with view-factor algebra for offsets of perpendicular ones;
+//! - the edge-pair closed form against a Gauss–Legendre product rule of ln r² on separated
+//!   edges;
+//! - radcol's collocation integral (eq. 84, an independent analytic route) integrated over
+//!   the emitter by Gauss quadrature: π A_A F_AB = ∫_A I(p, n_A, B) dA_p.
+
+use radcol::collocation::{self, Triangle};
+use radcol::precision::{Precision, Real};
+use radcol::viewfactor::{self, ViewFactorError, edges, view_factors, view_factors_at};
+use std::f64::consts::PI;
+
+fn rel(a: f64, b: f64) -> f64 {
+    (a - b).abs() / b.abs()
+}
+
+type M = rug::Float;
+
+/// A closed form evaluated at 256 bits (the textbook forms cancel in f64 when the
+/// rectangles are small against their distance), rounded to f64.
+fn at256(f: impl FnOnce() -> M) -> f64 {
+    let _g = Precision::set(256);
+    f().to_f64()
+}
+
+fn m(x: f64) -> M {
+    M::from_f64(x)
+}
+
+/// Howell C-11: directly opposed parallel rectangles a × b at distance c.
+fn parallel_opposed(a: f64, b: f64, c: f64) -> f64 {
+    at256(|| {
+        let (x, y) = (m(a) / m(c), m(b) / m(c));
+        let (x2, y2) = (x.sqr(), y.sqr());
+        let one = M::one();
+        let sy = (one.clone() + &y2).sqrt();
+        let sx = (one.clone() + &x2).sqrt();
+        let t = ((one.clone() + &x2) * (one.clone() + &y2) / (one.clone() + &x2 + &y2)).ln()
+            * m(0.5)
+            + x.clone() * &sy * (x.clone() / &sy).atan()
+            + y.clone() * &sx * (y.clone() / &sx).atan()
+            - x.clone() * Real::atan(&x)
+            - y.clone() * Real::atan(&y);
+        t * m(2.0) / (M::pi() * x * y)
+    })
+}
+
+/// Howell C-14: perpendicular rectangles with a common edge of length l; the emitter is
+/// w wide, the receiver h high. Returns F from the w × l rectangle to the h × l one.
+fn perpendicular_common_edge(w: f64, h: f64, l: f64) -> f64 {
+    at256(|| {
+        let (ww, hh) = (m(w) / m(l), m(h) / m(l));
+        let (w2, h2) = (ww.sqr(), hh.sqr());
+        let one = M::one();
+        let s = (w2.clone() + &h2).sqrt();
+        let a = (one.clone() + &w2) * (one.clone() + &h2) / (one.clone() + &w2 + &h2);
+        let b = w2.clone() * (one.clone() + &w2 + &h2) / ((one.clone() + &w2) * (w2.clone() + &h2));
+        let c = h2.clone() * (one.clone() + &h2 + &w2) / ((one.clone() + &h2) * (h2.clone() + &w2));
+        let t = ww.clone() * (one.clone() / &ww).atan() + hh.clone() * (one.clone() / &hh).atan()
+            - s.clone() * (one.clone() / &s).atan()
+            + (a.ln() + w2 * b.ln() + h2 * c.ln()) * m(0.25);
+        t / (M::pi() * ww)
+    })
+}
+
+/// Gross, Spindler & Hahne (1981): parallel rectangles [x1,x2]×[y1,y2] at z = 0 and
+/// [ξ1,ξ2]×[η1,η2] at z = c; returns A_1 F_12.
+fn parallel_general(x: [f64; 2], y: [f64; 2], xi: [f64; 2], eta: [f64; 2], c: f64) -> f64 {
+    at256(|| {
+        let c = m(c);
+        let g = |u: M, v: M| {
+            let pv = (v.sqr() + c.sqr()).sqrt();
+            let pu = (u.sqr() + c.sqr()).sqrt();
+            (u.clone() * &pv * (u.clone() / &pv).atan()
+                + v.clone() * &pu * (v.clone() / &pu).atan()
+                - c.sqr() * m(0.5) * (u.sqr() + v.sqr() + c.sqr()).ln())
+                / (M::pi() * m(2.0))
+        };
+        let mut s = M::zero();
+        for (i, xi_) in x.iter().enumerate() {
+            for (j, yj) in y.iter().enumerate() {
+                for (k, xk) in xi.iter().enumerate() {
+                    for (l, el) in eta.iter().enumerate() {
+                        let t = g(m(*xi_) - m(*xk), m(*yj) - m(*el));
+                        if (i + j + k + l) % 2 == 0 {
+                            s += t;
+                        } else {
+                            s -= t;
+                        }
+                    }
+                }
+            }
+        }
+        s
+    })
+}
+
+/// Axis rectangle in the plane z = z0 with normal ±z (counter-clockwise about it).
+fn rect_z(x: [f64; 2], y: [f64; 2], z0: f64, up: bool) -> Vec<[f64; 3]> {
+    let mut v = vec![
+        [x[0], y[0], z0],
+        [x[1], y[0], z0],
+        [x[1], y[1], z0],
+        [x[0], y[1], z0],
+    ];
+    if !up {
+        v.reverse();
+    }
+    v
+}
+
+/// Rectangle in the plane x = x0, normal +x: y ∈ [y0,y1], z ∈ [z0,z1].
+fn rect_x(y: [f64; 2], z: [f64; 2], x0: f64) -> Vec<[f64; 3]> {
+    vec![
+        [x0, y[0], z[0]],
+        [x0, y[1], z[0]],
+        [x0, y[1], z[1]],
+        [x0, y[0], z[1]],
+    ]
+}
+
+#[test]
+fn unit_cube_opposite_and_adjacent_faces() {
+    // the values, also Howell C-11 and C-14 with unit sides (checked below)
+    let opp = 0.199_824_895_698_387_38;
+    let adj = 0.200_043_776_075_403_16;
+    assert!(rel(parallel_opposed(1.0, 1.0, 1.0), opp) < 2e-15);
+    assert!(rel(perpendicular_common_edge(1.0, 1.0, 1.0), adj) < 2e-15);
+    let bottom = rect_z([0.0, 1.0], [0.0, 1.0], 0.0, true);
+    let top = rect_z([0.0, 1.0], [0.0, 1.0], 1.0, false);
+    let f = view_factors(&bottom, &top).unwrap();
+    assert!(rel(f.f_ab, opp) < 1e-14, "opposite {:e}", f.f_ab);
+    assert!(rel(f.f_ba, opp) < 1e-14);
+    // the wall x = 0 (normal +x) and the floor (normal +z) share the edge x = z = 0
+    let wall = rect_x([0.0, 1.0], [0.0, 1.0], 0.0);
+    let f = view_factors(&bottom, &wall).unwrap();
+    assert!(
+        rel(f.f_ab, adj) < 1e-14,
+        "adjacent {:e} ({} bits)",
+        f.f_ab,
+        f.bits
+    );
+}
+
+#[test]
+fn parallel_rectangles_opposed_and_offset() {
+    for &(a, b, c) in &[
+        (1.0, 2.0, 0.5),
+        (3.0, 0.2, 1.7),
+        (10.0, 10.0, 0.1),
+        (0.3, 0.4, 5.0),
+    ] {
+        let lo = rect_z([0.0, a], [0.0, b], 0.0, true);
+        let hi = rect_z([0.0, a], [0.0, b], c, false);
+        let want = parallel_opposed(a, b, c);
+        // the two textbook forms agree with each other (both at 256 bits)
+        let g = parallel_general([0.0, a], [0.0, b], [0.0, a], [0.0, b], c) / (a * b);
+        assert!(rel(g, want) < 1e-15);
+        let f = view_factors(&lo, &hi).unwrap();
+        assert!(
+            rel(f.f_ab, want) < 1e-13,
+            "{a} {b} {c}: {:e} vs {want:e}",
+            f.f_ab
+        );
+    }
+    // offsets (partial overlap, no overlap)
+    for &(x, y, xi, eta, c) in &[
+        ([0.0, 1.0], [0.0, 1.0], [0.5, 2.0], [0.25, 1.5], 1.0),
+        ([0.0, 1.0], [0.0, 2.0], [2.0, 3.0], [-1.0, 0.5], 0.7),
+        ([-1.0, 1.0], [0.0, 0.5], [3.0, 4.0], [2.0, 2.5], 0.3),
+    ] {
+        let lo = rect_z(x, y, 0.0, true);
+        let hi = rect_z(xi, eta, c, false);
+        let want = parallel_general(x, y, xi, eta, c);
+        let f = view_factors(&lo, &hi).unwrap();
+        assert!(
+            rel(f.exchange, want) < 1e-13,
+            "{:e} vs {want:e}",
+            f.exchange
+        );
+    }
+}
+
+#[test]
+fn perpendicular_rectangles_shared_edge_and_gaps() {
+    for &(w, h, l) in &[(1.0, 2.0, 1.0), (0.1, 3.0, 2.0), (5.0, 0.2, 0.5)] {
+        let floor = rect_z([0.0, w], [0.0, l], 0.0, true);
+        let wall = rect_x([0.0, l], [0.0, h], 0.0);
+        let want = perpendicular_common_edge(w, h, l);
+        let f = view_factors(&floor, &wall).unwrap();
+        assert!(
+            rel(f.f_ab, want) < 1e-13,
+            "{w} {h} {l}: {:e} vs {want:e}",
+            f.f_ab
+        );
+        // reciprocity against the formula with the roles swapped
+        let back = perpendicular_common_edge(h, w, l);
+        assert!(rel(f.f_ba, back) < 1e-13);
+    }
+    // a wall strip z ∈ [h1, h2] (a gap above the common edge), by algebra: F(0..h2) − F(0..h1)
+    let (w, l, h1, h2) = (1.0, 1.5, 0.4, 1.3);
+    let floor = rect_z([0.0, w], [0.0, l], 0.0, true);
+    let strip = rect_x([0.0, l], [h1, h2], 0.0);
+    let want = perpendicular_common_edge(w, h2, l) - perpendicular_common_edge(w, h1, l);
+    let f = view_factors(&floor, &strip).unwrap();
+    assert!(rel(f.f_ab, want) < 1e-13, "{:e} vs {want:e}", f.f_ab);
+    // and a floor strip x ∈ [w1, w2] seeing the wall, by reciprocity and the same algebra
+    let (w1, w2, h) = (0.3, 2.0, 0.8);
+    let fstrip = rect_z([w1, w2], [0.0, l], 0.0, true);
+    let wall = rect_x([0.0, l], [0.0, h], 0.0);
+    let a_wall = l * h;
+    let want = (perpendicular_common_edge(h, w2, l) - perpendicular_common_edge(h, w1, l)) * a_wall;
+    let f = view_factors(&fstrip, &wall).unwrap();
+    assert!(
+        rel(f.exchange, want) < 1e-13,
+        "{:e} vs {want:e}",
+        f.exchange
+    );
+}
+
+/// Gauss–Legendre nodes on [0, 1] (Golub–Welsch would do; Newton on P_n is enough here).
+fn gl01(n: usize) -> Vec<(f64, f64)> {
+    radcol::quadrature::gauss::gauss_legendre::<f64>(n)
+        .iter()
+        .map(|(x, w)| (0.5 * (x + 1.0), 0.5 * w))
+        .collect()
+}
+
+#[test]
+fn edge_pair_matches_a_product_rule_on_separated_edges() {
+    let cases: [[[f64; 3]; 4]; 4] = [
+        [
+            [0.0, 0.0, 0.0],
+            [1.0, 0.2, 0.0],
+            [0.3, 1.0, 0.7],
+            [-0.5, 1.4, 1.1],
+        ],
+        [
+            [0.0, 0.0, 0.0],
+            [2.0, 0.0, 0.0],
+            [0.0, 1.0, 0.5],
+            [2.0, 1.0, 0.5],
+        ], // parallel
+        [
+            [0.0, 0.0, 0.0],
+            [1.0, 0.0, 0.0],
+            [1.0, 2.0, 0.0],
+            [0.0, 3.0, 0.0],
+        ], // coplanar
+        [
+            [0.0, 0.0, 0.0],
+            [1.0, 1.0, 1.0],
+            [3.0, 0.0, 1.0],
+            [3.0, 2.0, -1.0],
+        ],
+    ];
+    let g = gl01(48);
+    for c in &cases {
+        let e = edges::edge_pair(&c[0], &c[1], &c[2], &c[3]);
+        let ea = [c[1][0] - c[0][0], c[1][1] - c[0][1], c[1][2] - c[0][2]];
+        let eb = [c[3][0] - c[2][0], c[3][1] - c[2][1], c[3][2] - c[2][2]];
+        let dotab = ea[0] * eb[0] + ea[1] * eb[1] + ea[2] * eb[2];
+        let mut q = 0.0;
+        for (s, ws) in &g {
+            for (t, wt) in &g {
+                let r2: f64 = (0..3)
+                    .map(|k| {
+                        let d = c[0][k] + s * ea[k] - c[2][k] - t * eb[k];
+                        d * d
+                    })
+                    .sum();
+                q += ws * wt * r2.ln();
+            }
+        }
+        q *= dotab;
+        assert!(
+            (e.value - q).abs() < 1e-13 * q.abs().max(1.0),
+            "{:e} vs {q:e}",
+            e.value
+        );
+    }
+}
+
+/// π A_A F_AB = ∫_A I(p, n_A, B) dA_p, A and B axis rectangles fanned into triangles; the
+/// emitter rectangle by a tensor Gauss rule graded (x = u⁴, y a smoothstep) toward the edge x = 0 of A.
+fn by_collocation(a: &[[f64; 3]], na: [f64; 3], b: &[[f64; 3]], n: usize) -> f64 {
+    let tris: Vec<Triangle<f64>> = (1..b.len() - 1)
+        .map(|k| Triangle::from_vertices([b[0], b[k], b[k + 1]]).unwrap())
+        .collect();
+    let e1 = [a[1][0] - a[0][0], a[1][1] - a[0][1], a[1][2] - a[0][2]];
+    let e2 = [a[3][0] - a[0][0], a[3][1] - a[0][1], a[3][2] - a[0][2]];
+    let area =
+        (e1.iter().map(|x| x * x).sum::<f64>() * e2.iter().map(|x| x * x).sum::<f64>()).sqrt();
+    let g = gl01(n);
+    let mut s = 0.0;
+    for (u, wu) in &g {
+        for (t, wt) in &g {
+            // graded toward the edge x = 0 of A (x = u⁴, dx = 4u³ du) and toward both ends
+            // in y (quintic smoothstep, dy = 30 t²(1−t)² dt), where the shared edge ends
+            let (x, y) = (u.powi(4), t.powi(3) * (10.0 - 15.0 * t + 6.0 * t * t));
+            let w = wu * wt * 4.0 * u.powi(3) * 30.0 * t * t * (1.0 - t) * (1.0 - t);
+            let p = [
+                a[0][0] + x * e1[0] + y * e2[0],
+                a[0][1] + x * e1[1] + y * e2[1],
+                a[0][2] + x * e1[2] + y * e2[2],
+            ];
+            let i: f64 = tris
+                .iter()
+                .map(|tr| {
+                    collocation::integral(&p, &na, tr).unwrap_or_else(|e| panic!("{e} at {p:?}"))
+                })
+                .sum();
+            s += w * i;
+        }
+    }
+    s * area / PI
+}
+
+#[test]
+fn agrees_with_the_collocation_integral_over_the_emitter() {
+    // separated, tilted pair
+    let a = vec![
+        [0.0, 0.0, 0.0],
+        [1.0, 0.0, 0.0],
+        [1.0, 1.0, 0.0],
+        [0.0, 1.0, 0.0],
+    ];
+    // o, o + e2, o + e1 + e2, o + e1 with e1 = (1, 0.1, −0.2), e2 = (−0.1, 1.2, 0.6): normal
+    // −e1 × e2 = (−0.3, 0.58, −1.21), toward A
+    let b = vec![
+        [0.2, -0.3, 1.0],
+        [0.1, 0.9, 1.6],
+        [1.1, 1.0, 1.4],
+        [1.2, -0.2, 0.8],
+    ];
+    let f = view_factors(&a, &b).unwrap();
+    let q = by_collocation(&a, [0.0, 0.0, 1.0], &b, 24);
+    assert!(rel(f.exchange, q) < 1e-12, "{:e} vs {q:e}", f.exchange);
+    // shared edge (floor and wall of the unit cube), graded toward the shared edge x = 0
+    let wall = rect_x([0.0, 1.0], [0.0, 1.0], 0.0);
+    let floor = vec![
+        [0.0, 0.0, 0.0],
+        [1.0, 0.0, 0.0],
+        [1.0, 1.0, 0.0],
+        [0.0, 1.0, 0.0],
+    ];
+    let f = view_factors(&floor, &wall).unwrap();
+    let q = by_collocation(&floor, [0.0, 0.0, 1.0], &wall, 40);
+    // measured: 8.8e-14 (the graded rule's own error dominates)
+    assert!(rel(f.exchange, q) < 1e-12, "{:e} vs {q:e}", f.exchange);
+}
+
+#[test]
+fn multiple_precision_agrees_and_is_generic() {
+    let bottom = rect_z([0.0, 1.0], [0.0, 1.0], 0.0, true);
+    let wall = rect_x([0.0, 1.0], [0.0, 1.0], 0.0);
+    let _g = Precision::set(200);
+    let (x, aa, _) = view_factors_at::<rug::Float>(&bottom, &wall).unwrap();
+    let f = (x / aa).to_f64();
+    assert!(rel(f, 0.200_043_776_075_403_16) < 1e-16, "{f:e}");
+}
+
+#[test]
+fn clipping_and_bad_input() {
+    // B half behind A's plane: only its front half counts (the collocation integral's rule)
+    let floor = rect_z([0.0, 1.0], [0.0, 1.0], 0.0, true);
+    let through = rect_x([0.0, 1.0], [-1.0, 1.0], 2.0);
+    let front = rect_x([0.0, 1.0], [0.0, 1.0], 2.0);
+    // the wall at x = 2 faces +x, away from the floor's x < 2 side: F = 0
+    assert_eq!(view_factors(&floor, &through).unwrap().exchange, 0.0);
+    // flipped (facing −x), the clipped wall equals its upper half
+    let mut t = through.clone();
+    t.reverse();
+    let mut fr = front.clone();
+    fr.reverse();
+    let a = view_factors(&floor, &t).unwrap().exchange;
+    let b = view_factors(&floor, &fr).unwrap().exchange;
+    assert!(rel(a, b) < 1e-14, "{a:e} vs {b:e}");
+    assert!(b > 0.0);
+    assert!(matches!(
+        view_factors(&floor[..2], &front),
+        Err(ViewFactorError::TooFewVertices { which: 'a', n: 2 })
+    ));
+    let dart = vec![
+        [0.0, 0.0, 1.0],
+        [0.5, 1.0, 1.0],
+        [0.0, 2.0, 1.0],
+        [2.0, 1.0, 1.0],
+    ];
+    assert!(matches!(
+        view_factors(&floor, &dart),
+        Err(ViewFactorError::NotConvex { which: 'b' })
+    ));
+    let warped = vec![
+        [0.0, 0.0, 1.0],
+        [1.0, 0.0, 1.0],
+        [1.0, 1.0, 1.3],
+        [0.0, 1.0, 1.0],
+    ];
+    assert!(matches!(
+        view_factors(&floor, &warped),
+        Err(ViewFactorError::NotPlanar { .. })
+    ));
+    let line = vec![[0.0, 0.0, 1.0], [1.0, 0.0, 1.0], [2.0, 0.0, 1.0]];
+    assert!(matches!(
+        view_factors(&floor, &line),
+        Err(ViewFactorError::Degenerate { .. })
+    ));
+    let nan = vec![[0.0, 0.0, 1.0], [f64::NAN, 0.0, 1.0], [2.0, 1.0, 1.0]];
+    assert!(matches!(
+        view_factors(&floor, &nan),
+        Err(ViewFactorError::NonFinite { .. })
+    ));
+    let _ = viewfactor::F64_TOLERANCE;
+}

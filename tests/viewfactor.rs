@@ -416,3 +416,137 @@ fn clipping_and_bad_input() {
     ));
     let _ = viewfactor::F64_TOLERANCE;
 }
+
+/// The f64 routes (closed form, Gauss over the exact inner integral, Lambert over the
+/// emitter, each where it is chosen) against the closed form for every edge pair at 300 bits,
+/// on random triangle pairs from touching distance to 30 sizes apart.
+#[test]
+fn f64_routes_agree_with_the_multiple_precision_closed_form() {
+    let mut rng = radcol::verify::rng::SplitMix64::new(0x7f_0a_c7);
+    let mut worst: f64 = 0.0;
+    for k in 0..60 {
+        let dz = [0.05, 0.3, 1.0, 3.0, 10.0, 30.0][k % 6];
+        let a = vec![
+            [rng.range(0.0, 1.0), rng.range(0.0, 1.0), 0.0],
+            [rng.range(1.0, 2.0), rng.range(0.0, 1.0), 0.0],
+            [rng.range(0.0, 1.0), rng.range(1.0, 2.0), 0.0],
+        ];
+        let mut b = vec![
+            [
+                rng.range(0.0, 1.0),
+                rng.range(0.0, 1.0),
+                dz + rng.range(0.0, 1.0),
+            ],
+            [
+                rng.range(0.0, 1.0),
+                rng.range(1.0, 2.0),
+                dz + rng.range(0.0, 1.0),
+            ],
+            [
+                rng.range(1.0, 2.0),
+                rng.range(0.0, 1.0),
+                dz + rng.range(0.0, 1.0),
+            ],
+        ];
+        // B's normal toward A (z component < 0)
+        let (u, v) = (
+            [b[1][0] - b[0][0], b[1][1] - b[0][1]],
+            [b[2][0] - b[0][0], b[2][1] - b[0][1]],
+        );
+        if u[0] * v[1] - u[1] * v[0] > 0.0 {
+            b.reverse();
+        }
+        let f = view_factors(&a, &b).unwrap();
+        let _g = Precision::set(300);
+        let (x, _, _) = view_factors_at::<M>(&a, &b).unwrap();
+        let e = rel(f.exchange, x.to_f64());
+        worst = worst.max(e);
+        assert!(
+            e < 1e-13,
+            "dz {dz}: {:e} vs {:e} ({} bits)",
+            f.exchange,
+            x.to_f64(),
+            f.bits
+        );
+    }
+    assert!(
+        worst > 0.0,
+        "the comparison saw no rounding at all: not a comparison"
+    );
+}
+
+#[test]
+fn hard_geometry_shared_vertex_thin_nearly_coplanar() {
+    let check = |a: &[[f64; 3]], b: &[[f64; 3]], what: &str| {
+        let f = view_factors(a, b).unwrap();
+        let _g = Precision::set(300);
+        let (x, _, _) = view_factors_at::<M>(a, b).unwrap();
+        assert!(
+            rel(f.exchange, x.to_f64()) < 1e-13,
+            "{what}: {:e} vs {:e}",
+            f.exchange,
+            x.to_f64()
+        );
+        assert!(f.exchange > 0.0, "{what}");
+    };
+    // two triangles meeting at one vertex, at an angle
+    check(
+        &[[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]],
+        &[[0.0, 0.0, 0.0], [-0.3, 0.2, 1.0], [0.6, -0.4, 1.0]],
+        "shared vertex",
+    );
+    // a sliver 1e-6 wide facing a unit square
+    check(
+        &[
+            [0.0, 0.0, 0.0],
+            [1.0, 0.0, 0.0],
+            [1.0, 1.0, 0.0],
+            [0.0, 1.0, 0.0],
+        ],
+        &[[0.2, 0.5, 0.7], [0.2, 0.500001, 0.7], [0.9, 0.5, 0.7]],
+        "thin",
+    );
+    // nearly coplanar: a unit square and its neighbour along x = 1 hinged up by 1e-3 rad,
+    // and the same neighbour with a gap of 0.1
+    let h = 1e-3f64.sin();
+    let square = [
+        [0.0, 0.0, 0.0],
+        [1.0, 0.0, 0.0],
+        [1.0, 1.0, 0.0],
+        [0.0, 1.0, 0.0],
+    ];
+    check(
+        &square,
+        &[
+            [1.0, 0.0, 0.0],
+            [2.0, 0.0, h],
+            [2.0, 1.0, h],
+            [1.0, 1.0, 0.0],
+        ],
+        "nearly coplanar, shared edge",
+    );
+    check(
+        &square,
+        &[
+            [1.1, 0.0, 0.1 * h],
+            [2.1, 0.0, 1.1 * h],
+            [2.1, 1.0, 1.1 * h],
+            [1.1, 1.0, 0.1 * h],
+        ],
+        "nearly coplanar, gap",
+    );
+}
+
+#[test]
+fn flat_clausen_matches_the_generic_one() {
+    let mut worst: f64 = 0.0;
+    for k in 0..2000 {
+        let th = -13.0 + 26.0 * k as f64 / 1999.0;
+        let a = viewfactor::clausen::cl2(th);
+        let _g = Precision::set(200);
+        let b = radcol::special::cl2(&M::from_f64(th)).to_f64();
+        worst = worst.max((a - b).abs());
+    }
+    // absolute: the reduction mod 2π in f64 costs ~ulp(13)·|ln|2 sin(θ/2)||
+    assert!(worst < 1e-14, "{worst:e}");
+}

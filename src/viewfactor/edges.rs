@@ -43,6 +43,20 @@
 use crate::geometry::{V3, cross, dot, norm, sub};
 use crate::precision::Real;
 use crate::special::cl2;
+use std::any::Any;
+
+/// Cl₂ at the precision of R: the flat f64 series ([`super::clausen`]) for f64.
+#[inline]
+fn clausen<R: Real>(x: &R) -> R {
+    if let Some(v) = (x as &dyn Any).downcast_ref::<f64>() {
+        let r = super::clausen::cl2(*v);
+        return (&r as &dyn Any)
+            .downcast_ref::<R>()
+            .expect("R is f64")
+            .clone();
+    }
+    cl2(x)
+}
 
 /// One edge-pair integral I_ij and the scale of its terms (Σ |term|, f64).
 #[derive(Clone, Debug)]
@@ -72,10 +86,11 @@ fn asinh<R: Real>(y: &R) -> R {
     if *y < R::zero() { -r } else { r }
 }
 
-/// B(x, θ) = Im Li₂(e^{x+iθ}) − ½Cl₂(2θ) for 0 < θ < π, and its error scale.
-fn b_fn<R: Real>(x: &R, theta: &R, pi: &R) -> (R, f64) {
+/// B(x, θ) = Im Li₂(e^{x+iθ}) − ½Cl₂(2θ) for 0 < θ < π (sin θ, cos θ given), and its error
+/// scale.
+fn b_fn<R: Real>(x: &R, theta: &R, sin_t: &R, cos_t: &R, pi: &R) -> (R, f64) {
     if *x > R::zero() {
-        let (b, e) = b_fn(&-x.clone(), theta, pi);
+        let (b, e) = b_fn(&-x.clone(), theta, sin_t, cos_t, pi);
         let extra = x.clone() * (pi.clone() - theta);
         let es = e + extra.abs().to_f64();
         return (b + extra, es);
@@ -84,13 +99,13 @@ fn b_fn<R: Real>(x: &R, theta: &R, pi: &R) -> (R, f64) {
     if r.is_zero() {
         return (R::zero(), 1.0);
     }
-    let y = r.clone() * theta.sin();
-    let xx = R::one() - r * theta.cos();
+    let y = r.clone() * sin_t;
+    let xx = R::one() - r * cos_t;
     let omega = y.atan2(&xx);
     let two_omega = omega.clone() + &omega;
     let t1 = x.clone() * &omega;
-    let c1 = cl2(&two_omega);
-    let c2 = cl2(&(two_omega + theta + theta));
+    let c1 = clausen(&two_omega);
+    let c2 = clausen(&(two_omega + theta + theta));
     let v = t1.clone() + (c1 - c2).ldexp(-1);
     // |1 − z| small: ω and the Clausen values are ill-conditioned there (Li₂'s log singularity)
     let dist = y.hypot(&xx).to_f64();
@@ -171,8 +186,8 @@ pub fn edge_pair<R: Real>(a0: &V3<R>, a1: &V3<R>, b0: &V3<R>, b1: &V3<R>) -> Edg
                 + t_l.abs().to_f64()
                 + t_sl.abs().to_f64();
             if with_dilog {
-                let (b1v, e1) = b_fn(&(us[i].clone() - &vs[j]), &alpha, &pi);
-                let (b2v, e2) = b_fn(&-(us[i].clone() + &vs[j]), &beta, &pi);
+                let (b1v, e1) = b_fn(&(us[i].clone() - &vs[j]), &alpha, &sg, &c, &pi);
+                let (b2v, e2) = b_fn(&-(us[i].clone() + &vs[j]), &beta, &sg, &-c.clone(), &pi);
                 let t_d = dcoef.clone() * (b1v - b2v);
                 g -= &t_d;
                 scale += dcoef.to_f64() * (e1 + e2) + t_d.abs().to_f64();

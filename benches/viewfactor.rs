@@ -1,0 +1,96 @@
+//! Exact polygon-to-polygon view factors per pair (`viewfactor::view_factors`, f64, with the
+//! MPFR fallback it would take) against a baseline in the same run: the semi-analytic
+//! contour rule of pyviewfactor 1.1 (30-point Gauss–Legendre over one edge, the inner edge
+//! integral of ln r² in closed form), written here from its description, which is what
+//! pyviewfactor's numba kernel computes. The speed target is stated against that kernel.
+//!
+//! Pairs: a triangle pair and a quadrilateral pair, unit size at unit distance, in general
+//! position (no parallel edges), both wholly in front of each other.
+//!
+//!     cargo bench --bench viewfactor
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use radcol::quadrature::gauss::gauss_legendre;
+use radcol::viewfactor::view_factors;
+use std::hint::black_box;
+
+/// ∫₀¹ ln(A y² + B y + C) dy for A > 0 and a positive quadratic (4AC > B²).
+fn inner(a: f64, b: f64, c: f64) -> f64 {
+    let disc = 4.0 * a * c - b * b;
+    let sq = disc.max(0.0).sqrt();
+    let f = |y: f64| {
+        let p = a * y * y + b * y + c;
+        (y + b / (2.0 * a)) * p.ln() - 2.0 * y + sq / a * ((2.0 * a * y + b) / sq).atan()
+    };
+    f(1.0) - f(0.0)
+}
+
+/// pyviewfactor's SA-30 rule: A_A F_AB·4π = Σ_ij (e_i·e_j) Σ_k w_k ∫₀¹ ln|p_i + x_k e_i − q_j − y e_j|² dy.
+fn sa30(p: &[[f64; 3]], q: &[[f64; 3]], nodes: &[(f64, f64)]) -> f64 {
+    let mut total = 0.0;
+    for i in 0..p.len() {
+        let e1: [f64; 3] = std::array::from_fn(|k| p[(i + 1) % p.len()][k] - p[i][k]);
+        let nq: f64 = e1.iter().map(|x| x * x).sum();
+        for j in 0..q.len() {
+            let e2: [f64; 3] = std::array::from_fn(|k| q[(j + 1) % q.len()][k] - q[j][k]);
+            let np: f64 = e2.iter().map(|x| x * x).sum();
+            let spq: f64 = (0..3).map(|k| e1[k] * e2[k]).sum();
+            let d: [f64; 3] = std::array::from_fn(|k| q[j][k] - p[i][k]);
+            let sqpq: f64 = (0..3).map(|k| d[k] * e1[k]).sum();
+            let sqpp: f64 = (0..3).map(|k| d[k] * e2[k]).sum();
+            let nqp: f64 = d.iter().map(|x| x * x).sum();
+            let mut s = 0.0;
+            for (x, w) in nodes {
+                let b = -2.0 * sqpq - 2.0 * x * spq;
+                let c = x * x * np + 2.0 * x * sqpp + nqp;
+                s += w * inner(nq, b, c);
+            }
+            total += s * spq;
+        }
+    }
+    total / (4.0 * std::f64::consts::PI)
+}
+
+fn bench(c: &mut Criterion) {
+    let nodes: Vec<(f64, f64)> = gauss_legendre::<f64>(30)
+        .iter()
+        .map(|(x, w)| (0.5 * (x + 1.0), 0.5 * w))
+        .collect();
+    let tri_a = vec![[0.0, 0.0, 0.0], [1.0, 0.1, 0.0], [0.2, 0.9, 0.0]];
+    let tri_b = vec![[0.1, 0.2, 1.0], [0.3, 1.1, 1.2], [1.2, 0.1, 0.9]];
+    // quadrilaterals: a unit square and a planar tilted one (o, o + e2, o + e1 + e2, o + e1)
+    let quad_a = vec![
+        [0.0, 0.0, 0.0],
+        [1.0, 0.0, 0.1],
+        [1.1, 1.0, 0.2],
+        [0.1, 1.0, 0.1],
+    ];
+    let quad_b = vec![
+        [0.2, -0.3, 1.0],
+        [0.1, 0.9, 1.6],
+        [1.1, 1.0, 1.4],
+        [1.2, -0.2, 0.8],
+    ];
+    for (name, a, b) in [("triangle", &tri_a, &tri_b), ("quad", &quad_a, &quad_b)] {
+        let f = view_factors(a, b).expect("valid pair");
+        let s = sa30(a, b, &nodes);
+        eprintln!(
+            "{name}: A_A F_AB = {:.16e} (bits {}), SA-30 {:.16e}, relative difference {:.1e}",
+            f.exchange,
+            f.bits,
+            s,
+            ((s - f.exchange) / f.exchange).abs()
+        );
+        let mut g = c.benchmark_group(format!("viewfactor_{name}_pair"));
+        g.bench_function("radcol_exact", |bch| {
+            bch.iter(|| view_factors(black_box(a), black_box(b)).map(|f| f.f_ab))
+        });
+        g.bench_function("sa30_baseline", |bch| {
+            bch.iter(|| sa30(black_box(a), black_box(b), &nodes))
+        });
+        g.finish();
+    }
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);

@@ -14,6 +14,7 @@ pub mod tables_deg1;
 pub mod tables_solve;
 pub mod verify;
 pub mod viewfactor;
+pub mod viewfactors;
 
 use crate::kernels::Form;
 use clap::{Args, Parser, Subcommand};
@@ -223,6 +224,26 @@ pub enum Command {
         #[arg(long, value_name = "BITS", value_parser = clap::value_parser!(u32).range(16..=100_000))]
         prec: Option<u32>,
     },
+    /// The surface-to-surface view-factor matrix of a scene, with occlusion by its other
+    /// surfaces: unoccluded pairs by the exact closed form, occluded pairs by the exact visible
+    /// part of the receiver from each emitter point integrated adaptively over the emitter.
+    /// Prints reciprocity and closure (Σ_j F_ij, 1 for a closed scene).
+    Viewfactors {
+        /// A scene file (JSON, see `radcol scene`) or a model number (1, 2, 3).
+        scene: String,
+        /// JSON: {"surfaces", "area", "F", "closure", "reciprocity", "occluded"}.
+        #[arg(long, conflicts_with = "csv")]
+        json: bool,
+        /// CSV: a header row of surface names, then one row of F_ij per surface.
+        #[arg(long)]
+        csv: bool,
+        /// Treat every surface as transparent (no occlusion).
+        #[arg(long)]
+        no_visibility: bool,
+        /// Threads (0 = all cores).
+        #[arg(long, default_value_t = 0)]
+        threads: usize,
+    },
     /// Regenerate the reference table (512-bit closed form, confirmed by 512-bit quadrature).
     Reference {
         /// Where to write the table.
@@ -394,6 +415,13 @@ pub fn run(cli: Cli) -> i32 {
             vtk,
             ply,
         }),
+        Command::Viewfactors {
+            scene,
+            json,
+            csv,
+            no_visibility,
+            threads,
+        } => viewfactors::run(&scene, json, csv, no_visibility, threads),
         Command::Viewfactor { batch, prec } => {
             if !batch {
                 eprintln!("radcol viewfactor: only --batch (JSON lines on stdin) is supported");

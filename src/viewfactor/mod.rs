@@ -37,6 +37,7 @@
 pub mod clausen;
 pub mod edges;
 pub mod far;
+pub mod matrix;
 pub mod separated;
 
 use crate::geometry::{V3, cross, dot, lift, norm, sub};
@@ -190,9 +191,20 @@ pub fn polygon<R: Real>(v: &[[f64; 3]], which: char) -> Result<Polygon<R>, ViewF
 }
 
 /// The part of `poly` with ⟨q − o, n⟩ ≥ 0 (Sutherland–Hodgman, one plane; vertices on the
-/// plane kept, crossing points interpolated from the front vertex).
+/// plane kept, crossing points interpolated from the front vertex); empty when no vertex is
+/// in front by more than rounding.
 pub fn clip_front<R: Real>(poly: &[V3<R>], o: &V3<R>, n: &V3<R>) -> Vec<V3<R>> {
     let g: Vec<R> = poly.iter().map(|q| dot(&sub(q, o), n)).collect();
+    // wholly behind or in the plane (to rounding: 64 ε of the polygon's distance from o):
+    // nothing in front (two coincident polygons see nothing of each other)
+    let reach = poly
+        .iter()
+        .map(|q| norm(&sub(q, o)))
+        .fold(R::zero(), |a, b| a.max(b));
+    let tol = reach * R::epsilon() * R::from_f64(64.0);
+    if g.iter().all(|x| *x <= tol) {
+        return Vec::new();
+    }
     if g.iter().all(|x| *x >= R::zero()) {
         return poly.to_vec();
     }

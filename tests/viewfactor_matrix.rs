@@ -46,7 +46,7 @@ fn closed_unit_cube() {
 }
 
 fn square(z: f64, x: [f64; 2], up: bool) -> String {
-    let v = if up {
+    if up {
         format!(
             "[[{a},0,{z}],[{b},0,{z}],[{b},1,{z}],[{a},1,{z}]]",
             a = x[0],

@@ -58,8 +58,7 @@ fn square(z: f64, x: [f64; 2], up: bool) -> String {
             a = x[0],
             b = x[1]
         )
-    };
-    v
+    }
 }
 
 #[test]

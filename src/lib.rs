@@ -12,6 +12,7 @@
 pub mod cli;
 pub mod collocation;
 pub mod geometry;
+pub mod import;
 pub mod kernels;
 pub mod paper;
 pub mod precision;

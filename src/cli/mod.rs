@@ -244,6 +244,24 @@ pub enum Command {
         #[arg(long, default_value_t = 0)]
         threads: usize,
     },
+    /// Read a mesh (Wavefront OBJ with its .mtl, STL ASCII or binary, PLY ASCII) and print it
+    /// as a scene file: one surface per face, named after its OBJ object/group; non-planar or
+    /// non-convex faces fanned into triangles. `radcol plan`, `solve` and `viewfactors` also
+    /// accept a mesh file directly (with ρ and emission from its materials, else 0).
+    Import {
+        /// The mesh file (.obj, .stl, .ply).
+        mesh: PathBuf,
+        /// ρ for every face, 0 ≤ ρ < 1 (default: the material's Kd mean, else 0).
+        #[arg(long)]
+        rho: Option<f64>,
+        /// Emission for every face, ≥ 0 (default: the material's Ke mean, else 0).
+        #[arg(long)]
+        emission: Option<f64>,
+        /// Reverse every face (normals are the right-hand rule of the vertex order and must
+        /// point into the room).
+        #[arg(long)]
+        flip: bool,
+    },
     /// Regenerate the reference table (512-bit closed form, confirmed by 512-bit quadrature).
     Reference {
         /// Where to write the table.
@@ -422,6 +440,35 @@ pub fn run(cli: Cli) -> i32 {
             no_visibility,
             threads,
         } => viewfactors::run(&scene, json, csv, no_visibility, threads),
+        Command::Import {
+            mesh,
+            rho,
+            emission,
+            flip,
+        } => {
+            let opts = crate::import::Options {
+                rho,
+                emission,
+                flip,
+            };
+            match crate::import::import_file(&mesh, &opts) {
+                Ok(im) => {
+                    if im.dropped > 0 {
+                        eprintln!("radcol import: {} degenerate faces dropped", im.dropped);
+                    }
+                    if let Err(e) = im.scene.validate() {
+                        eprintln!("radcol import: {}: {e}", mesh.display());
+                        return 2;
+                    }
+                    println!("{}", im.scene.to_json());
+                    0
+                }
+                Err(e) => {
+                    eprintln!("radcol import: {e}");
+                    2
+                }
+            }
+        }
         Command::Viewfactor { batch, prec } => {
             if !batch {
                 eprintln!("radcol viewfactor: only --batch (JSON lines on stdin) is supported");

@@ -5,7 +5,8 @@
 use crate::paper::models::builtin;
 use crate::radiosity::scene::Scene;
 
-/// A model number (`1`, `2`, `3`, also `model3`) or a path to a scene file. `k` overrides the
+/// A model number (`1`, `2`, `3`, also `model3`), a path to a scene file, or a mesh file
+/// (.obj, .stl, .ply: read by [`crate::import`] with ρ and emission from its materials or 0). `k` overrides the
 /// file's mesh.k; `discontinuity` asks for model 3's discontinuity meshing.
 pub fn load(arg: &str, k: Option<usize>, discontinuity: bool) -> Result<Scene, String> {
     let model = arg.strip_prefix("model").unwrap_or(arg).parse::<u32>().ok();
@@ -24,9 +25,21 @@ pub fn load(arg: &str, k: Option<usize>, discontinuity: bool) -> Result<Scene, S
                         .into(),
                 );
             }
-            let text = std::fs::read_to_string(arg)
-                .map_err(|e| format!("cannot read scene file '{arg}': {e}"))?;
-            Scene::from_json(&text).map_err(|e| format!("{arg}: {e}"))?
+            if crate::import::is_mesh_path(arg) {
+                let im = crate::import::import_file(
+                    std::path::Path::new(arg),
+                    &crate::import::Options::default(),
+                )
+                .map_err(|e| e.to_string())?;
+                if im.dropped > 0 {
+                    eprintln!("radcol: {arg}: {} degenerate faces dropped", im.dropped);
+                }
+                im.scene
+            } else {
+                let text = std::fs::read_to_string(arg)
+                    .map_err(|e| format!("cannot read scene file '{arg}': {e}"))?;
+                Scene::from_json(&text).map_err(|e| format!("{arg}: {e}"))?
+            }
         }
     };
     if let Some(k) = k {

@@ -4,7 +4,7 @@
 //! only formats the [`Solution`]: JSON, a table per surface, and on request VTK or PLY files
 //! for ParaView/MeshLab.
 
-use crate::radiosity::output;
+use crate::radiosity::export;
 use crate::radiosity::pipeline::{Options, Solution, solve_meshed};
 use serde_json::json;
 use std::path::PathBuf;
@@ -56,12 +56,13 @@ fn run_inner(o: &SolveOpts) -> Result<(), String> {
     bar.finish_and_clear();
     let ms = &sol.meshed;
     let title = format!("radcol: {}", ms.name);
+    let nodal = (sol.degree == 1).then_some(sol.values.as_slice());
     if let Some(path) = &o.vtk {
-        std::fs::write(path, output::vtk(&ms.elements, &sol.element_mean, &title))
+        std::fs::write(path, export::vtk(ms, &sol.element_mean, nodal, &title))
             .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
     }
     if let Some(path) = &o.ply {
-        std::fs::write(path, output::ply(&ms.elements, &sol.element_mean))
+        std::fs::write(path, export::ply(ms, &sol.element_mean, nodal))
             .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
     }
     if o.json {

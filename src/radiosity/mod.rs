@@ -13,13 +13,13 @@
 //!   (degree 0 and 1);
 //! - [`degree1`]: piecewise linear collocation, three nodes per triangle;
 //! - [`solve`](mod@solve): the system M b = E of eq. (22), LU and the contraction iteration;
-//! - [`output`]: VTK and PLY files.
+//! - [`export`]: VTK (UNSTRUCTURED_GRID) and PLY files with shared points.
 //!
 //! Conventions (normals, kernel, units): docs/conventions.md.
 
+pub mod export;
 pub mod solve;
 
-pub mod output;
 pub mod pipeline;
 pub mod plan;
 pub mod scene;

@@ -112,8 +112,8 @@ fn closed_cube_radiosity_is_e_over_one_minus_rho() {
     // the PLY file: header counts and one face line per element with its value
     let p = std::fs::read_to_string(&ply).unwrap();
     let (head, body) = p.split_once("end_header\n").unwrap();
-    assert!(head.contains("element vertex 324") && head.contains("element face 108"));
-    let faces: Vec<&str> = body.lines().skip(324).collect();
+    assert!(head.contains(&format!("element vertex {np}")) && head.contains("element face 108"));
+    let faces: Vec<&str> = body.lines().skip(np).collect();
     assert_eq!(faces.len(), 108);
     for f in faces {
         let cols: Vec<&str> = f.split_whitespace().collect();

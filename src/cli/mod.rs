@@ -122,7 +122,9 @@ pub enum Command {
         /// Number of elements, 4k².
         #[arg(long)]
         n: usize,
-        /// analytic or stroud:MU.
+        /// analytic (default: far-field Gauss, stable Lambert or closed forms, whichever is
+        /// accurate and cheapest), closed (the closed forms for every pair), lambert (plain
+        /// f64 Lambert formula, a cost baseline) or stroud:MU.
         #[arg(long, default_value = "analytic", value_parser = parse_method)]
         method: crate::radiosity::Method,
         /// Threads (0 = all cores).
@@ -132,6 +134,9 @@ pub enum Command {
         diagonals: [crate::radiosity::Diagonals; 2],
         #[arg(long)]
         json: bool,
+        /// Assemble this many times and report the best time (wall and CPU separately).
+        #[arg(long, default_value_t = 1)]
+        repeat: usize,
     },
     /// Collocation integrals ∫_Δ G φ dS from JSON lines on stdin (see `radcol collocate --help`):
     /// {"p":[..],"np":[..],"tri":[[..],[..],[..]],"f":[..]} → {"value":..} or {"error":".."}.
@@ -208,6 +213,10 @@ pub enum Command {
         /// Write an ASCII PLY file (per-face quality and grey colour).
         #[arg(long)]
         ply: Option<PathBuf>,
+        /// auto (LU up to 2048 unknowns, GMRES above), lu, or gmres (on the matrix in place,
+        /// with the a-posteriori error bound).
+        #[arg(long, default_value = "auto", value_parser = parse_solver)]
+        solver: crate::radiosity::memory::Solver,
     },
     /// Exact view factors between planar convex polygons, JSON lines on stdin:
     /// {"a": [[x,y,z],…], "b": [[x,y,z],…]} → {"f_ab": …, "f_ba": …, "bits": …} or {"error": …}.
@@ -291,6 +300,10 @@ pub struct EvalArgs {
 }
 
 fn parse_form(s: &str) -> Result<Form, String> {
+    s.parse()
+}
+
+fn parse_solver(s: &str) -> Result<crate::radiosity::memory::Solver, String> {
     s.parse()
 }
 
@@ -399,7 +412,8 @@ pub fn run(cli: Cli) -> i32 {
             threads,
             diagonals,
             json,
-        } => assemble::run(model, n, method, threads, diagonals, json),
+            repeat,
+        } => assemble::run(model, n, method, threads, diagonals, json, repeat),
         Command::Scene {
             model,
             k,
@@ -423,6 +437,7 @@ pub fn run(cli: Cli) -> i32 {
             json,
             vtk,
             ply,
+            solver,
         } => solve::run(solve::SolveOpts {
             scene,
             k,
@@ -432,6 +447,7 @@ pub fn run(cli: Cli) -> i32 {
             json,
             vtk,
             ply,
+            solver,
         }),
         Command::Viewfactors {
             scene,

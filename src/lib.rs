@@ -24,6 +24,7 @@
 pub mod cli;
 pub mod collocation;
 pub mod geometry;
+pub mod import;
 pub mod kernels;
 pub mod paper;
 pub mod precision;
@@ -31,3 +32,4 @@ pub mod quadrature;
 pub mod radiosity;
 pub mod special;
 pub mod verify;
+pub mod viewfactor;

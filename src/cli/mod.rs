@@ -14,6 +14,8 @@ pub mod tables;
 pub mod tables_deg1;
 pub mod tables_solve;
 pub mod verify;
+pub mod viewfactor;
+pub mod viewfactors;
 
 use crate::kernels::Form;
 use clap::{Args, Parser, Subcommand};
@@ -239,6 +241,59 @@ pub enum Command {
         #[arg(long, default_value = "auto", value_parser = parse_solver)]
         solver: crate::radiosity::memory::Solver,
     },
+    /// Exact view factors between planar convex polygons, JSON lines on stdin:
+    /// {"a": [[x,y,z],…], "b": [[x,y,z],…]} → {"f_ab": …, "f_ba": …, "bits": …} or {"error": …}.
+    /// Vertices in order; each polygon's normal is the right-hand one of its order, the two
+    /// facing each other; the part of each polygon behind the other's plane is clipped away.
+    /// Closed form (contour integral, dilogarithms per edge pair); f64 falls back to MPFR
+    /// where its own error bound exceeds 1e-13 ("bits" says which ran).
+    Viewfactor {
+        /// Read JSON lines from stdin (the only mode).
+        #[arg(long)]
+        batch: bool,
+        /// Working precision in bits (MPFR; values printed as strings with all digits);
+        /// without it, f64.
+        #[arg(long, value_name = "BITS", value_parser = clap::value_parser!(u32).range(16..=100_000))]
+        prec: Option<u32>,
+    },
+    /// The surface-to-surface view-factor matrix of a scene, with occlusion by its other
+    /// surfaces: unoccluded pairs by the exact closed form, occluded pairs by the exact visible
+    /// part of the receiver from each emitter point integrated adaptively over the emitter.
+    /// Prints reciprocity and closure (Σ_j F_ij, 1 for a closed scene).
+    Viewfactors {
+        /// A scene file (JSON, see `radcol scene`) or a model number (1, 2, 3).
+        scene: String,
+        /// JSON: {"surfaces", "area", "F", "closure", "reciprocity", "occluded"}.
+        #[arg(long, conflicts_with = "csv")]
+        json: bool,
+        /// CSV: a header row of surface names, then one row of F_ij per surface.
+        #[arg(long)]
+        csv: bool,
+        /// Treat every surface as transparent (no occlusion).
+        #[arg(long)]
+        no_visibility: bool,
+        /// Threads (0 = all cores).
+        #[arg(long, default_value_t = 0)]
+        threads: usize,
+    },
+    /// Read a mesh (Wavefront OBJ with its .mtl, STL ASCII or binary, PLY ASCII) and print it
+    /// as a scene file: one surface per face, named after its OBJ object/group; non-planar or
+    /// non-convex faces fanned into triangles. `radcol plan`, `solve` and `viewfactors` also
+    /// accept a mesh file directly (with ρ and emission from its materials, else 0).
+    Import {
+        /// The mesh file (.obj, .stl, .ply).
+        mesh: PathBuf,
+        /// ρ for every face, 0 ≤ ρ < 1 (default: the material's Kd mean, else 0).
+        #[arg(long)]
+        rho: Option<f64>,
+        /// Emission for every face, ≥ 0 (default: the material's Ke mean, else 0).
+        #[arg(long)]
+        emission: Option<f64>,
+        /// Reverse every face (normals are the right-hand rule of the vertex order and must
+        /// point into the room).
+        #[arg(long)]
+        flip: bool,
+    },
     /// Regenerate the reference table (512-bit closed form, confirmed by 512-bit quadrature).
     Reference {
         /// Where to write the table.
@@ -425,6 +480,57 @@ pub fn run(cli: Cli) -> i32 {
             ply,
             solver,
         }),
+        Command::Viewfactors {
+            scene,
+            json,
+            csv,
+            no_visibility,
+            threads,
+        } => viewfactors::run(&scene, json, csv, no_visibility, threads),
+        Command::Import {
+            mesh,
+            rho,
+            emission,
+            flip,
+        } => {
+            let opts = crate::import::Options {
+                rho,
+                emission,
+                flip,
+            };
+            match crate::import::import_file(&mesh, &opts) {
+                Ok(im) => {
+                    if im.dropped > 0 {
+                        eprintln!("radcol import: {} degenerate faces dropped", im.dropped);
+                    }
+                    if let Err(e) = im.scene.validate() {
+                        eprintln!("radcol import: {}: {e}", mesh.display());
+                        return 2;
+                    }
+                    println!("{}", im.scene.to_json());
+                    0
+                }
+                Err(e) => {
+                    eprintln!("radcol import: {e}");
+                    2
+                }
+            }
+        }
+        Command::Viewfactor { batch, prec } => {
+            if !batch {
+                eprintln!("radcol viewfactor: only --batch (JSON lines on stdin) is supported");
+                return 2;
+            }
+            let stdin = std::io::stdin();
+            let stdout = std::io::stdout();
+            match viewfactor::run_batch(stdin.lock(), stdout.lock(), prec) {
+                Ok(()) => 0,
+                Err(e) => {
+                    eprintln!("radcol: {e}");
+                    1
+                }
+            }
+        }
         Command::Collocate { batch } => {
             if !batch {
                 eprintln!("radcol collocate: only --batch (JSON lines on stdin) is supported");

@@ -7,6 +7,8 @@
 //! - [`quadrature`]: Gauss–Legendre at any precision, adaptive quadrature, and the quadrature
 //!   routes that check the kernels.
 //! - [`verify`]: reference data (`reference/`), error measures, sweeps.
+//! - [`validate`]: the checks every entry point's input and every returned value pass, the
+//!   batch driver, output files and exit codes.
 //! - [`cli`]: the `radcol` command line.
 
 pub mod cli;
@@ -17,4 +19,5 @@ pub mod precision;
 pub mod quadrature;
 pub mod radiosity;
 pub mod special;
+pub mod validate;
 pub mod verify;

@@ -4,14 +4,18 @@
 //! (v₁−v₀)×(v₂−v₀) normalised; `f` is optional: absent = 1 (analytic), 3 values = linear φ
 //! (at v₀, v₁, v₂), 6 values = quadratic φ (v₀, v₁, v₂, then the midpoints of v₀v₁, v₁v₂,
 //! v₂v₀). Linear and quadratic weights take the constant part analytically and the rest by
-//! adaptive Gauss quadrature (J₂₀, J₀₂ are not available analytically yet).
-//! Output: {"value": <number>} or {"error": "<message>"}.
+//! adaptive Gauss quadrature (J₂₀, J₀₂ are not available analytically yet), on a budget of
+//! cells (`validate::limits`).
+//! Output: {"value": <number>} or {"error": "<message>"}, one line per input line (blank and
+//! non-UTF-8 lines included); a value is always finite and inside the integral's range
+//! (`validate::bounds`).
 
-use crate::collocation::{self, Phi, Triangle};
+use crate::validate::{self, Error, checked};
 use serde::Deserialize;
 use std::io::{BufRead, Write};
 
 #[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
 struct Line {
     p: [f64; 3],
     np: [f64; 3],
@@ -20,33 +24,19 @@ struct Line {
     f: Option<Vec<f64>>,
 }
 
-fn eval(line: &str) -> Result<f64, String> {
-    let l: Line = serde_json::from_str(line).map_err(|e| format!("bad input: {e}"))?;
-    let tri = Triangle::from_vertices(l.tri).map_err(|e| e.to_string())?;
-    let phi = match &l.f {
-        None => Phi::One,
-        Some(f) if f.len() == 1 => {
-            return collocation::integral(&l.p, &l.np, &tri)
-                .map(|v| v * f[0])
-                .map_err(|e| e.to_string());
-        }
-        Some(f) => Phi::from_values(f).map_err(|e| e.to_string())?,
-    };
-    collocation::weighted(&l.p, &l.np, &tri, &phi).map_err(|e| e.to_string())
+/// Answer one line.
+pub fn eval(line: &str) -> Result<f64, Error> {
+    let l: Line = serde_json::from_str(line).map_err(|e| Error::Json(e.to_string()))?;
+    checked::collocation(l.p, l.np, l.tri, l.f.as_deref())
 }
 
-pub fn run_batch<R: BufRead, W: Write>(input: R, mut out: W) -> std::io::Result<()> {
-    for line in input.lines() {
-        let line = line?;
-        if line.trim().is_empty() {
-            continue;
-        }
-        let v = match eval(&line) {
-            Ok(v) if v.is_finite() => serde_json::json!({ "value": v }),
-            Ok(v) => serde_json::json!({ "error": format!("non-finite result {v}") }),
-            Err(e) => serde_json::json!({ "error": e }),
-        };
-        writeln!(out, "{v}")?;
-    }
-    out.flush()
+/// Answer every line of `input` on `out` (see the module docs).
+pub fn run_batch<R: BufRead, W: Write>(
+    input: R,
+    out: W,
+) -> std::io::Result<validate::batch::Stats> {
+    validate::batch::run(input, out, |line| match eval(line) {
+        Ok(v) => serde_json::json!({ "value": v }),
+        Err(e) => validate::batch::error_line(&e),
+    })
 }

@@ -4,45 +4,46 @@
 //! in order — `{"value": <number>}` in f64, `{"value": "<all digits>"}` with `--prec`, or
 //! `{"error": "<message>"}`; a bad line never stops the batch.
 
-use crate::kernels::{self, Form, HError, Query};
+use crate::kernels::Form;
 use crate::precision::{Complex, Precision, Real};
 use crate::special::li2;
+use crate::validate::{self, Error, checked};
 use rug::Float;
 use serde_json::{Map, Value, json};
 use std::io::{BufRead, Write};
 
-/// Evaluate H_{m,n,p} at the given inputs, in f64 or at `prec` bits; the value as JSON.
+/// Evaluate H_{m,n,p} at the given inputs, in f64 or at `prec` bits, through the checks of
+/// [`crate::validate`]; the value as JSON.
 pub fn eval_h_json(
-    m: u32,
-    n: u32,
-    p: u32,
+    m: u64,
+    n: u64,
+    p: u64,
     inputs: [Num; 5],
     prec: Option<u32>,
     form: Form,
-) -> Result<Value, String> {
+) -> Result<Value, Error> {
+    const NAMES: [&str; 5] = ["a", "b", "x", "y", "z"];
     match prec {
         None => {
-            let [a, b, x, y, z] = inputs.map(|v| v.as_f64());
-            let v =
-                kernels::h(m, n, p, &Query::new(a, b, x, y, z), form).map_err(|e| e.to_string())?;
-            if !v.is_finite() {
-                return Err(format!("the result overflowed f64 ({v}); use --prec"));
+            let mut q = [0.0; 5];
+            for ((v, name), slot) in inputs.iter().zip(NAMES).zip(&mut q) {
+                *slot = v.as_f64().ok_or_else(|| {
+                    Error::field(name, format!("cannot parse '{}' as a number", v.text()))
+                })?;
             }
-            Ok(json!(v))
+            Ok(json!(checked::h(m, n, p, q, form)?))
         }
         Some(bits) => {
+            let bits = validate::precision(bits as u64)?;
             let _g = Precision::set(bits);
             let mut vals = Vec::with_capacity(5);
-            for v in inputs {
-                vals.push(
-                    v.as_mp()
-                        .ok_or_else(|| format!("cannot parse '{}' as a number", v.text()))?,
-                );
+            for (v, name) in inputs.iter().zip(NAMES) {
+                vals.push(v.as_mp().ok_or_else(|| {
+                    Error::field(name, format!("cannot parse '{}' as a number", v.text()))
+                })?);
             }
-            let [a, b, x, y, z]: [Float; 5] = vals.try_into().expect("five inputs");
-            let v = kernels::h(m, n, p, &Query::new(a, b, x, y, z), form)
-                .map_err(|e: HError| e.to_string())?;
-            Ok(json!(v.to_decimal()))
+            let q: [Float; 5] = vals.try_into().expect("five inputs");
+            Ok(json!(checked::h_mp(m, n, p, q, form)?.to_decimal()))
         }
     }
 }
@@ -55,10 +56,11 @@ pub enum Num {
 }
 
 impl Num {
-    pub fn as_f64(&self) -> f64 {
+    /// The value in f64 (`None` for text that is not a number).
+    pub fn as_f64(&self) -> Option<f64> {
         match self {
-            Num::F64(v) => *v,
-            Num::Text(s) => s.trim().parse().unwrap_or(f64::NAN),
+            Num::F64(v) => Some(*v),
+            Num::Text(s) => s.trim().parse().ok(),
         }
     }
     pub fn as_mp(&self) -> Option<Float> {
@@ -67,53 +69,65 @@ impl Num {
             Num::Text(s) => <Float as Real>::parse_decimal(s),
         }
     }
+    /// The input as shown in a message (at most 40 characters of a text).
     fn text(&self) -> String {
         match self {
             Num::F64(v) => v.to_string(),
-            Num::Text(s) => s.clone(),
+            Num::Text(s) => s.chars().take(40).collect(),
         }
     }
 }
 
 const H_FIELDS: [&str; 8] = ["m", "n", "p", "a", "b", "x", "y", "z"];
 
-fn field_u32(obj: &Map<String, Value>, k: &str) -> Result<u32, String> {
-    let v = obj.get(k).ok_or_else(|| format!("missing field '{k}'"))?;
-    v.as_u64()
-        .and_then(|u| u32::try_from(u).ok())
-        .ok_or_else(|| format!("field '{k}' must be a non-negative integer (got {v})"))
+fn field_index(obj: &Map<String, Value>, k: &str) -> Result<u64, Error> {
+    let v = obj.get(k).ok_or_else(|| Error::MissingField(k.to_string()))?;
+    v.as_u64().ok_or_else(|| {
+        let shown: String = v.to_string().chars().take(40).collect();
+        Error::field(k, format!("must be a non-negative integer (got {shown})"))
+    })
 }
 
-fn field_num(obj: &Map<String, Value>, k: &str) -> Result<Num, String> {
+fn field_num(obj: &Map<String, Value>, k: &str) -> Result<Num, Error> {
     match obj.get(k) {
-        None => Err(format!("missing field '{k}'")),
+        None => Err(Error::MissingField(k.to_string())),
         Some(Value::Number(n)) => n
             .as_f64()
             .map(Num::F64)
-            .ok_or_else(|| format!("field '{k}' is not a finite number")),
+            .ok_or_else(|| Error::field(k, "not a finite number")),
         Some(Value::String(s)) => Ok(Num::Text(s.clone())),
-        Some(other) => Err(format!(
-            "field '{k}' must be a number or a decimal string (got {other})"
-        )),
+        Some(other) => {
+            let shown: String = other.to_string().chars().take(40).collect();
+            Err(Error::field(
+                k,
+                format!("must be a number or a decimal string (got {shown})"),
+            ))
+        }
     }
 }
 
 /// Answer one batch line.
 pub fn eval_line(line: &str, prec: Option<u32>, form: Form) -> Value {
-    let result = (|| -> Result<Answer, String> {
-        let v: Value = serde_json::from_str(line).map_err(|e| format!("not valid JSON: {e}"))?;
-        let obj = v.as_object().ok_or("each line must be a JSON object")?;
+    let result = (|| -> Result<Answer, Error> {
+        let v: Value = serde_json::from_str(line).map_err(|e| Error::Json(e.to_string()))?;
+        let obj = v
+            .as_object()
+            .ok_or_else(|| Error::Json("each line must be a JSON object".into()))?;
         if let Some(f) = obj.get("fn") {
             if f.as_str() != Some("li2") {
-                return Err(format!(
-                    "unknown function {f} (expected \"li2\", or omit \"fn\" for an H function)"
+                let shown: String = f.to_string().chars().take(40).collect();
+                return Err(Error::field(
+                    "fn",
+                    format!(
+                        "unknown function {shown} (expected \"li2\", or omit \"fn\" for an H function)"
+                    ),
                 ));
             }
             if let Some(k) = obj.keys().find(|k| !LI2_FIELDS.contains(&k.as_str())) {
-                return Err(format!(
-                    "unknown field '{k}' (expected {})",
-                    LI2_FIELDS.join(", ")
-                ));
+                return Err(Error::UnknownField {
+                    field: k.chars().take(40).collect(),
+                    expected: LI2_FIELDS.join(", "),
+                });
             }
             return Ok(Answer::Bare(eval_li2_json(
                 &field_num(obj, "re")?,
@@ -122,15 +136,15 @@ pub fn eval_line(line: &str, prec: Option<u32>, form: Form) -> Value {
             )?));
         }
         if let Some(k) = obj.keys().find(|k| !H_FIELDS.contains(&k.as_str())) {
-            return Err(format!(
-                "unknown field '{k}' (expected {})",
-                H_FIELDS.join(", ")
-            ));
+            return Err(Error::UnknownField {
+                field: k.chars().take(40).collect(),
+                expected: H_FIELDS.join(", "),
+            });
         }
         let (m, n, p) = (
-            field_u32(obj, "m")?,
-            field_u32(obj, "n")?,
-            field_u32(obj, "p")?,
+            field_index(obj, "m")?,
+            field_index(obj, "n")?,
+            field_index(obj, "p")?,
         );
         let inputs = [
             field_num(obj, "a")?,
@@ -144,7 +158,7 @@ pub fn eval_line(line: &str, prec: Option<u32>, form: Form) -> Value {
     match result {
         Ok(Answer::Value(v)) => json!({ "value": v }),
         Ok(Answer::Bare(v)) => v,
-        Err(e) => json!({ "error": e }),
+        Err(e) => validate::batch::error_line(&e),
     }
 }
 
@@ -158,54 +172,52 @@ const LI2_FIELDS: [&str; 3] = ["fn", "re", "im"];
 
 /// Li₂(re + i·im) as {"re": ..., "im": ...}: numbers in f64, strings with all digits at `prec`
 /// bits.
-pub fn eval_li2_json(re: &Num, im: &Num, prec: Option<u32>) -> Result<Value, String> {
-    let parse_err = |v: &Num| format!("cannot parse '{}' as a number", v.text());
+pub fn eval_li2_json(re: &Num, im: &Num, prec: Option<u32>) -> Result<Value, Error> {
+    let parse_err =
+        |v: &Num, k: &str| Error::field(k, format!("cannot parse '{}' as a number", v.text()));
     match prec {
         None => {
-            let (r, i) = (re.as_f64(), im.as_f64());
-            for (v, n) in [(r, re), (i, im)] {
-                if !v.is_finite() {
-                    return Err(format!("'{}' is not a finite number", n.text()));
-                }
-            }
+            let r = re.as_f64().ok_or_else(|| parse_err(re, "re"))?;
+            let i = im.as_f64().ok_or_else(|| parse_err(im, "im"))?;
+            validate::f64_input("re", r)?;
+            validate::f64_input("im", i)?;
             let w = li2(&Complex::new(r, i));
             if !w.is_finite() {
-                return Err(format!("Li₂ has no finite value at {r} + {i}i"));
+                return Err(Error::Impossible {
+                    value: format!("{} + {}i", w.re, w.im),
+                    range: "finite numbers".into(),
+                    why: format!("Li₂ has no finite f64 value at {r} + {i}i"),
+                });
             }
             Ok(json!({ "re": w.re, "im": w.im }))
         }
         Some(bits) => {
+            let bits = validate::precision(bits as u64)?;
             let _g = Precision::set(bits);
-            let r = re.as_mp().ok_or_else(|| parse_err(re))?;
-            let i = im.as_mp().ok_or_else(|| parse_err(im))?;
-            if !(Real::is_finite(&r) && Real::is_finite(&i)) {
-                return Err("the argument is not a finite number".to_string());
-            }
+            let r = re.as_mp().ok_or_else(|| parse_err(re, "re"))?;
+            let i = im.as_mp().ok_or_else(|| parse_err(im, "im"))?;
+            validate::mp_input("re", &r)?;
+            validate::mp_input("im", &i)?;
             let w = li2(&Complex::new(r, i));
             if !w.is_finite() {
-                return Err("Li₂ has no finite value at this argument".to_string());
+                return Err(Error::Impossible {
+                    value: "a non-finite number".into(),
+                    range: "finite numbers".into(),
+                    why: "Li₂ has no finite value at this argument".into(),
+                });
             }
             Ok(json!({ "re": w.re.to_decimal(), "im": w.im.to_decimal() }))
         }
     }
 }
 
-/// Run a batch: read JSON lines from `input`, write one answer line per non-empty input line.
+/// Run a batch: read JSON lines from `input`, write one answer line per input line, in order
+/// (blank, non-UTF-8 and over-long lines answered with an error: [`validate::batch`]).
 pub fn run_batch<R: BufRead, W: Write>(
     input: R,
-    mut out: W,
+    out: W,
     prec: Option<u32>,
     form: Form,
-) -> std::io::Result<usize> {
-    let mut count = 0;
-    for line in input.lines() {
-        let line = line?;
-        if line.trim().is_empty() {
-            continue;
-        }
-        writeln!(out, "{}", eval_line(&line, prec, form))?;
-        count += 1;
-    }
-    out.flush()?;
-    Ok(count)
+) -> std::io::Result<validate::batch::Stats> {
+    validate::batch::run(input, out, |line| eval_line(line, prec, form))
 }

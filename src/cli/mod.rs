@@ -18,12 +18,21 @@ use crate::kernels::Form;
 use clap::{Args, Parser, Subcommand};
 use std::path::PathBuf;
 
+/// The exit codes (crate::validate::exit), shown by `radcol --help`.
+pub const EXIT_CODES: &str = "Exit codes: 0 ok; 1 a check failed or a result could not be given \
+(verify, reference; a solve whose radiosity is not finite); 2 bad input or usage (a flag, a \
+scene file, a value out of range); 3 an input could not be read or an output not written \
+(disk full, permission, an output path that is an input); 141 standard output closed by its \
+reader. Batch modes (eval --batch, collocate --batch) answer bad lines with {\"error\": …} and \
+exit 0.";
+
 #[derive(Parser, Debug)]
 #[command(
     name = "radcol",
     version,
     about = "Analytic collocation integrals of the radiosity equation (Seol & Atkinson), each number checked by an independent route",
-    long_about = None
+    long_about = None,
+    after_help = EXIT_CODES
 )]
 pub struct Cli {
     #[command(subcommand)]
@@ -133,6 +142,11 @@ pub enum Command {
     },
     /// Collocation integrals ∫_Δ G φ dS from JSON lines on stdin (see `radcol collocate --help`):
     /// {"p":[..],"np":[..],"tri":[[..],[..],[..]],"f":[..]} → {"value":..} or {"error":".."}.
+    ///
+    /// One answer line per input line, in order (blank or non-UTF-8 lines get an error).
+    /// Values are finite and in the integral's range ([0, π] for ∫ G), else an error says
+    /// why. Limits: lines up to 1 MiB; with "f", the adaptive quadrature may use 4096 cells
+    /// down to depth 20, else the line is answered with a work-limit error.
     Collocate {
         /// Read JSON lines from stdin (the only mode).
         #[arg(long)]
@@ -221,12 +235,16 @@ pub enum Command {
 #[derive(Args, Debug)]
 pub struct EvalArgs {
     /// Read JSON lines {"m":0,"n":0,"p":4,"a":2,"b":1,"x":0.5,"y":0.2,"z":1e-6} from stdin and
-    /// write one line per input, in order: {"value": <number>} (f64), {"value": "<digits>"}
-    /// (with --prec), or {"error": "<message>"}.
+    /// write one line per input line, in order: {"value": <number>} (f64), {"value":
+    /// "<digits>"} (with --prec), or {"error": "<message>"} (also for a blank, non-UTF-8 or
+    /// over-long line: lines up to 1 MiB). A value is always finite and positive, inside
+    /// M/D_max^p ≤ H ≤ M/D_min^p; otherwise the line gets an error saying why. f64 inputs
+    /// must be 0 or normal numbers (|v| ≥ 2.2e-308).
     #[arg(long)]
     pub batch: bool,
-    /// Working precision in bits (MPFR); without it, f64.
-    #[arg(long, global = true, value_name = "BITS", value_parser = clap::value_parser!(u32).range(16..=1_000_000))]
+    /// Working precision in bits (MPFR), 16 to 4096; without it, f64. Inputs at --prec must
+    /// be 0 or of magnitude 2^±1048576 (about 10^±315 000).
+    #[arg(long, global = true, value_name = "BITS", value_parser = crate::validate::parse_precision)]
     pub prec: Option<u32>,
     /// Formula: stable (default) or paper (the textbook route, for comparison).
     #[arg(long, global = true, default_value = "stable", value_parser = parse_form)]
@@ -386,11 +404,8 @@ pub fn run(cli: Cli) -> i32 {
             let stdin = std::io::stdin();
             let stdout = std::io::stdout();
             match collocate::run_batch(stdin.lock(), stdout.lock()) {
-                Ok(()) => 0,
-                Err(e) => {
-                    eprintln!("radcol: {e}");
-                    1
-                }
+                Ok(_) => 0,
+                Err(e) => crate::validate::batch::io_exit(&e),
             }
         }
     }
@@ -402,10 +417,7 @@ fn run_eval(args: EvalArgs) -> i32 {
         let stdout = std::io::stdout();
         return match eval::run_batch(stdin.lock(), stdout.lock(), args.prec, args.form) {
             Ok(_) => 0,
-            Err(e) => {
-                eprintln!("radcol: {e}");
-                1
-            }
+            Err(e) => crate::validate::batch::io_exit(&e),
         };
     }
     if let Some(EvalWhat::Li2 { re, im }) = &args.what {
@@ -414,13 +426,10 @@ fn run_eval(args: EvalArgs) -> i32 {
             &eval::Num::Text(im.clone()),
             args.prec,
         ) {
-            Ok(v) => {
-                println!("{v}");
-                0
-            }
+            Ok(v) => crate::validate::files::print_exit("eval", &format!("{v}\n")),
             Err(e) => {
                 eprintln!("radcol: {e}");
-                1
+                e.exit_code()
             }
         };
     }
@@ -439,33 +448,31 @@ fn run_eval(args: EvalArgs) -> i32 {
         eprintln!("radcol eval: give a function (`radcol eval h --help`) or --batch");
         return 2;
     };
-    let nums = [a, b, x, y, z].map(|s| match s.trim().parse::<f64>() {
-        Ok(v) if args.prec.is_none() => eval::Num::F64(v),
-        _ => eval::Num::Text(s),
-    });
+    let nums = [a, b, x, y, z].map(eval::Num::Text);
     if args.prec.is_none() {
         for (name, v) in ["a", "b", "x", "y", "z"].iter().zip(&nums) {
-            if let eval::Num::Text(t) = v {
+            if v.as_f64().is_none() {
+                let eval::Num::Text(t) = v else { continue };
                 eprintln!("radcol: --{name} '{t}' is not a number");
-                return 2;
+                return crate::validate::exit::BAD_INPUT;
             }
         }
     }
-    match eval::eval_h_json(m, n, p, nums, args.prec, args.form) {
+    match eval::eval_h_json(m.into(), n.into(), p.into(), nums, args.prec, args.form) {
         Ok(v) => {
-            if json {
-                println!("{}", serde_json::json!({ "value": v }));
+            let text = if json {
+                serde_json::json!({ "value": v }).to_string()
             } else {
                 match v {
-                    serde_json::Value::String(s) => println!("{s}"),
-                    other => println!("{other}"),
+                    serde_json::Value::String(s) => s,
+                    other => other.to_string(),
                 }
-            }
-            0
+            };
+            crate::validate::files::print_exit("eval", &format!("{text}\n"))
         }
         Err(e) => {
             eprintln!("radcol: {e}");
-            1
+            e.exit_code()
         }
     }
 }

@@ -3,6 +3,7 @@
 
 use crate::radiosity::plan::plan_degree;
 use crate::radiosity::scene::Scene;
+use std::fmt::Write as _;
 
 /// The mesh.k that gives `n` elements: n = n₁ k² with n₁ the element count at k = 1.
 pub fn k_for_n(scene: &Scene, n: usize) -> Result<usize, String> {
@@ -60,14 +61,15 @@ pub fn run(
     };
     let p = plan_degree(&ms, !no_visibility, degree);
     if json {
-        println!("{}", serde_json::to_string(&p).expect("plan serialises"));
-        return 0;
+        let text = serde_json::to_string(&p).expect("plan serialises");
+        return crate::validate::files::print_exit("plan", &format!("{text}\n"));
     }
-    println!(
+    let mut text = String::new();
+    let _ = writeln!(text, 
         "scene: {} (degree {}, mesh k = {})",
         p.scene, p.degree, scene.mesh.k
     );
-    println!(
+    let _ = writeln!(text, 
         "elements: {}   nodes: {}   ordered node–element pairs (i ≠ j): {}",
         p.elements, p.nodes, p.pairs
     );
@@ -84,9 +86,9 @@ pub fn run(
         ("evaluated in closed form", p.closed_form),
     ];
     for (name, c) in rows {
-        println!("  {name:<36} {c:>10}  {:>6.2} %", pct(c));
+        let _ = writeln!(text, "  {name:<36} {c:>10}  {:>6.2} %", pct(c));
     }
-    println!(
+    let _ = writeln!(text, 
         "kernels: {}",
         if p.kernels.is_empty() {
             "none".to_string()
@@ -94,11 +96,11 @@ pub fn run(
             p.kernels.join(", ")
         }
     );
-    println!("occluders checked: {}", p.occluders);
-    println!("left out:");
+    let _ = writeln!(text, "occluders checked: {}", p.occluders);
+    let _ = writeln!(text, "left out:");
     for l in &p.left_out {
-        println!("  - {l}");
+        let _ = writeln!(text, "  - {l}");
     }
-    println!("planned in {:.3} s", p.seconds);
-    0
+    let _ = writeln!(text, "planned in {:.3} s", p.seconds);
+    crate::validate::files::print_exit("plan", &text)
 }

@@ -41,10 +41,7 @@ pub fn run(model: u32, k: usize, discontinuity: bool) -> i32 {
         return 2;
     }
     match builtin(model, k, discontinuity) {
-        Some(s) => {
-            println!("{}", s.to_json());
-            0
-        }
+        Some(s) => crate::validate::files::print_exit("scene", &format!("{}\n", s.to_json())),
         None => {
             eprintln!("radcol scene: there is no built-in model {model} (1, 2 or 3)");
             2

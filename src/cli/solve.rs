@@ -6,7 +6,9 @@
 use crate::radiosity::output;
 use crate::radiosity::plan::{assemble_with_progress, plan};
 use crate::radiosity::solve::{residual, solve_iterative, solve_lu};
+use crate::validate::{exit, files};
 use serde_json::json;
+use std::fmt::Write as _;
 use std::io::IsTerminal;
 use std::path::PathBuf;
 use std::time::Instant;
@@ -24,25 +26,93 @@ pub struct SolveOpts {
     pub ply: Option<PathBuf>,
 }
 
+/// Why a solve failed: the message and the exit code (`validate::exit`).
+struct Fail(i32, String);
+
+impl From<String> for Fail {
+    fn from(m: String) -> Self {
+        Fail(exit::BAD_INPUT, m)
+    }
+}
+
+impl From<crate::validate::Error> for Fail {
+    fn from(e: crate::validate::Error) -> Self {
+        Fail(e.exit_code(), e.to_string())
+    }
+}
+
 pub fn run(o: SolveOpts) -> i32 {
     match run_inner(&o) {
-        Ok(()) => 0,
-        Err(e) => {
+        Ok(text) => files::print_exit("solve", &text),
+        Err(Fail(code, e)) => {
             eprintln!("radcol solve: {e}");
-            2
+            code
         }
     }
 }
 
-fn run_inner(o: &SolveOpts) -> Result<(), String> {
+/// The output files, checked and prepared before the work (never over the scene file).
+fn prepare_outputs(o: &SolveOpts) -> Result<Vec<files::Output>, Fail> {
+    let outs: Vec<&std::path::Path> = [&o.vtk, &o.ply]
+        .into_iter()
+        .flatten()
+        .map(|p| p.as_path())
+        .collect();
+    let input = std::path::Path::new(&o.scene);
+    let inputs: Vec<&std::path::Path> = if input.exists() { vec![input] } else { vec![] };
+    Ok(files::prepare(&outs, &inputs)?)
+}
+
+/// Write the VTK and PLY files (whichever were asked for) whole, or neither.
+fn write_outputs(
+    o: &SolveOpts,
+    outs: Vec<files::Output>,
+    ms: &crate::radiosity::scene_mesh::MeshedScene,
+    values: &[f64],
+) -> Result<(), Fail> {
+    let mut contents: Vec<Vec<u8>> = Vec::new();
+    if o.vtk.is_some() {
+        contents.push(output::vtk(&ms.elements, values, &format!("radcol: {}", ms.name)).into_bytes());
+    }
+    if o.ply.is_some() {
+        contents.push(output::ply(&ms.elements, values).into_bytes());
+    }
+    let refs: Vec<&[u8]> = contents.iter().map(|c| c.as_slice()).collect();
+    Ok(files::commit(outs, &refs)?)
+}
+
+/// A radiosity that is not finite (an emission or ρ close to 1 beyond f64's range) is an
+/// error, not an answer.
+fn check_finite(b: &[f64], res: f64) -> Result<(), Fail> {
+    if let Some(i) = b.iter().position(|v| !v.is_finite()) {
+        return Err(Fail(
+            exit::CHECKS_FAILED,
+            format!(
+                "the radiosity of element {i} is {} (beyond f64's range): scale the emissions down (the solution is linear in E)",
+                b[i]
+            ),
+        ));
+    }
+    if !res.is_finite() {
+        return Err(Fail(
+            exit::CHECKS_FAILED,
+            format!("the residual ‖M b − E‖∞ is {res}: no reliable solution"),
+        ));
+    }
+    Ok(())
+}
+
+fn run_inner(o: &SolveOpts) -> Result<String, Fail> {
     if o.degree > 1 {
-        return Err(format!("--degree {}: radcol has degrees 0 and 1", o.degree));
+        return Err(format!("--degree {}: radcol has degrees 0 and 1", o.degree).into());
     }
     let scene = super::scene::load(&o.scene, o.k, o.discontinuity)?;
     let ms = scene.mesh().map_err(|e| format!("{}: {e}", o.scene))?;
+    let outs = prepare_outputs(o)?;
     if o.degree == 1 {
-        return run_degree1(o, &ms);
+        return run_degree1(o, &ms, outs);
     }
+    let mut text = String::new();
     let t = Instant::now();
     let p = plan(&ms, !o.no_visibility);
     let bar = (std::io::stderr().is_terminal() && ms.elements.len() >= 500).then(|| {
@@ -76,17 +146,8 @@ fn run_inner(o: &SolveOpts) -> Result<(), String> {
             json!({"iterations": it.iterations, "norm": it.norm, "max_abs_difference": d})
         })
         .unwrap_or_else(|e| json!({"error": e.to_string()}));
-    if let Some(path) = &o.vtk {
-        std::fs::write(
-            path,
-            output::vtk(&ms.elements, &b, &format!("radcol: {}", ms.name)),
-        )
-        .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
-    }
-    if let Some(path) = &o.ply {
-        std::fs::write(path, output::ply(&ms.elements, &b))
-            .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
-    }
+    check_finite(&b, res)?;
+    write_outputs(o, outs, &ms, &b)?;
     if o.json {
         let elems: Vec<_> = ms
             .elements
@@ -103,10 +164,10 @@ fn run_inner(o: &SolveOpts) -> Result<(), String> {
             "seconds": {"plan_and_assemble": t_assemble, "solve": t_solve},
             "radiosity": elems,
         });
-        println!("{out}");
-        return Ok(());
+        let _ = writeln!(text, "{out}");
+        return Ok(text);
     }
-    println!(
+    let _ = writeln!(text, 
         "scene: {}   elements: {}   degree 0   visibility: {}",
         ms.name,
         ms.elements.len(),
@@ -116,17 +177,17 @@ fn run_inner(o: &SolveOpts) -> Result<(), String> {
             "exact"
         }
     );
-    println!(
+    let _ = writeln!(text, 
         "pairs evaluated: {} of {} ({} need visibility, {} hidden)",
         p.unoccluded + p.fully_visible + p.partial,
         p.pairs,
         p.needs_visibility,
         p.fully_hidden
     );
-    println!(
+    let _ = writeln!(text, 
         "plan + assembly {t_assemble:.3} s, LU {t_solve:.3} s, residual ‖M b − E‖∞ = {res:.2e}, iteration check {check}"
     );
-    println!(
+    let _ = writeln!(text, 
         "{:<8} {:>14} {:>14} {:>14}",
         "surface", "area", "mean b", "max b"
     );
@@ -137,7 +198,7 @@ fn run_inner(o: &SolveOpts) -> Result<(), String> {
             wsum += e.tri.area() * v;
             mx = mx.max(*v);
         }
-        println!(
+        let _ = writeln!(text, 
             "{:<8} {:>14.6e} {:>14.6e} {:>14.6e}",
             s.name,
             area,
@@ -147,10 +208,10 @@ fn run_inner(o: &SolveOpts) -> Result<(), String> {
     }
     for (what, path) in [("VTK", &o.vtk), ("PLY", &o.ply)] {
         if let Some(p) = path {
-            println!("wrote {what}: {}", p.display());
+            let _ = writeln!(text, "wrote {what}: {}", p.display());
         }
     }
-    Ok(())
+    Ok(text)
 }
 
 /// Degree 1: three nodes per triangle, linear on each; the visibility hook of
@@ -160,7 +221,8 @@ fn run_inner(o: &SolveOpts) -> Result<(), String> {
 fn run_degree1(
     o: &SolveOpts,
     ms: &crate::radiosity::scene_mesh::MeshedScene,
-) -> Result<(), String> {
+    outs: Vec<files::Output>,
+) -> Result<String, Fail> {
     use crate::geometry::{V3, dot, norm, sub};
     use crate::radiosity::{degree1, degree1_tables, plan};
     let t = Instant::now();
@@ -199,17 +261,9 @@ fn run_degree1(
     let t_solve = t.elapsed().as_secs_f64();
     let res = residual(&a, &c, &e, &b).map_err(|e| e.to_string())?;
     let mean: Vec<f64> = b.chunks(3).map(|v| (v[0] + v[1] + v[2]) / 3.0).collect();
-    if let Some(path) = &o.vtk {
-        std::fs::write(
-            path,
-            output::vtk(&ms.elements, &mean, &format!("radcol: {}", ms.name)),
-        )
-        .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
-    }
-    if let Some(path) = &o.ply {
-        std::fs::write(path, output::ply(&ms.elements, &mean))
-            .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
-    }
+    check_finite(&b, res)?;
+    write_outputs(o, outs, ms, &mean)?;
+    let mut text = String::new();
     if o.json {
         let elems: Vec<_> = ms
             .elements
@@ -221,22 +275,22 @@ fn run_degree1(
                        "nodes": degree1::nodes(&el.tri), "nodal": &b[3 * i..3 * i + 3]})
             })
             .collect();
-        println!(
+        let _ = writeln!(text, 
             "{}",
             json!({"scene": ms.name, "elements": ms.elements.len(), "degree": 1, "plan": p,
                    "solver": "lu", "residual_inf": res,
                    "seconds": {"plan_and_assemble": t_assemble, "solve": t_solve},
                    "radiosity": elems})
         );
-        return Ok(());
+        return Ok(text);
     }
-    println!(
+    let _ = writeln!(text, 
         "scene: {}   elements: {}   degree 1 ({} unknowns)   residual ‖M b − E‖∞ = {res:.2e}   assembly {t_assemble:.3} s, LU {t_solve:.3} s",
         ms.name,
         ms.elements.len(),
         b.len()
     );
-    println!("{:<8} {:>14} {:>14}", "surface", "mean b", "max nodal b");
+    let _ = writeln!(text, "{:<8} {:>14} {:>14}", "surface", "mean b", "max nodal b");
     for (si, s) in ms.surfaces.iter().enumerate() {
         let (mut area, mut wsum, mut mx) = (0.0, 0.0, f64::NEG_INFINITY);
         for (i, el) in ms
@@ -249,7 +303,7 @@ fn run_degree1(
             wsum += el.tri.area() * mean[i];
             mx = b[3 * i..3 * i + 3].iter().fold(mx, |m, v| m.max(*v));
         }
-        println!("{:<8} {:>14.6e} {:>14.6e}", s.name, wsum / area, mx);
+        let _ = writeln!(text, "{:<8} {:>14.6e} {:>14.6e}", s.name, wsum / area, mx);
     }
-    Ok(())
+    Ok(text)
 }

@@ -28,7 +28,8 @@
 //! (p* the foot of p on Δ's plane) is taken analytically; the rest, ∫ G (φ − φ(p*)), needs
 //! J₂₀ and J₀₂ (equivalently H_{0,0,2}), which the kernels do not provide yet, so it is
 //! integrated by **adaptive Gauss quadrature** (collapsed Gauss rules of orders 8 and 12
-//! compared on recursively quartered triangles, tolerance 1e-13 of the constant part). This is stated in the output
+//! compared on quartered triangles, the worst cell first, to 1e-13 of |∫ G| · max|f|, on a budget of
+//! [`MAX_ADAPTIVE_CELLS`] cells: [`CollocationError::Budget`] beyond it). This is stated in the output
 //! contract of `radcol collocate`.
 
 pub mod linear;
@@ -52,6 +53,9 @@ pub enum CollocationError {
     Singular,
     /// φ needs 1, 3 or 6 values.
     BadWeights { len: usize },
+    /// The adaptive quadrature of a weighted integral did not reach its tolerance within
+    /// [`MAX_ADAPTIVE_CELLS`] cells or [`MAX_ADAPTIVE_DEPTH`] levels.
+    Budget { cells: usize, error: f64, tol: f64 },
     /// A kernel refused its input (should not happen for validated input).
     Kernel(HError),
 }
@@ -71,6 +75,10 @@ impl fmt::Display for CollocationError {
             CollocationError::BadWeights { len } => write!(
                 f,
                 "f needs 3 (linear: vertices) or 6 (quadratic: vertices, then midpoints of edges 01, 12, 20) values, got {len}"
+            ),
+            CollocationError::Budget { cells, error, tol } => write!(
+                f,
+                "the adaptive quadrature of the weight did not converge within {cells} cells (error estimate {error:.1e} > tolerance {tol:.1e}): the triangle is too thin or p too close to it for the weighted integral (limits: {MAX_ADAPTIVE_CELLS} cells, depth {MAX_ADAPTIVE_DEPTH})"
             ),
             CollocationError::Kernel(e) => write!(f, "kernel: {e}"),
         }
@@ -393,13 +401,21 @@ fn over_pieces<R: Real>(
     let mut sum = R::zero();
     for piece in pieces {
         let (x, y) = piece.local_xy(p);
-        let j = kernels::about_p(&Query::new(
+        let j = match kernels::about_p(&Query::new(
             piece.a.clone(),
             piece.b.clone(),
             x,
             y,
             z.clone(),
-        ))?;
+        )) {
+            Ok(j) => j,
+            // J₀₀ below the smallest normal f64: the piece is a sliver (legs ~2⁻¹⁰²² of the
+            // distance, e.g. an altitude foot within rounding of a vertex) and its share
+            // |z (α J₁₀ + β J₀₁ − z γ J₀₀)| ≤ 3 D_max² J₀₀ lies below f64's normal range: it
+            // is dropped, as gradual underflow would
+            Err(HError::OutOfRange { log2 }) if log2 < 0.0 => continue,
+            Err(e) => return Err(e.into()),
+        };
         let alpha = dot(&piece.e1, np);
         let beta = dot(&piece.e2, np);
         sum += alpha * &j.h10 + beta * &j.h01 - gamma.clone() * z * &j.h00;
@@ -553,8 +569,15 @@ pub fn barycentric(tri: &Triangle<f64>, q: &V3<f64>) -> [f64; 3] {
     [sub_area(0), sub_area(1), sub_area(2)]
 }
 
+/// Most triangles the adaptive quadrature of [`weighted`] may split Δ into (the work budget of
+/// one weighted integral: about 0.9 million evaluations of G).
+pub const MAX_ADAPTIVE_CELLS: usize = 4096;
+/// Deepest subdivision level of that quadrature (a cell of 4⁻²⁰ of the area).
+pub const MAX_ADAPTIVE_DEPTH: u32 = 20;
+
 /// ∫_Δ G φ dS in f64: the constant part analytically, the rest by adaptive Gauss (see the
-/// module docs).
+/// module docs), to 1e-13 of |∫ G| · max|f| on a budget of [`MAX_ADAPTIVE_CELLS`] cells and
+/// [`MAX_ADAPTIVE_DEPTH`] levels ([`CollocationError::Budget`] when it runs out).
 pub fn weighted(
     p: &V3<f64>,
     np: &V3<f64>,
@@ -566,17 +589,107 @@ pub fn weighted(
     if matches!(phi, Phi::One) || z <= 0.0 {
         return Ok(base);
     }
+    let fmax = match phi {
+        Phi::One => 1.0,
+        Phi::Linear(f) => f.iter().fold(0.0f64, |m, v| m.max(v.abs())),
+        Phi::Quadratic(f) => f.iter().fold(0.0f64, |m, v| m.max(v.abs())),
+    };
+    if fmax == 0.0 {
+        return Ok(0.0);
+    }
     let npu = unit(np).ok_or(CollocationError::BadNormal)?;
     let foot = sub(p, &scale(&tri.n, &z));
     let phi0 = phi.at(barycentric(tri, &foot));
     let poly = clip_front(p, &npu, &tri.v);
     let f = |q: &V3<f64>| (phi.at(barycentric(tri, q)) - phi0) * kernel_g(p, &npu, q, &tri.n);
-    let scale_ref = base.abs().max(1e-300);
-    let mut rest = 0.0;
-    for t in fan(&poly) {
-        rest += adaptive_triangle(&f, &t, 1e-13 * scale_ref, 0);
-    }
+    let tol = 1e-13 * (base.abs() * fmax).max(1e-300);
+    let rest = adaptive_cells(&f, fan(&poly).collect(), tol)?;
     Ok(phi0 * base + rest)
+}
+
+/// One cell of [`adaptive_cells`]: its triangle, the order-12 value and |order 12 − order 8|.
+struct Cell {
+    t: [V3<f64>; 3],
+    value: f64,
+    err: f64,
+    depth: u32,
+}
+
+impl PartialEq for Cell {
+    fn eq(&self, o: &Self) -> bool {
+        self.err.total_cmp(&o.err).is_eq()
+    }
+}
+impl Eq for Cell {}
+impl PartialOrd for Cell {
+    fn partial_cmp(&self, o: &Self) -> Option<std::cmp::Ordering> {
+        Some(self.cmp(o))
+    }
+}
+impl Ord for Cell {
+    fn cmp(&self, o: &Self) -> std::cmp::Ordering {
+        self.err.total_cmp(&o.err)
+    }
+}
+
+/// Globally adaptive collapsed Gauss quadrature over triangles: the cell with the largest
+/// |order 12 − order 8| is quartered until the sum of those differences is ≤ `tol`; the
+/// budget ([`MAX_ADAPTIVE_CELLS`], [`MAX_ADAPTIVE_DEPTH`]) bounds the work.
+fn adaptive_cells<F: Fn(&V3<f64>) -> f64>(
+    f: &F,
+    start: Vec<[V3<f64>; 3]>,
+    tol: f64,
+) -> Result<f64, CollocationError> {
+    let cell = |t: [V3<f64>; 3], depth: u32| {
+        let coarse = gauss_tri(f, &t, 8);
+        let value = gauss_tri(f, &t, 12);
+        let err = (value - coarse).abs();
+        Cell {
+            t,
+            value,
+            err: if err.is_nan() { f64::INFINITY } else { err },
+            depth,
+        }
+    };
+    let mut heap: std::collections::BinaryHeap<Cell> =
+        start.into_iter().map(|t| cell(t, 0)).collect();
+    let mut cells = heap.len();
+    let exact_err = |heap: &std::collections::BinaryHeap<Cell>| heap.iter().map(|c| c.err).sum();
+    let mut err: f64 = exact_err(&heap);
+    loop {
+        if err <= tol {
+            // the running sum claims convergence: confirm it with the exact sum
+            err = exact_err(&heap);
+            if err <= tol {
+                // a fixed order of summation (the heap's), the same on every run
+                return Ok(heap.iter().map(|c| c.value).sum());
+            }
+        }
+        let worst = heap.pop().expect("at least one cell");
+        if worst.depth >= MAX_ADAPTIVE_DEPTH || cells + 3 > MAX_ADAPTIVE_CELLS {
+            return Err(CollocationError::Budget {
+                cells,
+                error: err,
+                tol,
+            });
+        }
+        let t = worst.t;
+        let m01 = scale(&add(&t[0], &t[1]), &0.5);
+        let m12 = scale(&add(&t[1], &t[2]), &0.5);
+        let m20 = scale(&add(&t[2], &t[0]), &0.5);
+        for k in [
+            [t[0], m01, m20],
+            [m01, t[1], m12],
+            [m20, m12, t[2]],
+            [m01, m12, m20],
+        ] {
+            let c = cell(k, worst.depth + 1);
+            err += c.err;
+            heap.push(c);
+        }
+        err -= worst.err;
+        cells += 3;
+    }
 }
 
 fn gauss_tri<F: Fn(&V3<f64>) -> f64>(f: &F, t: &[V3<f64>; 3], order: usize) -> f64 {
@@ -593,22 +706,3 @@ fn gauss_tri<F: Fn(&V3<f64>) -> f64>(f: &F, t: &[V3<f64>; 3], order: usize) -> f
     s * area2
 }
 
-fn adaptive_triangle<F: Fn(&V3<f64>) -> f64>(f: &F, t: &[V3<f64>; 3], tol: f64, depth: u32) -> f64 {
-    let coarse = gauss_tri(f, t, 8);
-    let fine = gauss_tri(f, t, 12);
-    if (fine - coarse).abs() <= tol || depth >= 14 {
-        return fine;
-    }
-    let m01 = scale(&add(&t[0], &t[1]), &0.5);
-    let m12 = scale(&add(&t[1], &t[2]), &0.5);
-    let m20 = scale(&add(&t[2], &t[0]), &0.5);
-    let kids = [
-        [t[0], m01, m20],
-        [m01, t[1], m12],
-        [m20, m12, t[2]],
-        [m01, m12, m20],
-    ];
-    kids.iter()
-        .map(|k| adaptive_triangle(f, k, tol / 2.0, depth + 1))
-        .sum()
-}

@@ -353,9 +353,11 @@ fn h00_at<R: Real>(q: &Query<R>, form: Form) -> Result<R, HError> {
 ///
 /// The p = 2 and recursion paths have one (stable) form; `form` only selects for m, n ≤ 1, p = 4.
 pub fn h<R: Real>(m: u32, n: u32, p: u32, q: &Query<R>, form: Form) -> Result<R, HError> {
+    // in u64: m + n of two u32 cannot wrap (m = 2³² − 1, n = 1 would otherwise pass as 0)
+    let degree = m as u64 + n as u64;
     let supported = match p {
-        2 => m + n <= 2,
-        4 => m + n <= 4,
+        2 => degree <= 2,
+        4 => degree <= 4,
         _ => false,
     };
     if !supported {

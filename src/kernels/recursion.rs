@@ -298,7 +298,7 @@ pub fn moments2_checked<R: Real>(q: &Query<R>) -> Vec<R> {
 
 /// H_{m,n,4} (m + n ≤ 4).
 pub fn h4<R: Real>(m: u32, n: u32, q: &Query<R>) -> Result<R, HError> {
-    if m + n > 4 {
+    if m as u64 + n as u64 > 4 {
         return Err(HError::Unsupported { m, n, p: 4 });
     }
     Ok(h4_table(q, m + n)?.swap_remove(idx(m, n)))

@@ -152,6 +152,28 @@ pub enum SceneError {
     DuplicateName {
         name: String,
     },
+    /// Two consecutive vertices coincide (`index` repeats the vertex before it, cyclically).
+    RepeatedVertex {
+        surface: String,
+        index: usize,
+    },
+    /// A vertex lies on the line through its two neighbours (a zero-angle corner).
+    CollinearVertex {
+        surface: String,
+        index: usize,
+    },
+    /// A coordinate or the polygon's size is beyond what radcol computes with (see
+    /// `validate::limits`), or the emission is too large for the radiosity to stay finite.
+    Magnitude {
+        surface: String,
+        what: &'static str,
+        value: f64,
+        limit: String,
+    },
+    /// Meshing produced a zero-area triangle (a cut through a vertex, a sliver).
+    DegenerateElement {
+        surface: String,
+    },
 }
 
 impl fmt::Display for SceneError {
@@ -204,6 +226,24 @@ impl fmt::Display for SceneError {
                 "mesh.cuts: the cutting plane does not cross surface '{surface}'"
             ),
             DuplicateName { name } => write!(f, "two surfaces are named '{name}'"),
+            RepeatedVertex { surface, index } => write!(
+                f,
+                "surface '{surface}': vertex {index} repeats the vertex before it; remove it"
+            ),
+            CollinearVertex { surface, index } => write!(
+                f,
+                "surface '{surface}': vertex {index} lies on the line through its neighbours (a straight corner); remove it"
+            ),
+            Magnitude {
+                surface,
+                what,
+                value,
+                limit,
+            } => write!(f, "surface '{surface}': {what} = {value:e} is out of range ({limit})"),
+            DegenerateElement { surface } => write!(
+                f,
+                "surface '{surface}': meshing produced a zero-area triangle (is a cut through a vertex, or the polygon a sliver?)"
+            ),
         }
     }
 }
@@ -280,6 +320,7 @@ impl Surface {
                 count: self.vertices.len(),
             });
         }
+        crate::validate::scene::magnitudes(&name, &self.vertices, self.emission)?;
         let mut v = self.vertices.clone();
         let av = area_vector(&v);
         let size = v
@@ -319,6 +360,7 @@ impl Surface {
                 if c < 0.0 { scale(&own, &-1.0) } else { own }
             }
         };
+        crate::validate::scene::corners(&name, &self.vertices, size)?;
         // Convex, counter-clockwise about the normal: every corner turns left.
         let m = v.len();
         for i in 0..m {

@@ -47,15 +47,20 @@ fn refine_triangle(t: [V3<f64>; 3], k: usize) -> Vec<[V3<f64>; 3]> {
     out
 }
 
-fn element(t: [V3<f64>; 3], normal: &V3<f64>, surface: usize, part: usize) -> Element {
-    let tri = Triangle::with_normal(t, normal).expect("validated polygon");
-    Element {
+fn element(
+    t: [V3<f64>; 3],
+    normal: &V3<f64>,
+    surface: usize,
+    part: usize,
+) -> Result<Element, crate::collocation::CollocationError> {
+    let tri = Triangle::with_normal(t, normal)?;
+    Ok(Element {
         centroid: tri.centroid(),
         pieces: crate::geometry::split_right(&tri.v),
         tri,
         surface,
         rect: part,
-    }
+    })
 }
 
 /// Mesh one convex polygon (already validated) of surface index `si`; `part` numbers the
@@ -67,7 +72,7 @@ fn mesh_polygon(
     part: usize,
     k: usize,
     d: Diagonals,
-) -> Vec<Element> {
+) -> Result<Vec<Element>, crate::collocation::CollocationError> {
     if is_parallelogram(v) {
         let r = Rect {
             corner: v[0],
@@ -75,22 +80,22 @@ fn mesh_polygon(
             ev: sub(&v[3], &v[0]),
             normal: *normal,
         };
-        return mesh(&[r], k, &[d])
+        return Ok(mesh(&[r], k, &[d])
             .into_iter()
             .map(|mut e| {
                 e.surface = si;
                 e.rect = part;
                 e
             })
-            .collect();
+            .collect());
     }
     let mut out = Vec::new();
     for i in 1..v.len() - 1 {
         for t in refine_triangle([v[0], v[i], v[i + 1]], k) {
-            out.push(element(t, normal, si, part));
+            out.push(element(t, normal, si, part)?);
         }
     }
-    out
+    Ok(out)
 }
 
 impl Scene {
@@ -112,7 +117,11 @@ impl Scene {
                     .collect();
             }
             for p in parts {
-                let es = mesh_polygon(&p, &s.normal, si, part, self.mesh.k, diag);
+                let es = mesh_polygon(&p, &s.normal, si, part, self.mesh.k, diag).map_err(
+                    |_| SceneError::DegenerateElement {
+                        surface: s.name.clone(),
+                    },
+                )?;
                 part += 1;
                 rho.extend(std::iter::repeat_n(s.rho, es.len()));
                 emission.extend(std::iter::repeat_n(s.emission, es.len()));

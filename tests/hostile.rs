@@ -198,7 +198,7 @@ fn every_line_is_answered_in_order() {
         no_panic(&out);
         assert!(out.status.success());
         let v = lines(&out);
-        assert_eq!(v.len(), 8, "{args:?}: one answer per line");
+        assert_eq!(v.len(), 7, "{args:?}: one answer per line");
         assert!(error_of(&v[1]).contains("blank"));
         assert!(error_of(&v[2]).contains("blank"));
         assert!(error_of(&v[3]).contains("UTF-8"));

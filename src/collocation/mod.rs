@@ -389,6 +389,21 @@ fn fan<R: Real>(poly: &[V3<R>]) -> impl Iterator<Item = [V3<R>; 3]> + '_ {
         .map(move |k| [poly[0].clone(), poly[k].clone(), poly[k + 1].clone()])
 }
 
+/// The moments about P of one standard piece, or `None` when J₀₀ lies below the smallest
+/// normal f64: the piece is then a sliver (legs ~2⁻¹⁰²² of the distance, e.g. an altitude foot
+/// within rounding of a vertex) and its share of the integral,
+/// |z (α J₁₀ + β J₀₁ − z γ J₀₀)| ≤ 3 D_max² J₀₀, lies below f64's normal range: it is
+/// dropped, as gradual underflow would.
+pub(crate) fn about_p_unless_negligible<R: Real>(
+    q: &Query<R>,
+) -> Result<Option<kernels::Moments<R>>, CollocationError> {
+    match kernels::about_p(q) {
+        Ok(j) => Ok(Some(j)),
+        Err(HError::OutOfRange { log2 }) if log2 < 0.0 => Ok(None),
+        Err(e) => Err(e.into()),
+    }
+}
+
 /// Integral over the standard pieces of one front-side triangle in Δ's plane, p at height z > 0.
 fn over_pieces<R: Real>(
     p: &V3<R>,
@@ -401,20 +416,15 @@ fn over_pieces<R: Real>(
     let mut sum = R::zero();
     for piece in pieces {
         let (x, y) = piece.local_xy(p);
-        let j = match kernels::about_p(&Query::new(
+        let Some(j) = about_p_unless_negligible(&Query::new(
             piece.a.clone(),
             piece.b.clone(),
             x,
             y,
             z.clone(),
-        )) {
-            Ok(j) => j,
-            // J₀₀ below the smallest normal f64: the piece is a sliver (legs ~2⁻¹⁰²² of the
-            // distance, e.g. an altitude foot within rounding of a vertex) and its share
-            // |z (α J₁₀ + β J₀₁ − z γ J₀₀)| ≤ 3 D_max² J₀₀ lies below f64's normal range: it
-            // is dropped, as gradual underflow would
-            Err(HError::OutOfRange { log2 }) if log2 < 0.0 => continue,
-            Err(e) => return Err(e.into()),
+        ))?
+        else {
+            continue;
         };
         let alpha = dot(&piece.e1, np);
         let beta = dot(&piece.e2, np);

@@ -27,7 +27,7 @@
 
 use super::{CollocationError, Triangle};
 use crate::geometry::{V3, area_vector, cross, dot, norm, scale, sub, unit};
-use crate::kernels::{self, Query};
+use crate::kernels::Query;
 use crate::precision::Real;
 
 /// One edge of the visible polygon, relative to P*.
@@ -329,7 +329,10 @@ pub(super) fn integral<R: Real>(
     let gamma = dot(nq, np);
     let mut sum = R::zero();
     for_each_part(segs, off, z, |part| {
-        let j = kernels::about_p(&part.query)?;
+        // a sliver part below f64's range contributes nothing (see the helper)
+        let Some(j) = super::about_p_unless_negligible(&part.query)? else {
+            return Ok(());
+        };
         let alpha = dot(&part.e1, np);
         let beta = dot(&part.e2, np);
         let k0 = alpha * &j.h10 + beta * &j.h01 - gamma.clone() * z * &j.h00;

@@ -123,8 +123,8 @@ fn precision_is_bounded() {
     let out = run_with_input(&["eval", "--batch", "--prec", "1000000"], GOOD.as_bytes());
     no_panic(&out);
     assert_eq!(out.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&out.stderr).contains("4096"));
-    let out = run_with_input(&["eval", "--batch", "--prec", "4096"], GOOD.as_bytes());
+    assert!(String::from_utf8_lossy(&out.stderr).contains("2048"));
+    let out = run_with_input(&["eval", "--batch", "--prec", "2048"], GOOD.as_bytes());
     assert!(out.status.success());
     let v = lines(&out);
     // reference/h4.tsv row "generic": 6.18132653918545429235040660574199866884938...

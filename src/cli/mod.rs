@@ -239,10 +239,12 @@ pub struct EvalArgs {
     /// "<digits>"} (with --prec), or {"error": "<message>"} (also for a blank, non-UTF-8 or
     /// over-long line: lines up to 1 MiB). A value is always finite and positive, inside
     /// M/D_max^p ≤ H ≤ M/D_min^p; otherwise the line gets an error saying why. f64 inputs
-    /// must be 0 or normal numbers (|v| ≥ 2.2e-308).
+    /// must be 0 or normal numbers (|v| ≥ 2.2e-308). Work budget: an f64 evaluation's
+    /// multiple-precision fallbacks use at most 1280 bits (P + 1024 at --prec P); a point that
+    /// needs more is answered with a work-limit error.
     #[arg(long)]
     pub batch: bool,
-    /// Working precision in bits (MPFR), 16 to 4096; without it, f64. Inputs at --prec must
+    /// Working precision in bits (MPFR), 16 to 2048; without it, f64. Inputs at --prec must
     /// be 0 or of magnitude 2^±1048576 (about 10^±315 000).
     #[arg(long, global = true, value_name = "BITS", value_parser = crate::validate::parse_precision)]
     pub prec: Option<u32>,

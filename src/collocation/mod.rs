@@ -29,7 +29,8 @@
 //! J₂₀ and J₀₂ (equivalently H_{0,0,2}), which the kernels do not provide yet, so it is
 //! integrated by **adaptive Gauss quadrature** (collapsed Gauss rules of orders 8 and 12
 //! compared on quartered triangles, the worst cell first, to 1e-13 of |∫ G| · max|f|, on a budget of
-//! [`MAX_ADAPTIVE_CELLS`] cells: [`CollocationError::Budget`] beyond it). This is stated in the output
+//! [`MAX_ADAPTIVE_CELLS`] cells: when it runs out, the value is given if the estimate is within
+//! 1e-10 of |∫ G| · max|f|, else [`CollocationError::Budget`]). This is stated in the output
 //! contract of `radcol collocate`.
 
 pub mod linear;
@@ -582,6 +583,9 @@ pub fn barycentric(tri: &Triangle<f64>, q: &V3<f64>) -> [f64; 3] {
 /// Most triangles the adaptive quadrature of [`weighted`] may split Δ into (the work budget of
 /// one weighted integral: about 0.9 million evaluations of G).
 pub const MAX_ADAPTIVE_CELLS: usize = 4096;
+/// When the budget runs out, the value is still returned if the error estimate is within this
+/// factor of the tolerance (1e-10 of |∫ G| · max|f|).
+pub const BUDGET_SLACK: f64 = 1e3;
 /// Deepest subdivision level of that quadrature (a cell of 4⁻²⁰ of the area).
 pub const MAX_ADAPTIVE_DEPTH: u32 = 20;
 
@@ -677,6 +681,14 @@ fn adaptive_cells<F: Fn(&V3<f64>) -> f64>(
         }
         let worst = heap.pop().expect("at least one cell");
         if worst.depth >= MAX_ADAPTIVE_DEPTH || cells + 3 > MAX_ADAPTIVE_CELLS {
+            heap.push(worst);
+            let err = exact_err(&heap);
+            // out of budget: |order 12 − order 8| bounds the error of the order-8 values, far
+            // above that of the order-12 sum returned; within BUDGET_SLACK of the tolerance
+            // (1e-10 of |∫ G| · max|f|) the value is still given, beyond it an error
+            if err <= BUDGET_SLACK * tol {
+                return Ok(heap.iter().map(|c| c.value).sum());
+            }
             return Err(CollocationError::Budget {
                 cells,
                 error: err,

@@ -13,7 +13,7 @@ pub mod complex;
 pub mod mp;
 
 pub use complex::Complex;
-pub use mp::Precision;
+pub use mp::{Precision, WorkBudget};
 
 use std::fmt::{Debug, Display};
 use std::ops::{Add, AddAssign, Div, DivAssign, Mul, MulAssign, Neg, Sub, SubAssign};

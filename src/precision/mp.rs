@@ -17,6 +17,10 @@ pub const DEFAULT_BITS: u32 = 256;
 
 thread_local! {
     static BITS: Cell<u32> = const { Cell::new(DEFAULT_BITS) };
+    /// The thread's work budget in bits (see [`WorkBudget`]).
+    static CAP: Cell<u32> = const { Cell::new(1 << 20) };
+    /// Whether a precision above the budget was asked for since the budget was set.
+    static CAPPED: Cell<bool> = const { Cell::new(false) };
 }
 
 /// The current thread's multiple-precision working precision, in bits.
@@ -32,10 +36,53 @@ pub struct Precision {
 
 impl Precision {
     /// Set the working precision to `bits` (at least 2, at most 1<<20) until the guard drops.
+    ///
+    /// Under a [`WorkBudget`], a precision above the budget is lowered to it and the budget
+    /// records that it was exceeded: the caller then discards the result.
     pub fn set(bits: u32) -> Precision {
-        let bits = bits.clamp(2, 1 << 20);
+        let mut bits = bits.clamp(2, 1 << 20);
+        let cap = CAP.with(|c| c.get());
+        if bits > cap {
+            CAPPED.with(|c| c.set(true));
+            bits = cap;
+        }
         let previous = BITS.with(|b| b.replace(bits));
         Precision { previous }
+    }
+}
+
+/// A bound on the working precision of everything this thread computes until the guard drops:
+/// the cost of multiple precision grows with the square of the bits or faster, so a bound on
+/// them bounds the work of an evaluation whose fallbacks ask for ever more bits. A precision
+/// asked for above the bound is lowered to it and [`WorkBudget::exceeded`] turns true — the
+/// result computed under it is then not to be trusted (the checked entry points of
+/// `validate::checked` answer with a work-limit error instead).
+#[must_use = "the budget is lifted when the guard is dropped"]
+pub struct WorkBudget {
+    previous_cap: u32,
+    previous_capped: bool,
+}
+
+impl WorkBudget {
+    pub fn set(max_bits: u32) -> WorkBudget {
+        let previous_cap = CAP.with(|c| c.replace(max_bits.max(2)));
+        let previous_capped = CAPPED.with(|c| c.replace(false));
+        WorkBudget {
+            previous_cap,
+            previous_capped,
+        }
+    }
+
+    /// Whether a precision above the budget was asked for since it was set.
+    pub fn exceeded(&self) -> bool {
+        CAPPED.with(|c| c.get())
+    }
+}
+
+impl Drop for WorkBudget {
+    fn drop(&mut self) {
+        CAP.with(|c| c.set(self.previous_cap));
+        CAPPED.with(|c| c.set(self.previous_capped));
     }
 }
 

@@ -3,7 +3,8 @@
 //! inside the integral's range ([`super::bounds`]) or a typed [`Error`]; none panics, and the
 //! work of each is bounded ([`super::limits`]).
 
-use super::{Error, bounds, f64_input, h_indices, mp_input};
+use super::{Error, bounds, f64_input, h_indices, limits, mp_input};
+use crate::precision::WorkBudget;
 use crate::collocation::{self, Phi, Triangle};
 use crate::geometry::{dot, norm, sub};
 use crate::kernels::{self, Form, Query};
@@ -18,8 +19,20 @@ pub fn h(m: u64, n: u64, p: u64, q: [f64; 5], form: Form) -> Result<f64, Error> 
         f64_input(name, v)?;
     }
     let [a, b, x, y, z] = q;
-    let v = kernels::h(m, n, p, &Query::new(a, b, x, y, z), form)?;
-    bounds::check_h_f64(m, n, p, q, v)
+    let budget = WorkBudget::set(limits::F64_FALLBACK_BITS);
+    let v = kernels::h(m, n, p, &Query::new(a, b, x, y, z), form);
+    if budget.exceeded() {
+        return Err(over_budget(limits::F64_FALLBACK_BITS));
+    }
+    bounds::check_h_f64(m, n, p, q, v?)
+}
+
+fn over_budget(bits: u32) -> Error {
+    Error::Budget {
+        what: format!(
+            "the closed forms cancel so much at this point that an accurate value needs more than {bits} bits of working precision"
+        ),
+    }
 }
 
 /// H_{m,n,p} in multiple precision: `q` holds the inputs at the caller's working precision
@@ -30,13 +43,19 @@ pub fn h_mp(m: u64, n: u64, p: u64, q: [Float; 5], form: Form) -> Result<Float, 
         mp_input(name, v)?;
     }
     let [a, b, x, y, z] = &q;
+    let cap = crate::precision::mp::bits() + limits::MP_GUARD_BITS;
+    let budget = WorkBudget::set(cap);
     let v = kernels::h(
         m,
         n,
         p,
         &Query::new(a.clone(), b.clone(), x.clone(), y.clone(), z.clone()),
         form,
-    )?;
+    );
+    if budget.exceeded() {
+        return Err(over_budget(cap));
+    }
+    let v = v?;
     bounds::check_h(m, n, p, [a, b, x, y, z], &v)?;
     Ok(v)
 }
@@ -70,7 +89,12 @@ pub fn collocation(
         }
     }
     let t = Triangle::from_vertices(tri)?;
-    let base = collocation::integral(&p, &np, &t)?;
+    let budget = WorkBudget::set(limits::F64_FALLBACK_BITS);
+    let base = collocation::integral(&p, &np, &t);
+    if budget.exceeded() {
+        return Err(over_budget(limits::F64_FALLBACK_BITS));
+    }
+    let base = base?;
     let size = (0..3)
         .map(|k| norm(&sub(&t.v[(k + 1) % 3], &t.v[k])))
         .fold(0.0, f64::max);
@@ -80,7 +104,13 @@ pub fn collocation(
     let value = match f {
         None => base,
         Some(f) if f.len() == 1 => base * f[0],
-        Some(f) => collocation::weighted(&p, &np, &t, &Phi::from_values(f)?)?,
+        Some(f) => {
+            let v = collocation::weighted(&p, &np, &t, &Phi::from_values(f)?);
+            if budget.exceeded() {
+                return Err(over_budget(limits::F64_FALLBACK_BITS));
+            }
+            v?
+        }
     };
     bounds::check_collocation(value, base, wmax, rel_height)
 }

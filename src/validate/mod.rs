@@ -33,9 +33,15 @@ use std::fmt;
 pub mod limits {
     /// Smallest working precision accepted by `--prec` (bits).
     pub const MIN_PREC_BITS: u32 = 16;
-    /// Largest working precision accepted by `--prec` (bits): about 1233 decimal digits. A
-    /// line at this precision answers in well under a second.
-    pub const MAX_PREC_BITS: u32 = 4096;
+    /// Largest working precision accepted by `--prec` (bits): about 617 decimal digits (the
+    /// dilogarithm's tables at this precision take about a second to build, once).
+    pub const MAX_PREC_BITS: u32 = 2048;
+    /// Work budget of one f64 evaluation: the most bits its multiple-precision fallbacks may
+    /// use (where the closed forms cancel); a point that needs more is answered with a
+    /// work-limit error (use `--prec`).
+    pub const F64_FALLBACK_BITS: u32 = 1280;
+    /// Work budget of one evaluation at `--prec P`: the most guard bits above P.
+    pub const MP_GUARD_BITS: u32 = 1024;
     /// With `--prec`, inputs must lie within 2^±MAX_MP_EXPONENT (about 10^±315 000) or be 0:
     /// beyond that, powers of the inputs leave MPFR's exponent range.
     pub const MAX_MP_EXPONENT: i32 = 1 << 20;
@@ -237,37 +243,29 @@ pub fn parse_precision(s: &str) -> Result<u32, String> {
     precision(bits).map_err(|e| e.to_string())
 }
 
-/// Check the indices of H_{m,n,p}: p ∈ {2, 4}, m + n ≤ 2 (p = 2) or ≤ 4 (p = 4). Indices are
-/// checked one by one first, so that a huge m cannot wrap the sum m + n.
+/// Check the indices of H_{m,n,p}: p ∈ {2, 4}, m + n ≤ 2 (p = 2) or ≤ 4 (p = 4). Indices
+/// beyond u32 are out of range; the others that radcol lacks are [`HError::Unsupported`]. The
+/// sum m + n is taken in u64, so a huge m cannot wrap it.
 pub fn h_indices(m: u64, n: u64, p: u64) -> Result<(u32, u32, u32), Error> {
-    let max = match p {
-        2 => 2,
-        4 => 4,
-        _ => {
-            return Err(Error::range(
-                "p",
-                p,
-                "radcol has H_{m,n,p} for p = 2 (m + n ≤ 2) and p = 4 (m + n ≤ 4)",
-            ));
-        }
-    };
-    for (name, v) in [("m", m), ("n", n)] {
-        if v > max {
+    for (name, v) in [("m", m), ("n", n), ("p", p)] {
+        if v > 64 {
             return Err(Error::range(
                 name,
                 v,
-                &format!("for p = {p}, m + n ≤ {max} (m, n ≥ 0)"),
+                "radcol has H_{m,n,p} for p = 2 (m + n ≤ 2) and p = 4 (m + n ≤ 4)",
             ));
         }
     }
-    if m + n > max {
-        return Err(Error::range(
-            "m + n",
-            m + n,
-            &format!("for p = {p}, m + n ≤ {max}"),
-        ));
+    let (m, n, p) = (m as u32, n as u32, p as u32);
+    let supported = match p {
+        2 => m + n <= 2,
+        4 => m + n <= 4,
+        _ => false,
+    };
+    if !supported {
+        return Err(Error::Kernel(HError::Unsupported { m, n, p }));
     }
-    Ok((m as u32, n as u32, p as u32))
+    Ok((m, n, p))
 }
 
 /// Check one f64 input of the standard triangle: finite and, if not zero, a normal number

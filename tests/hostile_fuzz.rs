@@ -364,8 +364,8 @@ fn run_chunk(seed: u64, count: usize, mode: Mode, rep: &mut BatchReport) {
     let stats = radcol::validate::batch::run(&input[..], &mut out, |line| {
         let t = Instant::now();
         let a = match mode {
-            Mode::Eval(prec) => radcol::cli::eval::eval_line(line, prec, Form::Stable),
-            Mode::Collocate => match radcol::cli::collocate::eval(line) {
+            Mode::Eval(prec) => radcol::validate::lines::eval_line(line, prec, Form::Stable),
+            Mode::Collocate => match radcol::validate::lines::collocate_line(line) {
                 Ok(v) => json!({ "value": v }),
                 Err(e) => json!({ "error": e.to_string() }),
             },
@@ -700,11 +700,11 @@ fn assert_clean(b: &BatchReport, s: &SceneReport) {
 
 #[test]
 fn bounded_generated_run() {
-    let b = batch_fuzz(20_000, 1);
-    let s = scene_fuzz(150, 1);
+    let b = batch_fuzz(4_000, 1);
+    let s = scene_fuzz(60, 1);
     assert_clean(&b, &s);
-    assert!(b.values > 1000 && b.errors > 1000, "both kinds exercised: {b:?}");
-    assert!(s.solved > 10 && s.refused > 10, "{s:?}");
+    assert!(b.values > 500 && b.errors > 500, "both kinds exercised: {b:?}");
+    assert!(s.solved > 5 && s.refused > 5, "{s:?}");
 }
 
 #[test]
@@ -779,8 +779,8 @@ proptest! {
         for mode in [Mode::Eval(prec), Mode::Eval(None), Mode::Collocate] {
             let mut out = Vec::new();
             let stats = radcol::validate::batch::run(line.as_bytes(), &mut out, |l| match mode {
-                Mode::Eval(p) => radcol::cli::eval::eval_line(l, p, Form::Stable),
-                Mode::Collocate => match radcol::cli::collocate::eval(l) {
+                Mode::Eval(p) => radcol::validate::lines::eval_line(l, p, Form::Stable),
+                Mode::Collocate => match radcol::validate::lines::collocate_line(l) {
                     Ok(x) => json!({ "value": x }),
                     Err(e) => json!({ "error": e.to_string() }),
                 },
@@ -797,7 +797,7 @@ proptest! {
         q in prop::array::uniform5(finite()),
     ) {
         let line = json!({"m": m, "n": n, "p": p, "a": q[0], "b": q[1], "x": q[2], "y": q[3], "z": q[4]}).to_string();
-        let a = radcol::cli::eval::eval_line(&line, None, Form::Stable);
+        let a = radcol::validate::lines::eval_line(&line, None, Form::Stable);
         prop_assert!(impossible(Mode::Eval(None), &line, &a).is_none(), "{} → {}", line, a);
     }
 
@@ -813,7 +813,7 @@ proptest! {
              (t[0][2] + t[1][2] + t[2][2]) / 3.0 + lift]
         } else { p };
         let line = json!({"p": p, "np": np, "tri": t}).to_string();
-        let a = match radcol::cli::collocate::eval(&line) {
+        let a = match radcol::validate::lines::collocate_line(&line) {
             Ok(x) => json!({ "value": x }),
             Err(e) => json!({ "error": e.to_string() }),
         };

@@ -106,7 +106,7 @@ pub enum Command {
         #[arg(long, default_value_t = 0, value_parser = clap::value_parser!(u32).range(0..=1))]
         degree: u32,
         /// Tables 3–6: the kernel coefficient ρ/π of the solved equation u − (ρ/π) K u = E
-        /// (the paper's is 1/2, SPEC §3).
+        /// (the paper's is 1/2, docs/conventions.md §5).
         #[arg(long, default_value_t = 0.5, allow_hyphen_values = true)]
         rho_over_pi: f64,
         /// Tables 1–2: threads for the timed assemblies (0 = all cores; default 1, as the
@@ -235,8 +235,8 @@ pub enum Command {
 #[derive(Args, Debug)]
 pub struct EvalArgs {
     /// Read JSON lines {"m":0,"n":0,"p":4,"a":2,"b":1,"x":0.5,"y":0.2,"z":1e-6} from stdin and
-    /// write one line per input line, in order: {"value": <number>} (f64), {"value":
-    /// "<digits>"} (with --prec), or {"error": "<message>"} (also for a blank, non-UTF-8 or
+    /// write one line per input line, in order: {"value": \<number>} (f64), {"value":
+    /// "\<digits>"} (with --prec), or {"error": "\<message>"} (also for a blank, non-UTF-8 or
     /// over-long line: lines up to 1 MiB). A value is always finite and positive, inside
     /// M/D_max^p ≤ H ≤ M/D_min^p; otherwise the line gets an error saying why. f64 inputs
     /// must be 0 or normal numbers (|v| ≥ 2.2e-308). Work budget: an f64 evaluation's
@@ -482,7 +482,7 @@ fn run_eval(args: EvalArgs) -> i32 {
 /// A progress bar of `len` steps on stderr, hidden when stderr is not a terminal.
 pub(crate) fn progress_bar(len: u64, what: &str) -> indicatif::ProgressBar {
     use std::io::IsTerminal;
-    let b = if std::io::stderr().is_terminal() {
+    let b = if len > 0 && std::io::stderr().is_terminal() {
         indicatif::ProgressBar::new(len)
     } else {
         indicatif::ProgressBar::hidden()

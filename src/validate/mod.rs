@@ -21,6 +21,7 @@ pub mod batch;
 pub mod bounds;
 pub mod checked;
 pub mod files;
+pub mod lines;
 pub mod scene;
 
 use crate::collocation::CollocationError;

@@ -68,8 +68,22 @@ fn huge_m_is_an_error_and_the_batch_goes_on() {
     // the flag route: bad input, exit 2, no panic
     let out = radcol()
         .args([
-            "eval", "h", "--m", "4294967295", "--n", "1", "--a", "1", "--b", "1", "--x", "0.5",
-            "--y", "0.2", "--z", "1",
+            "eval",
+            "h",
+            "--m",
+            "4294967295",
+            "--n",
+            "1",
+            "--a",
+            "1",
+            "--b",
+            "1",
+            "--x",
+            "0.5",
+            "--y",
+            "0.2",
+            "--z",
+            "1",
         ])
         .output()
         .unwrap();
@@ -85,8 +99,14 @@ fn huge_m_through_the_rust_api_is_an_error() {
     assert!(h(u32::MAX, 1, 4, &q, Form::Stable).is_err());
     assert!(h(1, u32::MAX, 2, &q, Form::Stable).is_err());
     assert!(
-        radcol::validate::checked::h(u32::MAX as u64, 1, 4, [1.0, 1.0, 0.5, 0.2, 1.0], Form::Stable)
-            .is_err()
+        radcol::validate::checked::h(
+            u32::MAX as u64,
+            1,
+            4,
+            [1.0, 1.0, 0.5, 0.2, 1.0],
+            Form::Stable
+        )
+        .is_err()
     );
 }
 
@@ -327,7 +347,11 @@ fn vtk_onto_the_input_scene_is_refused_before_the_work() {
     let out = solve(&[p.to_str().unwrap(), "--vtk", p.to_str().unwrap()]);
     assert_eq!(out.status.code(), Some(3));
     assert!(String::from_utf8_lossy(&out.stderr).contains("input"));
-    assert_eq!(std::fs::read_to_string(&p).unwrap(), text, "input untouched");
+    assert_eq!(
+        std::fs::read_to_string(&p).unwrap(),
+        text,
+        "input untouched"
+    );
 }
 
 #[test]
@@ -369,11 +393,20 @@ fn a_bad_output_path_leaves_the_other_file_unwritten() {
 fn exit_codes_are_documented_in_help() {
     let out = radcol().arg("--help").output().unwrap();
     let help = String::from_utf8_lossy(&out.stdout);
-    for code in ["0 ok", "1 a check failed", "2 bad input", "3 an input could not be read"] {
+    for code in [
+        "0 ok",
+        "1 a check failed",
+        "2 bad input",
+        "3 an input could not be read",
+    ] {
         assert!(help.contains(code), "--help lacks '{code}'");
     }
-    let readme = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md")).unwrap();
-    assert!(readme.contains("Exit codes"), "README documents the exit codes");
+    let readme =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md")).unwrap();
+    assert!(
+        readme.contains("Exit codes"),
+        "README documents the exit codes"
+    );
 }
 
 #[test]

@@ -14,6 +14,8 @@
 //! the integrals, checked here directly on the answers (not through radcol's own bounds).
 //! The time of the slowest line (and scene) is reported, never asserted.
 
+#![allow(clippy::needless_range_loop)]
+
 use proptest::prelude::*;
 use radcol::kernels::Form;
 use radcol::verify::rng::SplitMix64;
@@ -46,11 +48,22 @@ fn number(r: &mut SplitMix64) -> Value {
     match r.next_u64() % 12 {
         0 | 1 => json!(SPECIAL[(r.next_u64() % 16) as usize]),
         2 => {
-            let s = ["1e300000000", "-1e-300000000", "NaN", "inf", "-inf", "abc", "", "0x10"];
+            let s = [
+                "1e300000000",
+                "-1e-300000000",
+                "NaN",
+                "inf",
+                "-inf",
+                "abc",
+                "",
+                "0x10",
+            ];
             json!(s[(r.next_u64() % s.len() as u64) as usize])
         }
         3 => {
-            let s = ["1e400", " 2 ", "1e-400", "0.5", "-0", "1e3000", "1e-3000", "7"];
+            let s = [
+                "1e400", " 2 ", "1e-400", "0.5", "-0", "1e3000", "1e-3000", "7",
+            ];
             json!(s[(r.next_u64() % s.len() as u64) as usize])
         }
         4 => match r.next_u64() % 5 {
@@ -61,7 +74,11 @@ fn number(r: &mut SplitMix64) -> Value {
             _ => json!(u64::MAX),
         },
         5 | 6 => {
-            let sign = if r.next_u64() % 2 == 0 { 1.0 } else { -1.0 };
+            let sign = if r.next_u64().is_multiple_of(2) {
+                1.0
+            } else {
+                -1.0
+            };
             json!(sign * r.log_range(1e-300, 1e300))
         }
         _ => json!(r.range(-3.0, 3.0)),
@@ -85,7 +102,14 @@ fn near(r: &mut SplitMix64, v: f64) -> f64 {
     match r.next_u64() % 6 {
         0 => v,
         1 => v * (1.0 + f64::EPSILON * (r.next_u64() % 8) as f64),
-        2 => v + r.log_range(1e-300, 1e-8) * if r.next_u64() % 2 == 0 { 1.0 } else { -1.0 },
+        2 => {
+            v + r.log_range(1e-300, 1e-8)
+                * if r.next_u64().is_multiple_of(2) {
+                    1.0
+                } else {
+                    -1.0
+                }
+        }
         _ => v + r.range(-0.1, 0.1),
     }
 }
@@ -96,21 +120,13 @@ fn h_line(r: &mut SplitMix64) -> Value {
     let mut o = serde_json::Map::new();
     let (m, n, p) = match r.next_u64() % 10 {
         0 => (index(r), index(r), index(r)),
-        1..=3 => (
-            json!(r.next_u64() % 3),
-            json!(r.next_u64() % 3),
-            json!(2),
-        ),
-        _ => (
-            json!(r.next_u64() % 5),
-            json!(r.next_u64() % 5),
-            json!(4),
-        ),
+        1..=3 => (json!(r.next_u64() % 3), json!(r.next_u64() % 3), json!(2)),
+        _ => (json!(r.next_u64() % 5), json!(r.next_u64() % 5), json!(4)),
     };
     o.insert("m".into(), m);
     o.insert("n".into(), n);
     o.insert("p".into(), p);
-    if r.next_u64() % 4 == 0 {
+    if r.next_u64().is_multiple_of(4) {
         for k in ["a", "b", "x", "y", "z"] {
             o.insert(k.into(), number(r));
         }
@@ -163,13 +179,13 @@ fn v3(r: &mut SplitMix64, s: f64) -> [f64; 3] {
 /// A collocation line: random and sliver triangles, p in the plane to rounding, at vertices
 /// and edges, weights of any size; sometimes hostile numbers or structure.
 fn collocate_line(r: &mut SplitMix64) -> Value {
-    let s = if r.next_u64() % 5 == 0 {
+    let s = if r.next_u64().is_multiple_of(5) {
         r.log_range(1e-150, 1e150)
     } else {
         1.0
     };
     let mut t = [v3(r, s), v3(r, s), v3(r, s)];
-    if r.next_u64() % 4 == 0 {
+    if r.next_u64().is_multiple_of(4) {
         // a sliver: the third vertex near the line of the first two
         let w = r.uniform();
         let eps = r.log_range(1e-16, 1e-3);
@@ -193,7 +209,14 @@ fn collocate_line(r: &mut SplitMix64) -> Value {
     ];
     let h = match r.next_u64() % 5 {
         0 => 0.0,
-        1 => s * r.log_range(1e-18, 1e-10) * if r.next_u64() % 2 == 0 { 1.0 } else { -1.0 },
+        1 => {
+            s * r.log_range(1e-18, 1e-10)
+                * if r.next_u64().is_multiple_of(2) {
+                    1.0
+                } else {
+                    -1.0
+                }
+        }
         _ => s * r.range(-2.0, 2.0),
     };
     let p = match r.next_u64() % 6 {
@@ -213,10 +236,14 @@ fn collocate_line(r: &mut SplitMix64) -> Value {
         0 => o["f"] = json!([r.range(-2.0, 2.0)]),
         1 => o["f"] = json!((0..3).map(|_| r.range(-2.0, 2.0)).collect::<Vec<_>>()),
         2 => o["f"] = json!((0..6).map(|_| r.range(-2.0, 2.0)).collect::<Vec<_>>()),
-        3 if r.next_u64() % 4 == 0 => {
-            o["f"] = json!((0..(r.next_u64() % 8)).map(|_| number(r)).collect::<Vec<_>>())
+        3 if r.next_u64().is_multiple_of(4) => {
+            o["f"] = json!(
+                (0..(r.next_u64() % 8))
+                    .map(|_| number(r))
+                    .collect::<Vec<_>>()
+            )
         }
-        4 if r.next_u64() % 4 == 0 => {
+        4 if r.next_u64().is_multiple_of(4) => {
             let k = ["p", "np", "tri"][(r.next_u64() % 3) as usize];
             o[k] = number(r);
         }
@@ -397,7 +424,9 @@ fn run_chunk(seed: u64, count: usize, mode: Mode, rep: &mut BatchReport) {
     rep.answered += if answers.len() == count && stats.lines == count {
         objects
     } else {
-        objects.min(count).saturating_sub(count.abs_diff(answers.len()))
+        objects
+            .min(count)
+            .saturating_sub(count.abs_diff(answers.len()))
     };
     rep.errors += answers.iter().filter(|a| a.get("error").is_some()).count();
     rep.values += answers.iter().filter(|a| a.get("error").is_none()).count();
@@ -440,7 +469,12 @@ fn batch_fuzz(lines: usize, seed: u64) -> BatchReport {
             15 => Mode::Eval(Some(1024)),
             _ => Mode::Collocate,
         };
-        run_chunk(seed.wrapping_add(k.wrapping_mul(0x9E37_79B9)), n, mode, &mut rep);
+        run_chunk(
+            seed.wrapping_add(k.wrapping_mul(0x9E37_79B9)),
+            n,
+            mode,
+            &mut rep,
+        );
         done += n;
         k += 1;
     }
@@ -528,7 +562,7 @@ fn mutate(r: &mut SplitMix64, s: &mut Value) {
             {
                 let k = pick(r, v.len());
                 let x = v[k].clone();
-                if r.next_u64() % 2 == 0 {
+                if r.next_u64().is_multiple_of(2) {
                     v.insert(k, x);
                 } else {
                     v.push(x);
@@ -565,7 +599,7 @@ fn mutate(r: &mut SplitMix64, s: &mut Value) {
                 && !a.is_empty()
             {
                 let k = pick(r, a.len());
-                if r.next_u64() % 2 == 0 {
+                if r.next_u64().is_multiple_of(2) {
                     a.remove(k);
                 } else {
                     let x = a[k].clone();
@@ -574,8 +608,16 @@ fn mutate(r: &mut SplitMix64, s: &mut Value) {
             }
         }
         9 => {
-            let k = [json!(0), json!(1), json!(2), json!(3), json!(257), json!(-1), json!(1.5), json!("2")]
-                [pick(r, 8)]
+            let k = [
+                json!(0),
+                json!(1),
+                json!(2),
+                json!(3),
+                json!(257),
+                json!(-1),
+                json!(1.5),
+                json!("2"),
+            ][pick(r, 8)]
             .clone();
             s["mesh"]["k"] = k;
         }
@@ -609,8 +651,16 @@ fn mutate(r: &mut SplitMix64, s: &mut Value) {
             s["mesh"]["cuts"] = json!([{"surface": name, "point": r.v3(300.0), "normal": r.dir()}]);
         }
         _ => {
-            s["mesh"]["diagonals"] =
-                json!(["anti", "checker0", "checker1", "edge:0110", "cells:MA", "bogus"][pick(r, 6)]);
+            s["mesh"]["diagonals"] = json!(
+                [
+                    "anti",
+                    "checker0",
+                    "checker1",
+                    "edge:0110",
+                    "cells:MA",
+                    "bogus"
+                ][pick(r, 6)]
+            );
         }
     }
 }
@@ -654,17 +704,24 @@ fn scene_fuzz(count: usize, seed: u64) -> SceneReport {
             mutate(&mut r, &mut s);
         }
         let mut text = s.to_string();
-        if r.next_u64() % 20 == 0 && !text.is_empty() {
+        if r.next_u64().is_multiple_of(20) && !text.is_empty() {
             let k = (r.next_u64() as usize) % text.len();
             text = text.chars().take(k).collect();
         }
-        let degree = if r.next_u64() % 10 == 0 { 1 } else { 0 };
+        let degree = if r.next_u64().is_multiple_of(10) {
+            1
+        } else {
+            0
+        };
         let t = Instant::now();
         let got = std::panic::catch_unwind(|| solve_text(&text, degree));
         let dt = t.elapsed().as_secs_f64();
         rep.max_seconds = rep.max_seconds.max(dt);
         if std::env::var_os("HOSTILE_VERBOSE").is_some() && dt > 0.5 {
-            eprintln!("scene {i}: {dt:.2} s: {}", text.chars().take(300).collect::<String>());
+            eprintln!(
+                "scene {i}: {dt:.2} s: {}",
+                text.chars().take(300).collect::<String>()
+            );
         }
         rep.mutants += 1;
         match got {
@@ -703,15 +760,26 @@ fn bounded_generated_run() {
     let b = batch_fuzz(4_000, 1);
     let s = scene_fuzz(60, 1);
     assert_clean(&b, &s);
-    assert!(b.values > 500 && b.errors > 500, "both kinds exercised: {b:?}");
+    assert!(
+        b.values > 500 && b.errors > 500,
+        "both kinds exercised: {b:?}"
+    );
     assert!(s.solved > 5 && s.refused > 5, "{s:?}");
 }
 
 #[test]
 #[ignore = "the long run of docs/reliability.md (minutes): HOSTILE_LINES, HOSTILE_SCENES"]
 fn long_generated_run() {
-    let env = |k: &str, d: usize| std::env::var(k).ok().and_then(|v| v.parse().ok()).unwrap_or(d);
-    let (nl, ns) = (env("HOSTILE_LINES", 1_000_000), env("HOSTILE_SCENES", 10_000));
+    let env = |k: &str, d: usize| {
+        std::env::var(k)
+            .ok()
+            .and_then(|v| v.parse().ok())
+            .unwrap_or(d)
+    };
+    let (nl, ns) = (
+        env("HOSTILE_LINES", 1_000_000),
+        env("HOSTILE_SCENES", 10_000),
+    );
     let t = Instant::now();
     let b = batch_fuzz(nl, 2026);
     let tb = t.elapsed().as_secs_f64();

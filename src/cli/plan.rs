@@ -65,11 +65,13 @@ pub fn run(
         return crate::validate::files::print_exit("plan", &format!("{text}\n"));
     }
     let mut text = String::new();
-    let _ = writeln!(text, 
+    let _ = writeln!(
+        text,
         "scene: {} (degree {}, mesh k = {})",
         p.scene, p.degree, scene.mesh.k
     );
-    let _ = writeln!(text, 
+    let _ = writeln!(
+        text,
         "elements: {}   nodes: {}   ordered node–element pairs (i ≠ j): {}",
         p.elements, p.nodes, p.pairs
     );
@@ -88,7 +90,8 @@ pub fn run(
     for (name, c) in rows {
         let _ = writeln!(text, "  {name:<36} {c:>10}  {:>6.2} %", pct(c));
     }
-    let _ = writeln!(text, 
+    let _ = writeln!(
+        text,
         "kernels: {}",
         if p.kernels.is_empty() {
             "none".to_string()

@@ -158,7 +158,8 @@ fn to_json(sol: &Solution) -> serde_json::Value {
 fn table(o: &SolveOpts, sol: &Solution) -> String {
     let (ms, p) = (&sol.meshed, &sol.plan);
     let mut text = String::new();
-    let _ = writeln!(text, 
+    let _ = writeln!(
+        text,
         "scene: {}   elements: {}   degree {} ({} unknowns)   visibility: {}",
         ms.name,
         ms.elements.len(),
@@ -170,7 +171,8 @@ fn table(o: &SolveOpts, sol: &Solution) -> String {
             "exact"
         }
     );
-    let _ = writeln!(text, 
+    let _ = writeln!(
+        text,
         "pairs evaluated: {} of {} ({} need visibility, {} hidden)",
         p.unoccluded + p.fully_visible + p.partial,
         p.pairs,
@@ -185,16 +187,19 @@ fn table(o: &SolveOpts, sol: &Solution) -> String {
         Some(Err(e)) => format!("iteration check: {e}"),
         None => String::new(),
     };
-    let _ = writeln!(text, 
+    let _ = writeln!(
+        text,
         "plan + assembly {:.3} s, LU {:.3} s, residual ‖M b − E‖∞ = {:.2e}; {check}",
         sol.seconds.plan_and_assemble, sol.seconds.solve, sol.residual_inf
     );
-    let _ = writeln!(text, 
+    let _ = writeln!(
+        text,
         "{:<8} {:>14} {:>14} {:>14}",
         "surface", "area", "mean b", "max b"
     );
     for s in &sol.surfaces {
-        let _ = writeln!(text, 
+        let _ = writeln!(
+            text,
             "{:<8} {:>14.6e} {:>14.6e} {:>14.6e}",
             s.name, s.area, s.mean, s.max
         );

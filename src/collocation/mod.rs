@@ -713,4 +713,3 @@ fn gauss_tri<F: Fn(&V3<f64>) -> f64>(f: &F, t: &[V3<f64>; 3], order: usize) -> f
     });
     s * area2
 }
-

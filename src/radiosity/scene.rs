@@ -239,7 +239,10 @@ impl fmt::Display for SceneError {
                 what,
                 value,
                 limit,
-            } => write!(f, "surface '{surface}': {what} = {value:e} is out of range ({limit})"),
+            } => write!(
+                f,
+                "surface '{surface}': {what} = {value:e} is out of range ({limit})"
+            ),
             DegenerateElement { surface } => write!(
                 f,
                 "surface '{surface}': meshing produced a zero-area triangle (is a cut through a vertex, or the polygon a sliver?)"

@@ -117,11 +117,12 @@ impl Scene {
                     .collect();
             }
             for p in parts {
-                let es = mesh_polygon(&p, &s.normal, si, part, self.mesh.k, diag).map_err(
-                    |_| SceneError::DegenerateElement {
-                        surface: s.name.clone(),
-                    },
-                )?;
+                let es =
+                    mesh_polygon(&p, &s.normal, si, part, self.mesh.k, diag).map_err(|_| {
+                        SceneError::DegenerateElement {
+                            surface: s.name.clone(),
+                        }
+                    })?;
                 part += 1;
                 rho.extend(std::iter::repeat_n(s.rho, es.len()));
                 emission.extend(std::iter::repeat_n(s.emission, es.len()));

@@ -31,7 +31,10 @@ pub fn error_line(e: &Error) -> Value {
 
 /// Read the next line (without its line end) into `buf`: `Ok(None)` at the end of the input,
 /// `Ok(Some(Err(..)))` for a line longer than the limit (its rest skipped).
-fn next_line<R: BufRead>(input: &mut R, buf: &mut Vec<u8>) -> io::Result<Option<Result<(), Error>>> {
+fn next_line<R: BufRead>(
+    input: &mut R,
+    buf: &mut Vec<u8>,
+) -> io::Result<Option<Result<(), Error>>> {
     buf.clear();
     let n = <&mut R as io::Read>::take(input, limits::MAX_LINE_BYTES as u64 + 1)
         .read_until(b'\n', buf)?;

@@ -140,8 +140,7 @@ pub fn check_h(m: u32, n: u32, p: u32, q: [&Float; 5], value: &Float) -> Result<
         return Err(Error::Impossible {
             value: shown(),
             range: range(),
-            why: "outside M/D_max^p ≤ H ≤ M/D_min^p: the closed form lost its accuracy here"
-                .into(),
+            why: "outside M/D_max^p ≤ H ≤ M/D_min^p: the closed form lost its accuracy here".into(),
         });
     }
     Ok(())

@@ -4,10 +4,10 @@
 //! work of each is bounded ([`super::limits`]).
 
 use super::{Error, bounds, f64_input, h_indices, limits, mp_input};
-use crate::precision::WorkBudget;
 use crate::collocation::{self, Phi, Triangle};
 use crate::geometry::{dot, norm, sub};
 use crate::kernels::{self, Form, Query};
+use crate::precision::WorkBudget;
 use rug::Float;
 
 const H_NAMES: [&str; 5] = ["a", "b", "x", "y", "z"];
@@ -71,7 +71,10 @@ pub fn collocation(
 ) -> Result<f64, Error> {
     for (name, v) in [("p", &p), ("np", &np)] {
         if v.iter().any(|c| !c.is_finite()) {
-            return Err(Error::field(name, "every coordinate must be a finite number"));
+            return Err(Error::field(
+                name,
+                "every coordinate must be a finite number",
+            ));
         }
     }
     if tri.iter().flatten().any(|c| !c.is_finite()) {

@@ -10,8 +10,8 @@ use crate::kernels::Form;
 use crate::precision::{Complex, Precision, Real};
 use crate::special::li2;
 use crate::validate::{self, Error, checked};
-use serde::Deserialize;
 use rug::Float;
+use serde::Deserialize;
 use serde_json::{Map, Value, json};
 
 /// Evaluate H_{m,n,p} at the given inputs, in f64 or at `prec` bits, through the checks of
@@ -83,7 +83,9 @@ impl Num {
 const H_FIELDS: [&str; 8] = ["m", "n", "p", "a", "b", "x", "y", "z"];
 
 fn field_index(obj: &Map<String, Value>, k: &str) -> Result<u64, Error> {
-    let v = obj.get(k).ok_or_else(|| Error::MissingField(k.to_string()))?;
+    let v = obj
+        .get(k)
+        .ok_or_else(|| Error::MissingField(k.to_string()))?;
     v.as_u64().ok_or_else(|| {
         let shown: String = v.to_string().chars().take(40).collect();
         Error::field(k, format!("must be a non-negative integer (got {shown})"))

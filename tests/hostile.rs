@@ -16,12 +16,8 @@ fn run_with_input(args: &[&str], input: &[u8]) -> Output {
         .stderr(Stdio::piped())
         .spawn()
         .expect("radcol runs");
-    child
-        .stdin
-        .take()
-        .expect("stdin")
-        .write_all(input)
-        .expect("stdin written");
+    // radcol may refuse its flags and exit before reading: a closed pipe is not a failure here
+    let _ = child.stdin.take().expect("stdin").write_all(input);
     child.wait_with_output().expect("radcol finishes")
 }
 

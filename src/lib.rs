@@ -19,7 +19,10 @@
 //! 8. [`paper`]: the paper's models 1–3, test solutions and Tables 1–6.
 //! 9. [`verify`]: quadrature of the kernels, reference data (`reference/`), error measures,
 //!    sweeps, the extreme-case catalogue, the pages of docs/.
-//! 10. [`cli`]: the `radcol` command line (parses, calls one library function, formats).
+//! 10. [`validate`]: the checks every entry point's input and every returned value pass (flags,
+//!     batch lines, scene files, `validate::checked` for the Rust API), the batch driver, output
+//!     files, exit codes.
+//! 11. [`cli`]: the `radcol` command line (parses, calls one library function, formats).
 
 pub mod cli;
 pub mod collocation;
@@ -31,5 +34,6 @@ pub mod precision;
 pub mod quadrature;
 pub mod radiosity;
 pub mod special;
+pub mod validate;
 pub mod verify;
 pub mod viewfactor;

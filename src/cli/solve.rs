@@ -7,8 +7,10 @@
 
 use crate::radiosity::export;
 use crate::radiosity::pipeline::{Options, Solution, check_memory, solve_meshed_progress};
+use crate::validate::{exit, files};
 use serde_json::json;
-use std::path::PathBuf;
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
 
 /// Options of `radcol solve`.
 #[derive(Debug, Clone)]
@@ -24,19 +26,34 @@ pub struct SolveOpts {
     pub solver: crate::radiosity::memory::Solver,
 }
 
+/// Why a solve failed: the exit code (`validate::exit`) and the message.
+struct Fail(i32, String);
+
+impl From<String> for Fail {
+    fn from(m: String) -> Self {
+        Fail(exit::BAD_INPUT, m)
+    }
+}
+
+impl From<crate::validate::Error> for Fail {
+    fn from(e: crate::validate::Error) -> Self {
+        Fail(e.exit_code(), e.to_string())
+    }
+}
+
 pub fn run(o: SolveOpts) -> i32 {
     match run_inner(&o) {
-        Ok(()) => 0,
-        Err(e) => {
+        Ok(text) => files::print_exit("solve", &text),
+        Err(Fail(code, e)) => {
             eprintln!("radcol solve: {e}");
-            2
+            code
         }
     }
 }
 
-fn run_inner(o: &SolveOpts) -> Result<(), String> {
+fn run_inner(o: &SolveOpts) -> Result<String, Fail> {
     if o.degree > 1 {
-        return Err(format!("--degree {}: radcol has degrees 0 and 1", o.degree));
+        return Err(format!("--degree {}: radcol has degrees 0 and 1", o.degree).into());
     }
     let scene = super::scene::load(&o.scene, o.k, o.discontinuity)?;
     let options = Options {
@@ -48,6 +65,16 @@ fn run_inner(o: &SolveOpts) -> Result<(), String> {
     // before any work: refuse a system that would not fit in memory
     check_memory(&scene, &options).map_err(|e| format!("{}: {e}", o.scene))?;
     let ms = scene.mesh().map_err(|e| format!("{}: {e}", o.scene))?;
+    // output paths checked (and their temporary files created) before the work, never the
+    // scene file itself
+    let outs: Vec<&Path> = [&o.vtk, &o.ply]
+        .into_iter()
+        .flatten()
+        .map(|p| p.as_path())
+        .collect();
+    let input = Path::new(&o.scene);
+    let inputs: Vec<&Path> = if input.is_file() { vec![input] } else { vec![] };
+    let prepared = files::prepare(&outs, &inputs)?;
     let bar = super::progress_bar(
         if ms.elements.len() >= 500 {
             ms.elements.len() as u64
@@ -61,22 +88,46 @@ fn run_inner(o: &SolveOpts) -> Result<(), String> {
         |k: usize, r: f64| bar.set_message(format!("GMRES: {k} products, residual ~{r:.1e}"));
     let sol = solve_meshed_progress(ms, &options, &tick, &step).map_err(|e| e.to_string())?;
     bar.finish_and_clear();
+    check_finite(&sol)?;
     let ms = &sol.meshed;
     let title = format!("radcol: {}", ms.name);
     let nodal = (sol.degree == 1).then_some(sol.values.as_slice());
-    if let Some(path) = &o.vtk {
-        std::fs::write(path, export::vtk(ms, &sol.element_mean, nodal, &title))
-            .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+    let mut contents: Vec<Vec<u8>> = Vec::new();
+    if o.vtk.is_some() {
+        contents.push(export::vtk(ms, &sol.element_mean, nodal, &title).into_bytes());
     }
-    if let Some(path) = &o.ply {
-        std::fs::write(path, export::ply(ms, &sol.element_mean, nodal))
-            .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+    if o.ply.is_some() {
+        contents.push(export::ply(ms, &sol.element_mean, nodal).into_bytes());
     }
+    let refs: Vec<&[u8]> = contents.iter().map(|c| c.as_slice()).collect();
+    files::commit(prepared, &refs)?;
     if o.json {
-        println!("{}", to_json(&sol));
-        return Ok(());
+        return Ok(format!("{}\n", to_json(&sol)));
     }
-    print_table(o, &sol);
+    Ok(table(o, &sol))
+}
+
+/// A radiosity or residual that is not finite (emission or ρ beyond f64's range) is an
+/// error, not an answer.
+fn check_finite(sol: &Solution) -> Result<(), Fail> {
+    if let Some(i) = sol.values.iter().position(|v| !v.is_finite()) {
+        return Err(Fail(
+            exit::CHECKS_FAILED,
+            format!(
+                "the radiosity of unknown {i} is {} (beyond f64's range): scale the emissions down (the solution is linear in E)",
+                sol.values[i]
+            ),
+        ));
+    }
+    if !sol.residual_inf.is_finite() {
+        return Err(Fail(
+            exit::CHECKS_FAILED,
+            format!(
+                "the residual ‖M b − E‖∞ is {}: no reliable solution",
+                sol.residual_inf
+            ),
+        ));
+    }
     Ok(())
 }
 
@@ -113,9 +164,11 @@ fn to_json(sol: &Solution) -> serde_json::Value {
     out
 }
 
-fn print_table(o: &SolveOpts, sol: &Solution) {
+fn table(o: &SolveOpts, sol: &Solution) -> String {
     let (ms, p) = (&sol.meshed, &sol.plan);
-    println!(
+    let mut text = String::new();
+    let _ = writeln!(
+        text,
         "scene: {}   elements: {}   degree {} ({} unknowns)   visibility: {}",
         ms.name,
         ms.elements.len(),
@@ -127,7 +180,8 @@ fn print_table(o: &SolveOpts, sol: &Solution) {
             "exact"
         }
     );
-    println!(
+    let _ = writeln!(
+        text,
         "pairs evaluated: {} of {} ({} need visibility, {} hidden)",
         p.unoccluded + p.fully_visible + p.partial,
         p.pairs,
@@ -151,26 +205,30 @@ fn print_table(o: &SolveOpts, sol: &Solution) {
             None => String::new(),
         },
     };
-    println!(
+    let _ = writeln!(
+        text,
         "plan + assembly {:.3} s, {} {:.3} s, residual ‖M b − E‖∞ = {:.2e}; {check}",
         sol.seconds.plan_and_assemble,
         sol.solver.to_uppercase(),
         sol.seconds.solve,
         sol.residual_inf
     );
-    println!(
+    let _ = writeln!(
+        text,
         "{:<8} {:>14} {:>14} {:>14}",
         "surface", "area", "mean b", "max b"
     );
     for s in &sol.surfaces {
-        println!(
+        let _ = writeln!(
+            text,
             "{:<8} {:>14.6e} {:>14.6e} {:>14.6e}",
             s.name, s.area, s.mean, s.max
         );
     }
     for (what, path) in [("VTK", &o.vtk), ("PLY", &o.ply)] {
         if let Some(p) = path {
-            println!("wrote {what}: {}", p.display());
+            let _ = writeln!(text, "wrote {what}: {}", p.display());
         }
     }
+    text
 }

@@ -129,8 +129,9 @@ fn h00_at<R: Real>(q: &Query<R>, form: Form) -> Result<R, HError> {
 /// The p = 2 and recursion paths have one (stable) form; `form` only selects for m, n ≤ 1, p = 4.
 pub fn h<R: Real>(m: u32, n: u32, p: u32, q: &Query<R>, form: Form) -> Result<R, HError> {
     let supported = match p {
-        2 => m + n <= 2,
-        4 => m + n <= 4,
+        // in u64: m + n of two u32 cannot wrap (m = 2³² − 1, n = 1 would pass as 0)
+        2 => m as u64 + n as u64 <= 2,
+        4 => m as u64 + n as u64 <= 4,
         _ => false,
     };
     if !supported {
@@ -273,7 +274,7 @@ pub fn moments2_checked<R: Real>(q: &Query<R>) -> Vec<R> {
 
 /// H_{m,n,4} (m + n ≤ 4).
 pub fn h4<R: Real>(m: u32, n: u32, q: &Query<R>) -> Result<R, HError> {
-    if m + n > 4 {
+    if m as u64 + n as u64 > 4 {
         return Err(HError::Unsupported { m, n, p: 4 });
     }
     Ok(h4_table(q, m + n)?.swap_remove(idx(m, n)))

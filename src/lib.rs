@@ -15,8 +15,11 @@
 //! 6. [`collocation`]: the collocation integral (84) for any triangle, point and normal, and
 //!    its linear-weighted form.
 //! 7. [`radiosity`]: the engine for any scene — scene files, meshing, visibility, the plan,
-//!    assembly, the solve of eq. (22), output — and [`radiosity::solve`], the whole path.
-//! 8. [`paper`]: the paper's models 1–3, test solutions and Tables 1–6.
+//!    assembly, the solve of eq. (22), output — and [`radiosity::solve()`], the whole path.
+//! 8. On the engine, beside each other: [`viewfactor`] (exact polygon-to-polygon view factors,
+//!    a scene's view-factor matrix), [`import`] (OBJ, STL and PLY meshes as scenes),
+//!    [`validate`] (the validation layer of every entry point) and [`paper`] (the paper's
+//!    models 1–3, test solutions and Tables 1–6).
 //! 9. [`verify`]: quadrature of the kernels, reference data (`reference/`), error measures,
 //!    sweeps, the extreme-case catalogue, the pages of docs/.
 //! 10. [`validate`]: the checks every entry point's input and every returned value pass (flags,

@@ -256,7 +256,7 @@ pub enum Command {
         solver: crate::radiosity::memory::Solver,
     },
     /// Exact view factors between planar convex polygons, JSON lines on stdin:
-    /// {"a": [[x,y,z],…], "b": [[x,y,z],…]} → {"f_ab": …, "f_ba": …, "bits": …} or {"error": …}.
+    /// {"a": [\[x,y,z\],…], "b": [\[x,y,z\],…]} → {"f_ab": …, "f_ba": …, "bits": …} or {"error": …}.
     /// Vertices in order; each polygon's normal is the right-hand one of its order, the two
     /// facing each other; the part of each polygon behind the other's plane is clipped away.
     /// Closed form (contour integral, dilogarithms per edge pair); f64 falls back to MPFR

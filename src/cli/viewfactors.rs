@@ -2,7 +2,7 @@
 //! occlusion by its other surfaces (see [`crate::viewfactor::matrix`] for how), and its
 //! reciprocity and closure.
 //!
-//! Output: a table (default); `--json`: {"surfaces": [names], "area": [...], "F": [[...]],
+//! Output: a table (default); `--json`: {"surfaces": \[names\], "area": [...], "F": [[...]],
 //! "closure": [Σ_j F_ij], "reciprocity": max |A_i F_ij − A_j F_ji| / max A_i F_ij,
 //! "occluded": [{"i", "j", "error"}]}; `--csv`: a header of names, one row per surface.
 

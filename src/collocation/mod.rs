@@ -22,9 +22,9 @@
 //!   assembly 3× faster than the 7-point rule with μ = 3.
 //!
 //! - near the plane (f64): p's foot within one diameter of the visible polygon, the edge-tail
-//!   form of [`tail`] (Lambert's decomposition about the foot with the wedges summed exactly,
+//!   form of `tail` (Lambert's decomposition about the foot with the wedges summed exactly,
 //!   each edge's tail beyond it in closed form or by Gauss in ln t), when its measured
-//!   cancellation is small; else the star of [`star`] or the altitude split.
+//!   cancellation is small; else the star of `star` or the altitude split.
 //!
 //! Everything is generic over [`Real`], so the f64 path can be rerun at 256 bits.
 //!

@@ -25,6 +25,7 @@ pub mod solve;
 pub mod pipeline;
 pub mod plan;
 pub mod scene;
+pub mod scene_checks;
 pub mod scene_mesh;
 pub mod visibility;
 

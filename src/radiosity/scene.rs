@@ -316,7 +316,7 @@ impl Surface {
                 count: self.vertices.len(),
             });
         }
-        crate::validate::scene::magnitudes(&name, &self.vertices, self.emission)?;
+        super::scene_checks::magnitudes(&name, &self.vertices, self.emission)?;
         let mut v = self.vertices.clone();
         let av = area_vector(&v);
         let size = v
@@ -356,7 +356,7 @@ impl Surface {
                 if c < 0.0 { scale(&own, &-1.0) } else { own }
             }
         };
-        crate::validate::scene::corners(&name, &self.vertices, size)?;
+        super::scene_checks::corners(&name, &self.vertices, size)?;
         // Convex, counter-clockwise about the normal: every corner turns left.
         let m = v.len();
         for i in 0..m {

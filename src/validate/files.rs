@@ -7,7 +7,7 @@
 //!   them onto their destinations: a full disk leaves the destinations as they were (no file
 //!   of the pair written and the other not); outputs that are not regular files (`/dev/null`,
 //!   a pipe) are written directly;
-//! - [`print`] writes to standard output with the error returned rather than a panic
+//! - [`print()`] writes to standard output with the error returned rather than a panic
 //!   (`> /dev/full`), and [`print_exit`] turns it into the exit code.
 
 use super::{Error, exit};
@@ -169,7 +169,7 @@ pub fn print(text: &str) -> io::Result<()> {
     lock.flush()
 }
 
-/// [`print`], with a failure reported on stderr and turned into an exit code ([`exit::IO`],
+/// [`print()`], with a failure reported on stderr and turned into an exit code ([`exit::IO`],
 /// or [`exit::BROKEN_PIPE`] quietly when the reader closed the pipe).
 pub fn print_exit(command: &str, text: &str) -> i32 {
     match print(text) {

@@ -22,7 +22,6 @@ pub mod bounds;
 pub mod checked;
 pub mod files;
 pub mod lines;
-pub mod scene;
 
 use crate::collocation::CollocationError;
 use crate::kernels::HError;
@@ -32,6 +31,7 @@ use std::fmt;
 /// The limits that bound the work of one call (stated in `radcol eval --help` and
 /// `radcol collocate --help`).
 pub mod limits {
+    pub use crate::radiosity::scene_checks::{MAX_COORDINATE, MAX_EMISSION, MIN_SURFACE_SIZE};
     /// Smallest working precision accepted by `--prec` (bits).
     pub const MIN_PREC_BITS: u32 = 16;
     /// Largest working precision accepted by `--prec` (bits): about 617 decimal digits (the
@@ -54,15 +54,6 @@ pub mod limits {
     pub const MAX_ADAPTIVE_CELLS: usize = crate::collocation::MAX_ADAPTIVE_CELLS;
     /// Deepest subdivision level of that quadrature (a cell 4^-20 of the triangle's area).
     pub const MAX_ADAPTIVE_DEPTH: u32 = crate::collocation::MAX_ADAPTIVE_DEPTH;
-    /// Largest emission accepted in a scene: the radiosity b ≤ E_max / (1 − ρ_max) must stay
-    /// far inside f64's range.
-    pub const MAX_EMISSION: f64 = 1e250;
-    /// Largest coordinate magnitude accepted in a scene (squares of lengths and r⁴ of the
-    /// kernel stay inside f64's range at scale ~1 only after rescaling; a scene spans a range
-    /// of magnitudes, so its coordinates are bounded instead).
-    pub const MAX_COORDINATE: f64 = 1e100;
-    /// Smallest extent of a scene polygon (its largest vertex distance from its first vertex).
-    pub const MIN_SURFACE_SIZE: f64 = 1e-100;
 }
 
 /// Process exit codes of `radcol` (documented in `radcol --help` and the README).

@@ -43,7 +43,7 @@ pub type OccludedPair = (usize, usize, f64);
 pub struct Matrix {
     pub names: Vec<String>,
     pub areas: Vec<f64>,
-    /// F[i][j]: from surface i to surface j.
+    /// F\[i\]\[j\]: from surface i to surface j.
     pub f: Vec<Vec<f64>>,
     /// Pairs (i, j) computed with occlusion, and the estimated absolute error of F_ij.
     pub occluded: Vec<OccludedPair>,

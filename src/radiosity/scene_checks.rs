@@ -1,11 +1,20 @@
-//! Checks of a scene file's surfaces beyond their shape (which `radiosity::scene` checks):
+//! Checks of a scene file's surfaces beyond their shape (which [`super::scene`] checks):
 //! magnitudes radcol can compute with, and polygons whose fan triangulation has no
 //! zero-area triangle. Called from `Surface::validate`, so the Rust API (`Scene::mesh`) and
 //! the command line refuse the same files with the same [`SceneError`].
 
-use super::limits::{MAX_COORDINATE, MAX_EMISSION, MIN_SURFACE_SIZE};
+use super::scene::SceneError;
 use crate::geometry::{V3, cross, norm, sub};
-use crate::radiosity::scene::SceneError;
+
+/// Largest emission accepted in a scene: the radiosity b ≤ E_max / (1 − ρ_max) must stay
+/// far inside f64's range.
+pub const MAX_EMISSION: f64 = 1e250;
+/// Largest coordinate magnitude accepted in a scene (squares of lengths and r⁴ of the
+/// kernel stay inside f64's range at scale ~1 only after rescaling; a scene spans a range
+/// of magnitudes, so its coordinates are bounded instead).
+pub const MAX_COORDINATE: f64 = 1e100;
+/// Smallest extent of a scene polygon (its largest vertex distance from its first vertex).
+pub const MIN_SURFACE_SIZE: f64 = 1e-100;
 
 /// Coordinates within ±[`MAX_COORDINATE`], emission ≤ [`MAX_EMISSION`] (finite, ≥ 0 and the
 /// vertex count are checked by the caller).

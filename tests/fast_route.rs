@@ -6,18 +6,17 @@
 //! `cargo test --release --test fast_route -- --ignored --nocapture` runs the survey behind
 //! the performance page's accuracy table (larger meshes, and where plain Lambert loses digits).
 
-use radcol::collocation::clip_front;
 use radcol::collocation::lambert::{
     Node, Prepared, Route, integral_route, lambert, lambert_stable,
 };
 use radcol::collocation::{Triangle, integral};
-use radcol::geometry::{V3, cross, dot, lift, norm, sub, unit};
+use radcol::geometry::{V3, lift, unit};
 use radcol::paper::model3;
 use radcol::paper::models::PAPER_PATTERN;
 use radcol::precision::Precision;
-use radcol::precision::Real;
 use radcol::radiosity::{self, Element};
 use radcol::verify::grid::colloc_cases;
+use radcol::verify::lambert::lambert as lambert_mp;
 use rug::Float;
 
 /// Lambert's formula at 256 bits on Δ clipped by p's tangent plane (the route of
@@ -27,32 +26,7 @@ fn reference(p: &[f64; 3], np: &[f64; 3], tri: &Triangle<f64>) -> Float {
     let (p, np) = (lift::<Float>(p), lift::<Float>(&unit(np).unwrap()));
     let v: Vec<V3<Float>> = tri.v.iter().map(lift).collect();
     let nq = lift::<Float>(&tri.n);
-    if dot(&sub(&p, &v[0]), &nq) <= Float::zero() {
-        return Float::zero();
-    }
-    let mut poly = clip_front(&p, &np, &[v[0].clone(), v[1].clone(), v[2].clone()]);
-    if poly.len() < 3 {
-        return Float::zero();
-    }
-    if dot(
-        &cross(&sub(&poly[1], &poly[0]), &sub(&poly[2], &poly[0])),
-        &nq,
-    ) < Float::zero()
-    {
-        poly.reverse();
-    }
-    let mut s = Float::zero();
-    for i in 0..poly.len() {
-        let a = sub(&poly[i], &p);
-        let b = sub(&poly[(i + 1) % poly.len()], &p);
-        let c = cross(&a, &b);
-        let cn = norm(&c);
-        if cn.is_zero() {
-            continue;
-        }
-        s += Real::atan2(&cn, &dot(&a, &b)) * dot(&np, &c) / cn;
-    }
-    -s.ldexp(-1)
+    lambert_mp(&p, &np, &nq, &[v[0].clone(), v[1].clone(), v[2].clone()])
 }
 
 /// The closed forms at 256 bits (for the survey: how far they are from Lambert at 256 bits).

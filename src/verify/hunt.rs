@@ -20,7 +20,7 @@
 use super::grid::{CollocCase, HCase, Meta};
 use super::methods::{self, Case, Kernel, Method, Val};
 use super::rng::SplitMix64;
-use crate::geometry::{V3, cross, dot, lift, norm, sub, unit};
+use crate::geometry::{V3, lift, unit};
 use crate::precision::{Precision, Real};
 use rug::Float;
 use serde_json::{Value, json};
@@ -203,37 +203,13 @@ pub fn hunt(k: Kernel, budget: usize, seed: u64) -> Hunt {
 }
 
 /// Lambert's point-to-polygon formula at the current precision (the collocation integral's
-/// independent check): −½ Σ β_i n_p·unit(R_i × R_{i+1}) over Δ clipped by p's tangent plane.
+/// independent check, [`super::lambert`]).
 fn lambert(c: &CollocCase) -> Float {
     let v: Vec<V3<Float>> = c.tri.iter().map(lift).collect();
     let p = lift::<Float>(&c.p);
     let np = unit(&lift::<Float>(&c.np)).expect("unit normal");
     let nq = lift::<Float>(&c.nq);
-    if dot(&sub(&p, &v[0]), &nq) <= Float::zero() {
-        return Float::zero();
-    }
-    let mut poly =
-        crate::collocation::clip_front(&p, &np, &[v[0].clone(), v[1].clone(), v[2].clone()]);
-    if poly.len() >= 3
-        && dot(
-            &cross(&sub(&poly[1], &poly[0]), &sub(&poly[2], &poly[0])),
-            &nq,
-        ) < Float::zero()
-    {
-        poly.reverse();
-    }
-    let mut s = Float::zero();
-    for i in 0..poly.len() {
-        let a = sub(&poly[i], &p);
-        let b = sub(&poly[(i + 1) % poly.len()], &p);
-        let cr = cross(&a, &b);
-        let cn = norm(&cr);
-        if cn.is_zero() {
-            continue;
-        }
-        s += Real::atan2(&cn, &dot(&a, &b)) * dot(&np, &cr) / &cn;
-    }
-    -s.ldexp(-1)
+    super::lambert::lambert(&p, &np, &nq, &[v[0].clone(), v[1].clone(), v[2].clone()])
 }
 
 /// The independent check of a find's reference: (how, digits agreeing with the reference).

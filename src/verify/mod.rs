@@ -9,6 +9,7 @@ pub mod grid;
 pub mod grid_sweep;
 pub mod hquad;
 pub mod hunt;
+pub mod lambert;
 pub mod methods;
 pub mod pareto;
 pub mod reference;

@@ -6,8 +6,14 @@
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::{Path, PathBuf};
 
-/// This file names what it looks for.
-const SELF: &str = "tests/architecture.rs";
+/// What the layering forbids, spelt in pieces so that this file does not contain it.
+const CLI_PATHS: [&str; 2] = [concat!("crate", "::cli"), concat!("radcol", "::cli")];
+const CITATIONS: [&str; 4] = [
+    concat!("SP", "EC §"),
+    concat!("SP", "EC.md"),
+    concat!("sha", "red/"),
+    concat!("paper", ".txt"),
+];
 
 fn rust_files(dir: &Path, out: &mut Vec<PathBuf>) {
     for e in std::fs::read_dir(dir).unwrap().flatten() {
@@ -43,10 +49,10 @@ fn nothing_outside_the_cli_uses_it() {
     let cli = root().join("src/cli");
     let offenders: Vec<_> = files
         .iter()
-        .filter(|p| !p.starts_with(&cli) && !p.ends_with("src/main.rs") && !p.ends_with(SELF))
+        .filter(|p| !p.starts_with(&cli) && !p.ends_with("src/main.rs"))
         .filter(|p| {
             let c = code(p);
-            c.contains("crate::cli") || c.contains("radcol::cli")
+            CLI_PATHS.iter().any(|x| c.contains(x))
         })
         .collect();
     assert!(offenders.is_empty(), "files using the CLI: {offenders:?}");
@@ -139,9 +145,9 @@ fn no_file_cites_the_team_notes_or_a_path_outside_the_repository() {
         }
     }
     files.push(root().join("README.md"));
-    for p in files.into_iter().filter(|p| !p.ends_with(SELF)) {
+    for p in files {
         let text = std::fs::read_to_string(&p).unwrap();
-        for bad in ["SPEC §", "SPEC.md", "shared/", "paper.txt"] {
+        for bad in CITATIONS {
             assert!(!text.contains(bad), "{} cites '{bad}'", p.display());
         }
     }

@@ -99,6 +99,21 @@ fn mesh_polygon(
 }
 
 impl Scene {
+    /// The convex parts of a validated surface after the scene's discontinuity cuts on it.
+    fn cut_parts(&self, s: &Polygon) -> Vec<Vec<V3<f64>>> {
+        let mut parts = vec![s.vertices.clone()];
+        for c in self.mesh.cuts.iter().filter(|c| c.surface == s.name) {
+            parts = parts
+                .into_iter()
+                .flat_map(|p| match split_polygon(&p, &c.point, &c.normal) {
+                    Some((a, b)) => vec![a, b],
+                    None => vec![p],
+                })
+                .collect();
+        }
+        parts
+    }
+
     /// Validate and mesh.
     pub fn mesh(&self) -> Result<MeshedScene, SceneError> {
         let surfaces = self.validate()?;
@@ -106,16 +121,7 @@ impl Scene {
         let (mut elements, mut rho, mut emission) = (Vec::new(), Vec::new(), Vec::new());
         let mut part = 0;
         for (si, s) in surfaces.iter().enumerate() {
-            let mut parts = vec![s.vertices.clone()];
-            for c in self.mesh.cuts.iter().filter(|c| c.surface == s.name) {
-                parts = parts
-                    .into_iter()
-                    .flat_map(|p| match split_polygon(&p, &c.point, &c.normal) {
-                        Some((a, b)) => vec![a, b],
-                        None => vec![p],
-                    })
-                    .collect();
-            }
+            let parts = self.cut_parts(s);
             for p in parts {
                 let es =
                     mesh_polygon(&p, &s.normal, si, part, self.mesh.k, diag).map_err(|_| {
@@ -147,16 +153,7 @@ impl Scene {
         let k2 = self.mesh.k.saturating_mul(self.mesh.k);
         let mut n = 0usize;
         for s in &surfaces {
-            let mut parts = vec![s.vertices.clone()];
-            for c in self.mesh.cuts.iter().filter(|c| c.surface == s.name) {
-                parts = parts
-                    .into_iter()
-                    .flat_map(|p| match split_polygon(&p, &c.point, &c.normal) {
-                        Some((a, b)) => vec![a, b],
-                        None => vec![p],
-                    })
-                    .collect();
-            }
+            let parts = self.cut_parts(s);
             for p in parts {
                 let per = if is_parallelogram(&p) { 2 } else { p.len() - 2 };
                 n = n.saturating_add(per.saturating_mul(k2));

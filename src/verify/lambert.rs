@@ -10,12 +10,17 @@
 //! f64 its edge terms cancel far from Δ and near its plane, at 256 bits and more that costs
 //! nothing that shows. It shares no code with the analytic routes but the clip.
 
-use crate::geometry::{V3, cross, dot, norm, sub};
+use crate::geometry::{V3, cross, dot, norm, sub, unit};
 use crate::precision::Real;
 
-/// ∫_Δ G(p,q) dS_q by Lambert's formula: p with unit normal `np`, Δ with vertices `v` and unit
-/// normal `nq` (0 when p is not in front of Δ).
+/// ∫_Δ G(p,q) dS_q by Lambert's formula: p with normal `np` (normalised here, at the working
+/// precision), Δ with vertices `v` and unit normal `nq` (0 when p is not in front of Δ, or
+/// `np` is zero).
 pub fn lambert<R: Real>(p: &V3<R>, np: &V3<R>, nq: &V3<R>, v: &[V3<R>; 3]) -> R {
+    let Some(np) = unit(np) else {
+        return R::zero();
+    };
+    let np = &np;
     if dot(&sub(p, &v[0]), nq) <= R::zero() {
         return R::zero();
     }

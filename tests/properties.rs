@@ -100,8 +100,11 @@ proptest! {
 
     /// Closed form (f64) against the fully numerical 2-D double-exponential quadrature of
     /// the `quadrature` crate, for heights where that rule converges (z ≥ 1e-2 a). Nested,
-    /// that rule stops at about 1e-8 relative on these integrands (its finest level), so the
-    /// bound is 1e-7; the strict checks are the 256-bit ones below and in tests/reference.rs.
+    /// that rule stops at about 1e-8 relative on most of these integrands (its finest level),
+    /// but at 2.8e-7 on the case in properties.proptest-regressions (P beside a thin triangle's
+    /// long edge; mpmath's nested quadrature at 30 digits agrees with the closed form there to
+    /// 1e-16), so the bound is 1e-6; the strict checks are the 256-bit ones below and in
+    /// tests/reference.rs.
     #[test]
     fn closed_form_matches_numerical_quadrature_f64((a, b, x, y, _z) in config(), lz in -2.0f64..1.0) {
         let z = a * 10f64.powf(lz);
@@ -110,7 +113,7 @@ proptest! {
         for (m, n) in KERNELS {
             let c = *h.get(m, n).unwrap();
             let num = h_numerical_f64(m, n, &q, 1e-16 * c.abs()).unwrap();
-            prop_assert!(((num - c) / c).abs() < 1e-7, "H{}{}: closed {} quadrature {}", m, n, c, num);
+            prop_assert!(((num - c) / c).abs() < 1e-6, "H{}{}: closed {} quadrature {}", m, n, c, num);
         }
     }
 }

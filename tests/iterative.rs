@@ -84,14 +84,17 @@ fn gmres_bad_input_is_an_error() {
 
 #[test]
 fn memory_need_and_refusal() {
-    // 16 384 unknowns: 16384² · 8 bytes = 2 GiB exactly; plan one byte per pair = 256 MiB
+    // 16 384 unknowns: 16384² · 8 bytes = 2 GiB exactly; the plan keeps no per-pair array
+    // (O(n): under 1 % of the matrix here)
     let n = memory::need(16384, 16384, Solver::Gmres);
     assert_eq!(n.matrix, 2 << 30);
-    assert_eq!(n.plan, 256 << 20);
-    assert_eq!(n.solver_copy, 0);
-    assert!(n.total < (2 << 30) + (300 << 20));
-    // LU holds a copy
-    assert_eq!(memory::need(1000, 1000, Solver::Lu).solver_copy, 8_000_000);
+    assert!(n.plan < (2 << 30) / 100, "{}", n.plan);
+    assert!(n.total < (2 << 30) + (40 << 20));
+    // LU factors in place: it needs what GMRES needs
+    assert_eq!(
+        memory::need(1000, 1000, Solver::Lu),
+        memory::need(1000, 1000, Solver::Gmres)
+    );
     assert_eq!(Solver::Auto.resolve(LU_MAX), Solver::Lu);
     assert_eq!(Solver::Auto.resolve(LU_MAX + 1), Solver::Gmres);
     // refused when it does not fit, with the numbers in the message

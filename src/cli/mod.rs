@@ -107,9 +107,13 @@ pub enum Command {
         /// Random points per region in the sweep.
         #[arg(long, default_value_t = 20000)]
         points: usize,
-        /// Reduced sweep page (quick grid and kernels).
+        /// Reduced sweep page (quick grid and kernels); with --page performance, small sizes.
         #[arg(long)]
         quick: bool,
+        /// Write only this page: `performance` (docs/performance.md: cost per pair and the
+        /// solve at scale, about 1–3 minutes).
+        #[arg(long)]
+        page: Option<String>,
     },
     /// The paper's Tables 1–6 beside radcol's numbers: 1–2 (matrix set-up time and E_n,
     /// analytic vs 7-point μ = 3, 5), 3–4 (collocation errors for u = z^β on model 2), 5–6
@@ -423,7 +427,18 @@ pub fn run(cli: Cli) -> i32 {
             catalogue,
         } => hunt::run(kernel, budget, seed, bound, json, catalogue),
         Command::Reference { out, prec } => verify::write_reference(&out, prec),
-        Command::Report { out, points, quick } => verify::write_report(&out, points, quick),
+        Command::Report {
+            out,
+            points,
+            quick,
+            page: None,
+        } => verify::write_report(&out, points, quick),
+        Command::Report {
+            out,
+            quick,
+            page: Some(page),
+            ..
+        } => verify::write_page(&out, &page, quick),
         Command::Tables {
             table,
             json,

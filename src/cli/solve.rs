@@ -155,7 +155,7 @@ fn to_json(sol: &Solution) -> serde_json::Value {
     let mut out = json!({
         "scene": ms.name, "elements": ms.elements.len(), "degree": sol.degree,
         "plan": sol.plan, "solver": sol.solver, "gmres": sol.gmres, "memory": sol.memory,
-        "residual_inf": sol.residual_inf,
+        "residual_inf": sol.residual_inf, "peak_rss_bytes": crate::radiosity::memory::peak_rss(),
         "seconds": sol.seconds, "surfaces": sol.surfaces, "radiosity": elems,
     });
     if let Some(c) = check {

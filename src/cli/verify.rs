@@ -134,6 +134,35 @@ pub fn run(points: usize, json: bool) -> i32 {
     0
 }
 
+/// `radcol report --page NAME`: one page alone (`performance`).
+pub fn write_page(out: &Path, page: &str, quick: bool) -> i32 {
+    if page != "performance" {
+        eprintln!("radcol report: unknown page '{page}' (the page that runs alone: performance)");
+        return 2;
+    }
+    if let Err(e) = std::fs::create_dir_all(out) {
+        eprintln!("radcol report: cannot create {}: {e}", out.display());
+        return 1;
+    }
+    let pb = ProgressBar::new_spinner();
+    let exe = crate::verify::report::perf_page::radcol_exe();
+    let r = crate::verify::report::perf_page::write_page(out, exe.as_deref(), quick, &mut |m| {
+        pb.set_message(m.to_string());
+        pb.tick();
+    });
+    pb.finish_and_clear();
+    match r {
+        Ok(p) => {
+            eprintln!("wrote {p} in {}", out.display());
+            0
+        }
+        Err(e) => {
+            eprintln!("radcol: {e}");
+            1
+        }
+    }
+}
+
 pub fn write_report(out: &Path, points: usize, quick: bool) -> i32 {
     let steps = crate::verify::report::STEPS;
     let pb = bar(steps.len() as u64, "report");

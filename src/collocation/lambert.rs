@@ -78,6 +78,54 @@ pub fn lambert_node(node: &Node, tri: &Triangle<f64>) -> f64 {
     lambert_polygon(p, np, &poly)
 }
 
+/// An element as the Lambert baseline needs it: its vertices counter-clockwise about its
+/// unit normal (oriented once, not per pair), 96 bytes.
+#[derive(Clone, Copy, Debug)]
+pub struct Plain {
+    v: [V3<f64>; 3],
+    n: V3<f64>,
+}
+
+impl Plain {
+    pub fn new(tri: &Triangle<f64>) -> Plain {
+        let mut v = tri.v;
+        if dot(&crate::geometry::area_vector(&v), &tri.n) < 0.0 {
+            v.swap(1, 2);
+        }
+        Plain { v, n: tri.n }
+    }
+}
+
+/// [`lambert_node`] on a [`Plain`] element: the baseline of the assemblers, as cheap as
+/// the textbook formula gets (one height test, one tangent-plane test, three edge terms, each
+/// one cross product, one square root and one atan2; clipping only when a vertex lies behind
+/// the node's tangent plane).
+#[inline]
+pub fn lambert_plain(node: &Node, el: &Plain) -> f64 {
+    let (p, np) = (&node.p, &node.np);
+    let r = [sub(&el.v[0], p), sub(&el.v[1], p), sub(&el.v[2], p)];
+    if dot(&r[0], &el.n) >= 0.0 {
+        return 0.0;
+    }
+    if r.iter().any(|q| dot(q, np) < 0.0) {
+        let poly = super::clip_front(p, np, &el.v);
+        if poly.len() < 3 {
+            return 0.0;
+        }
+        return lambert_polygon(p, np, &poly);
+    }
+    let mut s = 0.0;
+    for i in 0..3 {
+        let (a, b) = (&r[i], &r[(i + 1) % 3]);
+        let c = cross(a, b);
+        let cn = dot(&c, &c).sqrt();
+        if cn > 0.0 {
+            s += cn.atan2(dot(a, b)) * dot(np, &c) / cn;
+        }
+    }
+    -0.5 * s
+}
+
 fn lambert_polygon(p: &V3<f64>, np: &V3<f64>, poly: &[V3<f64>]) -> f64 {
     let mut s = 0.0;
     for i in 0..poly.len() {

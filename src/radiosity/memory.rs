@@ -1,20 +1,23 @@
 //! What a collocation system needs in memory, what the machine has, and which solver serves
 //! a system of a given size.
 //!
-//! - [`Solver`]: dense LU (faer; it factors a copy of M, so 2 × the matrix) or restarted
-//!   GMRES on the assembled matrix in place ([`super::iterative`], 1 × the matrix plus
-//!   O(n·m) vectors). [`Solver::Auto`] takes LU up to [`LU_MAX`] unknowns and GMRES above.
-//! - [`need`]: the bytes of a solve before any work: the matrix (dim² f64), the plan's pair
-//!   classes (one byte per node–element pair), the LU copy if LU, and the vectors.
+//! - [`Solver`]: dense LU (faer, on the matrix's own storage: [`super::solve::solve_lu_in_place`])
+//!   or restarted GMRES on the assembled matrix in place ([`super::iterative`]); either needs
+//!   1 × the matrix plus O(n·m) vectors. [`Solver::Auto`] takes LU up to [`LU_MAX`] unknowns and
+//!   GMRES above.
+//! - [`need`]: the bytes of a solve before any work: the matrix (dim² f64), the plan (O(1) per
+//!   node and element: no per-pair array) and the vectors.
 //! - [`available_bytes`]: the memory the process may still take: the smaller of the kernel's
 //!   MemAvailable (/proc/meminfo) and the cgroup's limit less its usage (cgroup v2
 //!   memory.max − memory.current, or v1 limit_in_bytes − usage_in_bytes). None off Linux.
+//! - [`peak_rss`]: the process's peak resident set (what `radcol solve --json` reports).
 //! - [`check`]: a clear refusal ([`MemoryError`]) when the need exceeds what is available.
 
 use std::fmt;
 
 /// Largest system [`Solver::Auto`] solves by LU (unknowns): 2048² f64 = 32 MiB, about a
-/// second of factorisation on two cores; above it GMRES is faster and needs no copy.
+/// second of factorisation on two cores; above it GMRES (O(n²) per product, about 25
+/// products) is faster than LU's O(n³).
 pub const LU_MAX: usize = 2048;
 
 /// How M b = E is solved.
@@ -63,35 +66,48 @@ pub struct Need {
     pub unknowns: u64,
     pub matrix: u64,
     pub plan: u64,
-    /// The LU copy of M (0 for GMRES).
-    pub solver_copy: u64,
     /// Vectors: right-hand side, solution, Krylov basis.
     pub vectors: u64,
     pub total: u64,
 }
 
-/// Bytes needed to solve a system of `dim` unknowns over `elements` elements with `solver`
-/// (Auto resolved here). Saturates instead of overflowing.
+/// Bytes needed to solve a system of `dim` unknowns over `elements` elements with `solver`.
+/// The plan keeps per node and per element a few hundred bytes (points, normals, the
+/// triangle, the fast route's prepared data), plus 16 bytes per pair that needed visibility
+/// work (not known before the plan; not counted). Both solvers work on the matrix in place.
+/// Saturates instead of overflowing.
 pub fn need(dim: usize, elements: usize, solver: Solver) -> Need {
+    let _ = solver;
     let d = dim as u64;
     let matrix = d.saturating_mul(d).saturating_mul(8);
-    let plan = d.saturating_mul(elements as u64);
-    let solver_copy = match solver.resolve(dim) {
-        Solver::Lu => matrix,
-        _ => 0,
-    };
+    let plan = d
+        .saturating_add(elements as u64)
+        .saturating_mul(PLAN_BYTES_PER_ITEM);
     let vectors = d.saturating_mul(8 * (super::iterative::RESTART as u64 + 8));
     Need {
         unknowns: d,
         matrix,
         plan,
-        solver_copy,
         vectors,
-        total: matrix
-            .saturating_add(plan)
-            .saturating_add(solver_copy)
-            .saturating_add(vectors),
+        total: matrix.saturating_add(plan).saturating_add(vectors),
     }
+}
+
+/// Bytes the plan keeps per node and per element (an upper estimate).
+const PLAN_BYTES_PER_ITEM: u64 = 512;
+
+/// The peak resident set of this process so far, in bytes (VmHWM of /proc/self/status:
+/// Linux; None elsewhere).
+pub fn peak_rss() -> Option<u64> {
+    let s = std::fs::read_to_string("/proc/self/status").ok()?;
+    let kib: u64 = s
+        .lines()
+        .find(|l| l.starts_with("VmHWM:"))?
+        .split_whitespace()
+        .nth(1)?
+        .parse()
+        .ok()?;
+    Some(kib * 1024)
 }
 
 fn read_u64(path: &str) -> Option<u64> {
@@ -142,16 +158,7 @@ impl fmt::Display for MemoryError {
             gib(n.matrix),
             gib(n.plan)
         )?;
-        if n.solver_copy > 0 {
-            write!(f, ", LU copy {:.2} GiB", gib(n.solver_copy))?;
-        }
         write!(f, "), but only {:.2} GiB is available", gib(self.available))?;
-        if self.solver.resolve(n.unknowns as usize) == Solver::Lu {
-            write!(
-                f,
-                "; the GMRES solver (--solver gmres) needs no copy of the matrix"
-            )?;
-        }
         // the largest mesh that fits, by the n² scaling of the matrix
         let ratio = (self.available as f64 / n.total.max(1) as f64).sqrt();
         write!(

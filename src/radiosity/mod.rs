@@ -254,7 +254,8 @@ pub enum Method {
     Analytic,
     /// The closed forms of the paper for every pair ([`collocation::integral_prepared`]).
     Closed,
-    /// Lambert's formula in plain f64 ([`collocation::lambert::lambert`]): a cost baseline.
+    /// Lambert's formula in plain f64 ([`collocation::lambert::lambert_plain`]): the cost
+    /// baseline.
     Lambert,
     /// Composite T2:5-1 over 4^μ subtriangles.
     Stroud(u32),
@@ -329,42 +330,99 @@ pub type Override<'a> = &'a (dyn Fn(usize, usize) -> Option<f64> + Sync);
 /// and are not offered to the hook.
 pub fn assemble_with(elems: &[Element], method: Method, vis: Option<Override<'_>>) -> Vec<f64> {
     let n = elems.len();
-    let rule = match method {
-        Method::Stroud(mu) => stroud::composite(mu),
-        _ => Vec::new(),
-    };
-    let prep: Vec<lambert::Prepared> = match method {
-        Method::Analytic => elems
-            .iter()
-            .map(|e| lambert::Prepared::new(&e.tri))
-            .collect(),
-        _ => Vec::new(),
-    };
+    let asm = Assembler::new(elems, method);
     let mut out = vec![0.0; n * n];
-    out.par_chunks_mut(n).enumerate().for_each(|(i, row)| {
-        let ei = &elems[i];
+    out.par_chunks_mut(n)
+        .enumerate()
+        .for_each(|(i, row)| {
+            asm.row(i, row, vis);
+        });
+    out
+}
+
+/// The rows of [`assemble_with`] one at a time, with the per-element data of the method
+/// computed once: what the assemblers run, and what `radcol report` times per pair on one
+/// thread.
+pub struct Assembler<'a> {
+    elems: &'a [Element],
+    method: Method,
+    prep: Vec<lambert::Prepared>,
+    plain: Vec<lambert::Plain>,
+    rule: Vec<(f64, f64, f64)>,
+}
+
+impl<'a> Assembler<'a> {
+    pub fn new(elems: &'a [Element], method: Method) -> Assembler<'a> {
+        let (mut prep, mut plain, mut rule) = (Vec::new(), Vec::new(), Vec::new());
+        match method {
+            Method::Analytic => {
+                prep = elems
+                    .iter()
+                    .map(|e| lambert::Prepared::new(&e.tri))
+                    .collect()
+            }
+            Method::Lambert => plain = elems.iter().map(|e| lambert::Plain::new(&e.tri)).collect(),
+            Method::Stroud(mu) => rule = stroud::composite(mu),
+            Method::Closed => {}
+        }
+        Assembler {
+            elems,
+            method,
+            prep,
+            plain,
+            rule,
+        }
+    }
+
+    /// Row i (node: element i's centroid) into `row` (length n): every element on another
+    /// surface, unless the hook replaces it; same-surface entries are left as they are.
+    /// Returns the number of entries evaluated or replaced.
+    pub fn row(&self, i: usize, row: &mut [f64], vis: Option<Override<'_>>) -> usize {
+        let ei = &self.elems[i];
         let node = lambert::Node::new(&ei.centroid, &ei.tri.n).expect("mesh node");
-        for (j, ej) in elems.iter().enumerate() {
-            if ej.surface == ei.surface {
+        // one specialised loop per method: no dispatch per pair
+        match self.method {
+            Method::Analytic => self.fill(i, row, vis, |j| {
+                lambert::integral_fast(&node, &self.prep[j], &self.elems[j].pieces)
+                    .expect("centroid off the other surface's plane")
+            }),
+            Method::Closed => self.fill(i, row, vis, |j| {
+                let ej = &self.elems[j];
+                collocation::integral_prepared(&ei.centroid, &ei.tri.n, &ej.tri, &ej.pieces)
+                    .expect("centroid off the other surface's plane")
+            }),
+            Method::Lambert => self.fill(i, row, vis, |j| {
+                lambert::lambert_plain(&node, &self.plain[j])
+            }),
+            Method::Stroud(_) => self.fill(i, row, vis, |j| {
+                stroud_integral(&ei.centroid, &ei.tri.n, &self.elems[j].tri, &self.rule)
+            }),
+        }
+    }
+
+    #[inline(always)]
+    fn fill(
+        &self,
+        i: usize,
+        row: &mut [f64],
+        vis: Option<Override<'_>>,
+        entry: impl Fn(usize) -> f64,
+    ) -> usize {
+        let si = self.elems[i].surface;
+        let mut count = 0;
+        for (j, ej) in self.elems.iter().enumerate() {
+            if ej.surface == si {
                 continue;
             }
+            count += 1;
             if let Some(v) = vis.and_then(|f| f(i, j)) {
                 row[j] = v;
                 continue;
             }
-            row[j] = match method {
-                Method::Analytic => lambert::integral_fast(&node, &prep[j], &ej.pieces)
-                    .expect("centroid off the other surface's plane"),
-                Method::Closed => {
-                    collocation::integral_prepared(&ei.centroid, &ei.tri.n, &ej.tri, &ej.pieces)
-                        .expect("centroid off the other surface's plane")
-                }
-                Method::Lambert => lambert::lambert_node(&node, &ej.tri),
-                Method::Stroud(_) => stroud_integral(&ei.centroid, &ei.tri.n, &ej.tri, &rule),
-            };
+            row[j] = entry(j);
         }
-    });
-    out
+        count
+    }
 }
 
 /// Run `f` on a rayon pool with `threads` threads (0 = rayon's default).

@@ -25,7 +25,7 @@ use super::memory::{self, MemoryError, Need, Solver};
 use super::plan::{self, Plan};
 use super::scene::{Scene, SceneError};
 use super::scene_mesh::MeshedScene;
-use super::solve::{SolveError, residual, solve_iterative, solve_lu};
+use super::solve::{SolveError, residual, solve_iterative, solve_lu_in_place};
 use std::fmt;
 use std::time::Instant;
 
@@ -212,7 +212,7 @@ pub fn solve_meshed_progress(
     let solver = options.solver.resolve(dim);
     let t = Instant::now();
     let plan = plan::plan_degree(&ms, options.visibility, options.degree);
-    let a = plan::assemble_system(&ms, &plan, Some(row_done)).map_err(Error::Assembly)?;
+    let mut a = plan::assemble_system(&ms, &plan, Some(row_done)).map_err(Error::Assembly)?;
     let t_assemble = t.elapsed().as_secs_f64();
     let c: Vec<f64> = ms
         .rho
@@ -225,7 +225,7 @@ pub fn solve_meshed_progress(
         .flat_map(|x| std::iter::repeat_n(*x, per))
         .collect();
     let t = Instant::now();
-    let (b, gmres) = if solver == Solver::Gmres {
+    let (b, gmres, residual_inf, iteration_check, t_solve) = if solver == Solver::Gmres {
         let g = solve_gmres(&a, &c, &e, 1e-13, 4000, Some(solver_step))?;
         let info = GmresInfo {
             matvecs: g.matvecs,
@@ -233,15 +233,22 @@ pub fn solve_meshed_progress(
             norm: g.norm,
             error_bound: g.error_bound,
         };
-        (g.b, Some(info))
+        let t_solve = t.elapsed().as_secs_f64();
+        let r = residual(&a, &c, &e, &g.b)?;
+        (g.b, Some(info), r, None, t_solve)
     } else {
-        (solve_lu(&a, &c, &e)?, None)
-    };
-    let t_solve = t.elapsed().as_secs_f64();
-    let residual_inf = residual(&a, &c, &e, &b)?;
-    let iteration_check = (options.iteration_check && solver == Solver::Lu).then(|| {
-        solve_iterative(&a, &c, &e, 1e-14, 10_000)
-            .map(|it| IterationCheck {
+        // the LU factors overwrite A: the iteration check reads A first, the residual
+        // assembles A's rows again afterwards
+        let check = options
+            .iteration_check
+            .then(|| solve_iterative(&a, &c, &e, 1e-14, 10_000));
+        let t = Instant::now();
+        let b = solve_lu_in_place(&mut a, &c, &e)?;
+        let t_solve = t.elapsed().as_secs_f64();
+        drop(a);
+        let r = plan::residual_reassembled(&ms, &plan, &c, &e, &b).map_err(Error::Assembly)?;
+        let check = check.map(|it| {
+            it.map(|it| IterationCheck {
                 iterations: it.iterations,
                 norm: it.norm,
                 max_abs_difference: it
@@ -252,8 +259,9 @@ pub fn solve_meshed_progress(
                     .fold(0.0, f64::max),
             })
             .map_err(|e| e.to_string())
-    });
-    drop(a);
+        });
+        (b, None, r, check, t_solve)
+    };
     let element_mean: Vec<f64> = b
         .chunks(per)
         .map(|v| v.iter().sum::<f64>() / per as f64)

@@ -71,8 +71,19 @@ pub struct Plan {
     pub left_out: Vec<String>,
     /// Seconds spent planning (classification and visibility).
     pub seconds: f64,
+    /// The classes are not stored per pair (that would be one byte per pair, 0.27 GB at
+    /// 16 384 elements): the cheap tests are repeated when a pair is asked for, and only the
+    /// pairs that needed visibility work keep their class, sorted by pair index.
     #[serde(skip)]
-    pub class: Vec<Pair>,
+    pub visibility_classes: Vec<(u64, Pair)>,
+    /// The nodes (point, unit normal, element), and per element its triangle, surface and
+    /// longest edge: what the cheap tests need.
+    #[serde(skip)]
+    node_list: Vec<(V3<f64>, V3<f64>, usize)>,
+    #[serde(skip)]
+    element_data: Vec<(Triangle<f64>, usize, f64)>,
+    #[serde(skip)]
+    surfaces: usize,
     /// Per (surface of node, surface of element): the occluders that may block that pair.
     #[serde(skip)]
     pub candidates: Vec<Vec<Occluder>>,
@@ -82,7 +93,22 @@ impl Plan {
     /// The class of node i (degree 0: element i's centroid; degree 1: node i % 3 of element
     /// i / 3) against element j.
     pub fn pair(&self, i: usize, j: usize) -> Pair {
-        self.class[i * self.elements + j]
+        let (t, nt, ei) = &self.node_list[i];
+        if *ei == j {
+            return Pair::SameElement;
+        }
+        let (tri, sj, diam) = &self.element_data[j];
+        let si = self.element_data[*ei].1;
+        match classify_cheap(t, nt, tri, *diam, &self.candidates[si * self.surfaces + sj]) {
+            Some(c) => c,
+            None => {
+                let k = (i * self.elements + j) as u64;
+                self.visibility_classes
+                    .binary_search_by_key(&k, |v| v.0)
+                    .map(|at| self.visibility_classes[at].1)
+                    .expect("every pair that needs visibility was classified by the plan")
+            }
+        }
     }
 }
 
@@ -97,32 +123,49 @@ pub fn occluders(ms: &MeshedScene) -> Vec<Occluder> {
 /// Relative tolerance for "t lies in Δ's plane".
 const PLANE_TOL: f64 = 1e-12;
 
-/// Classify one node (point t, normal nt) against element tri; `cand` are the occluders that
-/// may block the pair's two surfaces (no allocation per pair: visibility's own cheap rejects
-/// dismiss those that cannot block this element).
-fn classify(t: &V3<f64>, nt: &V3<f64>, tri: &Triangle<f64>, cand: &[Occluder]) -> Pair {
-    let diam = (0..3)
-        .map(|k| norm(&sub(&tri.v[(k + 1) % 3], &tri.v[k])))
-        .fold(0.0, f64::max);
-    let z = dot(&sub(t, &tri.v[0]), &tri.n);
-    let scale = diam.max(norm(&sub(t, &tri.v[0])));
+/// The cheap tests of one node (point t, normal nt) against element tri (longest edge
+/// `diam`); `cand` are the occluders that may block the pair's two surfaces (no allocation per
+/// pair: visibility's own cheap rejects dismiss those that cannot block this element). None:
+/// an occluder may block the pair, the visibility work decides.
+#[inline]
+fn classify_cheap(
+    t: &V3<f64>,
+    nt: &V3<f64>,
+    tri: &Triangle<f64>,
+    diam: f64,
+    cand: &[Occluder],
+) -> Option<Pair> {
+    let d0 = sub(t, &tri.v[0]);
+    let z = dot(&d0, &tri.n);
+    let scale = diam.max(norm(&d0));
     if z.abs() <= PLANE_TOL * scale {
-        return Pair::Coplanar;
+        return Some(Pair::Coplanar);
     }
     if z < 0.0 || tri.v.iter().all(|v| dot(&sub(v, t), nt) <= 0.0) {
-        return Pair::FacingAway;
+        return Some(Pair::FacingAway);
     }
     if !cand
         .iter()
         .any(|o| visibility::may_occlude(&[*t], nt, &tri.v, &tri.n, o))
     {
-        return Pair::Unoccluded;
+        return Some(Pair::Unoccluded);
     }
+    None
+}
+
+/// The visibility work of a pair [`classify_cheap`] left open.
+fn classify_visibility(t: &V3<f64>, nt: &V3<f64>, tri: &Triangle<f64>, cand: &[Occluder]) -> Pair {
     match visibility::visible_front(t, nt, tri, cand).class() {
         VisClass::Full => Pair::Visible,
         VisClass::Hidden => Pair::Hidden,
         VisClass::Partial => Pair::Partial,
     }
+}
+
+fn longest_edge(tri: &Triangle<f64>) -> f64 {
+    (0..3)
+        .map(|k| norm(&sub(&tri.v[(k + 1) % 3], &tri.v[k])))
+        .fold(0.0, f64::max)
 }
 
 /// The plan of a degree-0 (centroid collocation) system; `use_visibility = false` treats
@@ -181,21 +224,11 @@ pub fn plan_degree(ms: &MeshedScene, use_visibility: bool, degree: u32) -> Plan 
                 .collect();
         }
     }
-    let class: Vec<Pair> = nodes
-        .par_iter()
-        .flat_map_iter(|(t, nt, i)| {
-            let si = ms.elements[*i].surface;
-            let cands = &candidates;
-            ms.elements.iter().enumerate().map(move |(j, ej)| {
-                if *i == j {
-                    return Pair::SameElement;
-                }
-                classify(t, nt, &ej.tri, &cands[si * ns + ej.surface])
-            })
-        })
+    let element_data: Vec<(Triangle<f64>, usize, f64)> = ms
+        .elements
+        .iter()
+        .map(|e| (e.tri.clone(), e.surface, longest_edge(&e.tri)))
         .collect();
-    let count = |p: Pair| class.iter().filter(|&&c| c == p).count();
-    let evaluated = |p: Pair| matches!(p, Pair::Unoccluded | Pair::Visible | Pair::Partial);
     // degree 0: the far-field test of the assembly route (lambert::far_applies, one square
     // root per pair); degree 1: that of the linear moments
     let prep: Vec<lambert::Prepared> = if degree == 0 {
@@ -206,19 +239,50 @@ pub fn plan_degree(ms: &MeshedScene, use_visibility: bool, degree: u32) -> Plan 
     } else {
         Vec::new()
     };
-    let far_field = (0..nn * n)
-        .into_par_iter()
-        .filter(|&k| {
-            class[k] != Pair::Partial
-                && evaluated(class[k])
-                && if degree == 0 {
-                    lambert::far_applies(&nodes[k / n].0, &prep[k % n])
-                } else {
-                    collocation::far_field_applies(&nodes[k / n].0, &ms.elements[k % n].tri)
+    // one pass over the pairs: the counts per class and of far pairs, and the classes of the
+    // pairs that needed visibility work (nothing per pair is kept otherwise)
+    const CLASSES: usize = 7;
+    let per_node: Vec<([usize; CLASSES + 1], Vec<(u64, Pair)>)> = nodes
+        .par_iter()
+        .enumerate()
+        .map(|(node, (t, nt, i))| {
+            let si = ms.elements[*i].surface;
+            let mut counts = [0usize; CLASSES + 1];
+            let mut vis = Vec::new();
+            for (j, (tri, sj, diam)) in element_data.iter().enumerate() {
+                if *i == j {
+                    counts[Pair::SameElement as usize] += 1;
+                    continue;
                 }
+                let cand = &candidates[si * ns + sj];
+                let class = classify_cheap(t, nt, tri, *diam, cand).unwrap_or_else(|| {
+                    let c = classify_visibility(t, nt, tri, cand);
+                    vis.push(((node * n + j) as u64, c));
+                    c
+                });
+                counts[class as usize] += 1;
+                let far = matches!(class, Pair::Unoccluded | Pair::Visible)
+                    && if degree == 0 {
+                        lambert::far_applies(t, &prep[j])
+                    } else {
+                        collocation::far_field_applies(t, tri)
+                    };
+                counts[CLASSES] += usize::from(far);
+            }
+            (counts, vis)
         })
-        .count();
-    let n_eval = class.iter().filter(|&&c| evaluated(c)).count();
+        .collect();
+    let mut counts = [0usize; CLASSES + 1];
+    let mut visibility_classes = Vec::new();
+    for (c, v) in per_node {
+        for (a, b) in counts.iter_mut().zip(c) {
+            *a += b;
+        }
+        visibility_classes.extend(v);
+    }
+    let count = |p: Pair| counts[p as usize];
+    let far_field = counts[CLASSES];
+    let n_eval = count(Pair::Unoccluded) + count(Pair::Visible) + count(Pair::Partial);
     let (coplanar, facing_away) = (count(Pair::Coplanar), count(Pair::FacingAway));
     let (visible, hidden, partial) = (
         count(Pair::Visible),
@@ -280,7 +344,10 @@ pub fn plan_degree(ms: &MeshedScene, use_visibility: bool, degree: u32) -> Plan 
         occluders: occ.len(),
         left_out,
         seconds: t0.elapsed().as_secs_f64(),
-        class,
+        visibility_classes,
+        node_list: nodes,
+        element_data,
+        surfaces: ns,
         candidates,
     }
 }
@@ -307,7 +374,6 @@ pub fn assemble_system(
     row_done: Option<&(dyn Fn() + Sync)>,
 ) -> Result<Vec<f64>, String> {
     let n = ms.elements.len();
-    let ns = ms.surfaces.len();
     // degree 0: the per-element data of the fast route, once
     let prep: Vec<lambert::Prepared> = if plan.degree == 0 {
         ms.elements
@@ -323,68 +389,121 @@ pub fn assemble_system(
     out.par_chunks_mut(per * dim)
         .enumerate()
         .try_for_each(|(i, rows)| -> Result<(), String> {
-            let ei = &ms.elements[i];
-            let nodes = plan_nodes(ei, plan.degree);
-            for (a, t) in nodes.iter().enumerate() {
-                let row = &mut rows[a * dim..(a + 1) * dim];
-                let node = per * i + a;
-                let fast = if plan.degree == 0 {
-                    Some(
-                        lambert::Node::new(t, &ei.tri.n)
-                            .map_err(|e| format!("node {a} of element {i}: {e}"))?,
-                    )
-                } else {
-                    None
-                };
-                for (j, ej) in ms.elements.iter().enumerate() {
-                    let class = plan.pair(node, j);
-                    if !matches!(class, Pair::Unoccluded | Pair::Visible | Pair::Partial) {
-                        continue;
-                    }
-                    let occ = &plan.candidates[ei.surface * ns + ej.surface];
-                    let fail = |e: &dyn std::fmt::Display| {
-                        format!("node {a} of element {i} over element {j}: {e}")
-                    };
-                    if plan.degree == 0 {
-                        row[j] = match class {
-                            Pair::Partial => {
-                                visibility::visible_integral(t, &ei.tri.n, &ej.tri, occ)
-                                    .map_err(|e| fail(&e))?
-                                    .0
-                            }
-                            _ => match &fast {
-                                Some(nd) => lambert::integral_fast(nd, &prep[j], &ej.pieces),
-                                None => collocation::integral_prepared(
-                                    t, &ei.tri.n, &ej.tri, &ej.pieces,
-                                ),
-                            }
-                            .map_err(|e| fail(&e))?,
-                        };
-                        continue;
-                    }
-                    let entries = match class {
-                        Pair::Partial => {
-                            match degree1::visibility_hook(&ms.elements, occ)(t, &ei.tri.n, j) {
-                                Some(PairOverride::Visible(parts)) => {
-                                    degree1::partial_entries(t, &ei.tri.n, ej, &parts)
-                                }
-                                Some(PairOverride::Hidden) => Ok([0.0; 3]),
-                                Some(PairOverride::Values(v)) => Ok(v),
-                                None => degree1::pair_entries(t, &ei.tri.n, ej),
-                            }
-                        }
-                        _ => degree1::pair_entries(t, &ei.tri.n, ej),
-                    }
-                    .map_err(|e| fail(&e))?;
-                    row[3 * j..3 * j + 3].copy_from_slice(&entries);
-                }
-            }
+            element_rows(ms, plan, &prep, i, rows)?;
             if let Some(f) = row_done {
                 f();
             }
             Ok(())
         })?;
     Ok(out)
+}
+
+/// ‖E − M b‖∞, M = I − diag(c) A, with A's rows assembled again one element at a time (the
+/// same entries as [`assemble_system`], in O(n) memory per thread): the residual of a solve
+/// that consumed A (the in-place LU).
+pub fn residual_reassembled(
+    ms: &MeshedScene,
+    plan: &Plan,
+    c: &[f64],
+    e: &[f64],
+    b: &[f64],
+) -> Result<f64, String> {
+    let n = ms.elements.len();
+    let prep: Vec<lambert::Prepared> = if plan.degree == 0 {
+        ms.elements
+            .iter()
+            .map(|e| lambert::Prepared::new(&e.tri))
+            .collect()
+    } else {
+        Vec::new()
+    };
+    let per = if plan.degree == 0 { 1 } else { 3 };
+    let dim = per * n;
+    (0..n)
+        .into_par_iter()
+        .map_init(
+            || vec![0.0; per * dim],
+            |rows, i| -> Result<f64, String> {
+                rows.fill(0.0);
+                element_rows(ms, plan, &prep, i, rows)?;
+                Ok((0..per)
+                    .map(|a| {
+                        let k = per * i + a;
+                        let kb: f64 = rows[a * dim..(a + 1) * dim]
+                            .iter()
+                            .zip(b)
+                            .map(|(x, y)| x * y)
+                            .sum();
+                        (e[k] - b[k] + c[k] * kb).abs()
+                    })
+                    .fold(0.0, f64::max))
+            },
+        )
+        .try_reduce(|| 0.0, |x, y| Ok(x.max(y)))
+}
+
+/// The rows of element i's nodes (`per` rows of length per·n, zero where the plan computes
+/// nothing).
+fn element_rows(
+    ms: &MeshedScene,
+    plan: &Plan,
+    prep: &[lambert::Prepared],
+    i: usize,
+    rows: &mut [f64],
+) -> Result<(), String> {
+    let ns = ms.surfaces.len();
+    let per = if plan.degree == 0 { 1 } else { 3 };
+    let dim = per * ms.elements.len();
+    let ei = &ms.elements[i];
+    let nodes = plan_nodes(ei, plan.degree);
+    for (a, t) in nodes.iter().enumerate() {
+        let row = &mut rows[a * dim..(a + 1) * dim];
+        let node = per * i + a;
+        let fast = if plan.degree == 0 {
+            Some(lambert::Node::new(t, &ei.tri.n).map_err(|e| format!("node {a} of element {i}: {e}"))?)
+        } else {
+            None
+        };
+        for (j, ej) in ms.elements.iter().enumerate() {
+            let class = plan.pair(node, j);
+            if !matches!(class, Pair::Unoccluded | Pair::Visible | Pair::Partial) {
+                continue;
+            }
+            let occ = &plan.candidates[ei.surface * ns + ej.surface];
+            let fail = |e: &dyn std::fmt::Display| {
+                format!("node {a} of element {i} over element {j}: {e}")
+            };
+            if plan.degree == 0 {
+                row[j] = match class {
+                    Pair::Partial => {
+                        visibility::visible_integral(t, &ei.tri.n, &ej.tri, occ)
+                            .map_err(|e| fail(&e))?
+                            .0
+                    }
+                    _ => match &fast {
+                        Some(nd) => lambert::integral_fast(nd, &prep[j], &ej.pieces),
+                        None => collocation::integral_prepared(t, &ei.tri.n, &ej.tri, &ej.pieces),
+                    }
+                    .map_err(|e| fail(&e))?,
+                };
+                continue;
+            }
+            let entries = match class {
+                Pair::Partial => match degree1::visibility_hook(&ms.elements, occ)(t, &ei.tri.n, j) {
+                    Some(PairOverride::Visible(parts)) => {
+                        degree1::partial_entries(t, &ei.tri.n, ej, &parts)
+                    }
+                    Some(PairOverride::Hidden) => Ok([0.0; 3]),
+                    Some(PairOverride::Values(v)) => Ok(v),
+                    None => degree1::pair_entries(t, &ei.tri.n, ej),
+                },
+                _ => degree1::pair_entries(t, &ei.tri.n, ej),
+            }
+            .map_err(|e| fail(&e))?;
+            row[3 * j..3 * j + 3].copy_from_slice(&entries);
+        }
+    }
+    Ok(())
 }
 
 /// The collocation nodes of one element for a degree (see [`nodes`]).

@@ -5,7 +5,8 @@
 //! ```
 //!
 //! with A the row-major matrix of [`super::assemble`]. Two independent solvers:
-//! - [`solve_lu`]: dense LU with partial pivoting (faer);
+//! - [`solve_lu`]: dense LU with partial pivoting (faer) on a copy; [`solve_lu_in_place`]
+//!   the same on the matrix's own storage (no copy: what the pipeline runs);
 //! - [`solve_iterative`]: the fixed-point (Jacobi / Neumann) iteration b ← E + K b, K = diag(c) A,
 //!   which converges whenever ‖K‖∞ = max_i |c_i| Σ_j |A_ij| < 1, with the a-posteriori bound
 //!   ‖b* − b_{k+1}‖∞ ≤ ‖K‖/(1 − ‖K‖) · ‖b_{k+1} − b_k‖∞ as its stopping test.
@@ -145,6 +146,74 @@ pub fn solve_lu(a: &[f64], c: &[f64], e: &[f64]) -> Result<Vec<f64>, SolveError>
     let rhs = Mat::<f64>::from_fn(n, 1, |i, _| e[i]);
     let x = lu.solve(&rhs);
     let b: Vec<f64> = (0..n).map(|i| x[(i, 0)]).collect();
+    if let Some(index) = b.iter().position(|x| !x.is_finite()) {
+        return Err(SolveError::Singular {
+            pivot: index,
+            size: f64::NAN,
+        });
+    }
+    Ok(b)
+}
+
+/// Solve M b = E by dense LU with partial pivoting on `a` itself: `a` (A, row-major) is
+/// overwritten by M = I − diag(c) A and then by its LU factors; nothing of the size of A is
+/// allocated. The row-major buffer is M's transpose seen column-major (faer's fast layout):
+/// it factors P Mᵀ = L U (partial pivoting over M's columns) and solves M b = Uᵀ Lᵀ P b = E.
+/// `a` is consumed: a residual or check against A must come before.
+pub fn solve_lu_in_place(a: &mut [f64], c: &[f64], e: &[f64]) -> Result<Vec<f64>, SolveError> {
+    use faer::dyn_stack::{MemBuffer, MemStack};
+    use faer::linalg::lu::partial_pivoting::{factor, solve};
+    let n = validate(a, c, e)?;
+    if n == 0 {
+        return Ok(Vec::new());
+    }
+    // M in place, and its ∞-norm (max row sum)
+    let scale = a
+        .par_chunks_mut(n)
+        .zip(c.par_iter())
+        .enumerate()
+        .map(|(i, (row, ci))| {
+            for x in row.iter_mut() {
+                *x *= -ci;
+            }
+            row[i] += 1.0;
+            row.iter().map(|x| x.abs()).sum::<f64>()
+        })
+        .reduce(|| 0.0, f64::max);
+    let par = faer::get_global_parallelism();
+    let mt = faer::MatMut::from_column_major_slice_mut(a, n, n);
+    let mut perm = vec![0usize; n];
+    let mut perm_inv = vec![0usize; n];
+    let mut buf = MemBuffer::new(factor::lu_in_place_scratch::<usize, f64>(
+        n,
+        n,
+        par,
+        Default::default(),
+    ));
+    let (_, p) = factor::lu_in_place(
+        mt,
+        &mut perm,
+        &mut perm_inv,
+        par,
+        MemStack::new(&mut buf),
+        Default::default(),
+    );
+    let lu = faer::MatRef::from_column_major_slice(a, n, n);
+    for k in 0..n {
+        let piv = lu[(k, k)];
+        if !crate::geometry::positive(&(piv.abs() - n as f64 * f64::EPSILON * scale)) {
+            return Err(SolveError::Singular {
+                pivot: k,
+                size: piv.abs(),
+            });
+        }
+    }
+    let mut rhs = Mat::<f64>::from_fn(n, 1, |i, _| e[i]);
+    let mut buf = MemBuffer::new(solve::solve_transpose_in_place_scratch::<usize, f64>(
+        n, 1, par,
+    ));
+    solve::solve_transpose_in_place(lu, lu, p, rhs.as_mut(), par, MemStack::new(&mut buf));
+    let b: Vec<f64> = (0..n).map(|i| rhs[(i, 0)]).collect();
     if let Some(index) = b.iter().position(|x| !x.is_finite()) {
         return Err(SolveError::Singular {
             pivot: index,

@@ -6,8 +6,11 @@
 //! position, error against aspect ratio, cost per evaluation against error), `docs/tables.md`
 //! ([`tables`]), `docs/sweep.md` ([`sweep_page`]: the deterministic all-kernel, all-method sweep,
 //! error against z, against aspect ratio and against run time), and whatever
-//! [`extra_pages`] adds (Tables 3–6, built elsewhere).
+//! [`extra_pages`] adds (Tables 3–6, built elsewhere), and `docs/performance.md`
+//! ([`perf_page`]: cost per pair and the solve at scale; it alone: `radcol report --page
+//! performance`).
 
+pub mod perf_page;
 pub mod solve_page;
 pub mod sweep_page;
 pub mod tables;
@@ -207,7 +210,7 @@ fn ns_per_eval(mut f: impl FnMut(usize)) -> f64 {
 }
 
 /// The steps of [`write()`], in order: each is announced to its `progress` callback.
-pub const STEPS: [&str; 20] = [
+pub const STEPS: [&str; 21] = [
     "reference table",
     "random sweep",
     "higher moments",
@@ -228,6 +231,7 @@ pub const STEPS: [&str; 20] = [
     "degree 1, table 4",
     "degree 1, table 5",
     "degree 1, table 6",
+    "performance",
 ];
 
 /// Write docs/accuracy.md and its plots under `dir`; `progress` gets a message per step.
@@ -602,6 +606,14 @@ pub fn write(
     };
     pages.push(sweep_page::write_page(dir, &kernels, quick, &mut progress)?);
     extra_pages(dir, quick, &mut pages, &mut progress)?;
+    progress("performance");
+    let exe = perf_page::radcol_exe();
+    pages.push(perf_page::write_page(
+        dir,
+        exe.as_deref(),
+        quick,
+        &mut |_| {},
+    )?);
     Ok(pages)
 }
 

@@ -130,3 +130,27 @@ fn visibility_changes_model3_and_only_there() {
     }
     assert!(differ > 0);
 }
+
+/// The residual of a solve that consumed A (the in-place LU) assembles A's rows again: it
+/// equals the residual computed from the assembled matrix, on model 3 with visibility at
+/// degree 0 and degree 1 (partially visible pairs included).
+#[test]
+fn residual_by_reassembly_is_the_residual_of_the_matrix() {
+    use radcol::radiosity::plan::{assemble_system, plan_degree, residual_reassembled};
+    use radcol::radiosity::solve::residual;
+    let ms = builtin(3, 2, false).unwrap().mesh().unwrap();
+    for degree in [0, 1] {
+        let p = plan_degree(&ms, true, degree);
+        assert!(p.partial > 0, "the test needs partially visible pairs");
+        let a = assemble_system(&ms, &p, None).unwrap();
+        let dim = (a.len() as f64).sqrt() as usize;
+        let c: Vec<f64> = (0..dim).map(|i| 0.1 + 0.05 * (i % 5) as f64).collect();
+        let e: Vec<f64> = (0..dim).map(|i| (i % 3) as f64).collect();
+        // any b will do: an approximate solution, so the residual is not at rounding level
+        let b: Vec<f64> = e.iter().map(|x| 1.1 * x).collect();
+        let want = residual(&a, &c, &e, &b).unwrap();
+        let got = residual_reassembled(&ms, &p, &c, &e, &b).unwrap();
+        assert!(want > 1e-3);
+        assert!((got - want).abs() <= 1e-14 * want, "degree {degree}: {got} vs {want}");
+    }
+}

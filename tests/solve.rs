@@ -4,7 +4,9 @@
 //! identity ∫_S cos θ_p cos θ_q / r² dS_q = π (the whole hemisphere is seen) makes every row sum
 //! of A equal π, so E ≡ 1 has the exact solution b ≡ 1/(1 − cπ); residuals ‖E − M b‖∞.
 
-use radcol::radiosity::solve::{SolveError, contraction_norm, residual, solve_iterative, solve_lu};
+use radcol::radiosity::solve::{
+    SolveError, contraction_norm, residual, solve_iterative, solve_lu, solve_lu_in_place,
+};
 use radcol::radiosity::{self, Diagonals, Method, Rect};
 
 fn cube(l: f64) -> Vec<Rect> {
@@ -164,4 +166,32 @@ fn bad_systems_are_typed_errors() {
     ));
     // the empty system
     assert_eq!(solve_lu(&[], &[], &[]).unwrap(), Vec::<f64>::new());
+}
+
+/// A system whose M has zeros on its diagonal (c_i A_ii = 1), so LU must pivot: the in-place
+/// LU's solution has a residual at rounding level, computed independently from A (the
+/// residual reads the original A, the solve overwrote its own copy).
+#[test]
+fn in_place_lu_pivots() {
+    let n = 40;
+    let mut rng = 0x1234_5678_u64;
+    let mut next = || {
+        rng ^= rng << 13;
+        rng ^= rng >> 7;
+        rng ^= rng << 17;
+        (rng >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let mut a: Vec<f64> = (0..n * n).map(|_| next() - 0.5).collect();
+    let c: Vec<f64> = (0..n).map(|_| 0.5 + next()).collect();
+    for i in 0..n {
+        a[i * n + i] = 1.0 / c[i];
+    }
+    let e: Vec<f64> = (0..n).map(|_| next()).collect();
+    let mut work = a.clone();
+    let b = solve_lu_in_place(&mut work, &c, &e).unwrap();
+    assert_ne!(work, a, "the factors overwrite the matrix");
+    let size = b.iter().map(|x| x.abs()).fold(0.0, f64::max);
+    let r = residual(&a, &c, &e, &b).unwrap();
+    assert!(r < 1e-12 * size.max(1.0), "residual {r:e}");
+    assert_eq!(solve_lu(&a, &c, &e).unwrap(), b);
 }

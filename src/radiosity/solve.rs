@@ -15,7 +15,6 @@
 //! [`SolveError`], never a panic or a NaN.
 
 use faer::Mat;
-use faer::linalg::solvers::Solve;
 use rayon::prelude::*;
 use std::fmt;
 
@@ -119,40 +118,11 @@ pub fn residual(a: &[f64], c: &[f64], e: &[f64], b: &[f64]) -> Result<f64, Solve
         .reduce(|| 0.0, f64::max))
 }
 
-/// Solve M b = E by dense LU with partial pivoting.
+/// Solve M b = E by dense LU with partial pivoting, on a copy of A ([`solve_lu_in_place`]
+/// on A's own storage needs no copy).
 pub fn solve_lu(a: &[f64], c: &[f64], e: &[f64]) -> Result<Vec<f64>, SolveError> {
-    let n = validate(a, c, e)?;
-    if n == 0 {
-        return Ok(Vec::new());
-    }
-    let m = Mat::<f64>::from_fn(n, n, |i, j| {
-        let d = if i == j { 1.0 } else { 0.0 };
-        d - c[i] * a[i * n + j]
-    });
-    let scale = (0..n)
-        .map(|i| (0..n).map(|j| m[(i, j)].abs()).sum::<f64>())
-        .fold(0.0, f64::max);
-    let lu = m.partial_piv_lu();
-    let u = lu.U();
-    for k in 0..n {
-        let p = u[(k, k)];
-        if !crate::geometry::positive(&(p.abs() - n as f64 * f64::EPSILON * scale)) {
-            return Err(SolveError::Singular {
-                pivot: k,
-                size: p.abs(),
-            });
-        }
-    }
-    let rhs = Mat::<f64>::from_fn(n, 1, |i, _| e[i]);
-    let x = lu.solve(&rhs);
-    let b: Vec<f64> = (0..n).map(|i| x[(i, 0)]).collect();
-    if let Some(index) = b.iter().position(|x| !x.is_finite()) {
-        return Err(SolveError::Singular {
-            pivot: index,
-            size: f64::NAN,
-        });
-    }
-    Ok(b)
+    validate(a, c, e)?;
+    solve_lu_in_place(&mut a.to_vec(), c, e)
 }
 
 /// Solve M b = E by dense LU with partial pivoting on `a` itself: `a` (A, row-major) is

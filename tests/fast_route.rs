@@ -4,7 +4,8 @@
 //! node–element pair of models 1–3 on small meshes and on the sweep's collocation grid.
 //!
 //! `cargo test --release --test fast_route -- --ignored --nocapture` runs the survey behind
-//! the performance page's accuracy table (larger meshes, and where plain Lambert loses digits).
+//! the performance page's accuracy table (larger meshes, and where plain Lambert loses digits;
+//! with `RADCOL_SURVEY_MP=1` also the 256-bit closed forms against the reference).
 
 use radcol::collocation::lambert::{
     Node, Prepared, Route, integral_route, lambert, lambert_stable,
@@ -192,7 +193,8 @@ fn sweep_grid_to_1e_14() {
 fn survey_larger_meshes() {
     for (k12, k3, stride) in [(8, 4, 1), (16, 8, 7), (32, 16, 97)] {
         for (name, elems) in model_meshes(k12, k3) {
-            let s = survey(&name, &elems, stride, true);
+            // the 256-bit closed forms beside the reference only on request (slow)
+            let s = survey(&name, &elems, stride, std::env::var_os("RADCOL_SURVEY_MP").is_some());
             eprintln!(
                 "{name}: {} pairs sampled (zero/far/lambert/closed {:?}); fast route worst {:.2e} at {}; plain Lambert worst {:.2e} at {}",
                 s.pairs,

@@ -40,6 +40,10 @@ pub const FAR_RATIO: f64 = 2.0;
 /// Distance lower bound / diameter from which the far-field rule takes pairs that the
 /// Lambert branch declines.
 pub const NEAR_FAR_RATIO: f64 = 1.0;
+/// Below this distance lower bound / diameter (and from [`FAR_RATIO`]) the Lambert branch is
+/// tried before the far-field rule: the rule's order there (≥ 9 × 9 nodes) costs more than
+/// Lambert's three edge terms.
+pub const LAMBERT_FIRST: f64 = 4.0;
 /// Relative accuracy asked of the Lambert branch (a-posteriori bound).
 pub const LAMBERT_TOL: f64 = 1e-14;
 /// Constant of the a-posteriori bound C·ε·Σγ_i of the Lambert branch's rounding error.
@@ -98,8 +102,8 @@ impl Plain {
 
 /// [`lambert_node`] on a [`Plain`] element: the baseline of the assemblers, as cheap as
 /// the textbook formula gets (one height test, one tangent-plane test, three edge terms, each
-/// one cross product, one square root and one atan2; clipping only when a vertex lies behind
-/// the node's tangent plane).
+/// one plain cross product, one square root and one atan2; clipping only when a vertex lies
+/// behind the node's tangent plane).
 #[inline]
 pub fn lambert_plain(node: &Node, el: &Plain) -> f64 {
     let (p, np) = (&node.p, &node.np);
@@ -117,7 +121,13 @@ pub fn lambert_plain(node: &Node, el: &Plain) -> f64 {
     let mut s = 0.0;
     for i in 0..3 {
         let (a, b) = (&r[i], &r[(i + 1) % 3]);
-        let c = cross(a, b);
+        // the textbook cross product (geometry::cross is compensated, through fused
+        // multiply-adds: a library call per product on targets without FMA)
+        let c = [
+            a[1] * b[2] - a[2] * b[1],
+            a[2] * b[0] - a[0] * b[2],
+            a[0] * b[1] - a[1] * b[0],
+        ];
         let cn = dot(&c, &c).sqrt();
         if cn > 0.0 {
             s += cn.atan2(dot(a, b)) * dot(np, &c) / cn;
@@ -503,16 +513,29 @@ fn route_impl<const SIMD: bool>(
         let s = far_dispatch::<SIMD>(el, &d0, n0, g1, g2, m);
         Ok((s * z * el.area2, Route::Far))
     };
+    // Lambert, stable arrangement, with its a-posteriori cancellation bound
+    let lambert = || {
+        let r = [sub(&el.v[0], p), sub(&el.v[1], p), sub(&el.v[2], p)];
+        let rmin = r.iter().map(|x| dot(x, x)).fold(f64::INFINITY, f64::min);
+        if z * z >= Z_MIN * Z_MIN * rmin
+            && let Some((v, gsum)) = lambert_terms(&r, &el.e, np)
+            && LAMBERT_C * f64::EPSILON * gsum <= LAMBERT_TOL * v.abs()
+        {
+            return Some(v);
+        }
+        None
+    };
     if lower >= FAR_RATIO * el.diam {
+        // between two and LAMBERT_FIRST diameters the Gauss rule needs more nodes than
+        // Lambert's three edge terms cost: Lambert first, where its bound admits it
+        if lower < LAMBERT_FIRST * el.diam
+            && let Some(v) = lambert()
+        {
+            return Ok((v, Route::Lambert));
+        }
         return far(lower / el.diam);
     }
-    // Lambert, stable arrangement, with its a-posteriori cancellation bound
-    let r = [sub(&el.v[0], p), sub(&el.v[1], p), sub(&el.v[2], p)];
-    let rmin = r.iter().map(|x| dot(x, x)).fold(f64::INFINITY, f64::min);
-    if z * z >= Z_MIN * Z_MIN * rmin
-        && let Some((v, gsum)) = lambert_terms(&r, &el.e, np)
-        && LAMBERT_C * f64::EPSILON * gsum <= LAMBERT_TOL * v.abs()
-    {
+    if let Some(v) = lambert() {
         return Ok((v, Route::Lambert));
     }
     // the Gauss rule still converges from one diameter (more nodes): cheaper than the

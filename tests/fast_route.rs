@@ -194,7 +194,12 @@ fn survey_larger_meshes() {
     for (k12, k3, stride) in [(8, 4, 1), (16, 8, 7), (32, 16, 97)] {
         for (name, elems) in model_meshes(k12, k3) {
             // the 256-bit closed forms beside the reference only on request (slow)
-            let s = survey(&name, &elems, stride, std::env::var_os("RADCOL_SURVEY_MP").is_some());
+            let s = survey(
+                &name,
+                &elems,
+                stride,
+                std::env::var_os("RADCOL_SURVEY_MP").is_some(),
+            );
             eprintln!(
                 "{name}: {} pairs sampled (zero/far/lambert/closed {:?}); fast route worst {:.2e} at {}; plain Lambert worst {:.2e} at {}",
                 s.pairs,

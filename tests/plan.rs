@@ -151,6 +151,9 @@ fn residual_by_reassembly_is_the_residual_of_the_matrix() {
         let want = residual(&a, &c, &e, &b).unwrap();
         let got = residual_reassembled(&ms, &p, &c, &e, &b).unwrap();
         assert!(want > 1e-3);
-        assert!((got - want).abs() <= 1e-14 * want, "degree {degree}: {got} vs {want}");
+        assert!(
+            (got - want).abs() <= 1e-14 * want,
+            "degree {degree}: {got} vs {want}"
+        );
     }
 }

@@ -332,11 +332,9 @@ pub fn assemble_with(elems: &[Element], method: Method, vis: Option<Override<'_>
     let n = elems.len();
     let asm = Assembler::new(elems, method);
     let mut out = vec![0.0; n * n];
-    out.par_chunks_mut(n)
-        .enumerate()
-        .for_each(|(i, row)| {
-            asm.row(i, row, vis);
-        });
+    out.par_chunks_mut(n).enumerate().for_each(|(i, row)| {
+        asm.row(i, row, vis);
+    });
     out
 }
 

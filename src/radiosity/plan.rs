@@ -242,7 +242,8 @@ pub fn plan_degree(ms: &MeshedScene, use_visibility: bool, degree: u32) -> Plan 
     // one pass over the pairs: the counts per class and of far pairs, and the classes of the
     // pairs that needed visibility work (nothing per pair is kept otherwise)
     const CLASSES: usize = 7;
-    let per_node: Vec<([usize; CLASSES + 1], Vec<(u64, Pair)>)> = nodes
+    type NodeCounts = ([usize; CLASSES + 1], Vec<(u64, Pair)>);
+    let per_node: Vec<NodeCounts> = nodes
         .par_iter()
         .enumerate()
         .map(|(node, (t, nt, i))| {
@@ -460,7 +461,10 @@ fn element_rows(
         let row = &mut rows[a * dim..(a + 1) * dim];
         let node = per * i + a;
         let fast = if plan.degree == 0 {
-            Some(lambert::Node::new(t, &ei.tri.n).map_err(|e| format!("node {a} of element {i}: {e}"))?)
+            Some(
+                lambert::Node::new(t, &ei.tri.n)
+                    .map_err(|e| format!("node {a} of element {i}: {e}"))?,
+            )
         } else {
             None
         };
@@ -489,7 +493,8 @@ fn element_rows(
                 continue;
             }
             let entries = match class {
-                Pair::Partial => match degree1::visibility_hook(&ms.elements, occ)(t, &ei.tri.n, j) {
+                Pair::Partial => match degree1::visibility_hook(&ms.elements, occ)(t, &ei.tri.n, j)
+                {
                     Some(PairOverride::Visible(parts)) => {
                         degree1::partial_entries(t, &ei.tri.n, ej, &parts)
                     }

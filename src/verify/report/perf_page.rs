@@ -251,7 +251,11 @@ pub fn write_page(
     md.push_str(ROUTES);
 
     // ---- cost per pair
-    let sizes: &[usize] = if quick { &[64, 256] } else { &[256, 1024, 4096] };
+    let sizes: &[usize] = if quick {
+        &[64, 256]
+    } else {
+        &[256, 1024, 4096]
+    };
     let budget = if quick { 0.05 } else { 2.0 };
     let methods = [
         Method::Analytic,
@@ -412,7 +416,8 @@ pub fn write_page(
                 slope(&auto.iter().map(|r| (r.n as f64, f(r))).collect::<Vec<_>>())
             };
             let (a, b) = (auto[auto.len() - 2], auto[auto.len() - 1]);
-            let last = |f: &dyn Fn(&SolveRun) -> f64| (f(b) / f(a)).ln() / (b.n as f64 / a.n as f64).ln();
+            let last =
+                |f: &dyn Fn(&SolveRun) -> f64| (f(b) / f(a)).ln() / (b.n as f64 / a.n as f64).ln();
             writeln!(
                 md,
                 "\nSlopes against n (least squares of the logarithms over n = {}…{}; in brackets \
@@ -522,12 +527,27 @@ const ROUTES: &str = "## Routes of the degree-0 integral
 
 ";
 
-const C_BASELINE: &str = "### Lambert's formula in plain C (a measured note, not rerun by this page)
+const C_BASELINE: &str =
+    "### Lambert's formula in plain C (a measured note, not rerun by this page)
 
 `scripts/lambert_c/run.sh` compiles `scripts/lambert_c/lambert.c` (`cc -O3`, glibc's atan2;
 it meshes model 1 itself exactly as radcol does) and runs it beside `radcol assemble --method
-lambert|analytic --threads 1 --repeat 3 --json` at n = 1024 and 4096, one thread, in one run
-(the sums of the matrices agree to 1e-15). C_RESULTS_PLACEHOLDER
+lambert|analytic --threads 1 --repeat 5 --json` at n = 1024 and 4096, one thread, in one run
+(the sums of the matrices agree to 1e-15). Measured 2026-12-18 on this machine type under load
+(load average 12.2 before, 10.7 after; process CPU time, best of 5, 10 ms resolution):
+
+| n | C Lambert (ns CPU / wall) | radcol lambert | radcol analytic | lambert / C | analytic / C |
+|---|---|---|---|---|---|
+| 1024 | 86 / 192 | 95 / 317 | 172 / 633 | 1.10 | 1.99 |
+| 4096 | 82 / 248 | 91 / 201 | 144 / 447 | 1.10 | 1.75 |
+
+radcol's Lambert baseline used to cost 170–240 ns per pair, twice the C: it tested each
+element's orientation per pair and took the compensated cross product of the geometry module,
+whose fused multiply-adds are library calls on a target without FMA. It now orients the
+vertices once per element and uses the textbook cross product, within about 10 % of the C.
+Against this baseline the analytic route costs 1.6–2.0 × Lambert's formula at n = 1024–4096
+(the table above and the one before it): its far pairs take a Gauss product rule of up to
+11 × 11 nodes, its near pairs the stable Lambert sum with compensated heights.
 
 ";
 

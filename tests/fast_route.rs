@@ -8,7 +8,7 @@
 //! with `RADCOL_SURVEY_MP=1` also the 256-bit closed forms against the reference).
 
 use radcol::collocation::lambert::{
-    Node, Prepared, Route, integral_route, lambert, lambert_stable,
+    Node, Plain, Prepared, Route, integral_route, lambert, lambert_plain, lambert_stable,
 };
 use radcol::collocation::{Triangle, integral};
 use radcol::geometry::{V3, lift, unit};
@@ -51,6 +51,8 @@ fn rel(got: f64, want: &Float, floor: f64) -> f64 {
 struct Survey {
     worst_fast: (f64, String),
     worst_lambert: (f64, String),
+    /// The cost baseline (`lambert_plain`: textbook cross products).
+    worst_plain: (f64, String),
     worst_closed_mp: (f64, String),
     routes: [usize; 4],
     pairs: usize,
@@ -60,9 +62,11 @@ struct Survey {
 
 fn survey(name: &str, elems: &[Element], stride: usize, mp_check: bool) -> Survey {
     let prep: Vec<Prepared> = elems.iter().map(|e| Prepared::new(&e.tri)).collect();
+    let plain: Vec<Plain> = elems.iter().map(|e| Plain::new(&e.tri)).collect();
     let mut s = Survey {
         worst_fast: (0.0, String::new()),
         worst_lambert: (0.0, String::new()),
+        worst_plain: (0.0, String::new()),
         worst_closed_mp: (0.0, String::new()),
         routes: [0; 4],
         pairs: 0,
@@ -112,6 +116,10 @@ fn survey(name: &str, elems: &[Element], stride: usize, mp_check: bool) -> Surve
             );
             if el > s.worst_lambert.0 {
                 s.worst_lambert = (el, format!("{name} node {i} element {j}"));
+            }
+            let ep = rel(lambert_plain(&node, &plain[j]), &want, f64::MIN_POSITIVE);
+            if ep > s.worst_plain.0 {
+                s.worst_plain = (ep, format!("{name} node {i} element {j}"));
             }
         }
     }
@@ -208,6 +216,10 @@ fn survey_larger_meshes() {
                 s.worst_fast.1,
                 s.worst_lambert.0,
                 s.worst_lambert.1
+            );
+            eprintln!(
+                "   the cost baseline (lambert_plain) worst {:.2e} at {}",
+                s.worst_plain.0, s.worst_plain.1
             );
             eprintln!(
                 "   256-bit closed forms vs 256-bit Lambert: worst {:.2e} at {}",

@@ -690,7 +690,10 @@ fn solve_text(text: &str, degree: u32) -> Result<Option<Vec<f64>>, usize> {
         return Ok(solve::solve_lu(&a, &c3, &e3).ok());
     }
     let p = plan::plan(&ms, true);
-    let a = plan::assemble(&ms, &p);
+    let a = match plan::assemble(&ms, &p) {
+        Ok(a) => a,
+        Err(_) => return Ok(None),
+    };
     Ok(solve::solve_lu(&a, &c, &ms.emission).ok())
 }
 

@@ -53,7 +53,7 @@ fn models_1_and_2_need_no_visibility_and_no_dilogarithm() {
         assert!(p.kernels.iter().all(|k| k.ends_with("_4")));
         assert!(p.left_out.iter().any(|l| l.contains("no visibility work")));
         // planned assembly = the plain assembly of Tables 1–2 (every pair evaluated)
-        let a = assemble(&ms, &p);
+        let a = assemble(&ms, &p).expect("a valid scene assembles");
         let b = radcol::radiosity::assemble(&ms.elements, radcol::radiosity::Method::Analytic);
         assert_eq!(a, b, "model {model}");
     }
@@ -107,8 +107,8 @@ fn zero_classes_are_zero_and_hidden_pairs_are_hidden() {
 fn visibility_changes_model3_and_only_there() {
     // Without visibility the S1–S4 pairs are all evaluated as if the wall were glass.
     let ms = builtin(3, 2, false).unwrap().mesh().unwrap();
-    let with = assemble(&ms, &plan(&ms, true));
-    let without = assemble(&ms, &plan(&ms, false));
+    let with = assemble(&ms, &plan(&ms, true)).expect("a valid scene assembles");
+    let without = assemble(&ms, &plan(&ms, false)).expect("a valid scene assembles");
     let n = ms.elements.len();
     let mut differ = 0;
     for i in 0..n {

@@ -37,6 +37,7 @@ use crate::collocation::{self, Triangle, kernel_g, lambert};
 use crate::geometry::{V3, add, scale, sub};
 use crate::quadrature::stroud;
 use rayon::prelude::*;
+use scene::SceneError;
 use std::fmt;
 use std::str::FromStr;
 
@@ -193,6 +194,10 @@ pub struct Element {
 
 /// Uniform k×k meshing of each rectangle, two triangles per cell (n = 2k² per surface),
 /// vertices ordered counter-clockwise about the surface normal.
+///
+/// # Panics
+/// If a rectangle is degenerate or not finite (a cell is not a triangle); [`try_mesh_grouped`]
+/// reports that as an error instead. The paper's models never are.
 pub fn mesh(rects: &[Rect], k: usize, diag: &[Diagonals]) -> Vec<Element> {
     let groups: Vec<usize> = (0..rects.len()).collect();
     mesh_grouped(rects, &groups, k, diag)
@@ -201,12 +206,27 @@ pub fn mesh(rects: &[Rect], k: usize, diag: &[Diagonals]) -> Vec<Element> {
 /// [`mesh`] with the plane group of each rectangle given (`groups[r]` becomes
 /// [`Element::surface`]; rectangles in one plane must share a group, or [`assemble`] meets a
 /// node inside a coplanar element). A missing group is the rectangle's own index.
+///
+/// # Panics
+/// As [`mesh`]; [`try_mesh_grouped`] is the checked form.
 pub fn mesh_grouped(
     rects: &[Rect],
     groups: &[usize],
     k: usize,
     diag: &[Diagonals],
 ) -> Vec<Element> {
+    try_mesh_grouped(rects, groups, k, diag).expect("a rectangle of the paper's models")
+}
+
+/// [`mesh_grouped`] for rectangles from outside: a rectangle whose cells are not triangles
+/// (zero or non-finite edge vectors, parallel edges, a zero or non-finite normal) is an
+/// [`Error::Scene`] naming it, never a panic.
+pub fn try_mesh_grouped(
+    rects: &[Rect],
+    groups: &[usize],
+    k: usize,
+    diag: &[Diagonals],
+) -> Result<Vec<Element>, Error> {
     let mut out = Vec::with_capacity(2 * k * k * rects.len());
     for (ri, r) in rects.iter().enumerate() {
         let si = groups.get(ri).copied().unwrap_or(ri);
@@ -229,7 +249,19 @@ pub fn mesh_grouped(
                     if crate::geometry::dot(&av, &r.normal) < 0.0 {
                         t.swap(1, 2);
                     }
-                    let tri = Triangle::with_normal(t, &r.normal).expect("mesh cell");
+                    let tri = Triangle::with_normal(t, &r.normal).map_err(|e| {
+                        let surface = format!("rectangle {ri}");
+                        Error::Scene(match e {
+                            collocation::CollocationError::NonFinite => SceneError::NonFinite {
+                                surface,
+                                what: "a corner, edge vector or normal",
+                            },
+                            collocation::CollocationError::BadNormal => {
+                                SceneError::ZeroNormal { surface }
+                            }
+                            _ => SceneError::ZeroArea { surface },
+                        })
+                    })?;
                     let centroid = tri.centroid();
                     let pieces = crate::geometry::split_right(&tri.v);
                     out.push(Element {
@@ -243,7 +275,7 @@ pub fn mesh_grouped(
             }
         }
     }
-    out
+    Ok(out)
 }
 
 /// How I_ij is evaluated.
@@ -327,7 +359,23 @@ pub type Override<'a> = &'a (dyn Fn(usize, usize) -> Option<f64> + Sync);
 /// [`assemble`] with an optional per-entry override (the hook for occluded scenes such as
 /// model 3, where part of S1 and S4 hide each other behind the wall). Same-surface pairs stay 0
 /// and are not offered to the hook.
+///
+/// # Panics
+/// If a node has no integral against an element (a centroid in the closed triangle of another
+/// surface's element, or a non-finite element); [`try_assemble_with`] reports that as an error
+/// instead. Meshes of the paper's models never do.
 pub fn assemble_with(elems: &[Element], method: Method, vis: Option<Override<'_>>) -> Vec<f64> {
+    try_assemble_with(elems, method, vis).expect("a mesh of the paper's models")
+}
+
+/// [`assemble_with`] for elements from outside: a pair without an integral is an
+/// [`Error::Assembly`] naming the node and the element (the lowest row that fails, so the
+/// message does not depend on the thread count), never a panic.
+pub fn try_assemble_with(
+    elems: &[Element],
+    method: Method,
+    vis: Option<Override<'_>>,
+) -> Result<Vec<f64>, Error> {
     let n = elems.len();
     let rule = match method {
         Method::Stroud(mu) => stroud::composite(mu),
@@ -341,9 +389,12 @@ pub fn assemble_with(elems: &[Element], method: Method, vis: Option<Override<'_>
         _ => Vec::new(),
     };
     let mut out = vec![0.0; n * n];
-    out.par_chunks_mut(n).enumerate().for_each(|(i, row)| {
+    let pair_error = |i: usize, j: usize, e: collocation::CollocationError| {
+        Error::Assembly(format!("node {i} against element {j}: {e}"))
+    };
+    let fill = |i: usize, row: &mut [f64]| -> Result<(), Error> {
         let ei = &elems[i];
-        let node = lambert::Node::new(&ei.centroid, &ei.tri.n).expect("mesh node");
+        let node = lambert::Node::new(&ei.centroid, &ei.tri.n).map_err(|e| pair_error(i, i, e))?;
         for (j, ej) in elems.iter().enumerate() {
             if ej.surface == ei.surface {
                 continue;
@@ -354,17 +405,26 @@ pub fn assemble_with(elems: &[Element], method: Method, vis: Option<Override<'_>
             }
             row[j] = match method {
                 Method::Analytic => lambert::integral_fast(&node, &prep[j], &ej.pieces)
-                    .expect("centroid off the other surface's plane"),
+                    .map_err(|e| pair_error(i, j, e))?,
                 Method::Closed => {
                     collocation::integral_prepared(&ei.centroid, &ei.tri.n, &ej.tri, &ej.pieces)
-                        .expect("centroid off the other surface's plane")
+                        .map_err(|e| pair_error(i, j, e))?
                 }
                 Method::Lambert => lambert::lambert_node(&node, &ej.tri),
                 Method::Stroud(_) => stroud_integral(&ei.centroid, &ei.tri.n, &ej.tri, &rule),
             };
         }
-    });
-    out
+        Ok(())
+    };
+    let first = out
+        .par_chunks_mut(n.max(1))
+        .enumerate()
+        .filter_map(|(i, row)| fill(i, row).err().map(|e| (i, e)))
+        .min_by_key(|(i, _)| *i);
+    match first {
+        Some((_, e)) => Err(e),
+        None => Ok(out),
+    }
 }
 
 /// Run `f` on a rayon pool with `threads` threads (0 = rayon's default).

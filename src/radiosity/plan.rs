@@ -286,13 +286,11 @@ pub fn plan_degree(ms: &MeshedScene, use_visibility: bool, degree: u32) -> Plan 
 }
 
 /// The n×n matrix of I_ij = ∫_{Δ_j} V(t_i, q) G(t_i, q) dS_q (no ρ/π), computing only the
-/// pairs the plan keeps (degree 0).
-///
-/// # Panics
-/// If a node lies in the closed triangle of another surface's element (intersecting
-/// surfaces); [`assemble_system`] reports that as an error instead.
-pub fn assemble(ms: &MeshedScene, plan: &Plan) -> Vec<f64> {
-    assemble_system(ms, plan, None).expect("node off the element's plane")
+/// pairs the plan keeps (degree 0): [`assemble_system`] without progress. A node in the
+/// closed triangle of another surface's element (intersecting surfaces) is an error naming
+/// the pair.
+pub fn assemble(ms: &MeshedScene, plan: &Plan) -> Result<Vec<f64>, String> {
+    assemble_system(ms, plan, None)
 }
 
 /// The collocation matrix of the plan's degree, row-major, computing only the pairs the plan

@@ -97,7 +97,9 @@ pub fn cost(method: Method, n: usize, budget: f64, passes: usize) -> Result<Cost
         let mut rows = 0;
         let mut i = 0;
         while rows < n {
-            pairs += asm.row(i, &mut a[i * n..(i + 1) * n], None);
+            pairs += asm
+                .row(i, &mut a[i * n..(i + 1) * n], None)
+                .map_err(|e| e.to_string())?;
             rows += 1;
             i = (i + step) % n;
             if thread_cpu() - c0 >= budget {

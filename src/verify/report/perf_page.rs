@@ -547,9 +547,12 @@ radcol's Lambert baseline used to cost 170–240 ns per pair, twice the C: it te
 element's orientation per pair and took the compensated cross product of the geometry module,
 whose fused multiply-adds are library calls on a target without FMA. It now orients the
 vertices once per element and uses the textbook cross product, within about 10 % of the C.
-Against this baseline the analytic route costs 1.6–2.0 × Lambert's formula at n = 1024–4096
-(the table above and the one before it): its far pairs take a Gauss product rule of up to
-11 × 11 nodes, its near pairs the stable Lambert sum with compensated heights.
+In that run the analytic route cost 1.75–2.0 × the C; the table before this note gives its
+ratio to radcol's own baseline in this page's run. Where the analytic route's time goes: its
+far pairs (99 % of them at n = 4096) take a Gauss product rule of up to 11 × 11 nodes, its near
+pairs the stable Lambert sum with compensated heights, and the ill-conditioned ones the closed
+forms; Lambert's formula needs three atan2 per pair, but loses up to 7e-10 of relative accuracy
+on these meshes (the accuracy table below).
 
 ";
 
@@ -587,7 +590,30 @@ const ACCURACY: &str = "## Accuracy of the routes (against Lambert's formula at 
 `cargo test --release --test fast_route` (every pair, the route as shipped) and its ignored
 survey (`cargo test --release --test fast_route -- --ignored`: sampled pairs of larger meshes):
 
-SURVEY_PLACEHOLDER
+survey (`cargo test --release --test fast_route -- --ignored --nocapture`: larger meshes,
+every pair at n = 256 (models 1, 2) and n = 128, 160 (model 3), every 7th pair on the next
+size, every 97th on the largest; measured 2026-12-18 with the route as shipped, a measured
+note that this page does not rerun). Relative error against Lambert's formula at 256 bits on
+Δ clipped by the node's tangent plane; “Lambert (compensated)” is the textbook formula with
+the geometry module's compensated cross products, “baseline” the cost baseline `lambert`
+above (textbook cross products):
+
+| mesh | pairs checked | analytic route, worst | Lambert (compensated), worst | baseline, worst |
+|---|---|---|---|---|
+| models 1, 2 (n = 64), model 3 (n = 32, 40), every pair (the test itself) | 5 760 | 5.5e-15 | — | — |
+| sweep collocation grid (1 284 cases, the grid's criterion, the test itself) | 1 284 | 1.3e-15 | — | — |
+| model 1, n = 256 (every pair) | 32 768 | 7.2e-15 | 4.4e-12 | 6.8e-12 |
+| model 2, n = 256 (every pair) | 32 768 | 5.2e-15 | 2.4e-13 | 2.0e-13 |
+| model 3, n = 128 / 160 (every pair) | 10 240 / 16 384 | 1.7e-15 | 4.9e-14 | 7.1e-14 |
+| model 1, n = 1024 (1 pair in 7) | 74 898 | 7.2e-15 | 4.3e-11 | 4.1e-11 |
+| model 2, n = 1024 (1 in 7) | 74 898 | 5.2e-15 | 1.1e-12 | 1.4e-12 |
+| model 3, n = 512 / 640 (1 in 7) | 23 405 / 37 449 | 1.6e-15 | 1.2e-13 | 3.7e-13 |
+| model 1, n = 4096 (1 in 97) | 86 480 | 6.0e-15 | 2.2e-10 | 6.7e-10 |
+| model 2, n = 4096 (1 in 97) | 86 480 | 5.2e-15 | 4.7e-12 | 3.2e-12 |
+| model 3, n = 2048 / 2560 (1 in 97) | 27 025 / 43 240 | 8.3e-16 | 4.4e-13 | 1.3e-12 |
+
+Every worst case of the analytic route at n ≥ 256 on models 1–2 is a pair it sends to the
+closed forms; at n = 4096 99 % of the sampled pairs take the far-field rule.
 
 Where plain Lambert loses digits: far from the element (its edge terms cancel: error about
 ε·d·perimeter/area) and for grazing pairs near the shared edge. Its stable arrangement

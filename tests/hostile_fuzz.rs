@@ -297,6 +297,54 @@ struct BatchReport {
     slowest_default: String,
     max_seconds_prec: f64,
     slowest_prec: String,
+    /// The slowest lines in full (seconds, mode, line), the few worst of each chunk, kept to
+    /// be timed again on their own: a wall time measured among other work is an upper bound.
+    slow_lines: Vec<(f64, Mode, String)>,
+}
+
+impl BatchReport {
+    /// Keep the `SLOW_KEPT` slowest lines of each kind (default settings, `--prec`).
+    fn keep_slow(&mut self, t: f64, mode: Mode, line: &str) {
+        const SLOW_KEPT: usize = 10;
+        self.slow_lines.push((t, mode, line.to_string()));
+        self.slow_lines.sort_by(|a, b| b.0.total_cmp(&a.0));
+        let mut kept = (0, 0);
+        self.slow_lines.retain(|(_, m, _)| {
+            let c = if is_default(*m) {
+                &mut kept.0
+            } else {
+                &mut kept.1
+            };
+            *c += 1;
+            *c <= SLOW_KEPT
+        });
+    }
+}
+
+fn is_default(mode: Mode) -> bool {
+    matches!(mode, Mode::Eval(None) | Mode::Collocate)
+}
+
+/// The answer to one generated line in `mode` (what the batch driver calls per line).
+fn answer(mode: Mode, line: &str) -> Value {
+    match mode {
+        Mode::Eval(prec) => radcol::validate::lines::eval_line(line, prec, Form::Stable),
+        Mode::Collocate => match radcol::validate::lines::collocate_line(line) {
+            Ok(v) => json!({ "value": v }),
+            Err(e) => json!({ "error": e.to_string() }),
+        },
+    }
+}
+
+/// The least of `runs` wall times of one line answered on its own.
+fn retime(mode: Mode, line: &str, runs: usize) -> f64 {
+    (0..runs)
+        .map(|_| {
+            let t = Instant::now();
+            std::hint::black_box(answer(mode, line));
+            t.elapsed().as_secs_f64()
+        })
+        .fold(f64::INFINITY, f64::min)
 }
 
 fn mp_positive_finite(s: &str) -> bool {
@@ -388,19 +436,17 @@ fn run_chunk(seed: u64, count: usize, mode: Mode, rep: &mut BatchReport) {
     let t0 = Instant::now();
     let mut worst: Vec<String> = Vec::new();
     let (mut tmax, mut slow) = (0.0f64, String::new());
+    let mut chunk_slow: Vec<(f64, String)> = Vec::new();
     let stats = radcol::validate::batch::run(&input[..], &mut out, |line| {
         let t = Instant::now();
-        let a = match mode {
-            Mode::Eval(prec) => radcol::validate::lines::eval_line(line, prec, Form::Stable),
-            Mode::Collocate => match radcol::validate::lines::collocate_line(line) {
-                Ok(v) => json!({ "value": v }),
-                Err(e) => json!({ "error": e.to_string() }),
-            },
-        };
+        let a = answer(mode, line);
         let dt = t.elapsed().as_secs_f64();
         if dt > tmax {
             tmax = dt;
             slow = line.chars().take(300).collect();
+        }
+        if dt > 0.05 {
+            chunk_slow.push((dt, line.to_string()));
         }
         let bad = if line.contains("\"li2\"") && mode != Mode::Collocate {
             li2_impossible(line, &a)
@@ -441,7 +487,10 @@ fn run_chunk(seed: u64, count: usize, mode: Mode, rep: &mut BatchReport) {
             t0.elapsed().as_secs_f64()
         );
     }
-    let default = matches!(mode, Mode::Eval(None) | Mode::Collocate);
+    for (t, line) in chunk_slow {
+        rep.keep_slow(t, mode, &line);
+    }
+    let default = is_default(mode);
     if default && tmax > rep.max_seconds_default {
         rep.max_seconds_default = tmax;
         rep.slowest_default = slow;
@@ -791,6 +840,23 @@ fn long_generated_run() {
     let ts = t.elapsed().as_secs_f64();
     println!("batch lines: {nl} in {tb:.0} s: {b:#?}");
     println!("scene mutants: {ns} in {ts:.0} s: {s:#?}");
+    // the slowest lines again, each on its own, the least of 5 runs: what the line costs
+    // without the rest of the machine's load
+    let mut worst = (0.0f64, 0.0f64);
+    for (t, mode, line) in &b.slow_lines {
+        let alone = retime(*mode, line, 5);
+        let w = if is_default(*mode) {
+            &mut worst.0
+        } else {
+            &mut worst.1
+        };
+        *w = w.max(alone);
+        println!("slow line {mode:?}: {t:.3} s in the run, {alone:.3} s alone: {line}");
+    }
+    println!(
+        "slowest line alone: {:.3} s at default settings, {:.3} s with --prec",
+        worst.0, worst.1
+    );
     assert_clean(&b, &s);
 }
 

@@ -557,8 +557,9 @@ on these meshes (the accuracy table below).
 ";
 
 const SOLVER_TEXT: &str = "Solver: LU up to 2048 unknowns (faer's partial-pivoting LU on \
-the assembled matrix in place, with the contraction iteration as the check), restarted \
-GMRES(40) on the matrix in place above (true residual at each restart, a-posteriori bound \
+the assembled matrix in place, with the contraction iteration as the check, run before the \
+factors overwrite A; the residual then assembles A's rows again, one element at a time), \
+restarted GMRES(40) on the matrix in place above (true residual at each restart, a-posteriori bound \
 ‖r‖∞/(1 − ‖K‖∞)); `--solver lu|gmres` to choose. Before any work the memory a system needs \
 is compared with what is available (MemAvailable, cgroup limit): model 1 at k = 256 is refused \
 at once, saying how much it needs and how large a mesh would fit. The same-surface half of \

@@ -8,7 +8,7 @@ fn eval_h_prints_the_value() {
     // H_{0,0,4} on the reference case "generic"; the digits are those of reference/h4.tsv
     let out = radcol()
         .args([
-            "eval", "h", "--m", "0", "--n", "0", "--p", "4", "--a", "2", "--b", "1", "--x", "1.5",
+            "eval", "h", "--moment", "0,0", "--p", "4", "--a", "2", "--b", "1", "--x", "1.5",
             "--y", "0.3", "--z", "0.5",
         ])
         .output()
@@ -27,7 +27,7 @@ fn eval_h_at_high_precision_prints_all_digits() {
     let out = radcol()
         // y is the exact decimal value of the f64 nearest 0.3, which the table's row uses
         .args([
-            "eval", "h", "--m", "0", "--n", "0", "--a", "2", "--b", "1", "--x", "1.5",
+            "eval", "h", "--moment", "0,0", "--a", "2", "--b", "1", "--x", "1.5",
         ])
         .args([
             "--y",
@@ -51,7 +51,7 @@ fn eval_h_at_high_precision_prints_all_digits() {
 fn eval_h_rejects_bad_numbers_with_a_message() {
     let out = radcol()
         .args([
-            "eval", "h", "--m", "0", "--n", "0", "--a", "two", "--b", "1", "--x", "0", "--y", "0",
+            "eval", "h", "--moment", "0,0", "--a", "two", "--b", "1", "--x", "0", "--y", "0",
             "--z", "1",
         ])
         .output()
@@ -60,7 +60,7 @@ fn eval_h_rejects_bad_numbers_with_a_message() {
     assert!(String::from_utf8_lossy(&out.stderr).contains("--a 'two' is not a number"));
     let out = radcol()
         .args([
-            "eval", "h", "--m", "0", "--n", "0", "--a", "2", "--b", "1", "--x", "1", "--y", "0.2",
+            "eval", "h", "--moment", "0,0", "--a", "2", "--b", "1", "--x", "1", "--y", "0.2",
             "--z", "0",
         ])
         .output()

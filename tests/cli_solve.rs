@@ -180,7 +180,8 @@ fn bad_scene_files_are_refused_with_the_reason() {
         .args(["solve", "/no/such/file.json"])
         .output()
         .unwrap();
-    assert_eq!(out.status.code(), Some(2));
+    // an input that cannot be read: exit 3 (the documented code), not 2
+    assert_eq!(out.status.code(), Some(3));
     assert!(String::from_utf8_lossy(&out.stderr).contains("cannot read"));
 }
 

@@ -66,10 +66,8 @@ fn huge_m_is_an_error_and_the_batch_goes_on() {
         .args([
             "eval",
             "h",
-            "--m",
-            "4294967295",
-            "--n",
-            "1",
+            "--moment",
+            "4294967295,1",
             "--a",
             "1",
             "--b",
@@ -85,6 +83,9 @@ fn huge_m_is_an_error_and_the_batch_goes_on() {
         .unwrap();
     no_panic(&out);
     assert_eq!(out.status.code(), Some(2));
+    // the message names the flag, not the batch line's field
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("--moment 4294967295"), "{err}");
 }
 
 #[test]

@@ -13,7 +13,7 @@ use std::time::Instant;
 
 pub fn run(
     model: u32,
-    n: usize,
+    size: super::flags::MeshSize,
     method: Method,
     threads: usize,
     diag: [Diagonals; 2],
@@ -24,9 +24,36 @@ pub fn run(
         eprintln!("radcol assemble: --model must be 1 or 2");
         return 2;
     };
-    let k = ((n / 4) as f64).sqrt().round() as usize;
-    if k == 0 || 4 * k * k != n {
-        eprintln!("radcol assemble: --n must be 4k² (4, 16, 64, 256, …), got {n}");
+    let k = match (size.n, size.k) {
+        (Some(n), _) => {
+            let k = ((n / 4) as f64).sqrt().round() as usize;
+            if k == 0 || 4 * k * k != n {
+                eprintln!("radcol assemble: --n must be 4k² (4, 16, 64, 256, …), got {n}");
+                return 2;
+            }
+            k
+        }
+        (None, Some(k)) if (1..=256).contains(&k) => k,
+        (None, Some(k)) => {
+            eprintln!("radcol assemble: --k {k}: must be between 1 and 256");
+            return 2;
+        }
+        (None, None) => {
+            eprintln!("radcol assemble: give the mesh size, --n (elements, 4k²) or --k");
+            return 2;
+        }
+    };
+    let n = 4 * k * k;
+    // the n×n matrix, before any work
+    let bytes = (n as u64).saturating_mul(n as u64).saturating_mul(8);
+    if let Some(avail) = crate::radiosity::memory::available_bytes()
+        && bytes > avail
+    {
+        eprintln!(
+            "radcol assemble: n = {n}: the {n}×{n} matrix needs {:.2} GiB, more than the {:.2} GiB available",
+            bytes as f64 / (1u64 << 30) as f64,
+            avail as f64 / (1u64 << 30) as f64
+        );
         return 2;
     }
     let elems = radiosity::mesh(&rects, k, &diag);

@@ -1,53 +1,25 @@
 //! `radcol plan`: what a scene's collocation system needs and what radcol leaves out
 //! (pair classes, visibility work, kernels), as text or JSON.
 
+use super::flags::{self, MeshSize};
 use crate::radiosity::plan::plan_degree;
-use crate::radiosity::scene::Scene;
 use std::fmt::Write as _;
 
-/// The mesh.k that gives `n` elements: n = n₁ k² with n₁ the element count at k = 1.
-pub fn k_for_n(scene: &Scene, n: usize) -> Result<usize, String> {
-    let mut s1 = scene.clone();
-    s1.mesh.k = 1;
-    let n1 = s1.mesh().map_err(|e| e.to_string())?.elements.len();
-    let k = ((n as f64 / n1 as f64).sqrt()).round() as usize;
-    if k == 0 || n1 * k * k != n {
-        let options: Vec<String> = (1..=6).map(|k| (n1 * k * k).to_string()).collect();
-        return Err(format!(
-            "--n {n}: this scene meshes into {n1}·k² elements ({}, …)",
-            options.join(", ")
-        ));
-    }
-    Ok(k)
-}
-
-#[allow(clippy::too_many_arguments)]
 pub fn run(
     scene_arg: &str,
-    n: Option<usize>,
-    k: Option<usize>,
+    size: MeshSize,
     degree: u32,
     discontinuity: bool,
     no_visibility: bool,
     json: bool,
 ) -> i32 {
-    let scene = match super::scene::load(scene_arg, k, discontinuity) {
+    let scene = match flags::scene(scene_arg, size, discontinuity) {
         Ok(s) => s,
         Err(e) => {
             eprintln!("radcol plan: {e}");
-            return 2;
+            return e.code;
         }
     };
-    let mut scene = scene;
-    if let Some(n) = n {
-        match k_for_n(&scene, n) {
-            Ok(k) => scene.mesh.k = k,
-            Err(e) => {
-                eprintln!("radcol plan: {e}");
-                return 2;
-            }
-        }
-    }
     if degree > 1 {
         eprintln!("radcol plan: --degree {degree}: radcol has degrees 0 and 1");
         return 2;

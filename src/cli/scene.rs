@@ -48,14 +48,23 @@ pub fn load(arg: &str, k: Option<usize>, discontinuity: bool) -> Result<Scene, S
     Ok(scene)
 }
 
-/// Print model `model` as JSON.
-pub fn run(model: u32, k: usize, discontinuity: bool) -> i32 {
+/// Print model `model` as JSON, its mesh.k set by `size` (default 1).
+pub fn run(model: u32, size: super::flags::MeshSize, discontinuity: bool) -> i32 {
     if discontinuity && model != 3 {
         eprintln!("radcol scene: --discontinuity applies to model 3 only");
         return 2;
     }
-    match builtin(model, k, discontinuity) {
-        Some(s) => crate::validate::files::print_exit("scene", &format!("{}\n", s.to_json())),
+    match builtin(model, 1, discontinuity) {
+        Some(mut s) => {
+            if let Err(e) = size
+                .apply(&mut s)
+                .and_then(|()| s.validate().map(|_| ()).map_err(|e| e.to_string()))
+            {
+                eprintln!("radcol scene: {e}");
+                return 2;
+            }
+            crate::validate::files::print_exit("scene", &format!("{}\n", s.to_json()))
+        }
         None => {
             eprintln!("radcol scene: there is no built-in model {model} (1, 2 or 3)");
             2

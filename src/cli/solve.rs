@@ -16,7 +16,7 @@ use std::path::{Path, PathBuf};
 #[derive(Debug, Clone)]
 pub struct SolveOpts {
     pub scene: String,
-    pub k: Option<usize>,
+    pub size: super::flags::MeshSize,
     pub degree: u32,
     pub discontinuity: bool,
     pub no_visibility: bool,
@@ -55,7 +55,8 @@ fn run_inner(o: &SolveOpts) -> Result<String, Fail> {
     if o.degree > 1 {
         return Err(format!("--degree {}: radcol has degrees 0 and 1", o.degree).into());
     }
-    let scene = super::scene::load(&o.scene, o.k, o.discontinuity)?;
+    let scene = super::flags::scene(&o.scene, o.size, o.discontinuity)
+        .map_err(|e| Fail(e.code, e.message))?;
     let options = Options {
         degree: o.degree,
         visibility: !o.no_visibility,
@@ -86,7 +87,7 @@ fn run_inner(o: &SolveOpts) -> Result<String, Fail> {
     let tick = || bar.inc(1);
     let step =
         |k: usize, r: f64| bar.set_message(format!("GMRES: {k} products, residual ~{r:.1e}"));
-    let sol = solve_meshed_progress(ms, &options, &tick, &step).map_err(|e| e.to_string())?;
+    let sol = solve_meshed_progress(ms, &options, &tick, &step).map_err(pipeline_fail)?;
     bar.finish_and_clear();
     check_finite(&sol)?;
     let ms = &sol.meshed;
@@ -105,6 +106,18 @@ fn run_inner(o: &SolveOpts) -> Result<String, Fail> {
         return Ok(format!("{}\n", to_json(&sol)));
     }
     Ok(table(o, &sol))
+}
+
+/// The exit code of a failed pipeline: a system that was built but has no reliable solution
+/// (singular, no convergence) is "a result could not be given" (1); everything found wrong
+/// before that (the scene, the degree, intersecting surfaces, the memory check) is bad input (2).
+fn pipeline_fail(e: crate::radiosity::pipeline::Error) -> Fail {
+    use crate::radiosity::pipeline::Error as E;
+    let code = match &e {
+        E::Solve(_) => exit::CHECKS_FAILED,
+        E::Scene(_) | E::Degree(_) | E::Assembly(_) | E::Memory(_) => exit::BAD_INPUT,
+    };
+    Fail(code, e.to_string())
 }
 
 /// A radiosity or residual that is not finite (emission or ρ beyond f64's range) is an
@@ -231,4 +244,28 @@ fn table(o: &SolveOpts, sol: &Solution) -> String {
         }
     }
     text
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::radiosity::pipeline::Error as E;
+    use crate::radiosity::solve::SolveError;
+
+    #[test]
+    fn a_system_without_a_solution_exits_1_and_bad_input_2() {
+        // the documented codes (validate::exit): 1 a result could not be given, 2 bad input
+        let singular = E::Solve(SolveError::Singular {
+            pivot: 3,
+            size: 0.0,
+        });
+        assert_eq!(pipeline_fail(singular).0, 1);
+        let stuck = E::Solve(SolveError::NoConvergence {
+            iterations: 10,
+            bound: 1.0,
+        });
+        assert_eq!(pipeline_fail(stuck).0, 1);
+        assert_eq!(pipeline_fail(E::Degree(2)).0, 2);
+        assert_eq!(pipeline_fail(E::Assembly("intersecting".into())).0, 2);
+    }
 }

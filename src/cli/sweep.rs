@@ -35,7 +35,7 @@ pub fn write_catalogue(out: &std::path::Path) -> i32 {
     let cmd = format!("radcol sweep --write-catalogue {}", out.display());
     if let Err(e) = std::fs::write(out, catalogue::to_tsv(&rows, &cmd)) {
         eprintln!("radcol: cannot write {}: {e}", out.display());
-        return 1;
+        return crate::validate::exit::IO;
     }
     let exceeds: Vec<_> = rows.iter().filter(|r| r.status != "ok").collect();
     eprintln!(

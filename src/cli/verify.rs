@@ -30,7 +30,7 @@ pub fn write_reference(out: &Path, prec: u32) -> i32 {
         .fold(f64::INFINITY, f64::min);
     if let Err(e) = std::fs::write(out, reference::to_tsv(&rows)) {
         eprintln!("radcol: cannot write {}: {e}", out.display());
-        return 1;
+        return crate::validate::exit::IO;
     }
     eprintln!(
         "wrote {} values to {} in {:.1} s; closed form and quadrature agree to ≥ {worst} digits",
@@ -43,35 +43,108 @@ pub fn write_reference(out: &Path, prec: u32) -> i32 {
 
 #[derive(Serialize)]
 struct Summary {
+    passed: bool,
+    tolerance: f64,
+    failures: Vec<String>,
     reference: Vec<reference::RowCheck>,
     sweep: Vec<sweep::Stats>,
     sweep_points_per_region: usize,
     seconds: f64,
 }
 
-pub fn run(points: usize, json: bool) -> i32 {
+/// The fewest digits on which the 256-bit closed form must match the 512-bit reference table.
+pub const MIN_MP256_DIGITS: f64 = 40.0;
+
+/// What failed among the checks of `radcol verify` (empty: every check passed): the f64
+/// stable form's relative error on the reference table and in the sweep against
+/// `tolerance`, failed evaluations in the sweep, and the 256-bit closed form's agreement with
+/// the table. The paper form is reported, not checked: it cancels by design.
+/// `value ≤ limit`, false for NaN (a NaN error is a failure, not a pass).
+fn passes(value: f64, limit: f64) -> bool {
+    matches!(
+        value.partial_cmp(&limit),
+        Some(std::cmp::Ordering::Less | std::cmp::Ordering::Equal)
+    )
+}
+
+pub fn failures(
+    checks: &[reference::RowCheck],
+    sweep: &[sweep::Stats],
+    tolerance: f64,
+) -> Vec<String> {
+    let mut out = Vec::new();
+    for c in checks {
+        if !passes(c.stable_rel_err, tolerance) {
+            out.push(format!(
+                "reference {} ({}): f64 stable form off by {:.2e} relative (tolerance {tolerance:.1e})",
+                c.id, c.kernel, c.stable_rel_err
+            ));
+        }
+        if !passes(-c.mp256_digits, -MIN_MP256_DIGITS) {
+            out.push(format!(
+                "reference {} ({}): the 256-bit closed form matches the table to {:.1} digits (< {MIN_MP256_DIGITS})",
+                c.id, c.kernel, c.mp256_digits
+            ));
+        }
+    }
+    for s in sweep.iter().filter(|s| s.method == "stable-f64") {
+        let region = s.worst_region.map(|r| format!("{r:?}")).unwrap_or_default();
+        if !passes(s.worst_rel_err, tolerance) {
+            out.push(format!(
+                "sweep {} {region}: f64 stable form off by {:.2e} relative (tolerance {tolerance:.1e})",
+                s.kernel, s.worst_rel_err
+            ));
+        }
+        if s.failures > 0 {
+            out.push(format!(
+                "sweep {} {region}: {} evaluations failed or were not finite",
+                s.kernel, s.failures
+            ));
+        }
+    }
+    out
+}
+
+pub fn run(points: usize, tolerance: f64, json: bool) -> i32 {
+    use rayon::prelude::*;
+    if !passes(0.0, tolerance) {
+        eprintln!("radcol verify: --tolerance {tolerance}: must be a number ≥ 0");
+        return crate::validate::exit::BAD_INPUT;
+    }
     let t = Instant::now();
     let checks = reference::check_reference(&reference::shipped());
     let pb = bar(REGIONS.len() as u64, "sweep");
-    let mut stats = Vec::new();
-    for (i, r) in REGIONS.iter().enumerate() {
-        stats.push((*r, sweep::sweep(points, 0x5eed + i as u64, &[*r])));
-        pb.set_position(i as u64 + 1);
-    }
+    // regions in parallel, each with its own seed: the same numbers on any number of threads
+    let stats: Vec<_> = REGIONS
+        .par_iter()
+        .enumerate()
+        .map(|(i, r)| {
+            let st = sweep::sweep(points, 0x5eed + i as u64, &[*r]);
+            pb.inc(1);
+            (*r, st)
+        })
+        .collect();
     pb.finish_and_clear();
     let all: Vec<sweep::Stats> = stats.iter().flat_map(|(_, s)| s.clone()).collect();
+    let failed = failures(&checks, &all, tolerance);
+    let code = if failed.is_empty() {
+        crate::validate::exit::OK
+    } else {
+        crate::validate::exit::CHECKS_FAILED
+    };
     if json {
         let s = Summary {
+            passed: failed.is_empty(),
+            tolerance,
+            failures: failed,
             reference: checks,
             sweep: all,
             sweep_points_per_region: points,
             seconds: t.elapsed().as_secs_f64(),
         };
-        println!(
-            "{}",
-            serde_json::to_string_pretty(&s).expect("serializable")
-        );
-        return 0;
+        let text = serde_json::to_string_pretty(&s).expect("serializable");
+        let printed = crate::validate::files::print_exit("verify", &format!("{text}\n"));
+        return if printed == 0 { code } else { printed };
     }
     let worst = |form_paper: bool| {
         checks
@@ -131,7 +204,17 @@ pub fn run(points: usize, json: bool) -> i32 {
         }
     }
     println!("({:.1} s)", t.elapsed().as_secs_f64());
-    0
+    if failed.is_empty() {
+        println!(
+            "verify: every check passed (f64 stable form within {tolerance:.1e}, 256-bit closed form ≥ {MIN_MP256_DIGITS} digits)"
+        );
+    } else {
+        println!("verify: {} checks FAILED:", failed.len());
+        for f in &failed {
+            println!("  - {f}");
+        }
+    }
+    code
 }
 
 pub fn write_report(out: &Path, points: usize, quick: bool) -> i32 {

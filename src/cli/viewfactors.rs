@@ -10,11 +10,11 @@ use crate::viewfactor::matrix::matrix;
 use serde_json::json;
 
 pub fn run(scene_arg: &str, json_out: bool, csv: bool, no_visibility: bool, threads: usize) -> i32 {
-    let scene = match super::scene::load(scene_arg, None, false) {
+    let scene = match super::flags::scene(scene_arg, Default::default(), false) {
         Ok(s) => s,
         Err(e) => {
             eprintln!("radcol viewfactors: {e}");
-            return 2;
+            return e.code;
         }
     };
     let polys = match scene.validate() {

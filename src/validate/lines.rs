@@ -148,7 +148,12 @@ pub fn eval_line(line: &str, prec: Option<u32>, form: Form) -> Value {
         let (m, n, p) = (
             field_index(obj, "m")?,
             field_index(obj, "n")?,
-            field_index(obj, "p")?,
+            // p defaults to 4, as in `radcol eval h`
+            if obj.contains_key("p") {
+                field_index(obj, "p")?
+            } else {
+                4
+            },
         );
         let inputs = [
             field_num(obj, "a")?,

@@ -1,0 +1,379 @@
+//! One consistent command line: every flag and subcommand has help, every command's `--help`
+//! ends with its exit codes, a flag means the same everywhere (`--n` an element count,
+//! `--k` cells per side, `--threads` a thread count that does not change the numbers), `-`
+//! reads a scene from standard input, and the exit codes are the documented ones (0 ok, 1 a
+//! check failed or no result, 2 bad input or usage, 3 I/O).
+//!
+//! Expected values are independent of radcol's output: element counts from the meshing rule
+//! (4k² per model-1 mesh, 8k² for model 3), H_{0,0,4} from reference/h4.tsv, the codes from
+//! `validate::exit`.
+
+mod common;
+use clap::CommandFactory;
+use common::*;
+use std::io::Write;
+use std::process::{Output, Stdio};
+
+fn run_with_stdin(args: &[&str], input: &[u8]) -> Output {
+    let mut child = radcol()
+        .args(args)
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    child.stdin.take().unwrap().write_all(input).unwrap();
+    child.wait_with_output().unwrap()
+}
+
+fn json(out: &Output) -> serde_json::Value {
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).unwrap()
+}
+
+fn stderr(out: &Output) -> String {
+    String::from_utf8_lossy(&out.stderr).into_owned()
+}
+
+/// Every argument of `cmd` and of its subcommands, recursively: (path, argument id, help).
+fn walk(cmd: &clap::Command, path: &str, out: &mut Vec<(String, String, bool)>) {
+    for a in cmd.get_arguments() {
+        let id = a.get_id().as_str();
+        if id == "help" || id == "version" {
+            continue;
+        }
+        let has = a
+            .get_help()
+            .is_some_and(|h| !h.to_string().trim().is_empty())
+            || a.get_long_help()
+                .is_some_and(|h| !h.to_string().trim().is_empty());
+        out.push((path.to_string(), id.to_string(), has));
+    }
+    for s in cmd.get_subcommands() {
+        if s.get_name() == "help" {
+            continue;
+        }
+        walk(s, &format!("{path} {}", s.get_name()), out);
+    }
+}
+
+#[test]
+fn every_argument_and_subcommand_has_help_and_exit_codes() {
+    let cmd = radcol::cli::Cli::command();
+    let mut args = Vec::new();
+    walk(&cmd, "radcol", &mut args);
+    assert!(
+        args.len() > 60,
+        "the walk found only {} arguments",
+        args.len()
+    );
+    let missing: Vec<_> = args
+        .iter()
+        .filter(|(_, _, has)| !has)
+        .map(|(p, id, _)| format!("{p} --{id}"))
+        .collect();
+    assert!(missing.is_empty(), "arguments without help: {missing:?}");
+    fn subs(cmd: &clap::Command, path: &str, bad: &mut Vec<String>) {
+        for s in cmd.get_subcommands() {
+            let p = format!("{path} {}", s.get_name());
+            if s.get_about().is_none() {
+                bad.push(format!("{p}: no about"));
+            }
+            let after = s
+                .get_after_help()
+                .map(|h| h.to_string())
+                .unwrap_or_default();
+            if !after.starts_with("Exit codes: 0") {
+                bad.push(format!("{p}: --help does not end with its exit codes"));
+            }
+            subs(s, &p, bad);
+        }
+    }
+    let mut bad = Vec::new();
+    subs(&cmd, "radcol", &mut bad);
+    assert!(bad.is_empty(), "{bad:#?}");
+    // and what the binary prints: the codes at the end of a subcommand's --help
+    let out = radcol().args(["solve", "--help"]).output().unwrap();
+    let help = String::from_utf8(out.stdout).unwrap();
+    for code in [
+        "0 solved",
+        "1 no reliable solution",
+        "2 bad input",
+        "3 an input",
+    ] {
+        assert!(help.contains(code), "solve --help lacks '{code}'");
+    }
+}
+
+#[test]
+fn threads_is_on_every_parallel_command_and_nowhere_else() {
+    let cmd = radcol::cli::Cli::command();
+    let parallel = [
+        "verify",
+        "sweep",
+        "report",
+        "tables",
+        "assemble",
+        "plan",
+        "solve",
+        "viewfactors",
+    ];
+    for s in cmd.get_subcommands() {
+        let has = s.get_arguments().any(|a| a.get_id() == "threads");
+        let name = s.get_name();
+        assert_eq!(
+            has,
+            parallel.contains(&name),
+            "radcol {name}: --threads {}",
+            if has { "present" } else { "missing" }
+        );
+        if has {
+            let a = s.get_arguments().find(|a| a.get_id() == "threads").unwrap();
+            let d: Vec<_> = a.get_default_values().iter().collect();
+            assert_eq!(
+                d,
+                ["0"],
+                "radcol {name}: --threads defaults to all cores (0)"
+            );
+        }
+    }
+}
+
+#[test]
+fn n_is_an_element_count_and_k_cells_per_side_everywhere() {
+    // model 3 (four rectangles ... eight triangles at k = 1): 8k² elements; model 1: 4k²
+    for args in [
+        ["solve", "3", "--n", "32", "--json"],
+        ["plan", "3", "--n", "32", "--json"],
+        ["solve", "3", "--k", "2", "--json"],
+        ["plan", "3", "--k", "2", "--json"],
+    ] {
+        let v = json(&radcol().args(args).output().unwrap());
+        assert_eq!(v["elements"], 32, "{args:?}");
+    }
+    for args in [
+        ["assemble", "--model", "1", "--n", "16", "--json"],
+        ["assemble", "--model", "1", "--k", "2", "--json"],
+    ] {
+        let v = json(&radcol().args(args).output().unwrap());
+        assert_eq!(v["entries"], 256, "{args:?}");
+        assert_eq!(v["n"], 16, "{args:?}");
+    }
+    // `radcol scene 3 --n 32` writes mesh.k = 2
+    let out = radcol().args(["scene", "3", "--n", "32"]).output().unwrap();
+    let v = json(&out);
+    assert_eq!(v["mesh"]["k"], 2);
+    // --n and --k together, and an --n no k gives: usage errors
+    let out = radcol()
+        .args(["solve", "3", "--n", "32", "--k", "2"])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    let out = radcol().args(["solve", "3", "--n", "33"]).output().unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    assert!(stderr(&out).contains("8·k²"), "{}", stderr(&out));
+    // eval h: the exponents are --moment; --n there is refused with the advice
+    let out = radcol()
+        .args([
+            "eval", "h", "--m", "1", "--n", "0", "--a", "2", "--b", "1", "--x", "0.5", "--y",
+            "0.2", "--z", "1",
+        ])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    assert!(stderr(&out).contains("--moment 1,0"), "{}", stderr(&out));
+}
+
+#[test]
+fn results_are_bit_identical_on_one_and_two_threads() {
+    let runs = |args: &[&str], key: &str| {
+        let get = |t: &str| {
+            let mut a = args.to_vec();
+            a.extend(["--threads", t]);
+            json(&radcol().args(&a).output().unwrap())[key].to_string()
+        };
+        let (one, two) = (get("1"), get("2"));
+        assert!(one.len() > 2, "{args:?}: {one}");
+        assert_eq!(one, two, "{args:?}");
+    };
+    runs(&["solve", "3", "--k", "2", "--json"], "radiosity");
+    runs(
+        &["solve", "3", "--k", "1", "--degree", "1", "--json"],
+        "radiosity",
+    );
+    runs(&["assemble", "--model", "2", "--n", "64", "--json"], "sum");
+    runs(&["plan", "3", "--k", "3", "--json"], "partial");
+    runs(&["viewfactors", "3", "--json"], "F");
+}
+
+#[test]
+fn dash_reads_the_scene_from_stdin() {
+    let scene = radcol().args(["scene", "3"]).output().unwrap().stdout;
+    let from_stdin = json(&run_with_stdin(
+        &["solve", "-", "--k", "2", "--json"],
+        &scene,
+    ));
+    let from_model = json(
+        &radcol()
+            .args(["solve", "3", "--k", "2", "--json"])
+            .output()
+            .unwrap(),
+    );
+    assert_eq!(from_stdin["radiosity"], from_model["radiosity"]);
+    let p = json(&run_with_stdin(
+        &["plan", "-", "--n", "32", "--json"],
+        &scene,
+    ));
+    assert_eq!(p["elements"], 32);
+    let f = json(&run_with_stdin(&["viewfactors", "-", "--json"], &scene));
+    assert_eq!(f["F"].as_array().unwrap().len(), 4);
+    // a bad scene on stdin: bad input, named as standard input
+    let out = run_with_stdin(&["solve", "-"], b"{\"surfaces\": [");
+    assert_eq!(out.status.code(), Some(2));
+    assert!(stderr(&out).contains("standard input"), "{}", stderr(&out));
+}
+
+#[test]
+fn unreadable_inputs_exit_3_and_bad_ones_2() {
+    for cmd in ["plan", "solve", "viewfactors"] {
+        let out = radcol()
+            .args([cmd, "/no/such/scene.json"])
+            .output()
+            .unwrap();
+        assert_eq!(out.status.code(), Some(3), "{cmd}");
+        assert!(stderr(&out).contains("cannot read"), "{cmd}");
+        let out = radcol().args([cmd, "9"]).output().unwrap();
+        assert_eq!(out.status.code(), Some(2), "{cmd} 9");
+    }
+}
+
+#[test]
+fn verify_exits_1_when_a_check_fails() {
+    // the f64 stable form is about 1e-16..1e-15 off the 256-bit values: a tolerance of 1e-18
+    // cannot pass, the default 1e-14 does
+    let out = radcol()
+        .args(["verify", "--points", "5", "--tolerance", "1e-18"])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&out.stdout).contains("FAILED"));
+    let out = radcol()
+        .args(["verify", "--points", "5", "--json"])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(0));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["passed"], true);
+    assert_eq!(v["failures"].as_array().unwrap().len(), 0);
+    let out = radcol()
+        .args(["verify", "--points", "5", "--tolerance", "1e-18", "--json"])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(1));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["passed"], false);
+}
+
+#[test]
+fn verify_failure_decision() {
+    use radcol::cli::verify::failures;
+    use radcol::verify::reference::RowCheck;
+    let row = |err: f64, digits: f64| RowCheck {
+        id: "t".into(),
+        kernel: "H_0_0_4".into(),
+        stable_rel_err: err,
+        stable_ulps: 0.0,
+        paper_rel_err: Some(1.0),
+        mp256_digits: digits,
+    };
+    // the paper form's error (1.0) is not checked
+    assert!(failures(&[row(1e-16, 45.0)], &[], 1e-14).is_empty());
+    assert_eq!(failures(&[row(2e-14, 45.0)], &[], 1e-14).len(), 1);
+    assert_eq!(failures(&[row(1e-16, 30.0)], &[], 1e-14).len(), 1);
+    // a NaN error is a failure, not a pass
+    assert_eq!(failures(&[row(f64::NAN, f64::NAN)], &[], 1e-14).len(), 2);
+}
+
+#[test]
+fn collocate_help_defines_its_integral() {
+    let out = radcol().args(["collocate", "--help"]).output().unwrap();
+    let h = String::from_utf8(out.stdout).unwrap();
+    for needle in [
+        "G(p,q) = ⟨q−p, n_p⟩ ⟨p−q, n_q⟩ / |p−q|⁴",
+        "π × the view factor",
+        "behind p's tangent plane",
+        "(v₁−v₀)×(v₂−v₀)",
+    ] {
+        assert!(h.contains(needle), "collocate --help lacks '{needle}'");
+    }
+}
+
+#[test]
+fn eval_li2_refuses_form() {
+    let out = radcol()
+        .args(["eval", "li2", "--re", "0.5", "--im", "0", "--form", "paper"])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    assert!(stderr(&out).contains("one formula"), "{}", stderr(&out));
+}
+
+#[test]
+fn batch_lines_default_p_to_4_like_eval_h() {
+    // reference/h4.tsv row "generic": H_0_0_4(2, 1, 1.5, 0.3, 0.5) = 6.18132653918545429…
+    let v = batch(
+        &[],
+        "{\"m\":0,\"n\":0,\"a\":2,\"b\":1,\"x\":1.5,\"y\":0.3,\"z\":0.5}\n",
+    );
+    let got = v[0]["value"].as_f64().unwrap();
+    assert!((got - 6.181326539185454).abs() < 1e-14, "{v:?}");
+    let out = radcol()
+        .args([
+            "eval", "h", "--a", "2", "--b", "1", "--x", "1.5", "--y", "0.3", "--z", "0.5",
+        ])
+        .output()
+        .unwrap();
+    let flag: f64 = String::from_utf8(out.stdout)
+        .unwrap()
+        .trim()
+        .parse()
+        .unwrap();
+    assert_eq!(flag, got);
+    // p = 2 still chosen explicitly
+    let v = batch(
+        &[],
+        "{\"m\":0,\"n\":0,\"p\":2,\"a\":2,\"b\":1,\"x\":1.5,\"y\":0.3,\"z\":0.5}\n",
+    );
+    assert!(v[0]["value"].as_f64().unwrap() != got);
+}
+
+#[test]
+fn eval_h_errors_name_the_flag() {
+    let base = [
+        "eval", "h", "--a", "2", "--b", "1", "--x", "0.5", "--y", "0.2",
+    ];
+    let case = |extra: &[&str], needle: &str, code: i32| {
+        let out = radcol().args(base).args(extra).output().unwrap();
+        assert_eq!(out.status.code(), Some(code), "{extra:?}");
+        let e = stderr(&out);
+        assert!(e.contains(needle), "{extra:?}: {e}");
+        assert!(!e.contains("field '"), "{extra:?} names a JSON field: {e}");
+    };
+    case(&["--z", "1e400"], "--z 1e400", 2);
+    case(&["--z", "-1"], "--z", 2);
+    case(&["--z", "1", "--moment", "5,0"], "--moment", 2);
+    case(&["--z", "1", "--p", "3"], "--p", 2);
+    case(&["--z", "1", "--prec", "64", "--moment", "0,0"], "", 0);
+    let out = radcol()
+        .args([
+            "eval", "h", "--a", "0", "--b", "1", "--x", "0.5", "--y", "0.2", "--z", "1",
+        ])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    assert!(stderr(&out).contains("--a"), "{}", stderr(&out));
+}

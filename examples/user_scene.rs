@@ -16,6 +16,8 @@ fn face(name: &str, vertices: [[f64; 3]; 4]) -> Surface {
         normal: None, // right-hand rule of the vertex order: each face looks into the cube
         rho: 0.3,
         emission: 1.0,
+        k: None,
+        h: None,
     }
 }
 

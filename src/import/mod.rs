@@ -130,6 +130,8 @@ fn to_scene(name: String, faces: Vec<Face>, opts: &Options) -> Imported {
                 normal: None,
                 rho,
                 emission,
+                k: None,
+                h: None,
             };
             *c += 1;
             surfaces.push(s);
@@ -140,6 +142,8 @@ fn to_scene(name: String, faces: Vec<Face>, opts: &Options) -> Imported {
             normal: None,
             rho,
             emission,
+            k: None,
+            h: None,
         };
         if whole.validate(0).is_ok() {
             push(v, &mut surfaces);
@@ -154,6 +158,8 @@ fn to_scene(name: String, faces: Vec<Face>, opts: &Options) -> Imported {
                 normal: None,
                 rho,
                 emission,
+                k: None,
+                h: None,
             };
             if s.validate(0).is_ok() {
                 push(t, &mut surfaces);

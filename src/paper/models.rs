@@ -66,6 +66,8 @@ fn from_rect(name: &str, r: &Rect) -> Surface {
         normal: Some(r.normal),
         rho: 0.5,
         emission: 0.0,
+        k: None,
+        h: None,
     }
 }
 

@@ -23,6 +23,10 @@
 //!   diagonal (`diagonals`: main, anti, checker0, checker1; default main, as in the paper's
 //!   Tables 3–6); a triangle becomes k² congruent triangles; any other convex polygon is fanned
 //!   from its first vertex and each triangle refined likewise.
+//! - a surface's own `"k"` (1 to 256) or `"h"` (a target edge length > 0) overrides `mesh.k`
+//!   on that surface: with `"h"`, k = ⌈d / h⌉ for d the polygon's diameter (largest
+//!   vertex-to-vertex distance), so every element edge — a segment inside the polygon,
+//!   shortened k times — is at most h. Giving both is an error.
 //! - `mesh.cuts`: discontinuity meshing — the named surface is first cut into two polygons by
 //!   the plane through `point` with normal `normal` (model 3 cuts S4 at x = 240, docs/conventions.md §4).
 //!
@@ -58,6 +62,14 @@ pub struct Surface {
     pub rho: f64,
     #[serde(default)]
     pub emission: f64,
+    /// This surface's cells per side, overriding `mesh.k` (1 to 256).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub k: Option<usize>,
+    /// A target edge length for this surface's elements, overriding `mesh.k`: k = ⌈d / h⌉ with
+    /// d the polygon's diameter (its largest vertex-to-vertex distance), so that no element
+    /// edge is longer than h.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub h: Option<f64>,
 }
 
 /// How surfaces are cut into triangles.
@@ -174,6 +186,11 @@ pub enum SceneError {
     DegenerateElement {
         surface: String,
     },
+    /// A surface's own mesh size ("k" or "h") is invalid.
+    SurfaceMesh {
+        surface: String,
+        problem: String,
+    },
 }
 
 impl fmt::Display for SceneError {
@@ -243,6 +260,7 @@ impl fmt::Display for SceneError {
                 f,
                 "surface '{surface}': {what} = {value:e} is out of range ({limit})"
             ),
+            SurfaceMesh { surface, problem } => write!(f, "surface '{surface}': {problem}"),
             DegenerateElement { surface } => write!(
                 f,
                 "surface '{surface}': meshing produced a zero-area triangle (is a cut through a vertex, or the polygon a sliver?)"
@@ -378,6 +396,52 @@ impl Surface {
     }
 }
 
+/// Largest cells per side, globally (`mesh.k`) and per surface.
+pub const MAX_K: usize = 256;
+
+impl Surface {
+    /// The cells per side of this surface (validated as `poly`): its own `k`, the k its `h`
+    /// gives, or the scene's `mesh_k`.
+    pub fn cells_per_side(&self, poly: &Polygon, mesh_k: usize) -> Result<usize, SceneError> {
+        let bad = |problem: String| SceneError::SurfaceMesh {
+            surface: poly.name.clone(),
+            problem,
+        };
+        match (self.k, self.h) {
+            (Some(_), Some(_)) => Err(bad(
+                "give \"k\" (cells per side) or \"h\" (a target edge length), not both".into(),
+            )),
+            (Some(k), None) if (1..=MAX_K).contains(&k) => Ok(k),
+            (Some(k), None) => Err(bad(format!("k = {k}: must be between 1 and {MAX_K}"))),
+            (None, Some(h)) => {
+                if !(h.is_finite() && h > 0.0) {
+                    return Err(bad(format!("h = {h}: must be a finite length > 0")));
+                }
+                let d = diameter(&poly.vertices);
+                let k = (d / h).ceil();
+                if k > MAX_K as f64 {
+                    return Err(bad(format!(
+                        "h = {h}: the surface (diameter {d:.6e}) would need k = {k:e} cells per side, more than {MAX_K}; give a larger h"
+                    )));
+                }
+                Ok((k as usize).max(1))
+            }
+            (None, None) => Ok(mesh_k),
+        }
+    }
+}
+
+/// The largest distance between two vertices of a polygon (its diameter, for a convex one).
+pub fn diameter(v: &[V3<f64>]) -> f64 {
+    let mut d = 0.0f64;
+    for (i, a) in v.iter().enumerate() {
+        for b in &v[i + 1..] {
+            d = d.max(norm(&sub(a, b)));
+        }
+    }
+    d
+}
+
 impl Scene {
     /// Parse a scene file (JSON); NaN/Infinity and unknown fields are rejected with a message.
     pub fn from_json(text: &str) -> Result<Scene, SceneError> {
@@ -437,6 +501,9 @@ impl Scene {
             .enumerate()
             .map(|(i, s)| s.validate(i))
             .collect::<Result<Vec<_>, _>>()?;
+        for (s, p) in self.surfaces.iter().zip(&polys) {
+            s.cells_per_side(p, self.mesh.k)?;
+        }
         for c in &self.mesh.cuts {
             let p = polys.iter().find(|p| p.name == c.surface).ok_or_else(|| {
                 SceneError::UnknownCutSurface {

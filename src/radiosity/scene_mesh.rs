@@ -1,7 +1,8 @@
 //! Meshing a validated [`Scene`] into triangle elements (docs/conventions.md §4):
 //! discontinuity cuts first, then each parallelogram into a k×k grid of cells cut along one
 //! diagonal (the paper's uniform meshing: n = 2k² per rectangle), each triangle into k²
-//! congruent triangles, other convex polygons fanned and refined likewise.
+//! congruent triangles, other convex polygons fanned and refined likewise; k is the scene's
+//! mesh.k or the surface's own "k" or "h" ([`super::scene::Surface::cells_per_side`]).
 
 use super::scene::{Polygon, Scene, SceneError, split_polygon};
 use super::{Diagonals, Element, Rect, mesh};
@@ -121,14 +122,14 @@ impl Scene {
         let (mut elements, mut rho, mut emission) = (Vec::new(), Vec::new(), Vec::new());
         let mut part = 0;
         for (si, s) in surfaces.iter().enumerate() {
+            let k = self.surfaces[si].cells_per_side(s, self.mesh.k)?;
             let parts = self.cut_parts(s);
             for p in parts {
-                let es =
-                    mesh_polygon(&p, &s.normal, si, part, self.mesh.k, diag).map_err(|_| {
-                        SceneError::DegenerateElement {
-                            surface: s.name.clone(),
-                        }
-                    })?;
+                let es = mesh_polygon(&p, &s.normal, si, part, k, diag).map_err(|_| {
+                    SceneError::DegenerateElement {
+                        surface: s.name.clone(),
+                    }
+                })?;
                 part += 1;
                 rho.extend(std::iter::repeat_n(s.rho, es.len()));
                 emission.extend(std::iter::repeat_n(s.emission, es.len()));
@@ -150,9 +151,10 @@ impl Scene {
     /// memory check before any work); saturates instead of overflowing.
     pub fn element_count(&self) -> Result<usize, SceneError> {
         let surfaces = self.validate()?;
-        let k2 = self.mesh.k.saturating_mul(self.mesh.k);
         let mut n = 0usize;
-        for s in &surfaces {
+        for (si, s) in surfaces.iter().enumerate() {
+            let k = self.surfaces[si].cells_per_side(s, self.mesh.k)?;
+            let k2 = k.saturating_mul(k);
             let parts = self.cut_parts(s);
             for p in parts {
                 let per = if is_parallelogram(&p) { 2 } else { p.len() - 2 };

@@ -205,6 +205,10 @@ fn results_are_bit_identical_on_one_and_two_threads() {
         &["solve", "3", "--k", "1", "--degree", "1", "--json"],
         "radiosity",
     );
+    runs(
+        &["solve", "1", "--k", "4", "--solver", "gmres", "--json"],
+        "radiosity",
+    );
     runs(&["assemble", "--model", "2", "--n", "64", "--json"], "sum");
     runs(&["plan", "3", "--k", "3", "--json"], "partial");
     runs(&["viewfactors", "3", "--json"], "F");
@@ -309,6 +313,28 @@ fn collocate_help_defines_its_integral() {
         "(v₁−v₀)×(v₂−v₀)",
     ] {
         assert!(h.contains(needle), "collocate --help lacks '{needle}'");
+    }
+}
+
+#[test]
+fn prec_has_one_range_everywhere() {
+    // 16 to 2048 bits (validate::limits) in eval, viewfactor and reference
+    for args in [
+        vec!["eval", "--batch", "--prec", "4096"],
+        vec!["viewfactor", "--batch", "--prec", "4096"],
+        vec![
+            "reference",
+            "--prec",
+            "4096",
+            "--out",
+            "/nonexistent/h4.tsv",
+        ],
+        vec!["eval", "--batch", "--prec", "8"],
+        vec!["viewfactor", "--batch", "--prec", "8"],
+    ] {
+        let out = run_with_stdin(&args, b"");
+        assert_eq!(out.status.code(), Some(2), "{args:?}");
+        assert!(stderr(&out).contains("2048"), "{args:?}: {}", stderr(&out));
     }
 }
 

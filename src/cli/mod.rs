@@ -315,9 +315,9 @@ pub enum Command {
         /// Read JSON lines from stdin (the only mode).
         #[arg(long)]
         batch: bool,
-        /// Working precision in bits (MPFR; values printed as strings with all digits);
-        /// without it, f64.
-        #[arg(long, value_name = "BITS", value_parser = clap::value_parser!(u32).range(16..=100_000))]
+        /// Working precision in bits (MPFR; values printed as strings with all digits), 16 to
+        /// 2048 as everywhere in radcol; without it, f64.
+        #[arg(long, value_name = "BITS", value_parser = crate::validate::parse_precision)]
         prec: Option<u32>,
     },
     /// The surface-to-surface view-factor matrix of a scene, with occlusion by its other
@@ -668,10 +668,7 @@ fn run_command(command: Command) -> i32 {
             let stdout = std::io::stdout();
             match viewfactor::run_batch(stdin.lock(), stdout.lock(), prec) {
                 Ok(()) => 0,
-                Err(e) => {
-                    eprintln!("radcol: {e}");
-                    1
-                }
+                Err(e) => crate::validate::batch::io_exit(&e),
             }
         }
         Command::Collocate { batch } => {

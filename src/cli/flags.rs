@@ -53,6 +53,10 @@ impl MeshSize {
     /// Set `scene.mesh.k` from `--k` or `--n` (nothing when neither is given).
     pub fn apply(&self, scene: &mut Scene) -> Result<(), String> {
         if let Some(k) = self.k {
+            let max = crate::radiosity::scene::MAX_K;
+            if !(1..=max).contains(&k) {
+                return Err(format!("--k {k}: must be between 1 and {max}"));
+            }
             scene.mesh.k = k;
         }
         if let Some(n) = self.n {
@@ -66,20 +70,23 @@ impl MeshSize {
 /// surfaces with their own size do not change with it).
 pub fn k_for_n(scene: &Scene, n: usize) -> Result<usize, String> {
     let mut s = scene.clone();
-    let mut counts = Vec::new();
-    for k in 1..=256 {
+    let mut count = |k: usize| {
         s.mesh.k = k;
-        let c = s.element_count().map_err(|e| e.to_string())?;
+        s.element_count().map_err(|e| e.to_string())
+    };
+    for k in 1..=crate::radiosity::scene::MAX_K {
+        let c = count(k)?;
         if c == n {
             return Ok(k);
         }
-        counts.push(c);
         if c > n {
             break;
         }
     }
-    let shown: Vec<String> = counts.iter().take(6).map(|c| c.to_string()).collect();
-    let rule = if counts.len() >= 2 && counts[0] > 0 && counts[1] == 4 * counts[0] {
+    let counts = (1..=6).map(&mut count).collect::<Result<Vec<_>, _>>()?;
+    let shown: Vec<String> = counts.iter().map(|c| c.to_string()).collect();
+    let quadratic = counts[0] > 0 && (1..6).all(|i| counts[i] == (i + 1) * (i + 1) * counts[0]);
+    let rule = if quadratic {
         format!("{}·k² elements", counts[0])
     } else {
         "elements".to_string()

@@ -1,5 +1,6 @@
-//! One consistent command line: every flag and subcommand has help, every command's `--help`
-//! ends with its exit codes, a flag means the same everywhere (`--n` an element count,
+//! One consistent command line, through the binary (the walk of clap's command tree — help
+//! on every flag, exit codes in every `--help`, `--threads` on every parallel command — is in
+//! src/cli/consistency_tests.rs, as tests may not use the CLI module): a flag means the same everywhere (`--n` an element count,
 //! `--k` cells per side, `--threads` a thread count that does not change the numbers), `-`
 //! reads a scene from standard input, and the exit codes are the documented ones (0 ok, 1 a
 //! check failed or no result, 2 bad input or usage, 3 I/O).
@@ -9,7 +10,6 @@
 //! `validate::exit`.
 
 mod common;
-use clap::CommandFactory;
 use common::*;
 use std::io::Write;
 use std::process::{Output, Stdio};
@@ -39,64 +39,9 @@ fn stderr(out: &Output) -> String {
     String::from_utf8_lossy(&out.stderr).into_owned()
 }
 
-/// Every argument of `cmd` and of its subcommands, recursively: (path, argument id, help).
-fn walk(cmd: &clap::Command, path: &str, out: &mut Vec<(String, String, bool)>) {
-    for a in cmd.get_arguments() {
-        let id = a.get_id().as_str();
-        if id == "help" || id == "version" {
-            continue;
-        }
-        let has = a
-            .get_help()
-            .is_some_and(|h| !h.to_string().trim().is_empty())
-            || a.get_long_help()
-                .is_some_and(|h| !h.to_string().trim().is_empty());
-        out.push((path.to_string(), id.to_string(), has));
-    }
-    for s in cmd.get_subcommands() {
-        if s.get_name() == "help" {
-            continue;
-        }
-        walk(s, &format!("{path} {}", s.get_name()), out);
-    }
-}
-
 #[test]
-fn every_argument_and_subcommand_has_help_and_exit_codes() {
-    let cmd = radcol::cli::Cli::command();
-    let mut args = Vec::new();
-    walk(&cmd, "radcol", &mut args);
-    assert!(
-        args.len() > 60,
-        "the walk found only {} arguments",
-        args.len()
-    );
-    let missing: Vec<_> = args
-        .iter()
-        .filter(|(_, _, has)| !has)
-        .map(|(p, id, _)| format!("{p} --{id}"))
-        .collect();
-    assert!(missing.is_empty(), "arguments without help: {missing:?}");
-    fn subs(cmd: &clap::Command, path: &str, bad: &mut Vec<String>) {
-        for s in cmd.get_subcommands() {
-            let p = format!("{path} {}", s.get_name());
-            if s.get_about().is_none() {
-                bad.push(format!("{p}: no about"));
-            }
-            let after = s
-                .get_after_help()
-                .map(|h| h.to_string())
-                .unwrap_or_default();
-            if !after.starts_with("Exit codes: 0") {
-                bad.push(format!("{p}: --help does not end with its exit codes"));
-            }
-            subs(s, &p, bad);
-        }
-    }
-    let mut bad = Vec::new();
-    subs(&cmd, "radcol", &mut bad);
-    assert!(bad.is_empty(), "{bad:#?}");
-    // and what the binary prints: the codes at the end of a subcommand's --help
+fn subcommand_help_ends_with_its_exit_codes() {
+    // the codes at the end of a subcommand's --help (every one: src/cli/consistency_tests.rs)
     let out = radcol().args(["solve", "--help"]).output().unwrap();
     let help = String::from_utf8(out.stdout).unwrap();
     for code in [
@@ -106,40 +51,6 @@ fn every_argument_and_subcommand_has_help_and_exit_codes() {
         "3 an input",
     ] {
         assert!(help.contains(code), "solve --help lacks '{code}'");
-    }
-}
-
-#[test]
-fn threads_is_on_every_parallel_command_and_nowhere_else() {
-    let cmd = radcol::cli::Cli::command();
-    let parallel = [
-        "verify",
-        "sweep",
-        "report",
-        "tables",
-        "assemble",
-        "plan",
-        "solve",
-        "viewfactors",
-    ];
-    for s in cmd.get_subcommands() {
-        let has = s.get_arguments().any(|a| a.get_id() == "threads");
-        let name = s.get_name();
-        assert_eq!(
-            has,
-            parallel.contains(&name),
-            "radcol {name}: --threads {}",
-            if has { "present" } else { "missing" }
-        );
-        if has {
-            let a = s.get_arguments().find(|a| a.get_id() == "threads").unwrap();
-            let d: Vec<_> = a.get_default_values().iter().collect();
-            assert_eq!(
-                d,
-                ["0"],
-                "radcol {name}: --threads defaults to all cores (0)"
-            );
-        }
     }
 }
 
@@ -280,26 +191,6 @@ fn verify_exits_1_when_a_check_fails() {
     assert_eq!(out.status.code(), Some(1));
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(v["passed"], false);
-}
-
-#[test]
-fn verify_failure_decision() {
-    use radcol::cli::verify::failures;
-    use radcol::verify::reference::RowCheck;
-    let row = |err: f64, digits: f64| RowCheck {
-        id: "t".into(),
-        kernel: "H_0_0_4".into(),
-        stable_rel_err: err,
-        stable_ulps: 0.0,
-        paper_rel_err: Some(1.0),
-        mp256_digits: digits,
-    };
-    // the paper form's error (1.0) is not checked
-    assert!(failures(&[row(1e-16, 45.0)], &[], 1e-14).is_empty());
-    assert_eq!(failures(&[row(2e-14, 45.0)], &[], 1e-14).len(), 1);
-    assert_eq!(failures(&[row(1e-16, 30.0)], &[], 1e-14).len(), 1);
-    // a NaN error is a failure, not a pass
-    assert_eq!(failures(&[row(f64::NAN, f64::NAN)], &[], 1e-14).len(), 2);
 }
 
 #[test]

@@ -4,6 +4,8 @@
 
 pub mod assemble;
 pub mod collocate;
+#[cfg(test)]
+mod consistency_tests;
 pub mod eval;
 pub mod flags;
 pub mod hunt;

@@ -164,6 +164,11 @@ fn unreadable_inputs_exit_3_and_bad_ones_2() {
         let out = radcol().args([cmd, "9"]).output().unwrap();
         assert_eq!(out.status.code(), Some(2), "{cmd} 9");
     }
+    let out = radcol()
+        .args(["import", "/no/such/room.obj"])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(3));
 }
 
 #[test]

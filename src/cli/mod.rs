@@ -643,6 +643,13 @@ fn run_command(command: Command) -> i32 {
                 emission,
                 flip,
             };
+            if !mesh.is_file() {
+                eprintln!(
+                    "radcol import: cannot read '{}': no such file",
+                    mesh.display()
+                );
+                return crate::validate::exit::IO;
+            }
             match crate::import::import_file(&mesh, &opts) {
                 Ok(im) => {
                     if im.dropped > 0 {

@@ -9,14 +9,25 @@
 use super::edges::{self, Edges};
 use super::farfield::{self, Route};
 use super::h2::{gauss_moments, gauss_moments_near, h002_closed, moments2_closed};
+use super::panels::Weights;
 use super::query::{Form, HError, Moments, Query};
 use super::recursion::{
     F64_TOL, NEAR_BUDGET, Order, estimated_loss_bits, f64_error_estimates, fallback_bits,
     h4_table_closed, h4_table_closed_with, to_f64_query, via_mp, worst_relative,
 };
 use super::table::{idx, table_outs};
-use super::{paper, scale, stable};
+use super::{needle, paper, scale, stable};
 use crate::precision::{Real, with_guard_bits};
+
+/// The needle route of [`needle`] in f64 (`None` at multiple precision, far from Δ — where
+/// the one-panel Gauss rule is cheaper — or where the route does not apply).
+fn needle_route<R: Real>(q: &Query<R>, p: u32, w: Weights) -> Option<Vec<R>> {
+    if !R::FIXED || farfield::far_ratio(q).is_some() {
+        return None;
+    }
+    let v = needle::integrate(&to_f64_query(q), p, w)?;
+    Some(v.into_iter().map(R::from_f64).collect())
+}
 
 /// Guard bits for a multiple-precision closed-form evaluation at `q` (0 in f64).
 fn guard_bits4<R: Real>(q: &Query<R>) -> u32 {
@@ -40,6 +51,9 @@ pub fn moments<R: Real>(q: &Query<R>, form: Form) -> Result<Moments<R>, HError> 
 fn moments_at<R: Real>(q: &Query<R>, form: Form) -> Result<Moments<R>, HError> {
     match form {
         Form::Stable => {
+            if let Some(v) = needle_route(q, 4, Weights::Bilinear) {
+                return Ok(Moments::from_vec(v));
+            }
             if let Some(m) = farfield::moments_if_far(q) {
                 return Ok(m);
             }
@@ -74,6 +88,9 @@ pub fn about_p<R: Real>(q: &Query<R>) -> Result<Moments<R>, HError> {
 
 /// [`about_p`] at the caller's scale (input validated).
 fn about_p_at<R: Real>(q: &Query<R>) -> Moments<R> {
+    if let Some(v) = needle_route(q, 4, Weights::AboutP) {
+        return Moments::from_vec(v);
+    }
     if let Some(m) = farfield::about_p_if_far(q) {
         return m;
     }
@@ -102,6 +119,9 @@ pub fn h00<R: Real>(q: &Query<R>, form: Form) -> Result<R, HError> {
 fn h00_at<R: Real>(q: &Query<R>, form: Form) -> Result<R, HError> {
     match form {
         Form::Stable => {
+            if let Some(mut v) = needle_route(q, 4, Weights::H00) {
+                return Ok(v.swap_remove(0));
+            }
             if let Some(m) = farfield::h00_if_far(q) {
                 return Ok(m);
             }
@@ -186,6 +206,9 @@ pub fn moments2<R: Real>(q: &Query<R>) -> Result<Vec<R>, HError> {
 
 /// [`moments2`] at the caller's scale (input validated).
 fn moments2_at<R: Real>(q: &Query<R>) -> Vec<R> {
+    if let Some(v) = needle_route(q, 2, Weights::Table(2)) {
+        return v;
+    }
     if use_gauss(q) {
         return gauss_moments(q, 2, 2);
     }
@@ -200,6 +223,9 @@ fn moments2_at<R: Real>(q: &Query<R>) -> Vec<R> {
 pub fn h002<R: Real>(q: &Query<R>) -> Result<R, HError> {
     q.validate()?;
     scale::run(q, &table_outs(2, 0), |q| {
+        if let Some(v) = needle_route(q, 2, Weights::Table(0)) {
+            return Ok(v);
+        }
         if use_gauss(q) {
             return Ok(gauss_moments(q, 2, 0));
         }
@@ -222,6 +248,9 @@ pub fn h4_table<R: Real>(q: &Query<R>, deg: u32) -> Result<Vec<R>, HError> {
 
 /// [`h4_table`] at the caller's scale (input validated, deg ≤ 4).
 fn h4_table_at<R: Real>(q: &Query<R>, deg: u32) -> Vec<R> {
+    if let Some(v) = needle_route(q, 4, Weights::Table(deg)) {
+        return v;
+    }
     if use_gauss(q) {
         return gauss_moments(q, 4, deg);
     }

@@ -26,6 +26,7 @@ pub mod dispatch;
 pub mod edges;
 pub mod farfield;
 pub mod h2;
+pub mod needle;
 pub mod panels;
 pub mod paper;
 pub mod query;
@@ -36,3 +37,4 @@ pub mod table;
 
 pub use dispatch::{about_p, h, h00, h002, h4, h4_table, moments, moments2, moments2_checked};
 pub use query::{Form, HError, Moments, Query};
+

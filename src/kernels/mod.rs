@@ -37,4 +37,4 @@ pub mod table;
 
 pub use dispatch::{about_p, h, h00, h002, h4, h4_table, moments, moments2, moments2_checked};
 pub use query::{Form, HError, Moments, Query};
-
+pub use recursion::mpfr_fallbacks;

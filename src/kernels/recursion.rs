@@ -385,13 +385,27 @@ pub fn fallback_bits(rel: f64) -> u32 {
     (64 + lost + 8).max(80)
 }
 
+thread_local! {
+    static MPFR_FALLBACKS: std::cell::Cell<u64> = const { std::cell::Cell::new(0) };
+}
+
+/// How many times an f64 evaluation on this thread has switched to MPFR ([`via_mp`]) so far:
+/// read it before and after an evaluation to count that evaluation's fallbacks (`radcol
+/// sweep --json` reports them per kernel and method as `mpfr_fallbacks`). A thread-local
+/// counter: one `Cell` increment per fallback, nothing on the f64 paths.
+pub fn mpfr_fallbacks() -> u64 {
+    MPFR_FALLBACKS.with(|c| c.get())
+}
+
 /// Evaluate `f` on q's inputs as MPFR numbers at `bits`, rounding the results to R (f64).
+/// Every call is counted ([`mpfr_fallbacks`]).
 pub fn via_mp<R: Real, F: FnOnce(&Query<rug::Float>) -> Vec<rug::Float>>(
     q: &Query<R>,
     bits: u32,
     f: F,
 ) -> Vec<R> {
     use rug::Float;
+    MPFR_FALLBACKS.with(|c| c.set(c.get() + 1));
     let _g = crate::precision::Precision::set(bits);
     let c = |v: &R| <Float as Real>::from_f64(v.to_f64());
     let qf = Query::new(c(&q.a), c(&q.b), c(&q.x), c(&q.y), c(&q.z));

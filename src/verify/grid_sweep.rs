@@ -22,6 +22,8 @@ pub struct Rec {
     /// None: the method failed (error or non-finite).
     pub score: Option<methods::Score>,
     pub ns: f64,
+    /// The evaluation switched to MPFR at least once ([`crate::kernels::mpfr_fallbacks`]).
+    pub fell_back: bool,
 }
 
 /// All evaluations of one kernel: its cases (with reference), methods, and per case the
@@ -66,6 +68,9 @@ pub struct Summary {
     /// ns_per_eval / the stable f64 closed form's, same kernel.
     pub cost_ratio: f64,
     pub over_target: usize,
+    /// Cases whose evaluation switched from f64 to MPFR at least once (0 for the MPFR
+    /// methods, which are MPFR throughout).
+    pub mpfr_fallbacks: usize,
     pub misses: Vec<Miss>,
 }
 
@@ -114,12 +119,15 @@ pub fn run(
                         ms.iter()
                             .enumerate()
                             .map(|(mi, &m)| {
+                                let f0 = crate::kernels::mpfr_fallbacks();
                                 let (got, ns) = methods::timed(kernel, m, c);
+                                let fell_back = crate::kernels::mpfr_fallbacks() > f0;
                                 let score = got.and_then(|g| methods::score(kernel, m, &g, &want));
                                 Rec {
                                     method: mi,
                                     score,
                                     ns,
+                                    fell_back,
                                 }
                             })
                             .collect()
@@ -212,6 +220,7 @@ impl KernelRun {
                     ns_per_eval: ns,
                     cost_ratio: ns / base_ns,
                     over_target: over,
+                    mpfr_fallbacks: self.recs.iter().filter(|r| r[mi].fell_back).count(),
                     misses: if is_closed_f64 {
                         misses.into_values().collect()
                     } else {

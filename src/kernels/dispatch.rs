@@ -1,7 +1,8 @@
 //! The one dispatcher of the H functions: every public entry point ([`h`], [`h00`],
 //! [`moments`], [`about_p`], [`moments2`], [`h002`], [`h4_table`], [`h4`]) validates its
 //! query, normalises the scale ([`super::scale`]) and chooses the route — the far-field Gauss
-//! rule ([`super::farfield`]), the stable closed forms ([`super::stable`], [`super::h2`]), the
+//! rule ([`super::farfield`]), the needle route ([`super::needle`], f64, tried first on thin
+//! triangles when P is not far), the stable closed forms ([`super::stable`], [`super::h2`]), the
 //! recursion of Lemma 4.2 ([`super::recursion`]), the Gauss panels ([`super::panels`]) or the
 //! paper's textbook form ([`super::paper`]) — at the working precision, with guard bits where
 //! multiple precision needs them. The route files never call back into this one.

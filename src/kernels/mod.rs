@@ -7,8 +7,10 @@
 //!
 //! Two forms are implemented, both generic over [`crate::precision::Real`]:
 //! - [`Form::Stable`] (default): the edge decomposition of [`stable`] with the subtended angle
-//!   taken exactly and no O(1/z²) terms that cancel; in f64, points far from Δ (or from a thin
-//!   Δ) switch to the Gauss rule of [`farfield`] where the closed form would cancel.
+//!   taken exactly and no O(1/z²) terms that cancel; in f64, points far from Δ switch to the
+//!   Gauss rule of [`farfield`] where the closed form would cancel, and points farther from a
+//!   needle (b/a or a/b ≤ 1/8) than its local width to the Gauss rules of [`needle`], in the
+//!   needle's own frame (the two long edges' terms cancel by 1/angle there).
 //! - [`Form::Paper`]: the textbook route of §4.1 (H_{0,0} as a sum of arctangents with 1/z²
 //!   factors, H_{1,0} = x·H_{0,0} − (56), H_{0,1} by the paper's printed formula, H_{1,1} from
 //!   (61)–(62)), kept for comparison: it cancels catastrophically as z → 0 and far away.

@@ -12,15 +12,17 @@
 //!
 //! Routes: multiple precision takes the closed form with the kernels' guard bits
 //! ([`farfield::cancellation_bits`]); f64 takes it near the piece, a collapsed Gauss product
-//! rule in coordinates relative to P where the piece is far (the kernels' geometric test), and
-//! MPFR where the piece is thin and far, or where a running error estimate of the J₂ sum says
-//! the closed form lost more than 2⁻⁴⁰ (thin pieces seen from beside a long edge).
+//! rule in coordinates relative to P where the piece is far (the kernels' geometric test), the
+//! needle route of [`crate::kernels::needle`] where the piece is thin and P farther from it
+//! than its local width, and MPFR (counted by [`crate::kernels::mpfr_fallbacks`]) where
+//! neither applies and the piece is thin and far, or where a running error estimate of the J₂
+//! sum says the closed form lost more than 2⁻⁴⁰.
 
 use crate::kernels::edges::{Edges, line_a, line_b};
 use crate::kernels::farfield::{self, Route};
 use crate::kernels::recursion::via_mp;
 use crate::kernels::scale::{self, Out};
-use crate::kernels::{HError, Query, h2, stable};
+use crate::kernels::{HError, Query, h2, needle, stable};
 use crate::precision::{Real, with_guard_bits};
 use crate::quadrature::gauss::gauss_legendre;
 
@@ -132,7 +134,20 @@ fn about_p2_at<R: Real>(q: &Query<R>) -> Result<J2<R>, HError> {
     if !R::FIXED {
         return Ok(closed_guarded(q, farfield::cancellation_bits(q) + 16));
     }
-    match farfield::geometric_route(q) {
+    let route = farfield::geometric_route(q);
+    if route != Route::Far {
+        let qf = Query::new(
+            q.a.to_f64(),
+            q.b.to_f64(),
+            q.x.to_f64(),
+            q.y.to_f64(),
+            q.z.to_f64(),
+        );
+        if let Some(v) = needle::integrate_kind(&qf, 4, needle::Kind::AboutP2) {
+            return Ok(J2::from_slice(&v, |x: &f64| R::from_f64(*x)));
+        }
+    }
+    match route {
         Route::Far => Ok(gauss(q)),
         Route::ThinFar => Ok(closed_mp(q, 64 + farfield::cancellation_bits(q) + 24)),
         Route::ClosedForm => {

@@ -185,10 +185,20 @@ fn h_at<R: Real>(m: u32, n: u32, p: u32, q: &Query<R>, form: Form) -> Result<R, 
 
 /// Guard bits for the closed forms at multiple precision: the edge cancellation of
 /// [`farfield::cancellation_bits`] plus what the x, y factors of the moment assembly and the
-/// recursion can lose (|P|/diam per degree).
+/// recursion can lose per degree: |P|/diam, and |x|/a, |y|/b (each step of (63) multiplies by
+/// x against moments whose ξ is ≲ a, each of (64) by y against η ≲ b: beside a needle, P at
+/// 4·10⁴ widths from it lost 21 of 64 bits in H_{0,4,4} with |P|/diam alone), and |P| over
+/// the short leg.
 fn guard_bits<R: Real>(q: &Query<R>, deg: u32) -> u32 {
     let diam = q.a.hypot(&q.b).to_f64();
-    let pn = (q.x.to_f64().abs() + q.y.to_f64().abs() + q.z.to_f64()) / diam;
+    let (x, y, z) = (q.x.to_f64().abs(), q.y.to_f64().abs(), q.z.to_f64());
+    // and, beside a thin triangle, |P| over its width: each step's boundary terms scale with
+    // the distance, the result with the width
+    let (a, b) = (q.a.to_f64(), q.b.to_f64());
+    let pn = ((x + y + z) / diam)
+        .max(x / a)
+        .max(y / b)
+        .max((x + y + z) / a.min(b));
     let lev = pn.max(1.0).log2().ceil().min(1024.0) as u32;
     farfield::cancellation_bits(q) + deg * (lev + 2) + 8 + 16
 }

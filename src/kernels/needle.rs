@@ -47,6 +47,15 @@
 //! away from P; beside the needle within a local width, or over it at a height below that,
 //! it returns `None` and the caller keeps the closed forms, which do not cancel there (P is
 //! then not far from both long edges at once).
+//!
+//! Measured: against radcol's 512-bit closed forms on 14 976 needle values (a = 10⁴…10¹⁴,
+//! b = 1, 100 and 10⁻⁸a, flat and tall, 13 points by the tip, along the needle and beyond its
+//! wide end, z = 1 and 10⁻⁶, every H_{m,n,4} with m + n ≤ 4 and H_{0,0,2}, H_{1,1,2}) the
+//! worst relative error is 6.9e-15, every value positive; tests/needle.rs checks the same
+//! against mpmath (reference/needle.tsv). Cost: the τ panels number ~ln(L/ρ)/2 (≈ 14 at
+//! L/ρ = 10¹²) with 10–23 nodes each, times 2–5 inner nodes: a degree-4 table there takes
+//! ~1 000 integrand evaluations, 60–100 µs on a loaded machine — more than the closed
+//! forms' few µs, which is why the route is tried on needles only.
 
 use super::panels::{Weights, order_for_ratio};
 

@@ -1,7 +1,8 @@
 //! The one dispatcher of the H functions: every public entry point ([`h`], [`h00`],
 //! [`moments`], [`about_p`], [`moments2`], [`h002`], [`h4_table`], [`h4`]) validates its
 //! query, normalises the scale ([`super::scale`]) and chooses the route — the far-field Gauss
-//! rule ([`super::farfield`]), the stable closed forms ([`super::stable`], [`super::h2`]), the
+//! rule ([`super::farfield`]), the needle route ([`super::needle`], f64, tried first on thin
+//! triangles when P is not far), the stable closed forms ([`super::stable`], [`super::h2`]), the
 //! recursion of Lemma 4.2 ([`super::recursion`]), the Gauss panels ([`super::panels`]) or the
 //! paper's textbook form ([`super::paper`]) — at the working precision, with guard bits where
 //! multiple precision needs them. The route files never call back into this one.
@@ -9,14 +10,25 @@
 use super::edges::{self, Edges};
 use super::farfield::{self, Route};
 use super::h2::{gauss_moments, gauss_moments_near, h002_closed, moments2_closed};
+use super::panels::Weights;
 use super::query::{Form, HError, Moments, Query};
 use super::recursion::{
     F64_TOL, NEAR_BUDGET, Order, estimated_loss_bits, f64_error_estimates, fallback_bits,
     h4_table_closed, h4_table_closed_with, to_f64_query, via_mp, worst_relative,
 };
 use super::table::{idx, table_outs};
-use super::{paper, scale, stable};
+use super::{needle, paper, scale, stable};
 use crate::precision::{Real, with_guard_bits};
+
+/// The needle route of [`needle`] in f64 (`None` at multiple precision, far from Δ — where
+/// the one-panel Gauss rule is cheaper — or where the route does not apply).
+fn needle_route<R: Real>(q: &Query<R>, p: u32, w: Weights) -> Option<Vec<R>> {
+    if !R::FIXED || farfield::far_ratio(q).is_some() {
+        return None;
+    }
+    let v = needle::integrate(&to_f64_query(q), p, w)?;
+    Some(v.into_iter().map(R::from_f64).collect())
+}
 
 /// Guard bits for a multiple-precision closed-form evaluation at `q` (0 in f64).
 fn guard_bits4<R: Real>(q: &Query<R>) -> u32 {
@@ -40,6 +52,9 @@ pub fn moments<R: Real>(q: &Query<R>, form: Form) -> Result<Moments<R>, HError> 
 fn moments_at<R: Real>(q: &Query<R>, form: Form) -> Result<Moments<R>, HError> {
     match form {
         Form::Stable => {
+            if let Some(v) = needle_route(q, 4, Weights::Bilinear) {
+                return Ok(Moments::from_vec(v));
+            }
             if let Some(m) = farfield::moments_if_far(q) {
                 return Ok(m);
             }
@@ -74,6 +89,9 @@ pub fn about_p<R: Real>(q: &Query<R>) -> Result<Moments<R>, HError> {
 
 /// [`about_p`] at the caller's scale (input validated).
 fn about_p_at<R: Real>(q: &Query<R>) -> Moments<R> {
+    if let Some(v) = needle_route(q, 4, Weights::AboutP) {
+        return Moments::from_vec(v);
+    }
     if let Some(m) = farfield::about_p_if_far(q) {
         return m;
     }
@@ -102,6 +120,9 @@ pub fn h00<R: Real>(q: &Query<R>, form: Form) -> Result<R, HError> {
 fn h00_at<R: Real>(q: &Query<R>, form: Form) -> Result<R, HError> {
     match form {
         Form::Stable => {
+            if let Some(mut v) = needle_route(q, 4, Weights::H00) {
+                return Ok(v.swap_remove(0));
+            }
             if let Some(m) = farfield::h00_if_far(q) {
                 return Ok(m);
             }
@@ -164,10 +185,20 @@ fn h_at<R: Real>(m: u32, n: u32, p: u32, q: &Query<R>, form: Form) -> Result<R, 
 
 /// Guard bits for the closed forms at multiple precision: the edge cancellation of
 /// [`farfield::cancellation_bits`] plus what the x, y factors of the moment assembly and the
-/// recursion can lose (|P|/diam per degree).
+/// recursion can lose per degree: |P|/diam, and |x|/a, |y|/b (each step of (63) multiplies by
+/// x against moments whose ξ is ≲ a, each of (64) by y against η ≲ b: beside a needle, P at
+/// 4·10⁴ widths from it lost 21 of 64 bits in H_{0,4,4} with |P|/diam alone), and |P| over
+/// the short leg.
 fn guard_bits<R: Real>(q: &Query<R>, deg: u32) -> u32 {
     let diam = q.a.hypot(&q.b).to_f64();
-    let pn = (q.x.to_f64().abs() + q.y.to_f64().abs() + q.z.to_f64()) / diam;
+    let (x, y, z) = (q.x.to_f64().abs(), q.y.to_f64().abs(), q.z.to_f64());
+    // and, beside a thin triangle, |P| over its width: each step's boundary terms scale with
+    // the distance, the result with the width
+    let (a, b) = (q.a.to_f64(), q.b.to_f64());
+    let pn = ((x + y + z) / diam)
+        .max(x / a)
+        .max(y / b)
+        .max((x + y + z) / a.min(b));
     let lev = pn.max(1.0).log2().ceil().min(1024.0) as u32;
     farfield::cancellation_bits(q) + deg * (lev + 2) + 8 + 16
 }
@@ -186,6 +217,9 @@ pub fn moments2<R: Real>(q: &Query<R>) -> Result<Vec<R>, HError> {
 
 /// [`moments2`] at the caller's scale (input validated).
 fn moments2_at<R: Real>(q: &Query<R>) -> Vec<R> {
+    if let Some(v) = needle_route(q, 2, Weights::Table(2)) {
+        return v;
+    }
     if use_gauss(q) {
         return gauss_moments(q, 2, 2);
     }
@@ -200,6 +234,9 @@ fn moments2_at<R: Real>(q: &Query<R>) -> Vec<R> {
 pub fn h002<R: Real>(q: &Query<R>) -> Result<R, HError> {
     q.validate()?;
     scale::run(q, &table_outs(2, 0), |q| {
+        if let Some(v) = needle_route(q, 2, Weights::Table(0)) {
+            return Ok(v);
+        }
         if use_gauss(q) {
             return Ok(gauss_moments(q, 2, 0));
         }
@@ -222,6 +259,9 @@ pub fn h4_table<R: Real>(q: &Query<R>, deg: u32) -> Result<Vec<R>, HError> {
 
 /// [`h4_table`] at the caller's scale (input validated, deg ≤ 4).
 fn h4_table_at<R: Real>(q: &Query<R>, deg: u32) -> Vec<R> {
+    if let Some(v) = needle_route(q, 4, Weights::Table(deg)) {
+        return v;
+    }
     if use_gauss(q) {
         return gauss_moments(q, 4, deg);
     }

@@ -24,7 +24,9 @@
 //! - near the plane (f64): p's foot within one diameter of the visible polygon, the edge-tail
 //!   form of `tail` (Lambert's decomposition about the foot with the wedges summed exactly,
 //!   each edge's tail beyond it in closed form or by Gauss in ln t), when its measured
-//!   cancellation is small; else the star of `star` or the altitude split.
+//!   cancellation is small; where it is not and P* is outside the visible polygon, the graded
+//!   Gauss cells of `graded` (a sum of positive terms); else the star of `star` or the
+//!   altitude split.
 //!
 //! Everything is generic over [`Real`], so the f64 path can be rerun at 256 bits.
 //!
@@ -40,6 +42,7 @@
 //! uses); a quadratic φ would need the moments about P of degree 3, which the kernels do not
 //! provide.
 
+mod graded;
 pub mod lambert;
 pub mod linear;
 mod star;
@@ -486,7 +489,7 @@ fn integral_impl<R: Real>(
         }
     }
     if R::FIXED
-        && let Some(v) = near_plane_tails(p, &np, tri, &z)
+        && let Some(v) = near_plane(p, &np, tri, &z)
     {
         return Ok(R::from_f64(v));
     }
@@ -513,11 +516,14 @@ fn integral_impl<R: Real>(
     Ok(sum)
 }
 
-/// The edge-tail route of [`tail`] in f64, when P* is within diam/4 of the visible
-/// polygon and the route's measured cancellation is at most [`tail::MAX_CANCELLATION`]
-/// (p low over Δ: z ≤ diam/16, or z ≤ d/8 for P* at distance d outside the polygon) or
-/// [`tail::MAX_CANCELLATION_HIGH`] (elsewhere, where the kernel-based routes are accurate).
-fn near_plane_tails<R: Real>(p: &V3<R>, np: &V3<R>, tri: &Triangle<R>, z: &R) -> Option<f64> {
+/// The near-plane routes of f64, for P* within diam/4 of the visible polygon: the edge-tail
+/// form of [`tail`] when its measured cancellation is at most [`tail::MAX_CANCELLATION`] (p
+/// low over Δ: z ≤ diam/16, or z ≤ d/8 for P* at distance d outside the polygon) or
+/// [`tail::MAX_CANCELLATION_HIGH`] (elsewhere, where the kernel-based routes are accurate);
+/// where it cancels more and p is low beside the polygon (P* outside at distance d ≥ 8z:
+/// beside a needle's tip, or a sliver left by the clip), the graded cells of [`graded`], a
+/// sum of positive terms, within their budget; else None (the star or the altitude split).
+fn near_plane<R: Real>(p: &V3<R>, np: &V3<R>, tri: &Triangle<R>, z: &R) -> Option<f64> {
     let f = |v: &V3<R>| [v[0].to_f64(), v[1].to_f64(), v[2].to_f64()];
     let t = Triangle {
         v: [f(&tri.v[0]), f(&tri.v[1]), f(&tri.v[2])],
@@ -536,14 +542,29 @@ fn near_plane_tails<R: Real>(p: &V3<R>, np: &V3<R>, tri: &Triangle<R>, z: &R) ->
     if 4.0 * d >= diam {
         return None;
     }
-    let (v, cancel) = tail::integral(&segs, inside, &npf, &t.n, zf)?;
+    // the graded cells where p is low beside the polygon (z ≤ d/8): higher up, the tails are
+    // O(1) and the kernel-based routes are the accurate ones
+    let low_outside = !inside && 8.0 * zf <= d;
+    let graded = || {
+        if low_outside {
+            graded::integral(&pf, &npf, &t.v, &t.n, zf)
+        } else {
+            None
+        }
+    };
+    let Some((v, cancel)) = tail::integral(&segs, inside, &npf, &t.n, zf) else {
+        return graded();
+    };
     let limit = if 8.0 * zf <= d || 16.0 * zf <= diam {
         tail::MAX_CANCELLATION
     } else {
         tail::MAX_CANCELLATION_HIGH
     };
     // G ≥ 0 on the visible polygon, so a negative sum is a cancellation the measure missed
-    (cancel <= limit && v >= 0.0).then_some(v)
+    if cancel <= limit && v >= 0.0 {
+        return Some(v);
+    }
+    graded()
 }
 
 /// Whether the f64 [`integral`] of an unclipped triangle takes the far-field Gauss rule

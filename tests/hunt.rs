@@ -2,10 +2,11 @@
 //! the collocation integral's input space (log-scales of the triangle's width, the foot's
 //! distance from a vertex or an edge, the height, the normal's tilt), f64 against the 384-bit
 //! closed form; the worst find's reference is checked against Lambert's formula at 512 bits.
-//! The strict test (any find above 1e-14 fails) is ignored for now: the hunter finds open
-//! defects of the f64 route (e.g. a needle of width 4e-8 with p beside its tip at z = 1.6e-7
-//! and a tilted normal: f64 −1.5e-16 against 3.26e-17). The active test checks the hunter
-//! itself: its worst find's 384-bit reference agrees with Lambert's formula at 512 bits.
+//! The strict test (any find above 1e-14 fails) is ignored for now: the hunter still finds
+//! open defects of the f64 route beside needles (e.g. `--seed 4`: a needle 1.1e-4 wide, p
+//! 7e-5 beside its tip at z = 4e-12, relative error 0.84). Its earlier finds are fixed and
+//! kept in tests/hunt_finds.rs. The active test checks the hunter itself: its worst find's
+//! 384-bit reference agrees with Lambert's formula at 512 bits.
 
 use radcol::verify::hunt;
 use radcol::verify::methods::Kernel;

@@ -3,8 +3,9 @@
 //! distance from a vertex or an edge, the height, the normal's tilt), f64 against the 384-bit
 //! closed form; the worst find's reference is checked against Lambert's formula at 512 bits.
 //! The strict test (any find above 1e-14 fails) is ignored for now: the hunter still finds
-//! open defects of the f64 route beside needles (e.g. `--seed 4`: a needle 1.1e-4 wide, p
-//! 7e-5 beside its tip at z = 4e-12, relative error 0.84). Its earlier finds are fixed and
+//! open defects of the f64 route near thin triangles (e.g. `--seed 4`: a triangle 1.1e-4
+//! wide, p's foot 9e-5 outside its obtuse apex at z = 4e-12, relative error 0.84 against the
+//! 384-bit value; its input sensitivity is not measured yet). Its earlier finds are fixed and
 //! kept in tests/hunt_finds.rs. The active test checks the hunter itself: its worst find's
 //! 384-bit reference agrees with Lambert's formula at 512 bits.
 

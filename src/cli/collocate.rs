@@ -26,3 +26,19 @@ pub fn run_batch<R: BufRead, W: Write>(
         }
     })
 }
+
+/// `radcol collocate --batch --check`: as [`run_batch`], with each value's agreement with
+/// its recomputation at 53 + 64 bits: {"value": v, "digits": d} (`validate::lines`).
+pub fn run_batch_check<R: BufRead, W: Write>(
+    input: R,
+    out: W,
+) -> std::io::Result<validate::batch::Stats> {
+    validate::batch::run(
+        input,
+        out,
+        |line| match validate::lines::collocate_check_line(line) {
+            Ok((v, d)) => serde_json::json!({ "value": v, "digits": (d * 10.0).round() / 10.0 }),
+            Err(e) => validate::batch::error_line(&e),
+        },
+    )
+}

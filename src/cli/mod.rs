@@ -181,6 +181,10 @@ pub enum Command {
         /// Read JSON lines from stdin (the only mode).
         #[arg(long)]
         batch: bool,
+        /// Recompute each value at 53 + 64 bits and add "digits": the decimal digits on which
+        /// the two agree (plain integrals only).
+        #[arg(long)]
+        check: bool,
     },
     /// Print a built-in scene (the paper's model 1, 2 or 3) as a scene file (JSON): a starting
     /// point for your own scenes (`radcol scene 3 > room.json`).
@@ -551,14 +555,19 @@ pub fn run(cli: Cli) -> i32 {
                 }
             }
         }
-        Command::Collocate { batch } => {
+        Command::Collocate { batch, check } => {
             if !batch {
                 eprintln!("radcol collocate: only --batch (JSON lines on stdin) is supported");
                 return 2;
             }
             let stdin = std::io::stdin();
             let stdout = std::io::stdout();
-            match collocate::run_batch(stdin.lock(), stdout.lock()) {
+            let run = if check {
+                collocate::run_batch_check(stdin.lock(), stdout.lock())
+            } else {
+                collocate::run_batch(stdin.lock(), stdout.lock())
+            };
+            match run {
                 Ok(_) => 0,
                 Err(e) => crate::validate::batch::io_exit(&e),
             }

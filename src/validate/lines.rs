@@ -230,3 +230,44 @@ pub fn collocate_line(line: &str) -> Result<f64, Error> {
     let l: CollocateLine = serde_json::from_str(line).map_err(|e| Error::Json(e.to_string()))?;
     checked::collocation(l.p, l.np, l.tri, l.f.as_deref())
 }
+
+/// Bits of the recomputation behind `--check` for f64 values: 53 + 64.
+pub const CHECK_BITS: u32 = 117;
+
+/// Decimal digits on which `got` and `reference` agree: −log₁₀ of their relative difference,
+/// at most 17 (an f64 carries no more), and 17 when they are equal.
+pub fn agreeing_digits(got: f64, reference: &Float) -> f64 {
+    if reference.is_zero() {
+        return if got == 0.0 { 17.0 } else { 0.0 };
+    }
+    let d = (Float::with_val(reference.prec(), got) - reference).abs() / reference.clone().abs();
+    if d.is_zero() {
+        17.0
+    } else {
+        (-d.to_f64().log10()).clamp(0.0, 17.0)
+    }
+}
+
+/// `radcol collocate --batch --check` for one line: the f64 value and the digits on which it
+/// agrees with the same integral recomputed at [`CHECK_BITS`] bits (multiple precision, so
+/// through the kernel-based routes, none of the f64-only ones). Weighted lines ("f") are not
+/// checked yet: an error says so.
+pub fn collocate_check_line(line: &str) -> Result<(f64, f64), Error> {
+    let l: CollocateLine = serde_json::from_str(line).map_err(|e| Error::Json(e.to_string()))?;
+    if l.f.as_ref().is_some_and(|f| !(f.len() == 1 && f[0] == 1.0)) {
+        return Err(Error::field(
+            "f",
+            "--check recomputes plain integrals only (no weights) for now",
+        ));
+    }
+    let v = checked::collocation(l.p, l.np, l.tri, None)?;
+    let _g = Precision::set(CHECK_BITS);
+    let lift = |a: &[f64; 3]| -> [Float; 3] { a.map(|c| Float::with_val(CHECK_BITS, c)) };
+    let t = crate::collocation::Triangle::<Float>::from_vertices([
+        lift(&l.tri[0]),
+        lift(&l.tri[1]),
+        lift(&l.tri[2]),
+    ])?;
+    let r = crate::collocation::integral(&lift(&l.p), &lift(&l.np), &t)?;
+    Ok((v, agreeing_digits(v, &r)))
+}

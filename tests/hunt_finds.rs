@@ -1,7 +1,9 @@
 //! Inputs the worst-case hunter (`radcol hunt --kernel collocation --budget 400 --seed S`)
 //! found where radcol's f64 collocation integral was far off: needles 1e-8…2.5e-7 wide with
 //! p low beside the tip or beside a sliver left by the tangent-plane clip (relative errors
-//! 5.6, 2.2e2, 4.5e-1, 4.8e-5, 1.5e-4, and −1.5e-16 against 3.26e-17). The expected values are
+//! before the graded route, in the order below: 5.6 (−1.5e-16 against 3.26e-17), 2.2e-3,
+//! 4.8e-8, 1.5e-4, 4.5e-1, and for the open one a negative value, −9e-16 against 4.1e-18).
+//! The seeds name the hunts that found them. The expected values are
 //! Lambert's point-to-polygon formula at 512 bits (`verify::lambert`, which uses no H function
 //! and none of the f64 routes); the bound is 1e-14 relative, or 4× the input sensitivity (one
 //! ulp of each of the 15 inputs, at 256 bits) where that is larger, as in tests/colloc_mpmath.

@@ -7,12 +7,54 @@
 //! Pairs: a triangle pair and a quadrilateral pair, unit size at unit distance, in general
 //! position (no parallel edges), both wholly in front of each other.
 //!
-//!     cargo bench --bench viewfactor
+//! With `RADCOL_PYTHON` pointing at a Python that has pyviewfactor and numba, the bench first
+//! times pyviewfactor's own kernel on the same pairs (`scripts/time_pyviewfactor.py`: the numba
+//! kernel called from a numba loop, best of 7) and radcol's in the same window (best of 7 runs
+//! of a plain loop), and prints the ratio per pair; criterion's groups follow.
+//!
+//!     RADCOL_PYTHON=python3 cargo bench --bench viewfactor
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use radcol::quadrature::gauss::gauss_legendre;
 use radcol::viewfactor::view_factors;
 use std::hint::black_box;
+use std::time::Instant;
+
+/// Best of 7 runs of `n` calls, in µs per call.
+fn best_us(n: usize, mut f: impl FnMut() -> f64) -> f64 {
+    let mut best = f64::INFINITY;
+    for _ in 0..7 {
+        let t = Instant::now();
+        let mut s = 0.0;
+        for _ in 0..n {
+            s += f();
+        }
+        black_box(s);
+        best = best.min(t.elapsed().as_secs_f64() / n as f64 * 1e6);
+    }
+    best
+}
+
+/// pyviewfactor's kernel per pair in µs (`scripts/time_pyviewfactor.py`), by pair name.
+fn pyviewfactor_us() -> Option<Vec<(String, f64)>> {
+    let py = std::env::var("RADCOL_PYTHON").ok()?;
+    let script = concat!(env!("CARGO_MANIFEST_DIR"), "/scripts/time_pyviewfactor.py");
+    let out = std::process::Command::new(py).arg(script).output().ok()?;
+    if !out.status.success() {
+        eprintln!(
+            "pyviewfactor timing failed: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        return None;
+    }
+    let text = String::from_utf8_lossy(&out.stdout);
+    Some(
+        text.lines()
+            .filter_map(|l| serde_json::from_str::<serde_json::Value>(l).ok())
+            .filter_map(|v| Some((v["pair"].as_str()?.to_string(), v["us_per_pair"].as_f64()?)))
+            .collect(),
+    )
+}
 
 /// ∫₀¹ ln(A y² + B y + C) dy for A > 0 and a positive quadratic (4AC > B²).
 fn inner(a: f64, b: f64, c: f64) -> f64 {
@@ -71,7 +113,21 @@ fn bench(c: &mut Criterion) {
         [1.1, 1.0, 1.4],
         [1.2, -0.2, 0.8],
     ];
-    for (name, a, b) in [("triangle", &tri_a, &tri_b), ("quad", &quad_a, &quad_b)] {
+    let pairs = [("triangle", &tri_a, &tri_b), ("quad", &quad_a, &quad_b)];
+    if let Some(py) = pyviewfactor_us() {
+        for (name, a, b) in pairs {
+            let ours = best_us(20_000, || {
+                view_factors(black_box(a), black_box(b)).map_or(0.0, |f| f.f_ab)
+            });
+            if let Some((_, theirs)) = py.iter().find(|(n, _)| n == name) {
+                eprintln!(
+                    "{name} pair, same window: radcol {ours:.2} µs, pyviewfactor's kernel {theirs:.2} µs: {:.1}× faster",
+                    theirs / ours
+                );
+            }
+        }
+    }
+    for (name, a, b) in pairs {
         let f = view_factors(a, b).expect("valid pair");
         let s = sa30(a, b, &nodes);
         eprintln!(

@@ -35,13 +35,16 @@
 //!   the precision of the `Real` type (MPFR at the thread's precision), no fallback.
 
 pub mod clausen;
+pub mod contour;
 pub mod edges;
 pub mod far;
+pub mod lanes;
 pub mod matrix;
-pub mod separated;
 
+use crate::geometry::polygon::split;
 use crate::geometry::{V3, cross, dot, lift, norm, sub};
 use crate::precision::{Precision, Real};
+use std::borrow::Cow;
 use std::fmt;
 
 /// Bound on the relative error of an f64 result (ε·Σ|term| / |result|) above which the pair is
@@ -164,9 +167,13 @@ pub fn polygon<R: Real>(v: &[[f64; 3]], which: char) -> Result<Polygon<R>, ViewF
             return Err(ViewFactorError::NotConvex { which });
         }
     }
-    // winding number 1: the turning angles add up to 2π (a star would give 4π, …)
-    let mut turn = 0.0;
-    for i in 0..k {
+    // winding number 1: the turning angles add up to 2π (a star would give 4π, …); with
+    // every turn in (0, π) the total is below kπ, so only k ≥ 5 can wind twice
+    let mut turn = 2.0 * std::f64::consts::PI;
+    for i in (0..k).filter(|_| k >= 5) {
+        if i == 0 {
+            turn = 0.0;
+        }
         let (a, b, c) = (&v[i], &v[(i + 1) % k], &v[(i + 2) % k]);
         let e1 = sub(b, a);
         let e2 = sub(c, b);
@@ -190,94 +197,77 @@ pub fn polygon<R: Real>(v: &[[f64; 3]], which: char) -> Result<Polygon<R>, ViewF
     })
 }
 
-/// The part of `poly` with ⟨q − o, n⟩ ≥ 0 (Sutherland–Hodgman, one plane; vertices on the
-/// plane kept, crossing points interpolated from the front vertex); empty when no vertex is
-/// in front by more than rounding.
-pub fn clip_front<R: Real>(poly: &[V3<R>], o: &V3<R>, n: &V3<R>) -> Vec<V3<R>> {
-    let g: Vec<R> = poly.iter().map(|q| dot(&sub(q, o), n)).collect();
-    // wholly behind or in the plane (to rounding: 64 ε of the polygon's distance from o):
-    // nothing in front (two coincident polygons see nothing of each other)
-    let reach = poly
-        .iter()
-        .map(|q| norm(&sub(q, o)))
-        .fold(R::zero(), |a, b| a.max(b));
+/// The part of `poly` with ⟨q − o, n⟩ ≥ 0, cut by radcol's one clipper
+/// ([`crate::geometry::polygon::split`]) with a band of 64 ε times the polygon's reach from o:
+/// vertices within it count as on the plane (kept), so a polygon wholly behind or in the
+/// plane (two coincident polygons) has nothing in front. Borrowed when nothing is cut.
+pub fn clip_front<'a, R: Real>(poly: &'a [V3<R>], o: &V3<R>, n: &V3<R>) -> Cow<'a, [V3<R>]> {
+    let mut g: [R; 8] = std::array::from_fn(|_| R::zero());
+    let mut heap = Vec::new();
+    let g: &mut [R] = if poly.len() <= 8 {
+        &mut g[..poly.len()]
+    } else {
+        heap.resize(poly.len(), R::zero());
+        &mut heap
+    };
+    let mut reach = R::zero();
+    for (gi, q) in g.iter_mut().zip(poly) {
+        let d = sub(q, o);
+        *gi = dot(&d, n);
+        reach = reach.max(norm(&d));
+    }
     let tol = reach * R::epsilon() * R::from_f64(64.0);
-    if g.iter().all(|x| *x <= tol) {
-        return Vec::new();
+    let neg_tol = -tol.clone();
+    if g.iter().all(|x| *x >= neg_tol) && g.iter().any(|x| *x > tol) {
+        return Cow::Borrowed(poly);
     }
-    if g.iter().all(|x| *x >= R::zero()) {
-        return poly.to_vec();
-    }
-    let k = poly.len();
-    let mut out = Vec::with_capacity(k + 1);
-    for i in 0..k {
-        let j = (i + 1) % k;
-        let (gi, gj) = (&g[i], &g[j]);
-        if *gi >= R::zero() {
-            out.push(poly[i].clone());
-        }
-        if (*gi > R::zero() && *gj < R::zero()) || (*gi < R::zero() && *gj > R::zero()) {
-            let (from, to, gf, gt) = if *gi > R::zero() {
-                (&poly[i], &poly[j], gi, gj)
-            } else {
-                (&poly[j], &poly[i], gj, gi)
-            };
-            let t = gf.clone() / (gf.clone() - gt);
-            let d = sub(to, from);
-            out.push([
-                from[0].clone() + d[0].clone() * &t,
-                from[1].clone() + d[1].clone() * &t,
-                from[2].clone() + d[2].clone() * &t,
-            ]);
-        }
-    }
-    if out.len() < 3 { Vec::new() } else { out }
+    Cow::Owned(split(poly, g, &tol).1)
 }
 
 /// The part of A in front of B's plane and the part of B in front of A's.
-pub fn clipped<R: Real>(a: &Polygon<R>, b: &Polygon<R>) -> (Vec<V3<R>>, Vec<V3<R>>) {
+pub fn clipped<'a, R: Real>(
+    a: &'a Polygon<R>,
+    b: &'a Polygon<R>,
+) -> (Cow<'a, [V3<R>]>, Cow<'a, [V3<R>]>) {
     (
         clip_front(&a.v, &b.v[0], &b.n),
         clip_front(&b.v, &a.v[0], &a.n),
     )
 }
 
-/// One edge-pair integral: in f64, by [`separated`] where the edges are far enough apart for
-/// a Gauss rule of order ≤ [`separated::MAX_ORDER`], else (and at every other precision) by
-/// the closed form of [`edges`].
-fn edge_pair_best<R: Real>(a0: &V3<R>, a1: &V3<R>, b0: &V3<R>, b1: &V3<R>) -> (R, f64) {
-    if let (Some(a0f), Some(a1f), Some(b0f), Some(b1f)) =
-        (as_f64(a0), as_f64(a1), as_f64(b0), as_f64(b1))
-    {
-        let la = norm(&sub(&a1f, &a0f));
-        let lb = norm(&sub(&b1f, &b0f));
-        let delta = separated::segment_distance(&a0f, &a1f, &b0f, &b1f);
-        // the outer (quadrature) edge: the shorter one
-        let (o, i, l) = if la <= lb {
-            ((&a0f, &a1f), (&b0f, &b1f), la)
-        } else {
-            ((&b0f, &b1f), (&a0f, &a1f), lb)
-        };
-        if let Some(n) = separated::order(delta, l).filter(|_| l > 0.0) {
-            let (v, sc) = separated::edge_pair(o.0, o.1, i.0, i.1, n);
-            return (R::from_f64(v), sc);
-        }
-    }
-    let e = edges::edge_pair(a0, a1, b0, b1);
-    (e.value, e.scale)
-}
-
-/// The f64 value of a point when R is f64.
-fn as_f64<R: Real>(p: &V3<R>) -> Option<V3<f64>> {
+/// The f64 value of a vector when R is f64.
+fn as_f64<R: Real>(p: &V3<R>) -> Option<&V3<f64>> {
     let any: &dyn std::any::Any = p;
-    any.downcast_ref::<V3<f64>>().copied()
+    any.downcast_ref::<V3<f64>>()
 }
 
-/// A_A F_AB at the precision of R, and the error scale (Σ |term| / 4π).
+/// The f64 polygon when R is f64.
+fn as_f64_slice<R: Real>(p: &[V3<R>]) -> Option<&[V3<f64>]> {
+    if std::any::TypeId::of::<R>() == std::any::TypeId::of::<f64>() {
+        // SAFETY: R is f64 (same type id), so the slice's elements are [f64; 3]
+        Some(unsafe { std::slice::from_raw_parts(p.as_ptr().cast::<V3<f64>>(), p.len()) })
+    } else {
+        None
+    }
+}
+
+/// A_A F_AB at the precision of R, and the error scale (Σ |term| / 4π): in f64 by
+/// [`contour`] (Gauss along edges where they are apart, the closed form where they touch),
+/// at any other precision by the closed form of [`edges`] for every edge pair.
 pub fn exchange<R: Real>(a: &Polygon<R>, b: &Polygon<R>) -> (R, f64) {
     let (ca, cb) = clipped(a, b);
     if ca.is_empty() || cb.is_empty() {
         return (R::zero(), 0.0);
+    }
+    let four_pi = R::pi().ldexp(2);
+    if let (Some(fa), Some(fb), Some(na), Some(nb)) = (
+        as_f64_slice(&ca),
+        as_f64_slice(&cb),
+        as_f64(&a.n),
+        as_f64(&b.n),
+    ) {
+        let (v, sc) = contour::exchange4pi(fa, na, fb, nb);
+        return (R::from_f64(v) / &four_pi, sc / (4.0 * std::f64::consts::PI));
     }
     let mut sum = R::zero();
     let mut scale = 0.0;
@@ -285,12 +275,11 @@ pub fn exchange<R: Real>(a: &Polygon<R>, b: &Polygon<R>) -> (R, f64) {
         let (a0, a1) = (&ca[i], &ca[(i + 1) % ca.len()]);
         for j in 0..cb.len() {
             let (b0, b1) = (&cb[j], &cb[(j + 1) % cb.len()]);
-            let (v, sc) = edge_pair_best(a0, a1, b0, b1);
-            sum += v;
-            scale += sc;
+            let e = edges::edge_pair(a0, a1, b0, b1);
+            sum += e.value;
+            scale += e.scale;
         }
     }
-    let four_pi = R::pi().ldexp(2);
     // with the contours counter-clockwise about normals that face each other,
     // ∮∮ ln r² da·db = 4π A_A F_AB
     (sum / &four_pi, scale / (4.0 * std::f64::consts::PI))

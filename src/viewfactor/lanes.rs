@@ -1,0 +1,301 @@
+//! f64 lanes for the Gauss route of the contour integral ([`super::contour`]): one f64
+//! ([`S1`], any CPU) or four in an AVX2 register (`S4`, x86-64 with AVX2 and FMA, checked at
+//! run time by the caller), with the operations the kernel needs, and branch-free ln and
+//! atan2 built from them so that four Gauss nodes go through one instruction stream:
+//!
+//! - [`ln`]: x = 2^k m with m ∈ [√½, √2), ln m = 2 atanh f = 2f Σ_{j≤11} f^{2j}/(2j+1) with
+//!   f = (m − 1)/(m + 1), |f| ≤ 0.1716 (the first omitted term is below 2⁻⁶⁰), and k ln 2 in
+//!   two parts; for positive normal x only (the caller guarantees it).
+//! - [`atan2_pos`]: y ≥ 0, reduced to t = min(y,|x|)/max(y,|x|) ∈ [0, 1], t > 0.66 further to
+//!   (t − 1)/(t + 1), then the rational approximation of Cephes' `atan` (S. Moshier; relative
+//!   error about 2e-16 on |t| ≤ 0.66), and the quadrant from the comparisons.
+//!
+//! Both are checked against the standard library's `ln` and `atan2` (a few ulps) in
+//! `tests/viewfactor.rs`.
+
+use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI};
+
+/// The lane operations (all lane-wise).
+pub trait Lanes: Copy {
+    const N: usize;
+    fn splat(x: f64) -> Self;
+    fn load(x: &[f64]) -> Self;
+    fn store(self, out: &mut [f64]);
+    fn add(self, o: Self) -> Self;
+    fn sub(self, o: Self) -> Self;
+    fn mul(self, o: Self) -> Self;
+    fn div(self, o: Self) -> Self;
+    /// self · a + b
+    fn fma(self, a: Self, b: Self) -> Self;
+    fn sqrt(self) -> Self;
+    fn abs(self) -> Self;
+    fn max(self, o: Self) -> Self;
+    fn min(self, o: Self) -> Self;
+    /// lane-wise `if self > o { a } else { b }`
+    fn gt_select(self, o: Self, a: Self, b: Self) -> Self;
+    /// x = 2^k · m with m ∈ [√½, √2): (k as f64, m), for positive normal x.
+    fn frexp_sqrt2(self) -> (Self, Self);
+    fn sum(self) -> f64;
+}
+
+#[derive(Clone, Copy)]
+pub struct S1(pub f64);
+
+impl Lanes for S1 {
+    const N: usize = 1;
+    #[inline(always)]
+    fn splat(x: f64) -> Self {
+        S1(x)
+    }
+    #[inline(always)]
+    fn load(x: &[f64]) -> Self {
+        S1(x[0])
+    }
+    #[inline(always)]
+    fn store(self, out: &mut [f64]) {
+        out[0] = self.0
+    }
+    #[inline(always)]
+    fn add(self, o: Self) -> Self {
+        S1(self.0 + o.0)
+    }
+    #[inline(always)]
+    fn sub(self, o: Self) -> Self {
+        S1(self.0 - o.0)
+    }
+    #[inline(always)]
+    fn mul(self, o: Self) -> Self {
+        S1(self.0 * o.0)
+    }
+    #[inline(always)]
+    fn div(self, o: Self) -> Self {
+        S1(self.0 / o.0)
+    }
+    #[inline(always)]
+    fn fma(self, a: Self, b: Self) -> Self {
+        S1(self.0 * a.0 + b.0)
+    }
+    #[inline(always)]
+    fn sqrt(self) -> Self {
+        S1(self.0.sqrt())
+    }
+    #[inline(always)]
+    fn abs(self) -> Self {
+        S1(self.0.abs())
+    }
+    #[inline(always)]
+    fn max(self, o: Self) -> Self {
+        S1(self.0.max(o.0))
+    }
+    #[inline(always)]
+    fn min(self, o: Self) -> Self {
+        S1(self.0.min(o.0))
+    }
+    #[inline(always)]
+    fn gt_select(self, o: Self, a: Self, b: Self) -> Self {
+        if self.0 > o.0 { a } else { b }
+    }
+    #[inline(always)]
+    fn frexp_sqrt2(self) -> (Self, Self) {
+        let (k, m) = frexp_bits(self.0.to_bits());
+        (S1(k), S1(m))
+    }
+    #[inline(always)]
+    fn sum(self) -> f64 {
+        self.0
+    }
+}
+
+/// (k, m) with x = 2^k m, m ∈ [√½, √2), from the bits of a positive normal x.
+#[inline(always)]
+fn frexp_bits(b: u64) -> (f64, f64) {
+    // shift so that the mantissa range [1, 2) becomes [√½, √2): add the bits of 2 − √2 to
+    // the mantissa field's carry point (0x3fe6a09e667f3bcd = √½)
+    let t = b.wrapping_sub(0x3fe6_a09e_667f_3bcd);
+    let k = (t as i64) >> 52;
+    let m = f64::from_bits(b.wrapping_sub((k as u64) << 52));
+    (k as f64, m)
+}
+
+#[cfg(target_arch = "x86_64")]
+pub(super) use x86::S4;
+
+#[cfg(target_arch = "x86_64")]
+mod x86 {
+    use super::Lanes;
+    use std::arch::x86_64::*;
+
+    /// Four f64 lanes. Only `contour`'s AVX2 kernel makes these (after checking the CPU
+    /// with `is_x86_feature_detected!`), which is what makes the intrinsics below sound.
+    #[derive(Clone, Copy)]
+    pub struct S4(__m256d);
+
+    // SAFETY (every `unsafe` below): S4 values exist only inside the kernel compiled with
+    // AVX2 and FMA, reached after the run-time feature check; loads and stores check length.
+    impl Lanes for S4 {
+        const N: usize = 4;
+        #[inline(always)]
+        fn splat(x: f64) -> Self {
+            unsafe { S4(_mm256_set1_pd(x)) }
+        }
+        #[inline(always)]
+        fn load(x: &[f64]) -> Self {
+            assert!(x.len() >= 4);
+            unsafe { S4(_mm256_loadu_pd(x.as_ptr())) }
+        }
+        #[inline(always)]
+        fn store(self, out: &mut [f64]) {
+            assert!(out.len() >= 4);
+            unsafe { _mm256_storeu_pd(out.as_mut_ptr(), self.0) }
+        }
+        #[inline(always)]
+        fn add(self, o: Self) -> Self {
+            unsafe { S4(_mm256_add_pd(self.0, o.0)) }
+        }
+        #[inline(always)]
+        fn sub(self, o: Self) -> Self {
+            unsafe { S4(_mm256_sub_pd(self.0, o.0)) }
+        }
+        #[inline(always)]
+        fn mul(self, o: Self) -> Self {
+            unsafe { S4(_mm256_mul_pd(self.0, o.0)) }
+        }
+        #[inline(always)]
+        fn div(self, o: Self) -> Self {
+            unsafe { S4(_mm256_div_pd(self.0, o.0)) }
+        }
+        #[inline(always)]
+        fn fma(self, a: Self, b: Self) -> Self {
+            unsafe { S4(_mm256_fmadd_pd(self.0, a.0, b.0)) }
+        }
+        #[inline(always)]
+        fn sqrt(self) -> Self {
+            unsafe { S4(_mm256_sqrt_pd(self.0)) }
+        }
+        #[inline(always)]
+        fn abs(self) -> Self {
+            unsafe { S4(_mm256_andnot_pd(_mm256_set1_pd(-0.0), self.0)) }
+        }
+        #[inline(always)]
+        fn max(self, o: Self) -> Self {
+            unsafe { S4(_mm256_max_pd(self.0, o.0)) }
+        }
+        #[inline(always)]
+        fn min(self, o: Self) -> Self {
+            unsafe { S4(_mm256_min_pd(self.0, o.0)) }
+        }
+        #[inline(always)]
+        fn gt_select(self, o: Self, a: Self, b: Self) -> Self {
+            unsafe {
+                S4(_mm256_blendv_pd(
+                    b.0,
+                    a.0,
+                    _mm256_cmp_pd::<_CMP_GT_OQ>(self.0, o.0),
+                ))
+            }
+        }
+        #[inline(always)]
+        fn frexp_sqrt2(self) -> (Self, Self) {
+            unsafe {
+                let b = _mm256_castpd_si256(self.0);
+                let t = _mm256_sub_epi64(b, _mm256_set1_epi64x(0x3fe6_a09e_667f_3bcd));
+                // arithmetic shift of 64-bit lanes is AVX-512: shift logically and
+                // sign-extend through the exponent's bias instead (k + 2048 < 4096)
+                let kb =
+                    _mm256_srli_epi64::<52>(_mm256_add_epi64(t, _mm256_set1_epi64x(2048i64 << 52)));
+                let m = _mm256_sub_epi64(
+                    b,
+                    _mm256_slli_epi64::<52>(_mm256_sub_epi64(kb, _mm256_set1_epi64x(2048))),
+                );
+                // k + 2048 (a small integer) to f64: or it into the mantissa of 2^52
+                let kf = _mm256_sub_pd(
+                    _mm256_castsi256_pd(_mm256_or_si256(
+                        kb,
+                        _mm256_set1_epi64x(0x4330_0000_0000_0000),
+                    )),
+                    _mm256_set1_pd(4503599627370496.0 + 2048.0),
+                );
+                (S4(kf), S4(_mm256_castsi256_pd(m)))
+            }
+        }
+        #[inline(always)]
+        fn sum(self) -> f64 {
+            let mut o = [0.0; 4];
+            self.store(&mut o);
+            (o[0] + o[1]) + (o[2] + o[3])
+        }
+    }
+}
+
+/// ln 2 split: LN2_HI has 11 trailing zero bits, so k · LN2_HI is exact for |k| < 2^11.
+const LN2_HI: f64 = 0.693_147_180_369_123_816_49;
+const LN2_LO: f64 = 1.908_214_929_270_587_700_02e-10;
+
+/// ln x for positive normal x: x = 2^k m, ln m = 2 atanh f, f = (m − 1)/(m + 1), |f| ≤ 0.1716,
+/// by the Taylor series 2f Σ f^{2j}/(2j + 1) to j = 11 (f^{22}/23 < 2^{-60}).
+#[inline(always)]
+pub fn ln<L: Lanes>(x: L) -> L {
+    let (k, m) = x.frexp_sqrt2();
+    let one = L::splat(1.0);
+    let f = m.sub(one).div(m.add(one));
+    let s = f.mul(f);
+    let mut p = L::splat(1.0 / 23.0);
+    for j in (0..11).rev() {
+        p = p.fma(s, L::splat(1.0 / (2 * j + 1) as f64));
+    }
+    let lnm = f.add(f).mul(p);
+    k.fma(L::splat(LN2_LO), lnm).add(k.mul(L::splat(LN2_HI)))
+}
+
+const AP: [f64; 5] = [
+    -8.750_608_600_031_904_122_785e-1,
+    -1.615_753_718_733_365_076_637e1,
+    -7.500_855_792_314_704_667_340e1,
+    -1.228_866_684_490_136_173_410e2,
+    -6.485_021_904_942_025_371_773e1,
+];
+const AQ: [f64; 5] = [
+    2.485_846_490_142_306_297_962e1,
+    1.650_270_098_316_988_542_046e2,
+    4.328_810_604_912_902_668_951e2,
+    4.853_903_996_359_136_964_868e2,
+    1.945_506_571_482_613_964_425e2,
+];
+/// π/4 − fl(π/4) (the low part of π/4).
+const PIO4_LO: f64 = 3.061_616_997_868_383e-17;
+
+/// atan2(y, x) ∈ [0, π] for y ≥ 0, branch-free: reduce to t = min/max ∈ [0, 1], then
+/// t > 0.66 to (t − 1)/(t + 1), and the rational approximation of Cephes' atan (relative
+/// error ≤ 2e-16 on |t| ≤ 0.66).
+#[inline(always)]
+pub fn atan2_pos<L: Lanes>(y: L, x: L) -> L {
+    let ax = x.abs();
+    let a = y.min(ax);
+    let b = y.max(ax);
+    let big = L::splat(0.66).mul(b);
+    let num = a.gt_select(big, a.sub(b), a);
+    let den = a.gt_select(big, a.add(b), b);
+    let t = num.div(den);
+    let z = t.mul(t);
+    let p = z
+        .fma(L::splat(AP[0]), L::splat(AP[1]))
+        .fma(z, L::splat(AP[2]))
+        .fma(z, L::splat(AP[3]))
+        .fma(z, L::splat(AP[4]));
+    let q = z
+        .add(L::splat(AQ[0]))
+        .fma(z, L::splat(AQ[1]))
+        .fma(z, L::splat(AQ[2]))
+        .fma(z, L::splat(AQ[3]))
+        .fma(z, L::splat(AQ[4]));
+    let r = t.fma(z.mul(p).div(q), t);
+    let zero = L::splat(0.0);
+    let at = a.gt_select(big, L::splat(FRAC_PI_4).add(r.add(L::splat(PIO4_LO))), r);
+    // y > |x|: π/2 − at;  x < 0: π − that
+    let th = y.gt_select(
+        ax,
+        L::splat(FRAC_PI_2).sub(at).add(L::splat(2.0 * PIO4_LO)),
+        at,
+    );
+    zero.gt_select(x, L::splat(PI).sub(th).add(L::splat(4.0 * PIO4_LO)), th)
+}

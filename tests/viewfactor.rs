@@ -550,3 +550,103 @@ fn flat_clausen_matches_the_generic_one() {
     // absolute: the reduction mod 2π in f64 costs ~ulp(13)·|ln|2 sin(θ/2)||
     assert!(worst < 1e-14, "{worst:e}");
 }
+
+/// The branch-free ln and atan2 of the f64 Gauss route (four lanes with AVX2 where the CPU has
+/// it) against the standard library's, over 40 binades and every quadrant of [0, π].
+#[test]
+fn lane_ln_and_atan2_match_the_standard_library() {
+    let mut rng = radcol::verify::rng::SplitMix64::new(0x1a_4e5);
+    let (mut worst_ln, mut worst_at): (f64, f64) = (0.0, 0.0);
+    for _ in 0..20_000 {
+        let x: [f64; 4] = std::array::from_fn(|_| rng.log_range(1e-20, 1e20));
+        let y: [f64; 4] = std::array::from_fn(|_| rng.log_range(1e-12, 1e3));
+        let xa: [f64; 4] =
+            std::array::from_fn(|_| rng.range(-1.0, 1.0) * rng.log_range(1e-12, 1e3));
+        let (l, a) = viewfactor::lanes::ln_atan2_4(x, y, xa);
+        for k in 0..4 {
+            // ln: error relative to max(|ln x|, 1) (near x = 1 the absolute error is what counts)
+            let want = x[k].ln();
+            worst_ln = worst_ln.max((l[k] - want).abs() / want.abs().max(1.0) / f64::EPSILON);
+            let want = y[k].atan2(xa[k]);
+            worst_at = worst_at.max((a[k] - want).abs() / want.abs() / f64::EPSILON);
+        }
+    }
+    assert!(worst_ln <= 2.0, "ln: {worst_ln} ε");
+    assert!(worst_at <= 2.0, "atan2: {worst_at} ε");
+    assert!(
+        worst_ln > 0.0 && worst_at > 0.0,
+        "no rounding seen: not a comparison"
+    );
+}
+
+/// The f64 route (Gauss along edges, the closed form for touching edges, Lambert or MPFR
+/// where its error scale asks) against the closed form for every edge pair at 300 bits, on
+/// random triangles and quadrilaterals in random orientations, from 0.05 to 20 sizes apart.
+#[test]
+fn f64_route_agrees_with_300_bits_on_random_polygons_in_any_orientation() {
+    let mut rng = radcol::verify::rng::SplitMix64::new(0x0c_7a_11);
+    let poly = |rng: &mut radcol::verify::rng::SplitMix64, k: usize| -> Vec<[f64; 2]> {
+        // k points on the unit circle at sorted angles: convex, counter-clockwise
+        let mut ang: Vec<f64> = (0..k).map(|_| rng.range(0.0, 2.0 * PI)).collect();
+        ang.sort_by(f64::total_cmp);
+        ang.iter().map(|t| [t.cos(), t.sin()]).collect()
+    };
+    let (mut worst, mut tried, mut mpfr) = (0.0f64, 0, 0);
+    while tried < 80 {
+        let ka = 3 + rng.below(2);
+        let kb = 3 + rng.below(2);
+        let a: Vec<[f64; 3]> = poly(&mut rng, ka)
+            .iter()
+            .map(|p| [p[0], p[1], 0.0])
+            .collect();
+        // B: in the plane spanned by a random orthonormal pair (u, v), moved off by a random vector
+        let (u, w0) = (rng.dir(), rng.dir());
+        let d = w0[0] * u[0] + w0[1] * u[1] + w0[2] * u[2];
+        let mut v: [f64; 3] = std::array::from_fn(|i| w0[i] - d * u[i]);
+        let nv = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+        if nv < 0.1 {
+            continue;
+        }
+        v.iter_mut().for_each(|x| *x /= nv);
+        let s = rng.log_range(0.2, 3.0);
+        let dist = rng.log_range(0.05, 20.0);
+        let off = [rng.range(-1.0, 1.0), rng.range(-1.0, 1.0), dist];
+        let mut b: Vec<[f64; 3]> = poly(&mut rng, kb)
+            .iter()
+            .map(|p| std::array::from_fn(|i| off[i] + s * (p[0] * u[i] + p[1] * v[i])))
+            .collect();
+        // only pairs wholly in front of each other, B's normal toward A
+        let nb = [
+            u[1] * v[2] - u[2] * v[1],
+            u[2] * v[0] - u[0] * v[2],
+            u[0] * v[1] - u[1] * v[0],
+        ];
+        let side = |p: &[f64; 3]| (0..3).map(|i| (p[i] - b[0][i]) * nb[i]).sum::<f64>();
+        if b.iter().any(|q| q[2] <= 0.0) {
+            continue;
+        }
+        if a.iter().all(|p| side(p) < 0.0) {
+            b.reverse();
+        } else if !a.iter().all(|p| side(p) > 0.0) {
+            continue;
+        }
+        tried += 1;
+        let f = view_factors(&a, &b).unwrap();
+        if f.bits > 53 {
+            mpfr += 1;
+        }
+        let _g = Precision::set(300);
+        let (x, _, _) = view_factors_at::<M>(&a, &b).unwrap();
+        let e = rel(f.exchange, x.to_f64());
+        worst = worst.max(e);
+        assert!(
+            e < 1e-13,
+            "{a:?} {b:?}: {:e} vs {:e} ({} bits)",
+            f.exchange,
+            x.to_f64(),
+            f.bits
+        );
+    }
+    eprintln!("random polygons: worst relative error {worst:.1e}, {mpfr} of {tried} took MPFR");
+    assert!(worst > 0.0, "no rounding seen: not a comparison");
+}

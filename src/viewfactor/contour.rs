@@ -17,7 +17,7 @@
 //! analytic with its nearest complex singularity at least δ/L (in units of the edge) off the
 //! real axis, δ the distance from the edge to the inner polygon; over the edge's centre is the
 //! worst place, so the Bernstein ellipse ρ = h + (1 + h²)^{1/2}, h = 2δ/L, bounds the rule's
-//! convergence. The order is n = ⌈15/ln ρ⌉ + 2 ([`order`]), which on 315 random edge–polygon
+//! convergence. The order is n = ⌈15/ln ρ⌉ + 1 ([`order`]); n = ⌈15/ln ρ⌉ on 315 random edge–polygon
 //! pairs (h from 0.3 to 40) kept the rule's error below 2⁻⁵³ times the sum of the terms'
 //! magnitudes (the rounding scale reported with the value), so the error scale the driver
 //! checks covers truncation too. δ is first bounded below by the two planes (the inner polygon's
@@ -49,7 +49,7 @@ pub fn order(delta: f64, l: f64) -> Option<usize> {
     }
     let h = 2.0 * delta / l;
     let rho = h + (1.0 + h * h).sqrt();
-    let n = (15.0 / rho.ln()).ceil() + 2.0;
+    let n = (15.0 / rho.ln()).ceil() + 1.0;
     if n.is_finite() && n <= MAX_ORDER as f64 {
         Some((n as usize).max(4))
     } else {

@@ -11,7 +11,7 @@
 //! about its normal (which faces A). The outer integral is a collapsed Gauss product rule on
 //! the fan of A; F_{dA→B} is analytic in p with its nearest singularity at B, so the rule
 //! converges geometrically with the ratio distance/size and its order follows that ratio
-//! (as in [`super::separated`]). Only for clipped polygons (each wholly in front of the other).
+//! (as in [`super::contour`]). Only for clipped polygons (each wholly in front of the other).
 
 use crate::geometry::{V3, cross, dot, norm, sub};
 use crate::quadrature::gauss::gauss_legendre;

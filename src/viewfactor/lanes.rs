@@ -299,3 +299,29 @@ pub fn atan2_pos<L: Lanes>(y: L, x: L) -> L {
     );
     zero.gt_select(x, L::splat(PI).sub(th).add(L::splat(4.0 * PIO4_LO)), th)
 }
+
+/// [`ln`] and [`atan2_pos`] on four values through the lanes the kernel uses on this CPU
+/// (four-wide with AVX2 and FMA, else one at a time): for tests against the standard library.
+pub fn ln_atan2_4(x: [f64; 4], y: [f64; 4], xa: [f64; 4]) -> ([f64; 4], [f64; 4]) {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma") {
+        // SAFETY: the CPU has AVX2 and FMA (checked just above)
+        return unsafe { ln_atan2_avx2(x, y, xa) };
+    }
+    let mut l = [0.0; 4];
+    let mut a = [0.0; 4];
+    for k in 0..4 {
+        l[k] = ln(S1(x[k])).0;
+        a[k] = atan2_pos(S1(y[k]), S1(xa[k])).0;
+    }
+    (l, a)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn ln_atan2_avx2(x: [f64; 4], y: [f64; 4], xa: [f64; 4]) -> ([f64; 4], [f64; 4]) {
+    let (mut l, mut a) = ([0.0; 4], [0.0; 4]);
+    ln(S4::load(&x)).store(&mut l);
+    atan2_pos(S4::load(&y), S4::load(&xa)).store(&mut a);
+    (l, a)
+}

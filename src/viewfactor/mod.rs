@@ -17,20 +17,21 @@
 //!   plane count, and those are the polygons the contour sum runs over (a product domain:
 //!   the condition on a point of A does not depend on the point of B). Vertices on the other
 //!   plane are kept; a pair with nothing in front gives 0.
-//! - **Routes** (f64, [`view_factors`]): every edge pair by the exact closed form of [`edges`]
-//!   (dilogarithms through Cl₂), except edge pairs far enough apart for a Gauss rule of order
-//!   ≤ 24 over the exact inner integral ([`separated`]: there the closed form, whose s, l are
-//!   measured from the closest points of the two lines, cancels by two or three digits while
-//!   the rule converges geometrically). Touching edges, shared edges and vertices, coplanar and
-//!   parallel edges always take the closed form with its own limits. Every term is added up
-//!   in absolute value into an error scale; where ε·scale exceeds [`F64_TOLERANCE`] of the
-//!   result (polygons far apart relative to their size: the contour sum adds terms of size
-//!   L² ln r to get A_A F_AB ~ L⁴/r², so it loses about (r/L)² ε), the pair is integrated by
-//!   [`far`] (Lambert's point-to-polygon formula over a Gauss rule on the emitter) when the
-//!   polygons are far enough apart for it, else recomputed by the closed form in MPFR at as
-//!   many bits as the error scale asks for. [`ViewFactors::bits`] says whether MPFR ran.
-//!   Measured on 200 random triangle pairs at distances 0.3–30 (against the closed form at
-//!   300 bits): worst relative error 2.2e-14, 17 of 200 needed MPFR.
+//! - **Routes** (f64, [`view_factors`]): the contour sum by [`contour`]: Gauss–Legendre along
+//!   the edges of one polygon with the inner edge integral in closed form, one logarithm per
+//!   inner vertex and one angle per inner edge at each node, four nodes at a time with AVX2;
+//!   the order follows the ratio of the edge's distance from the other polygon to its length.
+//!   Edge pairs too close for order ≤ [`contour::MAX_ORDER`] (touching, sharing a vertex or an
+//!   edge, coplanar neighbours) take the exact closed form of [`edges`] with its own limits
+//!   (parallel, collinear, shared vertex). Every term is added up in absolute value into an
+//!   error scale; where ε·scale exceeds [`F64_TOLERANCE`] of the result (polygons far apart
+//!   relative to their size: the contour sum adds terms of size L² ln r to get
+//!   A_A F_AB ~ L⁴/r², so it loses about (r/L)² ε; or seen nearly edge-on), the pair is
+//!   integrated by [`far`] (Lambert's point-to-polygon formula over a Gauss rule on the
+//!   emitter) when the polygons are far enough apart for it, else recomputed by the closed
+//!   form in MPFR at as many bits as the error scale asks for. [`ViewFactors::bits`] says
+//!   whether MPFR ran. `tests/viewfactor.rs` measures the result against the closed form at
+//!   300 bits on random triangles and quadrilaterals in random orientations.
 //! - **Precision** ([`exchange`], [`view_factors_at`]): the closed form for every edge pair at
 //!   the precision of the `Real` type (MPFR at the thread's precision), no fallback.
 

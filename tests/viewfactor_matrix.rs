@@ -149,3 +149,71 @@ fn cli_json_csv_and_reciprocity_on_model_3() {
     assert!(!v["occluded"].as_array().unwrap().is_empty());
     std::fs::remove_dir_all(&dir).ok();
 }
+
+/// Lambert's point-to-polygon view factor, written here (the polygon counter-clockwise seen
+/// from the point's side, wholly in front): the reference of the test below.
+fn lambert(p: [f64; 3], n: [f64; 3], poly: &[[f64; 3]]) -> f64 {
+    let mut s = 0.0;
+    for k in 0..poly.len() {
+        let r0: [f64; 3] = std::array::from_fn(|i| poly[k][i] - p[i]);
+        let r1: [f64; 3] = std::array::from_fn(|i| poly[(k + 1) % poly.len()][i] - p[i]);
+        let c = [
+            r0[1] * r1[2] - r0[2] * r1[1],
+            r0[2] * r1[0] - r0[0] * r1[2],
+            r0[0] * r1[1] - r0[1] * r1[0],
+        ];
+        let cn = (c[0] * c[0] + c[1] * c[1] + c[2] * c[2]).sqrt();
+        let d = r0[0] * r1[0] + r0[1] * r1[1] + r0[2] * r1[2];
+        s += cn.atan2(d) * (c[0] * n[0] + c[1] * n[1] + c[2] * n[2]) / cn;
+    }
+    (s / (2.0 * std::f64::consts::PI)).abs()
+}
+
+/// A blocker whose shadow moves across the receiver: floor and ceiling unit squares a unit
+/// apart, a large blocker at z = ½ over x < ½. A floor point p sees the ceiling point q exactly
+/// when p_x + q_x > 1; the reflection (p_x, q_x) → (1 − q_x, 1 − p_x) keeps the kernel and
+/// swaps that set with p_x + q_x < 1, so F is exactly half the unoccluded value (Howell C-11,
+/// mpmath at 50 digits). Second route: from p the ceiling is seen for X > 1 − p_x, so
+/// F = ∫_floor F_{dA → [1−x, 1]×[0, 1]} dA, an integrand analytic on the floor, by a 40×40
+/// Gauss–Legendre product rule of Lambert's formula without any visibility code. The matrix's
+/// occluded route (exact visible pieces per point, adaptive over the emitter) is measured
+/// against both (at its tolerance; it prints the error it reached).
+#[test]
+fn occluded_pair_with_a_moving_shadow_against_a_product_rule() {
+    let blocker = "[[-50,-50,0.5],[0.5,-50,0.5],[0.5,50,0.5],[-50,50,0.5]]";
+    let scene = format!(
+        r#"{{"surfaces": [{{"name": "floor", "vertices": {}}}, {{"name": "ceiling", "vertices": {}}},
+        {{"name": "blocker", "vertices": {blocker}, "normal": [0, 0, -1]}}]}}"#,
+        square(0.0, [0.0, 1.0], true),
+        square(1.0, [0.0, 1.0], false)
+    );
+    let polys = Scene::from_json(&scene).unwrap().validate().unwrap();
+    let m = matrix(&polys, true).unwrap();
+    let rule = radcol::quadrature::gauss::gauss_legendre::<f64>(40);
+    let mut want = 0.0;
+    for (xs, ws) in rule {
+        let x = 0.5 * (1.0 + xs);
+        for (ys, wy) in rule {
+            let y = 0.5 * (1.0 + ys);
+            let seen = [
+                [1.0 - x, 0.0, 1.0],
+                [1.0 - x, 1.0, 1.0],
+                [1.0, 1.0, 1.0],
+                [1.0, 0.0, 1.0],
+            ];
+            want += 0.25 * ws * wy * lambert([x, y, 0.0], [0.0, 0.0, 1.0], &seen);
+        }
+    }
+    let half = 0.099_912_447_849_193_691_520_8;
+    assert!(
+        (want - half).abs() < 1e-14 * half,
+        "the two references: {want:e} vs {half:e}"
+    );
+    let got = m.f[0][1];
+    let err = (got - half).abs() / half;
+    let est = m.occluded.iter().find(|o| o.0 == 0 && o.1 == 1).unwrap().2;
+    eprintln!(
+        "moving shadow: F = {got:.17} against {want:.17}: relative {err:.1e}, estimated absolute {est:.1e}"
+    );
+    assert!(err < 1e-9, "{got:e} vs {want:e}");
+}

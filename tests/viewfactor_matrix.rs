@@ -173,7 +173,7 @@ fn lambert(p: [f64; 3], n: [f64; 3], poly: &[[f64; 3]]) -> f64 {
 /// apart, a large blocker at z = ½ over x < ½. A floor point p sees the ceiling point q exactly
 /// when p_x + q_x > 1; the reflection (p_x, q_x) → (1 − q_x, 1 − p_x) keeps the kernel and
 /// swaps that set with p_x + q_x < 1, so F is exactly half the unoccluded value (Howell C-11,
-/// mpmath at 50 digits). Second route: from p the ceiling is seen for X > 1 − p_x, so
+/// mpmath at 50 digits: 0.0999124478491936915208). Second route: from p the ceiling is seen for X > 1 − p_x, so
 /// F = ∫_floor F_{dA → [1−x, 1]×[0, 1]} dA, an integrand analytic on the floor, by a 40×40
 /// Gauss–Legendre product rule of Lambert's formula without any visibility code. The matrix's
 /// occluded route (exact visible pieces per point, adaptive over the emitter) is measured
@@ -204,7 +204,7 @@ fn occluded_pair_with_a_moving_shadow_against_a_product_rule() {
             want += 0.25 * ws * wy * lambert([x, y, 0.0], [0.0, 0.0, 1.0], &seen);
         }
     }
-    let half = 0.099_912_447_849_193_691_520_8;
+    let half = 0.099_912_447_849_193_69;
     assert!(
         (want - half).abs() < 1e-14 * half,
         "the two references: {want:e} vs {half:e}"
@@ -213,7 +213,8 @@ fn occluded_pair_with_a_moving_shadow_against_a_product_rule() {
     let err = (got - half).abs() / half;
     let est = m.occluded.iter().find(|o| o.0 == 0 && o.1 == 1).unwrap().2;
     eprintln!(
-        "moving shadow: F = {got:.17} against {want:.17}: relative {err:.1e}, estimated absolute {est:.1e}"
+        "moving shadow: F = {got:.17} against {half:.17} (product rule {want:.17}): relative {err:.1e}, estimated absolute {est:.1e}"
     );
-    assert!(err < 1e-9, "{got:e} vs {want:e}");
+    // the adaptive rule's tolerance is 1e-10 absolute on F
+    assert!(err < 1e-9, "{got:e} vs {half:e}");
 }

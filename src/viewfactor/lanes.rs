@@ -13,6 +13,9 @@
 //! Both are checked against the standard library's `ln` and `atan2` (a few ulps) in
 //! `tests/viewfactor.rs`.
 
+// the constants are quoted with the digits of their sources (fdlibm's ln 2 split, Cephes)
+#![allow(clippy::excessive_precision)]
+
 use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI};
 
 /// The lane operations (all lane-wise).

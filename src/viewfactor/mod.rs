@@ -202,7 +202,7 @@ pub fn polygon<R: Real>(v: &[[f64; 3]], which: char) -> Result<Polygon<R>, ViewF
 /// ([`crate::geometry::polygon::split`]) with a band of 64 ε times the polygon's reach from o:
 /// vertices within it count as on the plane (kept), so a polygon wholly behind or in the
 /// plane (two coincident polygons) has nothing in front. Borrowed when nothing is cut.
-pub fn clip_front<'a, R: Real>(poly: &'a [V3<R>], o: &V3<R>, n: &V3<R>) -> Cow<'a, [V3<R>]> {
+pub fn clip_front<'a, R: Real>(poly: &'a [V3<R>], o: &V3<R>, n: &V3<R>) -> Clipped<'a, R> {
     let mut g: [R; 8] = std::array::from_fn(|_| R::zero());
     let mut heap = Vec::new();
     let g: &mut [R] = if poly.len() <= 8 {
@@ -225,11 +225,14 @@ pub fn clip_front<'a, R: Real>(poly: &'a [V3<R>], o: &V3<R>, n: &V3<R>) -> Cow<'
     Cow::Owned(split(poly, g, &tol).1)
 }
 
+/// A clipped polygon: the input itself when nothing was cut.
+pub type Clipped<'a, R> = Cow<'a, [V3<R>]>;
+
 /// The part of A in front of B's plane and the part of B in front of A's.
 pub fn clipped<'a, R: Real>(
     a: &'a Polygon<R>,
     b: &'a Polygon<R>,
-) -> (Cow<'a, [V3<R>]>, Cow<'a, [V3<R>]>) {
+) -> (Clipped<'a, R>, Clipped<'a, R>) {
     (
         clip_front(&a.v, &b.v[0], &b.n),
         clip_front(&b.v, &a.v[0], &a.n),

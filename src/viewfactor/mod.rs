@@ -184,6 +184,14 @@ pub fn polygon<R: Real>(v: &[[f64; 3]], which: char) -> Result<Polygon<R>, ViewF
         return Err(ViewFactorError::NotConvex { which });
     }
     let vr: Vec<V3<R>> = v.iter().map(lift).collect();
+    if R::FIXED {
+        // f64: the area vector above is already at the working precision
+        return Ok(Polygon {
+            v: vr,
+            n: lift(&n),
+            area: R::from_f64(0.5 * an),
+        });
+    }
     let avr = area_vector(&vr);
     let anr = norm(&avr);
     let nr = [

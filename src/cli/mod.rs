@@ -691,7 +691,7 @@ fn run_command(command: Command) -> i32 {
             let stdin = std::io::stdin();
             let stdout = std::io::stdout();
             match viewfactor::run_batch(stdin.lock(), stdout.lock(), prec) {
-                Ok(()) => 0,
+                Ok(_) => 0,
                 Err(e) => crate::validate::batch::io_exit(&e),
             }
         }

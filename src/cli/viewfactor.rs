@@ -5,7 +5,8 @@
 //! normal the right-hand one of that order (the two normals facing each other).
 //! Output: `{"f_ab": …, "f_ba": …, "bits": 53}` (f64; `bits` > 53 when the pair needed MPFR to
 //! keep its error bound under 1e-13), `{"f_ab": "<digits>", "f_ba": "<digits>"}` with `--prec BITS`, or
-//! `{"error": "<message>"}`; a bad line never stops the batch.
+//! `{"error": "<message>"}`; a bad line never stops the batch, and every line is answered
+//! (a blank, non-UTF-8 or over-long one with an error: the batch driver of `validate::batch`).
 
 use crate::precision::{Precision, Real};
 use crate::viewfactor::{view_factors, view_factors_at};
@@ -49,17 +50,12 @@ pub fn eval_line(line: &str, prec: Option<u32>) -> Value {
     }
 }
 
+/// Answer every line of `input` on `out`, in order, through the one batch driver
+/// (`validate::batch`): a blank, non-UTF-8 or over-long line gets an `{"error"}` line too.
 pub fn run_batch<R: BufRead, W: Write>(
     input: R,
-    mut out: W,
+    out: W,
     prec: Option<u32>,
-) -> std::io::Result<()> {
-    for line in input.lines() {
-        let line = line?;
-        if line.trim().is_empty() {
-            continue;
-        }
-        writeln!(out, "{}", eval_line(&line, prec))?;
-    }
-    out.flush()
+) -> std::io::Result<crate::validate::batch::Stats> {
+    crate::validate::batch::run(input, out, |line| eval_line(line, prec))
 }

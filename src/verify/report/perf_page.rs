@@ -500,15 +500,17 @@ fn on_paper(ns_pair: f64, big: Option<&SolveRun>) -> String {
     for (n, label) in [(65_536f64, "65 536"), (1e6, "10⁶")] {
         let bytes = 8.0 * n * n;
         let cpu = n * n / 2.0 * ns_pair * 1e-9;
-        let mv = bw.map_or(f64::NAN, |b| 25.0 * bytes / b);
+        // without a GMRES run there is no measured bandwidth: say so, never print NaN
+        let mv = bw.map_or("not measured".to_string(), |b| {
+            format!("{:.2}", 25.0 * bytes / b / 3600.0)
+        });
         writeln!(
             md,
-            "| {label} | {:.0} GiB | {:.0} GiB | {:.2} | {:.2} | {:.2} |",
+            "| {label} | {:.0} GiB | {:.0} GiB | {:.2} | {:.2} | {mv} |",
             bytes / GIB,
             bytes / 2.0 / GIB,
             cpu / 3600.0,
             cpu / cores / 3600.0,
-            mv / 3600.0
         )
         .ok();
     }

@@ -373,28 +373,36 @@ pub fn assemble_system(
     row_done: Option<&(dyn Fn() + Sync)>,
 ) -> Result<Vec<f64>, String> {
     let n = ms.elements.len();
-    // degree 0: the per-element data of the fast route, once
-    let prep: Vec<lambert::Prepared> = if plan.degree == 0 {
-        ms.elements
-            .iter()
-            .map(|e| lambert::Prepared::new(&e.tri))
-            .collect()
-    } else {
-        Vec::new()
-    };
-    let per = if plan.degree == 0 { 1 } else { 3 };
+    let (prep, per) = row_data(ms, plan);
     let dim = per * n;
     let mut out = vec![0.0; dim * dim];
-    out.par_chunks_mut(per * dim)
+    // the lowest failing element's error, so the message does not depend on the threads
+    let first = out
+        .par_chunks_mut((per * dim).max(1))
         .enumerate()
-        .try_for_each(|(i, rows)| -> Result<(), String> {
-            element_rows(ms, plan, &prep, i, rows)?;
+        .filter_map(|(i, rows)| {
+            let r = element_rows(ms, plan, &prep, i, rows);
             if let Some(f) = row_done {
                 f();
             }
-            Ok(())
-        })?;
-    Ok(out)
+            r.err().map(|e| (i, e))
+        })
+        .min_by_key(|(i, _)| *i);
+    match first {
+        Some((_, e)) => Err(e),
+        None => Ok(out),
+    }
+}
+
+/// What every element's rows need: for degree 0 the per-element data of the fast route
+/// (computed once, not per pair), and the number of rows per element (1, or 3 for degree 1).
+fn row_data(ms: &MeshedScene, plan: &Plan) -> (Vec<lambert::Prepared>, usize) {
+    if plan.degree == 0 {
+        let prep = ms.elements.iter().map(|e| lambert::Prepared::new(&e.tri));
+        (prep.collect(), 1)
+    } else {
+        (Vec::new(), 3)
+    }
 }
 
 /// ‖E − M b‖∞, M = I − diag(c) A, with A's rows assembled again one element at a time (the
@@ -408,15 +416,7 @@ pub fn residual_reassembled(
     b: &[f64],
 ) -> Result<f64, String> {
     let n = ms.elements.len();
-    let prep: Vec<lambert::Prepared> = if plan.degree == 0 {
-        ms.elements
-            .iter()
-            .map(|e| lambert::Prepared::new(&e.tri))
-            .collect()
-    } else {
-        Vec::new()
-    };
-    let per = if plan.degree == 0 { 1 } else { 3 };
+    let (prep, per) = row_data(ms, plan);
     let dim = per * n;
     (0..n)
         .into_par_iter()

@@ -2,7 +2,7 @@
 //! closed form, the JSON contracts, the VTK/PLY files, and bad scene files.
 
 mod common;
-use common::radcol;
+use common::{radcol, run_ok};
 
 /// The unit cube with inward normals, ρ and E the same on every face.
 fn cube(rho: f64, e: f64) -> String {
@@ -67,17 +67,12 @@ fn closed_cube_radiosity_is_e_over_one_minus_rho() {
     let path = write_tmp("cube.json", &cube(0.6, 1.0));
     let vtk = path.with_extension("vtk");
     let ply = path.with_extension("ply");
-    let out = radcol()
-        .args(["solve", path.to_str().unwrap(), "--json", "--vtk"])
-        .arg(&vtk)
-        .arg("--ply")
-        .arg(&ply)
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
+    let out = run_ok(
+        radcol()
+            .args(["solve", path.to_str().unwrap(), "--json", "--vtk"])
+            .arg(&vtk)
+            .arg("--ply")
+            .arg(&ply),
     );
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     let elems = v["radiosity"].as_array().unwrap();
@@ -212,15 +207,7 @@ fn degree1_closed_cube_and_plan() {
     // Degree 1 on the closed cube: the basis sums to 1, so the exact b = E/(1 − ρ) = 2.5 is
     // in the space and every nodal value must reproduce it (Nusselt: Σ_j ∫ G = π per node).
     let path = write_tmp("cube1.json", &cube(0.6, 1.0));
-    let out = radcol()
-        .args(["solve", path.to_str().unwrap(), "--degree", "1", "--json"])
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    let out = run_ok(radcol().args(["solve", path.to_str().unwrap(), "--degree", "1", "--json"]));
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(v["degree"], 1);
     for e in v["radiosity"].as_array().unwrap() {
@@ -247,13 +234,5 @@ fn degree1_closed_cube_and_plan() {
             .any(|k| k == "H_0_0_2")
     );
     // and model 3 with degree 1 solves (coincident wall faces give zero entries, not an error)
-    let out = radcol()
-        .args(["solve", "3", "--k", "2", "--degree", "1"])
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    run_ok(radcol().args(["solve", "3", "--k", "2", "--degree", "1"]));
 }

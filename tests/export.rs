@@ -28,20 +28,15 @@ fn vtk_and_ply_have_shared_points_and_cell_data() {
             d.join(format!("s{degree}.vtk")),
             d.join(format!("s{degree}.ply")),
         );
-        let out = radcol()
-            .args(["solve", scene.to_str().unwrap(), "--degree", degree])
-            .args([
-                "--vtk",
-                vtk.to_str().unwrap(),
-                "--ply",
-                ply.to_str().unwrap(),
-            ])
-            .output()
-            .unwrap();
-        assert!(
-            out.status.success(),
-            "{}",
-            String::from_utf8_lossy(&out.stderr)
+        run_ok(
+            radcol()
+                .args(["solve", scene.to_str().unwrap(), "--degree", degree])
+                .args([
+                    "--vtk",
+                    vtk.to_str().unwrap(),
+                    "--ply",
+                    ply.to_str().unwrap(),
+                ]),
         );
         let text = std::fs::read_to_string(&vtk).unwrap();
         assert!(text.contains("DATASET UNSTRUCTURED_GRID"));

@@ -35,27 +35,11 @@ fn obj_room_imported_and_solved() {
     assert!(s.surfaces.iter().all(|x| x.rho == 0.5));
     assert!(s.validate().is_ok());
     // the CLI prints the same scene, which solve then reads back
-    let out = radcol()
-        .args(["import", obj.to_str().unwrap()])
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    let out = run_ok(radcol().args(["import", obj.to_str().unwrap()]));
     let scene_path = d.join("room.json");
     std::fs::write(&scene_path, &out.stdout).unwrap();
     for input in [scene_path.to_str().unwrap(), obj.to_str().unwrap()] {
-        let out = radcol()
-            .args(["solve", input, "--k", "3", "--json"])
-            .output()
-            .unwrap();
-        assert!(
-            out.status.success(),
-            "{}",
-            String::from_utf8_lossy(&out.stderr)
-        );
+        let out = run_ok(radcol().args(["solve", input, "--k", "3", "--json"]));
         let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
         // energy balance of a closed room with one ρ: Σ A_i B_i = Σ A_i E_i / (1 − ρ)
         // (reciprocity and closure of the kernel; 4·1/(1 − 0.5) = 8), up to the mesh's error

@@ -33,6 +33,7 @@
 
 use super::{CollocationError, Triangle};
 use crate::geometry::{Piece, V3, cross, dot, norm, sub, unit};
+use crate::precision::eft::two_sum;
 use std::sync::OnceLock;
 
 /// Distance lower bound / diameter from which the far-field rule is used.
@@ -231,13 +232,6 @@ impl Node {
             in_range: in_range(p),
         })
     }
-}
-
-#[inline(always)]
-fn two_sum(a: f64, b: f64) -> (f64, f64) {
-    let s = a + b;
-    let bb = s - a;
-    (s, (a - (s - bb)) + (b - bb))
 }
 
 /// ⟨a − p, n⟩ with the differences and products error-free and the sum compensated: the

@@ -306,9 +306,8 @@ mod dd {
     #[derive(Clone, Copy)]
     struct D(f64, f64);
     fn two_sum(a: f64, b: f64) -> D {
-        let s = a + b;
-        let bb = s - a;
-        D(s, (a - (s - bb)) + (b - bb))
+        let (s, e) = crate::precision::eft::two_sum(a, b);
+        D(s, e)
     }
     fn add(a: D, b: D) -> D {
         let s = two_sum(a.0, b.0);

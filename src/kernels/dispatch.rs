@@ -14,7 +14,7 @@ use super::panels::Weights;
 use super::query::{Form, HError, Moments, Query};
 use super::recursion::{
     F64_TOL, NEAR_BUDGET, Order, estimated_loss_bits, f64_error_estimates, fallback_bits,
-    h4_table_closed, h4_table_closed_with, to_f64_query, via_mp, worst_relative,
+    h4_table_closed, h4_table_closed_with, via_mp, worst_relative,
 };
 use super::table::{idx, table_outs};
 use super::{needle, paper, scale, stable};
@@ -26,7 +26,7 @@ fn needle_route<R: Real>(q: &Query<R>, p: u32, w: Weights) -> Option<Vec<R>> {
     if !R::FIXED || farfield::far_ratio(q).is_some() {
         return None;
     }
-    let v = needle::integrate(&to_f64_query(q), p, w)?;
+    let v = needle::integrate(&q.to_f64(), p, w)?;
     Some(v.into_iter().map(R::from_f64).collect())
 }
 
@@ -271,7 +271,7 @@ fn h4_table_at<R: Real>(q: &Query<R>, deg: u32) -> Vec<R> {
         })
     };
     if R::FIXED {
-        let qf = to_f64_query(q);
+        let qf = q.to_f64();
         let h2 = if deg >= 2 {
             moments2_closed(&qf)
         } else {
@@ -297,7 +297,7 @@ fn h4_table_at<R: Real>(q: &Query<R>, deg: u32) -> Vec<R> {
 /// H_{m,n,2} for m + n ≤ 2 in f64 precision: the closed forms with the error estimate of
 /// [`f64_error_estimates`], recomputed in MPFR where it exceeds [`F64_TOL`].
 pub fn moments2_checked<R: Real>(q: &Query<R>) -> Vec<R> {
-    let qf = to_f64_query(q);
+    let qf = q.to_f64();
     let h2 = moments2_closed(&qf);
     let (e2, _) = f64_error_estimates(&qf, &h2, &[0.0], 0);
     let rel = worst_relative(&h2, &e2);

@@ -111,13 +111,7 @@ pub fn cancellation_bits<R: Real>(q: &Query<R>) -> u32 {
 
 /// δ_box/diam when the point is far by the bounding-box test, else None.
 pub(crate) fn far_ratio<R: Real>(q: &Query<R>) -> Option<f64> {
-    let (a, b, x, y, z) = (
-        q.a.to_f64(),
-        q.b.to_f64(),
-        q.x.to_f64(),
-        q.y.to_f64(),
-        q.z.to_f64(),
-    );
+    let Query { a, b, x, y, z } = q.to_f64();
     let diam2 = a * a + b * b;
     let dx = (-x).max(x - a).max(0.0);
     let dy = (-y).max(y - b).max(0.0);
@@ -264,13 +258,7 @@ pub fn about_p_if_far<R: Real>(q: &Query<R>) -> Option<Moments<R>> {
 /// The Gauss route at any precision, for the tests that check it; `None` unless the f64
 /// policy would take it for this point.
 pub fn moments_gauss<R: Real>(q: &Query<R>) -> Option<Moments<R>> {
-    let qf = Query::new(
-        q.a.to_f64(),
-        q.b.to_f64(),
-        q.x.to_f64(),
-        q.y.to_f64(),
-        q.z.to_f64(),
-    );
+    let qf = q.to_f64();
     if route(&qf) == Route::ClosedForm {
         return None;
     }

@@ -84,6 +84,7 @@ impl Kind {
 }
 use super::query::Query;
 use super::table::idx;
+use crate::precision::eft::two_sum;
 use crate::quadrature::gauss::gauss_legendre;
 
 /// θ = short leg / long leg at or below which a triangle counts as a needle here.
@@ -94,13 +95,6 @@ const THIN_THETA: f64 = 0.268;
 const WIDTH_RATIO: f64 = 1.0;
 /// Largest panel length in τ = ln|s − f| (a factor e² in s).
 const MAX_TAU: f64 = 2.0;
-
-fn two_sum(a: f64, b: f64) -> (f64, f64) {
-    let s = a + b;
-    let bb = s - a;
-    let e = (a - (s - bb)) + (b - bb);
-    (s, e)
-}
 
 /// The needle frame of a query (see the module comment).
 struct Frame {

@@ -100,6 +100,17 @@ impl<R: Real> Query<R> {
         Query { a, b, x, y, z }
     }
 
+    /// The same query rounded to f64 (for the f64 route policies and f64-only routes).
+    pub fn to_f64(&self) -> Query<f64> {
+        Query::new(
+            self.a.to_f64(),
+            self.b.to_f64(),
+            self.x.to_f64(),
+            self.y.to_f64(),
+            self.z.to_f64(),
+        )
+    }
+
     /// Check the input: finite, a, b > 0, z ≥ 0, and not (z = 0 with (x, y) in Δ).
     pub fn validate(&self) -> Result<(), HError> {
         for (name, v) in [

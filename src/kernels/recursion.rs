@@ -222,16 +222,6 @@ pub fn estimated_loss_bits<R: Real>(q: &Query<R>, deg: u32) -> u32 {
     ((rel / U).max(1.0).log2().ceil() as u32 + 8).min(2048)
 }
 
-pub(crate) fn to_f64_query<R: Real>(q: &Query<R>) -> Query<f64> {
-    Query::new(
-        q.a.to_f64(),
-        q.b.to_f64(),
-        q.x.to_f64(),
-        q.y.to_f64(),
-        q.z.to_f64(),
-    )
-}
-
 // ---------------------------------------------------------------------------------------------
 // f64: a running error estimate of the closed forms, and the multiple-precision fallback.
 //

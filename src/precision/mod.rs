@@ -10,6 +10,7 @@
 //! set for the current thread (see [`mp::Precision`]); f64 ignores it.
 
 pub mod complex;
+pub mod eft;
 pub mod mp;
 
 pub use complex::Complex;

@@ -71,3 +71,14 @@ pub fn random_query(rng: &mut radcol::verify::rng::SplitMix64) -> (f64, f64, f64
     };
     (a, b, x, y, z)
 }
+
+/// Run a prepared `radcol` command, asserting exit 0 (stderr in the message); its output.
+pub fn run_ok(cmd: &mut Command) -> std::process::Output {
+    let out = cmd.output().expect("radcol runs");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    out
+}

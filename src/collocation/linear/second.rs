@@ -136,13 +136,7 @@ fn about_p2_at<R: Real>(q: &Query<R>) -> Result<J2<R>, HError> {
     }
     let route = farfield::geometric_route(q);
     if route != Route::Far {
-        let qf = Query::new(
-            q.a.to_f64(),
-            q.b.to_f64(),
-            q.x.to_f64(),
-            q.y.to_f64(),
-            q.z.to_f64(),
-        );
+        let qf = q.to_f64();
         if let Some(v) = needle::integrate_kind(&qf, 4, needle::Kind::AboutP2) {
             return Ok(J2::from_slice(&v, |x: &f64| R::from_f64(*x)));
         }
@@ -178,13 +172,7 @@ fn order_for_ratio(r: f64) -> usize {
 /// (u, v) = (s·a − x, s·t·b − y), dS = s·a·b ds dt. Meant for points at least one diameter
 /// from the piece's bounding box (the f64 `Far` route).
 fn gauss<R: Real>(q: &Query<R>) -> J2<R> {
-    let (a, b, x, y, z) = (
-        q.a.to_f64(),
-        q.b.to_f64(),
-        q.x.to_f64(),
-        q.y.to_f64(),
-        q.z.to_f64(),
-    );
+    let Query { a, b, x, y, z } = q.to_f64();
     let diam2 = a * a + b * b;
     let dx = (-x).max(x - a).max(0.0);
     let dy = (-y).max(y - b).max(0.0);

@@ -6,9 +6,8 @@
 //! the tracker reported. Bound: 1e-14 relative, everywhere (no absolute floor).
 
 use radcol::collocation::{Triangle, integral};
-use radcol::geometry::lift;
-use radcol::precision::Precision;
-use rug::Float;
+
+mod sensitivity;
 
 struct Case {
     id: String,
@@ -54,39 +53,9 @@ fn needle_side(id: &str) -> bool {
     id.starts_with("thin-1e-4:edge") && id.contains(":d1e-03:")
 }
 
-/// The input sensitivity of I at a case: Σ over the 15 input coordinates (p, n_p, the three
-/// vertices) of |I(x + ulp(x)) − I(x)| / |I|, from radcol's multiple-precision route at 256
-/// bits (the kernel-based star or altitude split; the f64 edge-tail route is not used there).
+/// The input sensitivity of I at a case (`tests/sensitivity`).
 fn sensitivity(c: &Case) -> f64 {
-    let _g = Precision::set(256);
-    let eval = |p: [f64; 3], np: [f64; 3], tri: [[f64; 3]; 3]| -> Float {
-        let t = Triangle::<Float>::from_vertices([lift(&tri[0]), lift(&tri[1]), lift(&tri[2])])
-            .unwrap();
-        integral(&lift::<Float>(&p), &lift::<Float>(&np), &t).unwrap()
-    };
-    let base = eval(c.p, c.np, c.tri);
-    if base.is_zero() {
-        return 0.0;
-    }
-    let up = |x: f64| {
-        if x == 0.0 {
-            f64::from_bits(1)
-        } else {
-            x + x.abs() * f64::EPSILON / 2.0
-        }
-    };
-    let mut k = 0.0;
-    for i in 0..15 {
-        let (mut p, mut np, mut tri) = (c.p, c.np, c.tri);
-        match i {
-            0..=2 => p[i] = up(p[i]),
-            3..=5 => np[i - 3] = up(np[i - 3]),
-            _ => tri[(i - 6) / 3][(i - 6) % 3] = up(tri[(i - 6) / 3][(i - 6) % 3]),
-        }
-        let v = eval(p, np, tri);
-        k += ((v - &base).abs() / base.clone().abs()).to_f64();
-    }
-    k
+    sensitivity::collocation_sensitivity(c.p, c.np, c.tri)
 }
 
 #[test]

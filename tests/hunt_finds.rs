@@ -13,6 +13,8 @@ use radcol::geometry::{lift, unit};
 use radcol::precision::Precision;
 use rug::Float;
 
+mod sensitivity;
+
 type Case = (&'static str, [f64; 3], [f64; 3], [[f64; 3]; 3]);
 
 const FINDS: [Case; 5] = [
@@ -126,34 +128,9 @@ fn lambert_512(c: &Case) -> Float {
     radcol::verify::lambert::lambert(&lift(&c.1), &np, &t.n, &t.v)
 }
 
-/// Σ over the 15 inputs of |I(x + ulp) − I(x)| / |I| at 256 bits (radcol's multiple-precision
-/// route), as in tests/colloc_mpmath.rs.
+/// The input sensitivity of I at a case (`tests/sensitivity`).
 fn sensitivity(c: &Case) -> f64 {
-    let _g = Precision::set(256);
-    let eval = |p: [f64; 3], np: [f64; 3], tri: [[f64; 3]; 3]| -> Float {
-        let t = Triangle::<Float>::from_vertices([lift(&tri[0]), lift(&tri[1]), lift(&tri[2])])
-            .unwrap();
-        integral(&lift::<Float>(&p), &lift::<Float>(&np), &t).unwrap()
-    };
-    let base = eval(c.1, c.2, c.3);
-    let up = |x: f64| {
-        if x == 0.0 {
-            f64::from_bits(1)
-        } else {
-            x + x.abs() * f64::EPSILON / 2.0
-        }
-    };
-    let mut k = 0.0;
-    for i in 0..15 {
-        let (mut p, mut np, mut tri) = (c.1, c.2, c.3);
-        match i {
-            0..=2 => p[i] = up(p[i]),
-            3..=5 => np[i - 3] = up(np[i - 3]),
-            _ => tri[(i - 6) / 3][(i - 6) % 3] = up(tri[(i - 6) / 3][(i - 6) % 3]),
-        }
-        k += ((eval(p, np, tri) - &base).abs() / base.clone().abs()).to_f64();
-    }
-    k
+    sensitivity::collocation_sensitivity(c.1, c.2, c.3)
 }
 
 fn rel(c: &Case) -> f64 {

@@ -9,12 +9,14 @@
 
 use super::edges::{self, Edges};
 use super::farfield::{self, Route};
-use super::h2::{gauss_moments, gauss_moments_near, h002_closed, moments2_closed};
+use super::h2::{
+    gauss_moments, gauss_moments_near, h002_closed, moments2_closed, moments2_closed_mag,
+};
 use super::panels::Weights;
 use super::query::{Form, HError, Moments, Query};
 use super::recursion::{
-    F64_TOL, NEAR_BUDGET, Order, estimated_loss_bits, f64_error_estimates, fallback_bits,
-    h4_table_closed, h4_table_closed_with, via_mp, worst_relative,
+    F64_TOL, NEAR_BUDGET, Order, edge_moments_from, estimated_loss_bits, f64_error_estimates_from,
+    fallback_bits, h4_table_closed, h4_table_from, via_mp, worst_relative,
 };
 use super::table::{idx, table_outs};
 use super::{needle, paper, scale, stable};
@@ -272,13 +274,18 @@ fn h4_table_at<R: Real>(q: &Query<R>, deg: u32) -> Vec<R> {
     };
     if R::FIXED {
         let qf = q.to_f64();
-        let h2 = if deg >= 2 {
-            moments2_closed(&qf)
+        // the edge geometry, its line moments and the magnitudes once, for the closed forms
+        // and their error estimate alike
+        let e = Edges::new(&qf);
+        let em = edge_moments_from(&e, &qf);
+        let (h2, mag0) = if deg >= 2 {
+            moments2_closed_mag(&e, &qf)
         } else {
-            vec![0.0; 6]
+            (vec![0.0; 6], 0.0)
         };
-        let h4 = h4_table_closed_with(&qf, deg, Order::XiFirst, &h2);
-        let (_, e4) = f64_error_estimates(&qf, &h2, &h4, deg);
+        let (h00, mag00) = stable::h00_and_magnitude(&e, &qf);
+        let h4 = h4_table_from(&qf, deg, Order::XiFirst, &h2, &em, h00);
+        let (_, e4) = f64_error_estimates_from(&qf, &e, &em, mag0, mag00, &h2, &h4, deg);
         let rel = worst_relative(&h4, &e4);
         if rel > F64_TOL {
             if let Some(v) = gauss_moments_near(q, 4, deg, NEAR_BUDGET) {
@@ -298,8 +305,11 @@ fn h4_table_at<R: Real>(q: &Query<R>, deg: u32) -> Vec<R> {
 /// [`f64_error_estimates`], recomputed in MPFR where it exceeds [`F64_TOL`].
 pub fn moments2_checked<R: Real>(q: &Query<R>) -> Vec<R> {
     let qf = q.to_f64();
-    let h2 = moments2_closed(&qf);
-    let (e2, _) = f64_error_estimates(&qf, &h2, &[0.0], 0);
+    let e = Edges::new(&qf);
+    let em = edge_moments_from(&e, &qf);
+    let (h2, mag0) = moments2_closed_mag(&e, &qf);
+    // (the H_{0,0,4} part of the estimate is not used here: its magnitude is left 0)
+    let (e2, _) = f64_error_estimates_from(&qf, &e, &em, mag0, 0.0, &h2, &[0.0], 0);
     let rel = worst_relative(&h2, &e2);
     if rel > F64_TOL {
         if let Some(v) = gauss_moments_near(q, 2, 2, NEAR_BUDGET) {

@@ -145,8 +145,13 @@ fn log_moments<R: Real>(e: &Edge<R>, s: &R, ell2: &R) -> (R, R) {
 /// [H_{0,0,2}, H_{1,0,2}, H_{0,1,2}, H_{2,0,2}, H_{1,1,2}, H_{0,2,2}] (order of [`super::table::idx`]) by the
 /// closed forms (input validated; no far-field switch, no guard bits).
 pub fn moments2_closed<R: Real>(q: &Query<R>) -> Vec<R> {
-    let e = Edges::new(q);
-    let h = h002_closed(&e, q);
+    moments2_closed_mag(&Edges::new(q), q).0
+}
+
+/// [`moments2_closed`] from the edge geometry at hand, with the magnitude of H_{0,0,2}'s terms
+/// ([`h002_closed_mag`], for the error estimates).
+pub fn moments2_closed_mag<R: Real>(e: &Edges<R>, q: &Query<R>) -> (Vec<R>, R) {
+    let (h, mag0) = h002_closed_mag(e, q);
     let z2 = q.z.sqr();
     let ell2 = q.a.sqr() + q.b.sqr();
     let (mut j10, mut j01, mut j11, mut k) = (R::zero(), R::zero(), R::zero(), R::zero());
@@ -166,14 +171,15 @@ pub fn moments2_closed<R: Real>(q: &Query<R>) -> Vec<R> {
     let j20 = (ssum.clone() + &k).ldexp(-1);
     let j02 = (ssum - k).ldexp(-1);
     let (x, y) = (&q.x, &q.y);
-    vec![
+    let v = vec![
         h.clone(),
         x.clone() * &h + &j10,
         y.clone() * &h + &j01,
         x.sqr() * &h + (x.clone() * &j10).ldexp(1) + j20,
         x.clone() * y * &h + x.clone() * &j01 + y.clone() * &j10 + j11,
         y.sqr() * &h + (y.clone() * &j01).ldexp(1) + j02,
-    ]
+    ];
+    (v, mag0)
 }
 
 /// ∫∫_Δ ξ^m η^n / D^{p/2} for every m + n ≤ deg (order of [`super::table::idx`]) by the Gauss panels of

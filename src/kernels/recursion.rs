@@ -47,56 +47,66 @@ pub enum Order {
 }
 
 /// The per-edge data the boundary integrals need: foot of P (absolute coordinates), direction,
-/// normal and the moments L_k = ∫ t^k/(s²+t²) dt, k ≤ 3.
+/// normal, the moments L_k = ∫ t^k/(s²+t²) dt, k ≤ 3, and the coefficients of ξ^i and η^j
+/// (i, j ≤ 3) as polynomials in t along the edge (`pu[i]`, `pv[j]`, from [`lin_pow`]).
 pub struct EdgeMoments<R> {
     pub foot: (R, R),
     pub tau: (R, R),
     pub nu: (R, R),
     pub l: [R; 4],
+    pub pu: [[R; 4]; 4],
+    pub pv: [[R; 4]; 4],
 }
 
 /// The three edges' data (input validated).
-pub fn edge_moments<R: Real>(q: &Query<R>) -> Vec<EdgeMoments<R>> {
-    let e = Edges::new(q);
-    let z2 = q.z.sqr();
-    e.edges
-        .iter()
-        .enumerate()
-        .map(|(i, ed)| {
-            let s2 = ed.h.sqr() + &z2;
-            let s = s2.sqrt();
-            let l0 = line_a(&s, ed);
-            let l1 = line_b(&s2, ed).ldexp(-1);
-            let l2 = ed.len.clone() - s2.clone() * &l0;
-            let l3 = (ed.len.clone() * (ed.t1.clone() + &ed.t2)).ldexp(-1) - s2 * &l1;
-            let foot = match i {
-                0 => (q.x.clone(), R::zero()),   // bottom: η = 0
-                1 => (q.a.clone(), q.y.clone()), // vertical: ξ = a
-                _ => (
-                    q.x.clone() + ed.h.clone() * &ed.nu_u,
-                    q.y.clone() + ed.h.clone() * &ed.nu_v,
-                ),
-            };
-            EdgeMoments {
-                foot,
-                tau: (ed.tau_u.clone(), ed.tau_v.clone()),
-                nu: (ed.nu_u.clone(), ed.nu_v.clone()),
-                l: [l0, l1, l2, l3],
-            }
-        })
-        .collect()
+pub fn edge_moments<R: Real>(q: &Query<R>) -> [EdgeMoments<R>; 3] {
+    edge_moments_from(&Edges::new(q), q)
 }
 
-/// Coefficients of (c + d t)^i in t.
-fn lin_pow<R: Real>(c: &R, d: &R, i: u32) -> Vec<R> {
-    let mut p = vec![R::one()];
-    for _ in 0..i {
-        let mut nxt = vec![R::zero(); p.len() + 1];
-        for (k, pk) in p.iter().enumerate() {
-            nxt[k] += c.clone() * pk;
-            nxt[k + 1] += d.clone() * pk;
+/// [`edge_moments`] from the edge geometry already at hand.
+pub fn edge_moments_from<R: Real>(e: &Edges<R>, q: &Query<R>) -> [EdgeMoments<R>; 3] {
+    let z2 = q.z.sqr();
+    std::array::from_fn(|i| {
+        let ed = &e.edges[i];
+        let s2 = ed.h.sqr() + &z2;
+        let s = s2.sqrt();
+        let l0 = line_a(&s, ed);
+        let l1 = line_b(&s2, ed).ldexp(-1);
+        let l2 = ed.len.clone() - s2.clone() * &l0;
+        let l3 = (ed.len.clone() * (ed.t1.clone() + &ed.t2)).ldexp(-1) - s2 * &l1;
+        let foot = match i {
+            0 => (q.x.clone(), R::zero()),   // bottom: η = 0
+            1 => (q.a.clone(), q.y.clone()), // vertical: ξ = a
+            _ => (
+                q.x.clone() + ed.h.clone() * &ed.nu_u,
+                q.y.clone() + ed.h.clone() * &ed.nu_v,
+            ),
+        };
+        let pu = std::array::from_fn(|k| lin_pow(&foot.0, &ed.tau_u, k as u32));
+        let pv = std::array::from_fn(|k| lin_pow(&foot.1, &ed.tau_v, k as u32));
+        EdgeMoments {
+            foot,
+            tau: (ed.tau_u.clone(), ed.tau_v.clone()),
+            nu: (ed.nu_u.clone(), ed.nu_v.clone()),
+            l: [l0, l1, l2, l3],
+            pu,
+            pv,
         }
-        p = nxt;
+    })
+}
+
+/// Coefficients of (c + d t)^i in t (i ≤ 3; the slots above i are 0).
+fn lin_pow<R: Real>(c: &R, d: &R, i: u32) -> [R; 4] {
+    debug_assert!(i <= 3);
+    let mut p: [R; 4] = std::array::from_fn(|_| R::zero());
+    p[0] = R::one();
+    for k in 0..i as usize {
+        // times (c + d t), from the top slot down so that each p[j] is read before it is written
+        p[k + 1] = d.clone() * &p[k];
+        for j in (1..=k).rev() {
+            p[j] = c.clone() * &p[j] + d.clone() * &p[j - 1];
+        }
+        p[0] = c.clone() * &p[0];
     }
     p
 }
@@ -104,14 +114,13 @@ fn lin_pow<R: Real>(c: &R, d: &R, i: u32) -> Vec<R> {
 /// ∫ ξ^i η^j / (s² + t²) dt along one edge (i + j ≤ 3).
 pub fn edge_integral<R: Real>(em: &EdgeMoments<R>, i: u32, j: u32) -> R {
     assert!(i + j <= 3, "edge_integral: degree {} > 3", i + j);
-    let pu = lin_pow(&em.foot.0, &em.tau.0, i);
-    let pv = lin_pow(&em.foot.1, &em.tau.1, j);
+    let (pu, pv) = (&em.pu[i as usize], &em.pv[j as usize]);
     let mut sum = R::zero();
-    for (a, ca) in pu.iter().enumerate() {
+    for (a, ca) in pu.iter().enumerate().take(i as usize + 1) {
         if ca.is_zero() {
             continue;
         }
-        for (b, cb) in pv.iter().enumerate() {
+        for (b, cb) in pv.iter().enumerate().take(j as usize + 1) {
             sum += ca.clone() * cb * &em.l[a + b];
         }
     }
@@ -172,29 +181,41 @@ pub fn h4_table_closed<R: Real>(q: &Query<R>, deg: u32, order: Order) -> Vec<R> 
 /// [`h4_table_closed`] with the p = 2 moments given (m + n ≤ 2, order of [`idx`]; unused and
 /// may be empty when deg < 2).
 pub fn h4_table_closed_with<R: Real>(q: &Query<R>, deg: u32, order: Order, h2: &[R]) -> Vec<R> {
-    assert!(deg <= 4, "h4_table: degree {deg} > 4");
     let edges = Edges::new(q);
-    let em = edge_moments(q);
+    let em = edge_moments_from(&edges, q);
+    h4_table_from(q, deg, order, h2, &em, stable::h00(&edges, q))
+}
+
+/// [`h4_table_closed_with`] from the edge data and H_{0,0,4} already at hand.
+pub fn h4_table_from<R: Real>(
+    q: &Query<R>,
+    deg: u32,
+    order: Order,
+    h2: &[R],
+    em: &[EdgeMoments<R>; 3],
+    h00: R,
+) -> Vec<R> {
+    assert!(deg <= 4, "h4_table: degree {deg} > 4");
     let mut h4 = vec![R::zero(); table_len(deg)];
-    h4[0] = stable::h00(&edges, q);
+    h4[0] = h00;
     match order {
         Order::XiFirst => {
             for n in 1..=deg {
-                h4[idx(0, n)] = step64(0, n, q, &h4, h2, &em);
+                h4[idx(0, n)] = step64(0, n, q, &h4, h2, em);
             }
             for m in 1..=deg {
                 for n in 0..=deg - m {
-                    h4[idx(m, n)] = step63(m, n, q, &h4, h2, &em);
+                    h4[idx(m, n)] = step63(m, n, q, &h4, h2, em);
                 }
             }
         }
         Order::EtaFirst => {
             for m in 1..=deg {
-                h4[idx(m, 0)] = step63(m, 0, q, &h4, h2, &em);
+                h4[idx(m, 0)] = step63(m, 0, q, &h4, h2, em);
             }
             for n in 1..=deg {
                 for m in 0..=deg - n {
-                    h4[idx(m, n)] = step64(m, n, q, &h4, h2, &em);
+                    h4[idx(m, n)] = step64(m, n, q, &h4, h2, em);
                 }
             }
         }
@@ -250,23 +271,39 @@ pub fn f64_error_estimates(
     deg: u32,
 ) -> (Vec<f64>, Vec<f64>) {
     let e = Edges::new(q);
+    let em = edge_moments_from(&e, q);
+    let mag0 = super::h2::h002_closed_mag(&e, q).1;
+    let mag00 = stable::h00_and_magnitude(&e, q).1;
+    f64_error_estimates_from(q, &e, &em, mag0, mag00, h2, h4, deg)
+}
+
+/// [`f64_error_estimates`] from the edge data at hand: `mag0` the magnitude of H_{0,0,2}'s
+/// terms ([`super::h2::h002_closed_mag`]), `mag00` that of H_{0,0,4}'s edge sum
+/// ([`stable::h00_and_magnitude`]).
+#[allow(clippy::too_many_arguments)]
+pub fn f64_error_estimates_from(
+    q: &Query<f64>,
+    e: &Edges<f64>,
+    em: &[EdgeMoments<f64>; 3],
+    mag0: f64,
+    mag00: f64,
+    h2: &[f64],
+    h4: &[f64],
+    deg: u32,
+) -> (Vec<f64>, Vec<f64>) {
     let (x, y, z) = (q.x, q.y, q.z);
     let z2 = z * z;
     let ell = q.a.hypot(q.b);
     let ell2 = ell * ell;
-    // H_{0,0,2}: the magnitude of its terms
-    let mag0 = super::h2::h002_closed_mag(&e, q).1;
     let mut j10m = 0.0;
     let mut j01m = 0.0;
     let mut j11m = 0.0;
     let mut km = 0.0;
     let mut ml = Vec::with_capacity(3);
-    for ed in &e.edges {
+    for (ed, emi) in e.edges.iter().zip(em) {
         let ha = ed.h.abs();
         let s2 = ha * ha + z2;
-        let s = s2.sqrt();
-        let l0 = line_a(&s, ed).abs();
-        let l1 = (line_b(&s2, ed) / 2.0).abs();
+        let (l0, l1) = (emi.l[0].abs(), emi.l[1].abs());
         ml.push([
             l0,
             l1,
@@ -308,19 +345,23 @@ pub fn f64_error_estimates(
         ay * ay * eh + 2.0 * ay * ej01 + ej02 + 2.0 * U * (ay * ay * hh + h2[5].abs()),
     ];
     // boundary integrals: 8u Σ |ν| Σ_k |c_k| mag(L_k)
-    let em = edge_moments(q);
+    // |coefficients| of ξ^i, η^j along each edge: lin_pow of |foot|, |τ|
+    let abs_pows = |c: f64, d: f64| -> [[f64; 4]; 4] {
+        std::array::from_fn(|k| lin_pow(&c.abs(), &d.abs(), k as u32))
+    };
+    let apu: [[[f64; 4]; 4]; 3] = std::array::from_fn(|k| abs_pows(em[k].foot.0, em[k].tau.0));
+    let apv: [[[f64; 4]; 4]; 3] = std::array::from_fn(|k| abs_pows(em[k].foot.1, em[k].tau.1));
     let bound = |i: u32, j: u32, k: usize| -> f64 {
         let mut sum = 0.0;
-        for (ed, m) in em.iter().zip(&ml) {
+        for (ei, (ed, m)) in em.iter().zip(&ml).enumerate() {
             let nu = if k == 0 { ed.nu.0.abs() } else { ed.nu.1.abs() };
             if nu == 0.0 {
                 continue;
             }
-            let pu = lin_pow(&ed.foot.0.abs(), &ed.tau.0.abs(), i);
-            let pv = lin_pow(&ed.foot.1.abs(), &ed.tau.1.abs(), j);
+            let (pu, pv) = (&apu[ei][i as usize], &apv[ei][j as usize]);
             let mut s = 0.0;
-            for (a, ca) in pu.iter().enumerate() {
-                for (b, cb) in pv.iter().enumerate() {
+            for (a, ca) in pu.iter().enumerate().take(i as usize + 1) {
+                for (b, cb) in pv.iter().enumerate().take(j as usize + 1) {
                     s += ca * cb * m[a + b];
                 }
             }
@@ -330,7 +371,6 @@ pub fn f64_error_estimates(
     };
     let mut e4 = vec![0.0; table_len(deg)];
     // H_{0,0,4}: its outside edge sum can cancel (beside a small-angle vertex)
-    let mag00 = stable::h00_and_magnitude(&e, q).1;
     e4[0] = 4.0 * U * h4[0].abs().max(mag00);
     let get2 = |m: u32, n: u32| (e2[idx(m, n)], h2[idx(m, n)].abs());
     for n in 1..=deg {

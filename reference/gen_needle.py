@@ -16,10 +16,11 @@ mpmath.quad (tanh-sinh) over breakpoints at 0, a, the foot f = clamp(x, 0, a) an
     python3 reference/gen_needle.py > reference/needle.tsv
 
 Inputs are IEEE doubles (repr(), parsed back to the same double) handed to mpmath exactly:
-the values are those of the exact binary inputs. Each value is computed at mp.dps = 52 and
-again at mp.dps = 78 (the closed-form inner integral cancels for points far from the strip,
-by up to ~20 digits here; the higher precision bounds that); the script stops unless they
-agree to 1e-30 relative, and the header records the worst disagreement. Values are printed
+the values are those of the exact binary inputs. Each value is computed at mp.dps = 70 and
+again at mp.dps = 100 (the closed-form inner integral cancels for points far from the strip,
+by up to ~20 digits at z = 1 and more at z = 1e-6: at 52 and 78 digits the two disagreed by
+4e-27 there; the higher precision bounds that); the script stops unless they agree to 1e-30
+relative, and the header records the worst disagreement. Values are printed
 to 35 significant digits. (Several seconds per value: the family is kept small. With
 arguments SHARD NSHARDS only every NSHARDS-th case from SHARD is computed, rows without the
 header, for a parallel run whose shards are concatenated under the header of a full run's
@@ -38,7 +39,7 @@ import mpmath
 from mpmath import mp, mpf, atan, log, binomial
 
 KERNELS = [(0, 0, 4), (1, 0, 4), (0, 1, 4), (1, 1, 4), (2, 0, 4), (0, 0, 2)]
-DPS = (52, 78)
+DPS = (70, 100)
 
 
 def prim(k, p, v, c):

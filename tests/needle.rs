@@ -1,11 +1,12 @@
 //! H_{m,n,p} on needles (a up to 1e14, b/a down to 1e-14) against reference/needle.tsv:
 //! values from mpmath (the inner integral in η in closed form, the outer one by mpmath.quad on
-//! breakpoints graded about P's foot, at 52 and 78 digits on the exact binary inputs;
-//! reference/gen_needle.py), independent of radcol's kernels. The table holds one of the
-//! script's two shards: points by the small-angle tip, beside the needle's middle and by the
-//! tip at 1e-3, z = 1, for (a, b) = (1e4, 1), (1e4, 1e-4), (1e10, 1), (1e14, 1), (1e14, 100),
-//! and a tall needle. Checked: f64 within 1e-14 relative and > 0 with no MPFR fallback (the
-//! needle route of `kernels::needle`), and radcol's 512-bit closed form within 1e-30 of mpmath.
+//! breakpoints graded about P's foot, at 70 and 100 digits on the exact binary inputs;
+//! reference/gen_needle.py), independent of radcol's kernels. The table holds every case of the
+//! script's family (198 rows): for (a, b) = (1e4, 1), (1e4, 1e-4), (1e10, 1), (1e14, 1),
+//! (1e14, 100), points by the small-angle tip, beside the needle's middle, beyond its wide end
+//! and by the tip at 1e-3, at z = 1, and by the tip at z = 1e-6; the case; two tall
+//! needles. Checked: f64 within 1e-14 relative and > 0 with no MPFR fallback (the needle route
+//! of `kernels::needle`), and radcol's 512-bit closed form within 1e-30 of mpmath.
 
 use radcol::kernels::{self, Form, Query};
 use radcol::precision::{Precision, Real};
@@ -47,7 +48,7 @@ fn rel(got: &Float, want: &Float) -> f64 {
 #[test]
 fn f64_needles_meet_1e_14_against_mpmath_without_mpfr() {
     let cases = cases();
-    assert!(cases.len() >= 90, "{} reference rows", cases.len());
+    assert!(cases.len() >= 198, "{} reference rows", cases.len());
     let mut worst = (0.0f64, String::new());
     for c in &cases {
         let [a, b, x, y, z] = c.q;

@@ -19,7 +19,7 @@ use super::recursion::{
     fallback_bits, h4_table_closed, h4_table_from, via_mp, worst_relative,
 };
 use super::table::{idx, table_outs};
-use super::{needle, paper, scale, stable};
+use super::{needle, paper, polar, scale, stable};
 use crate::precision::{Real, with_guard_bits};
 
 /// The needle route of [`needle`] in f64 (`None` at multiple precision, far from Δ — where
@@ -288,6 +288,9 @@ fn h4_table_at<R: Real>(q: &Query<R>, deg: u32) -> Vec<R> {
         let (_, e4) = f64_error_estimates_from(&qf, &e, &em, mag0, mag00, &h2, &h4, deg);
         let rel = worst_relative(&h4, &e4);
         if rel > F64_TOL {
+            if let Some(v) = polar::integrate(&qf, 4, deg) {
+                return v.into_iter().map(R::from_f64).collect();
+            }
             if let Some(v) = gauss_moments_near(q, 4, deg, NEAR_BUDGET) {
                 return v;
             }
@@ -312,6 +315,9 @@ pub fn moments2_checked<R: Real>(q: &Query<R>) -> Vec<R> {
     let (e2, _) = f64_error_estimates_from(&qf, &e, &em, mag0, 0.0, &h2, &[0.0], 0);
     let rel = worst_relative(&h2, &e2);
     if rel > F64_TOL {
+        if let Some(v) = polar::integrate(&qf, 2, 2) {
+            return v.into_iter().map(R::from_f64).collect();
+        }
         if let Some(v) = gauss_moments_near(q, 2, 2, NEAR_BUDGET) {
             return v;
         }

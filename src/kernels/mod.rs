@@ -31,6 +31,7 @@ pub mod h2;
 pub mod needle;
 pub mod panels;
 pub mod paper;
+pub mod polar;
 pub mod query;
 pub mod recursion;
 pub mod scale;

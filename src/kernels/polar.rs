@@ -1,0 +1,244 @@
+//! An f64 route for H_{m,n,p} (p = 4, m + n ≤ 4; p = 2, m + n ≤ 2) when the foot F = (x, y)
+//! of P lies in the closed triangle Δ and z > 0: the polar split of Δ about F, a sum of
+//! positive terms, where the closed forms of [`super::recursion`] and [`super::h2`] cancel
+//! (P over a thin triangle, where the long edges' terms of J₂₀ − J₀₂ cancel; P over the
+//! vertex (0,0) at small z, where the recursion multiplies by x against moments of size a).
+//!
+//! # The split
+//!
+//! With F inside, Δ is the union of the sub-triangles (F, e) over its three edges e. In the
+//! frame of [`super::edges`] (edge point Q(t) = F + hν + tτ, h ≥ 0 the distance from F to the
+//! edge line, t₁ ≤ t ≤ t₂) a point of (F, e) is F + σ(Q(t) − F), σ ∈ [0, 1], with
+//! dA = h σ dσ dt and |Q(t) − F|² = r² = h² + t². So
+//!
+//! ```text
+//! H_{m,n,p} = Σ_e h ∫_{t₁}^{t₂} I_{m,n}(t) dt,
+//! I_{m,n}(t) = ∫₀¹ σ ξ^m η^n / (σ² r² + z²)^{p/2} dσ,   ξ = x + σu, η = y + σv, (u, v) = Q − F,
+//! ```
+//!
+//! every integrand non-negative: nothing cancels between edges or between nodes.
+//!
+//! # The radial integral
+//!
+//! - r ≥ 4z: ξ^m η^n expanded in σ times the moments M_k = ∫₀¹ σ^{k+1}/(σ²r² + z²)^{p/2} dσ in
+//!   closed form (α = z/r ≤ ¼, λ = ln(1 + 1/α²)):
+//!   p = 2: M₀ = λ/(2r²), M₁ = (1 − α atan(1/α))/r², M_k = 1/(k r²) − α² M_{k−2};
+//!   p = 4: M₀ = 1/(2z²(r² + z²)), M₁ = (atan(1/α) − α/(1 + α²))/(2r³z),
+//!   M_k = M^{(2)}_{k−2}/r² − α² M_{k−2}.
+//!   Each subtraction takes away at most a fraction α²·O(λ) ≤ 0.1 of the first term. The σ
+//!   expansion of ξ^m has mixed signs only where u < 0, and then |u| ≤ x (Q is in Δ, ξ_Q ≥ 0), so
+//!   its terms are at most 2^m times the value where the weight sits (σ ≲ 1/4 for r ≥ 4z).
+//! - r < 4z: Gauss–Legendre in σ (20 nodes on [0, ¼] and on [¼, 1]) with ξ = (1 − σ)x + σξ_Q
+//!   formed from non-negative terms. The integrand's poles are at σ = ±iz/r, |z/r| > ¼: each
+//!   panel's Bernstein ellipse parameter is ≥ 3.4, so the error is below 3⁻⁴⁰ times the
+//!   integrand's size on that ellipse.
+//!
+//! # Along the edge
+//!
+//! I(t) is analytic in t except where σ²r² + z² = 0 for some σ ∈ [0, 1], i.e. on the cuts
+//! t = ±i·c, c ≥ s = √(h² + z²), and the polynomial factors are entire. With t = s sinh τ the
+//! cuts lie on Im τ = ±π/2 (r² + z² = s² cosh²τ), whatever h and z are; the τ range
+//! [asinh(t₁/s), asinh(t₂/s)] is cut into panels of half-length ≤ 1 with a 20-point Gauss rule
+//! each: Bernstein parameter 3.43 (ellipse through ±iπ/2), error ≲ 3⁻⁴⁰ times the
+//! integrand's size on the ρ = 3 ellipse, where h·I·dt/dτ is at most ~4 times its real-axis
+//! size (1/|cosh τ| at Im τ = 1.33). This is the geometric grading towards the foot of the
+//! perpendicular from F that the edge terms need: the panel count grows like ln(len/s).
+
+use super::edges::Edges;
+use super::query::Query;
+use super::table::{idx, table_len};
+use crate::quadrature::gauss::gauss_legendre;
+
+/// Gauss order per τ panel along an edge.
+const N_T: usize = 20;
+/// Largest half-length of a τ panel.
+const TAU_HALF: f64 = 1.0;
+/// Gauss order per σ panel of the direct radial rule.
+const N_SIGMA: usize = 20;
+/// r/z at and above which the radial moments are taken in closed form.
+const RHO_CLOSED: f64 = 4.0;
+
+/// True when the route applies: F in the closed triangle (every edge's h ≥ 0) and z > 0 finite.
+pub fn applies(q: &Query<f64>, e: &Edges<f64>) -> bool {
+    q.z > 0.0 && q.z.is_finite() && e.edges.iter().all(|ed| ed.h >= 0.0)
+}
+
+/// H_{m,n,p} for every m + n ≤ deg (order of [`idx`]) by the polar split, or `None` where it
+/// does not apply ([`applies`]). p = 2 (deg ≤ 2) or p = 4 (deg ≤ 4); input validated and at
+/// scale ~1 ([`super::scale`]).
+pub fn integrate(q: &Query<f64>, p: u32, deg: u32) -> Option<Vec<f64>> {
+    debug_assert!((p == 2 && deg <= 2) || (p == 4 && deg <= 4));
+    let e = Edges::new(q);
+    if !applies(q, &e) {
+        return None;
+    }
+    let (x, y, z) = (q.x, q.y, q.z);
+    let z2 = z * z;
+    let len = table_len(deg);
+    let mut acc = vec![0.0; len];
+    let mut tmp = vec![0.0; len];
+    let rule = gauss_legendre::<f64>(N_T);
+    for ed in &e.edges {
+        let h = ed.h;
+        if h == 0.0 {
+            // a degenerate sub-triangle: F on this edge's line
+            continue;
+        }
+        let s = h.hypot(z);
+        let (ta, tb) = ((ed.t1 / s).asinh(), (ed.t2 / s).asinh());
+        if tb.is_nan() || ta.is_nan() || tb <= ta {
+            continue;
+        }
+        let panels = ((tb - ta) / (2.0 * TAU_HALF)).ceil().max(1.0) as usize;
+        let half = (tb - ta) / (2.0 * panels as f64);
+        for k in 0..panels {
+            let mid = ta + half * (2 * k + 1) as f64;
+            for &(node, w) in rule {
+                let tau = mid + half * node;
+                let t = s * tau.sinh();
+                let dt = s * tau.cosh() * w * half;
+                let u = h * ed.nu_u + t * ed.tau_u;
+                let v = h * ed.nu_v + t * ed.tau_v;
+                let r2 = h * h + t * t;
+                radial(x, y, u, v, r2, z, z2, p, deg, &mut tmp);
+                let f = h * dt;
+                for (a, b) in acc.iter_mut().zip(&tmp) {
+                    *a += f * b;
+                }
+            }
+        }
+    }
+    Some(acc)
+}
+
+/// I_{m,n} = ∫₀¹ σ ξ^m η^n / (σ²r² + z²)^{p/2} dσ for m + n ≤ deg into `out`.
+#[allow(clippy::too_many_arguments)]
+fn radial(
+    x: f64,
+    y: f64,
+    u: f64,
+    v: f64,
+    r2: f64,
+    z: f64,
+    z2: f64,
+    p: u32,
+    deg: u32,
+    out: &mut [f64],
+) {
+    if r2 >= RHO_CLOSED * RHO_CLOSED * z2 {
+        radial_closed(x, y, u, v, r2, z, p, deg, out);
+    } else {
+        radial_gauss(x, y, u, v, r2, z2, p, deg, out);
+    }
+}
+
+/// [`radial`] by Gauss in σ on [0, ¼] and [¼, 1] (r < 4z).
+#[allow(clippy::too_many_arguments)]
+fn radial_gauss(
+    x: f64,
+    y: f64,
+    u: f64,
+    v: f64,
+    r2: f64,
+    z2: f64,
+    p: u32,
+    deg: u32,
+    out: &mut [f64],
+) {
+    out.iter_mut().for_each(|o| *o = 0.0);
+    let xq = (x + u).max(0.0);
+    let yq = (y + v).max(0.0);
+    let rule = gauss_legendre::<f64>(N_SIGMA);
+    let mut pw = [0.0f64; 5];
+    let mut qw = [0.0f64; 5];
+    for (lo, hi) in [(0.0, 0.25), (0.25, 1.0)] {
+        let (c, hl) = ((lo + hi) / 2.0, (hi - lo) / 2.0);
+        for &(node, w) in rule {
+            let sg = c + hl * node;
+            let xi = (1.0 - sg) * x + sg * xq;
+            let eta = (1.0 - sg) * y + sg * yq;
+            let d = sg * sg * r2 + z2;
+            let k = if p == 2 { sg / d } else { sg / (d * d) } * w * hl;
+            pw[0] = k;
+            qw[0] = 1.0;
+            for i in 1..=deg as usize {
+                pw[i] = pw[i - 1] * xi;
+                qw[i] = qw[i - 1] * eta;
+            }
+            for dd in 0..=deg {
+                for n in 0..=dd {
+                    out[idx(dd - n, n)] += pw[(dd - n) as usize] * qw[n as usize];
+                }
+            }
+        }
+    }
+}
+
+/// [`radial`] by the closed-form moments M_k (r ≥ 4z).
+#[allow(clippy::too_many_arguments)]
+fn radial_closed(
+    x: f64,
+    y: f64,
+    u: f64,
+    v: f64,
+    r2: f64,
+    z: f64,
+    p: u32,
+    deg: u32,
+    out: &mut [f64],
+) {
+    let r = r2.sqrt();
+    let al = z / r;
+    let al2 = al * al;
+    let lam = (1.0 / al2).ln_1p();
+    let at = (1.0 / al).atan();
+    let ir2 = 1.0 / r2;
+    // p = 2 moments
+    let mut m2 = [0.0f64; 5];
+    m2[0] = lam * ir2 / 2.0;
+    m2[1] = (1.0 - al * at) * ir2;
+    for k in 2..5 {
+        m2[k] = ir2 / k as f64 - al2 * m2[k - 2];
+    }
+    let m = if p == 2 {
+        m2
+    } else {
+        let mut m4 = [0.0f64; 5];
+        m4[0] = 1.0 / (2.0 * z * z * (r2 + z * z));
+        m4[1] = (at - al / (1.0 + al2)) / (2.0 * r2 * r * z);
+        for k in 2..5 {
+            m4[k] = m2[k - 2] * ir2 - al2 * m4[k - 2];
+        }
+        m4
+    };
+    // coefficients of (x + σu)^i and (y + σv)^j in σ
+    let px = binom_pows(x, u, deg);
+    let py = binom_pows(y, v, deg);
+    for dd in 0..=deg {
+        for n in 0..=dd {
+            let mm = dd - n;
+            let (a, b) = (&px[mm as usize], &py[n as usize]);
+            let mut sum = 0.0;
+            for i in 0..=mm as usize {
+                for j in 0..=n as usize {
+                    sum += a[i] * b[j] * m[i + j];
+                }
+            }
+            out[idx(mm, n)] = sum;
+        }
+    }
+}
+
+/// Coefficients of (c + dσ)^i in σ for i ≤ deg ≤ 4.
+fn binom_pows(c: f64, d: f64, deg: u32) -> [[f64; 5]; 5] {
+    let mut p = [[0.0f64; 5]; 5];
+    p[0][0] = 1.0;
+    for i in 1..=deg as usize {
+        for k in 0..=i {
+            let from_c = if k < i { p[i - 1][k] * c } else { 0.0 };
+            let from_d = if k > 0 { p[i - 1][k - 1] * d } else { 0.0 };
+            p[i][k] = from_c + from_d;
+        }
+    }
+    p
+}

@@ -1,0 +1,91 @@
+//! The polar route of `kernels::polar` (foot of P in the triangle, z > 0) against radcol's
+//! closed forms at 512 bits (`kernels::h4_table`, `kernels::moments2` on MPFR numbers: the
+//! recursion of Lemma 4.2 and the edge formulas of H_{m,n,2}, with guard bits — a route that
+//! shares no arithmetic with the polar split; those 512-bit values are themselves checked
+//! against quadrature and mpmath in tests/recursion.rs, tests/h2.rs and tests/needle.rs).
+//! Points: random feet in the triangle (uniform, and at log-scaled distances 1e-12…1e-1 from
+//! an edge or a vertex), on triangles of aspect b/a from 1 down to 1e-4 and 1/b a from 1
+//! down to 1e-4 the other way, heights z = 10^U(−14, 0.5); every H_{m,n,4} with m + n ≤ 4 and
+//! H_{m,n,2} with m + n ≤ 2, bound 1e-14 relative.
+
+use radcol::kernels::{self, Query, polar};
+use radcol::precision::{Precision, Real};
+use radcol::verify::rng::SplitMix64;
+use rug::Float;
+
+fn mp(q: [f64; 5], p: u32) -> Vec<Float> {
+    let _g = Precision::set(512);
+    let f = |v: f64| <Float as Real>::from_f64(v);
+    let qq = Query::new(f(q[0]), f(q[1]), f(q[2]), f(q[3]), f(q[4]));
+    let v = if p == 4 {
+        kernels::h4_table(&qq, 4)
+    } else {
+        kernels::moments2(&qq)
+    };
+    v.expect("a value")
+        .into_iter()
+        .map(|x| Float::with_val(512, x))
+        .collect()
+}
+
+fn points() -> Vec<[f64; 5]> {
+    let mut rng = SplitMix64::new(0x901a);
+    let mut u = || rng.uniform();
+    let mut pts = Vec::new();
+    for &(a, b) in &[
+        (1.0, 1.0),
+        (1.0, 0.3),
+        (1.0, 0.13),
+        (1.0, 1e-2),
+        (1.0, 1e-4),
+        (0.13, 1.0),
+        (1e-2, 1.0),
+        (1e-4, 1.0),
+    ] {
+        for k in 0..15 {
+            // barycentric weights w1, w2 of (a,0), (a,b) (the rest on (0,0))
+            let (mut w1, mut w2) = (u(), u());
+            if w1 + w2 > 1.0 {
+                (w1, w2) = (1.0 - w1, 1.0 - w2);
+            }
+            let d = 10f64.powf(-12.0 + 11.0 * u());
+            match k % 5 {
+                1 => w2 *= d,                        // near the bottom edge
+                2 => (w1, w2) = (d * w1, d * w2),    // near the vertex (0,0)
+                3 => w1 *= d,                        // near the hypotenuse
+                4 => w1 = 1.0 - w2 - d * (1.0 - w2), // near the vertical edge
+                _ => {}
+            }
+            let x = (w1 + w2) * a;
+            let y = w2 * b;
+            let z = 10f64.powf(-14.0 + 14.5 * u()) * a.hypot(b);
+            pts.push([a, b, x, y, z]);
+        }
+    }
+    pts
+}
+
+#[test]
+fn polar_within_1e_14_of_512_bits() {
+    let mut worst = (0.0f64, String::new());
+    let mut count = 0;
+    for q in points() {
+        let qq = Query::new(q[0], q[1], q[2], q[3], q[4]);
+        for (p, deg) in [(4u32, 4u32), (2, 2)] {
+            let Some(got) = polar::integrate(&qq, p, deg) else {
+                continue;
+            };
+            count += 1;
+            let want = mp(q, p);
+            for (i, (g, w)) in got.iter().zip(&want).enumerate() {
+                let e = (Float::with_val(512, *g - w) / w).to_f64().abs();
+                if e > worst.0 || e.is_nan() {
+                    worst = (e, format!("p {p} slot {i} at {q:?}"));
+                }
+            }
+        }
+    }
+    assert!(count >= 150, "the route applied to only {count} tables");
+    assert!(worst.0 <= 1e-14, "worst {:.2e}: {}", worst.0, worst.1);
+    eprintln!("polar: {count} tables, worst {:.2e}: {}", worst.0, worst.1);
+}

@@ -1,8 +1,11 @@
-//! An f64 route for H_{m,n,p} (p = 4, m + n ≤ 4; p = 2, m + n ≤ 2) when the foot F = (x, y)
-//! of P lies in the closed triangle Δ and z > 0: the polar split of Δ about F, a sum of
-//! positive terms, where the closed forms of [`super::recursion`] and [`super::h2`] cancel
-//! (P over a thin triangle, where the long edges' terms of J₂₀ − J₀₂ cancel; P over the
-//! vertex (0,0) at small z, where the recursion multiplies by x against moments of size a).
+//! An f64 route for H_{m,n,p} (p = 4, m + n ≤ 4; p = 2, m + n ≤ 2), a sum of positive terms,
+//! for the points where the closed forms of [`super::recursion`] and [`super::h2`] cancel
+//! (P over a thin triangle, where the long edges' terms of J₂₀ − J₀₂ cancel; P over or by the
+//! vertex (0,0) at small z, where the recursion multiplies by x against moments of size a):
+//! the polar split of Δ about the foot F = (x, y) of P when F lies in the closed triangle and
+//! z > 0, and about the point F' of Δ nearest to F when F lies outside ([`outside`], z ≥ 0).
+//! The dispatcher tries it before the Gauss panels and MPFR wherever the closed forms' error
+//! estimate exceeds 1e-14.
 //!
 //! # The split
 //!
@@ -70,13 +73,15 @@ pub fn integrate(q: &Query<f64>, p: u32, deg: u32) -> Option<Vec<f64>> {
     debug_assert!((p == 2 && deg <= 2) || (p == 4 && deg <= 4));
     let e = Edges::new(q);
     if !applies(q, &e) {
-        return None;
+        return outside(q, &e, p, deg);
     }
     let (x, y, z) = (q.x, q.y, q.z);
     let z2 = z * z;
     let len = table_len(deg);
     let mut acc = vec![0.0; len];
     let mut tmp = vec![0.0; len];
+    // summed per τ panel, then over panels
+    let mut pan = vec![0.0; len];
     let rule = gauss_legendre::<f64>(N_T);
     for ed in &e.edges {
         let h = ed.h;
@@ -93,6 +98,7 @@ pub fn integrate(q: &Query<f64>, p: u32, deg: u32) -> Option<Vec<f64>> {
         let half = (tb - ta) / (2.0 * panels as f64);
         for k in 0..panels {
             let mid = ta + half * (2 * k + 1) as f64;
+            pan.iter_mut().for_each(|o| *o = 0.0);
             for &(node, w) in rule {
                 let tau = mid + half * node;
                 let t = s * tau.sinh();
@@ -102,9 +108,12 @@ pub fn integrate(q: &Query<f64>, p: u32, deg: u32) -> Option<Vec<f64>> {
                 let r2 = h * h + t * t;
                 radial(x, y, u, v, r2, z, z2, p, deg, &mut tmp);
                 let f = h * dt;
-                for (a, b) in acc.iter_mut().zip(&tmp) {
+                for (a, b) in pan.iter_mut().zip(&tmp) {
                     *a += f * b;
                 }
+            }
+            for (a, b) in acc.iter_mut().zip(&pan) {
+                *a += b;
             }
         }
     }
@@ -241,4 +250,127 @@ fn binom_pows(c: f64, d: f64, deg: u32) -> [[f64; 5]; 5] {
         }
     }
     p
+}
+
+/// Gauss order per σ panel of the outside route.
+const N_OUT: usize = 20;
+
+/// The foot F outside Δ (some h < 0): the split about the point F' of Δ nearest to F, where
+/// D = |F' − F + σ(Q − F')|² + z² ≥ d² + z², d = |F − F'| > 0. The sub-triangles (F', e) are
+/// signed (F' is on Δ's boundary up to rounding, so a sub-triangle of the edge through F' is
+/// a sliver of either sign, integrated like the others), and along each ray the roots of
+/// D(σ) lie in Re σ ≤ 0 at |σ| ≥ √c/r, c = d² + z²: Gauss panels in σ on [0, β], [β, 4β], …
+/// with β = √c/(2r) (Bernstein parameter ≥ 3 on each), and in t the sinh grading of
+/// [`integrate`] with s = √(h'² + c) about the foot of F' on the edge line.
+pub fn outside(q: &Query<f64>, e: &Edges<f64>, p: u32, deg: u32) -> Option<Vec<f64>> {
+    if !(q.z >= 0.0 && q.z.is_finite()) || e.edges.iter().all(|ed| ed.h >= 0.0) {
+        return None;
+    }
+    let (fx, fy) = nearest(q);
+    let (dx, dy) = (fx - q.x, fy - q.y);
+    let c = dx * dx + dy * dy + q.z * q.z;
+    if c <= 0.0 || !c.is_finite() {
+        return None;
+    }
+    let qp = Query::new(q.a, q.b, fx, fy, 0.0);
+    let ep = Edges::new(&qp);
+    let len = table_len(deg);
+    let mut acc = vec![0.0; len];
+    // sums per σ panel, per ray and per τ panel, then over panels: the terms span many
+    // orders of magnitude, and one running sum of ~10⁴ of them lost 1e-13
+    let (mut seg, mut loc, mut pan) = (vec![0.0; len], vec![0.0; len], vec![0.0; len]);
+    let rule = gauss_legendre::<f64>(N_T);
+    let srule = gauss_legendre::<f64>(N_OUT);
+    let mut pw = [0.0f64; 5];
+    let mut qw = [0.0f64; 5];
+    for ed in &ep.edges {
+        let h = ed.h;
+        if h == 0.0 {
+            continue;
+        }
+        let s = (h * h + c).sqrt();
+        let (ta, tb) = ((ed.t1 / s).asinh(), (ed.t2 / s).asinh());
+        if tb.is_nan() || ta.is_nan() || tb <= ta {
+            continue;
+        }
+        let panels = ((tb - ta) / (2.0 * TAU_HALF)).ceil().max(1.0) as usize;
+        let half = (tb - ta) / (2.0 * panels as f64);
+        for k in 0..panels {
+            let mid = ta + half * (2 * k + 1) as f64;
+            pan.iter_mut().for_each(|o| *o = 0.0);
+            for &(node, w) in rule {
+                let tau = mid + half * node;
+                let t = s * tau.sinh();
+                let f = h * s * tau.cosh() * w * half;
+                loc.iter_mut().for_each(|o| *o = 0.0);
+                let u = h * ed.nu_u + t * ed.tau_u;
+                let v = h * ed.nu_v + t * ed.tau_v;
+                let r = (h * h + t * t).sqrt();
+                let xq = (fx + u).max(0.0);
+                let yq = (fy + v).max(0.0);
+                let mut lo = 0.0;
+                let mut hi = (c.sqrt() / (2.0 * r)).min(1.0);
+                loop {
+                    let (cm, hl) = ((lo + hi) / 2.0, (hi - lo) / 2.0);
+                    seg.iter_mut().for_each(|o| *o = 0.0);
+                    for &(sn, sw) in srule {
+                        let sg = cm + hl * sn;
+                        let xi = (1.0 - sg) * fx + sg * xq;
+                        let eta = (1.0 - sg) * fy + sg * yq;
+                        let (ex, ey) = (dx + sg * u, dy + sg * v);
+                        let d = ex * ex + ey * ey + q.z * q.z;
+                        let kk = if p == 2 { sg / d } else { sg / (d * d) };
+                        pw[0] = kk * sw;
+                        qw[0] = 1.0;
+                        for i in 1..=deg as usize {
+                            pw[i] = pw[i - 1] * xi;
+                            qw[i] = qw[i - 1] * eta;
+                        }
+                        for dd in 0..=deg {
+                            for n in 0..=dd {
+                                seg[idx(dd - n, n)] += pw[(dd - n) as usize] * qw[n as usize];
+                            }
+                        }
+                    }
+                    for (o, v) in loc.iter_mut().zip(&seg) {
+                        *o += hl * v;
+                    }
+                    if hi >= 1.0 {
+                        break;
+                    }
+                    lo = hi;
+                    hi = (4.0 * hi).min(1.0);
+                }
+                for (o, v) in pan.iter_mut().zip(&loc) {
+                    *o += f * v;
+                }
+            }
+            for (o, v) in acc.iter_mut().zip(&pan) {
+                *o += v;
+            }
+        }
+    }
+    Some(acc)
+}
+
+/// The point of the closed triangle (0,0), (a,0), (a,b) nearest to (x, y): a vertex, or the
+/// foot on an edge (exact on the axis-parallel edges; on the hypotenuse off its line by
+/// rounding, which the signed sliver sub-triangle of [`outside`] accounts for).
+fn nearest(q: &Query<f64>) -> (f64, f64) {
+    let (a, b, x, y) = (q.a, q.b, q.x, q.y);
+    let cands = [(x.clamp(0.0, a), 0.0), (a, y.clamp(0.0, b)), {
+        // the hypotenuse (0,0)–(a,b): parameter λ = (ax + by)/(a² + b²) in [0, 1]
+        let l = ((a * x + b * y) / (a * a + b * b)).clamp(0.0, 1.0);
+        (l * a, l * b)
+    }];
+    let mut best = 0;
+    let mut bd = f64::INFINITY;
+    for (i, (cx, cy)) in cands.iter().enumerate() {
+        let d = (cx - x).powi(2) + (cy - y).powi(2);
+        if d < bd {
+            bd = d;
+            best = i;
+        }
+    }
+    cands[best]
 }

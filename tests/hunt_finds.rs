@@ -1,8 +1,16 @@
-//! Inputs the worst-case hunter (`radcol hunt --kernel collocation --budget 400 --seed S`)
-//! found where radcol's f64 collocation integral was far off: needles 1e-8…2.5e-7 wide with
-//! p low beside the tip or beside a sliver left by the tangent-plane clip (relative errors
-//! before the graded route, in the order below: 5.6 (−1.5e-16 against 3.26e-17), 2.2e-3,
-//! 4.8e-8, 1.5e-4, 4.5e-1, and for the open one a negative value, −9e-16 against 4.1e-18).
+//! Inputs the worst-case hunter (`radcol hunt --kernel collocation --budget N --seed S`)
+//! found where radcol's f64 collocation integral was far off, with the route that failed:
+//! - needles 1e-8…2.5e-7 wide with p low beside the tip or beside a sliver left by the
+//!   tangent-plane clip (relative errors before the graded route: 5.6 (−1.5e-16 against
+//!   3.26e-17), 2.2e-3, 4.8e-8, 1.5e-4, 4.5e-1, and a negative value, −9e-16 against 4.1e-18,
+//!   which the graded cells then left at 1.4e-9 because their axis ran along the clip's
+//!   6e-18-long edge, at an angle to the needle);
+//! - the edge tails over a polygon clipped by a nearly normal n_p (0.84 and 2.7e-6: the clip
+//!   line's direction kept a normal component ε|⟨n_p, n̂⟩| against an in-plane part of 5e-8);
+//! - the kernel-based star beside and over needles, p low or high (8.2e-4, 1.8e-6, 1.2e-8,
+//!   1.4e-8), and beside a thin vertex at 3e-12 where the graded cells ran out of budget
+//!   (2.2e-7).
+//!
 //! The seeds name the hunts that found them. The expected values are
 //! Lambert's point-to-polygon formula at 512 bits (`verify::lambert`, which uses no H function
 //! and none of the f64 routes); the bound is 1e-14 relative, or 4× the input sensitivity (one
@@ -17,7 +25,7 @@ mod sensitivity;
 
 type Case = (&'static str, [f64; 3], [f64; 3], [[f64; 3]; 3]);
 
-const FINDS: [Case; 5] = [
+const FINDS: [Case; 13] = [
     (
         "tip of a 3.6e-8 needle, tilted normal (the note's find)",
         [
@@ -100,25 +108,139 @@ const FINDS: [Case; 5] = [
             [0.2746785568031061, 1e-08, 0.0],
         ],
     ),
+    (
+        "seed 3 (budget 400): 2.2e-10 beside a 1e-8 needle's tip, the clip cutting the tip",
+        [-8.066259185061173e-12, 2.2354489416091075e-10, 1e-14],
+        [
+            1.064875900194359e-05,
+            4.900854026268888e-05,
+            -0.9999999987423834,
+        ],
+        [
+            [0.0, 0.0, 0.0],
+            [1.0, 0.0, 0.0],
+            [0.6761460632343731, 1e-08, 0.0],
+        ],
+    ),
+    (
+        "seed 4 (budget 400): tails, clipped, n_p tilted 5e-8",
+        [
+            0.1614991329214993,
+            0.0001804873149892432,
+            4.036597614141023e-12,
+        ],
+        [
+            -1.859463851541851e-08,
+            4.492669223979589e-08,
+            -0.9999999999999988,
+        ],
+        [
+            [0.0, 0.0, 0.0],
+            [1.0, 0.0, 0.0],
+            [0.161447200070777, 0.00010674683145968849, 0.0],
+        ],
+    ),
+    (
+        "seed 12 (budget 400): tails, clipped, n_p tilted 2.7e-6",
+        [
+            0.8851075201829482,
+            0.004465104445430151,
+            5.660518637914585e-11,
+        ],
+        [
+            2.709331734316349e-06,
+            -6.635948872517729e-22,
+            -0.9999999999963297,
+        ],
+        [
+            [0.0, 0.0, 0.0],
+            [1.0, 0.0, 0.0],
+            [0.770212831672205, 0.00891357943056181, 0.0],
+        ],
+    ),
+    (
+        "seed 9 (budget 400): star beside a 1e-8 needle's wide end",
+        [
+            1.000137976603039,
+            -0.00016816951806965596,
+            3.859899516255798e-05,
+        ],
+        [
+            0.14500051698192398,
+            -0.09346225846982002,
+            -0.9850074397265715,
+        ],
+        [
+            [0.0, 0.0, 0.0],
+            [1.0, 0.0, 0.0],
+            [0.8379732366025266, 1e-08, 0.0],
+        ],
+    ),
+    (
+        "seed 5 (budget 400): star, p 2e-3 above, 1.3e-2 beside a 4.9e-8 needle",
+        [
+            0.43208665747538355,
+            0.012589845435805951,
+            0.0020365940612605163,
+        ],
+        [
+            2.1378412360264886e-05,
+            -3.32179053158073e-05,
+            -0.9999999992197671,
+        ],
+        [
+            [0.0, 0.0, 0.0],
+            [1.0, 0.0, 0.0],
+            [0.8190994520964905, 4.896485205043886e-08, 0.0],
+        ],
+    ),
+    (
+        "budget 1000: star, P* 3e-12 beside a thin vertex at z = 1e-14 (65 graded cells)",
+        [9.44953429079861e-13, -3.1986321616444413e-12, 1e-14],
+        [
+            3.6036599074899035e-05,
+            -0.00010413622157293114,
+            -0.9999999939285055,
+        ],
+        [
+            [0.0, 0.0, 0.0],
+            [1.0, 0.0, 0.0],
+            [0.5778351566718596, 0.00024310783739695907, 0.0],
+        ],
+    ),
+    (
+        "budget 1000: star, p 0.46 above and 0.29 beside a 1.3e-8 needle, clipped",
+        [0.9474990563411173, -0.2869615988112511, 0.46472553087836527],
+        [
+            0.9888557473343276,
+            -0.14820797045144357,
+            0.014096398778855228,
+        ],
+        [
+            [0.0, 0.0, 0.0],
+            [1.0, 0.0, 0.0],
+            [0.16833917262288578, 1.3093869941438332e-08, 0.0],
+        ],
+    ),
+    (
+        "budget 1000: star, P* inside a 1e-8 needle, p 0.26 above",
+        [
+            0.17006984654217722,
+            4.109306545997993e-09,
+            0.2625902105209524,
+        ],
+        [
+            -0.9210190222166231,
+            -0.38632738577277237,
+            -0.049750494641874504,
+        ],
+        [
+            [0.0, 0.0, 0.0],
+            [1.0, 0.0, 0.0],
+            [0.3401396933095603, 1e-08, 0.0],
+        ],
+    ),
 ];
-
-/// Open: p 2.2e-10 beside the tip of a 1e-8 needle at z = 1e-14, the tangent plane cutting
-/// the tip at 6.6e-11: 1.4e-9 relative (was 2.2e2, a negative value), input sensitivity 2.3e-15.
-const OPEN: Case = (
-    "seed 3",
-    [-8.066259185061173e-12, 2.2354489416091075e-10, 1e-14],
-    [
-        1.064875900194359e-05,
-        4.900854026268888e-05,
-        -0.9999999987423834,
-    ],
-    [
-        [0.0, 0.0, 0.0],
-        [1.0, 0.0, 0.0],
-        [0.6761460632343731, 1e-08, 0.0],
-    ],
-);
-const OPEN_BOUND: f64 = 4e-9;
 
 fn lambert_512(c: &Case) -> Float {
     let _g = Precision::set(512);
@@ -150,7 +272,4 @@ fn hunter_finds_beside_needle_tips_within_bound() {
         eprintln!("{}: {e:.2e} (bound {bound:.1e})", c.0);
         assert!(e <= bound, "{}: {e:.2e} > {bound:.1e}", c.0);
     }
-    let e = rel(&OPEN);
-    eprintln!("{} (open): {e:.2e} (bound {OPEN_BOUND:e})", OPEN.0);
-    assert!(e <= OPEN_BOUND, "{}: {e:.2e}", OPEN.0);
 }

@@ -42,9 +42,15 @@ use crate::quadrature::gauss::gauss_legendre;
 /// A cell is integrated directly when its distance from p is at least this many diameters.
 pub(super) const RATIO: f64 = 1.0;
 
+/// Gauss nodes added to each direction's order beyond the Bernstein-ellipse bound: the bound's
+/// constant (the integrand's maximum on the ellipse against the integral) is large for a cell
+/// at the acceptance ratio with p high above it (z ~ the cell's distance), where the bare
+/// orders left errors up to 6·10⁻¹⁴ on fat triangles; two more nodes leave ≤ 4·10⁻¹⁶ there.
+pub(super) const EXTRA_ORDER: usize = 2;
+
 /// The most cells one integral may use (a few per level of grading: P* 10⁻¹² of |V| away
-/// needs ~40 levels).
-pub(super) const MAX_CELLS: usize = 64;
+/// needs ~40 levels, and P* 3·10⁻¹² beside a thin vertex at z = 10⁻¹⁴ took 65).
+pub(super) const MAX_CELLS: usize = 256;
 
 /// One piece of the visible polygon between two consecutive vertex abscissae: u ∈ [ua, ub]
 /// along the axis, and across it v ∈ [lo(u), lo(u) + w(u)] with lo, w linear; u and lo
@@ -153,13 +159,21 @@ fn pieces(
 ) -> Option<(Vec<Piece>, V3<f64>, V3<f64>)> {
     let n = poly.len();
     // the axis: along the edge nearest P* (its cross-coordinate then carries the rounding of
-    // that edge's own ends only)
+    // that edge's own ends only), among the long edges (at least 1/8 of the longest): a short
+    // edge (a clip line across a needle's tip) at an angle to a needle would make the
+    // cross-section of its far part a difference of coordinates ~ε|V| against a width ≪ |V|
+    let lmax2 = (0..n)
+        .map(|i| {
+            let e = sub(&poly[(i + 1) % n], &poly[i]);
+            dot(&e, &e)
+        })
+        .fold(0.0, f64::max);
     let (mut best, mut tau) = (f64::INFINITY, [0.0; 3]);
     for i in 0..n {
         let a = sub(&poly[i], foot);
         let e = sub(&poly[(i + 1) % n], &poly[i]);
         let l2 = dot(&e, &e);
-        if l2 == 0.0 {
+        if l2 == 0.0 || 64.0 * l2 < lmax2 {
             continue;
         }
         let t = (-dot(&a, &e) / l2).clamp(0.0, 1.0);
@@ -245,7 +259,7 @@ pub(super) fn integral(
     nq: &V3<f64>,
     z: f64,
 ) -> Option<f64> {
-    integral_opts(p, np, v, nq, z, RATIO, 0).map(|x| x.0)
+    integral_opts(p, np, v, nq, z, RATIO, EXTRA_ORDER).map(|x| x.0)
 }
 
 /// [`integral`] with the acceptance ratio and extra Gauss orders as parameters, returning

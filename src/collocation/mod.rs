@@ -21,12 +21,16 @@
 //!   accurate (checked against Lambert's formula at 256 bits) and is what makes the analytic
 //!   assembly 3× faster than the 7-point rule with μ = 3.
 //!
-//! - near the plane (f64): p's foot within one diameter of the visible polygon, the edge-tail
-//!   form of `tail` (Lambert's decomposition about the foot with the wedges summed exactly,
-//!   each edge's tail beyond it in closed form or by Gauss in ln t), when its measured
-//!   cancellation is small; where it is not and P* is outside the visible polygon, the graded
-//!   Gauss cells of `graded` (a sum of positive terms); else the star of `star` or the
-//!   altitude split.
+//! - near the plane (f64): p's foot within a quarter diameter of the visible polygon, the
+//!   edge-tail form of `tail` (Lambert's decomposition about the foot with the wedges summed
+//!   exactly, each edge's tail beyond it in closed form or by Gauss in ln t), when its measured
+//!   cancellation is small; where it is not and P* is outside the visible polygon (or p is
+//!   high over a thin Δ), the graded Gauss cells of `graded` (a sum of positive terms); else
+//!   the star of `star` or the altitude split. Over a thin Δ (least altitude below diam/16)
+//!   the graded cells are preferred to the tails unless these do not cancel, and take P*
+//!   outside at any distance short of the far field: the star's signed parts are needles
+//!   there, and the worst-case hunter found it off by up to 10⁻³ (tests/hunt_finds.rs).
+//!   [`integral_route`] says which route a value took.
 //!
 //! Everything is generic over [`Real`], so the f64 path can be rerun at 256 bits.
 //!
@@ -431,6 +435,45 @@ fn over_pieces<R: Real>(
 
 /// I(p, n_p, Δ) = ∫_Δ G(p,q) dS_q with clipping (see the module docs).
 pub fn integral<R: Real>(p: &V3<R>, np: &V3<R>, tri: &Triangle<R>) -> Result<R, CollocationError> {
+    integral_impl(p, np, tri, None).map(|(v, _)| v)
+}
+
+/// Which route [`integral`] took (what the worst-case hunter reports per find).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Route {
+    /// p behind Δ, in Δ's plane outside it, or nothing of Δ in front of p: the value 0.
+    Zero,
+    /// The far-field Gauss product rule (f64).
+    Far,
+    /// The edge tails of `tail` (f64).
+    Tail,
+    /// The graded cells of `graded` (f64).
+    Graded,
+    /// The kernel-based star about P*.
+    Star,
+    /// The altitude split into standard right triangles.
+    Split,
+}
+
+impl Route {
+    pub fn name(self) -> &'static str {
+        match self {
+            Route::Zero => "zero",
+            Route::Far => "far",
+            Route::Tail => "tail",
+            Route::Graded => "graded",
+            Route::Star => "star",
+            Route::Split => "split",
+        }
+    }
+}
+
+/// [`integral`] and the route it took.
+pub fn integral_route<R: Real>(
+    p: &V3<R>,
+    np: &V3<R>,
+    tri: &Triangle<R>,
+) -> Result<(R, Route), CollocationError> {
     integral_impl(p, np, tri, None)
 }
 
@@ -442,7 +485,7 @@ pub fn integral_prepared<R: Real>(
     tri: &Triangle<R>,
     pieces: &[Piece<R>],
 ) -> Result<R, CollocationError> {
-    integral_impl(p, np, tri, Some(pieces))
+    integral_impl(p, np, tri, Some(pieces)).map(|(v, _)| v)
 }
 
 fn integral_impl<R: Real>(
@@ -450,7 +493,7 @@ fn integral_impl<R: Real>(
     np: &V3<R>,
     tri: &Triangle<R>,
     pieces: Option<&[Piece<R>]>,
-) -> Result<R, CollocationError> {
+) -> Result<(R, Route), CollocationError> {
     if p.iter().chain(np.iter()).any(|c| !c.is_finite()) {
         return Err(CollocationError::NonFinite);
     }
@@ -470,13 +513,13 @@ fn integral_impl<R: Real>(
     let np = unit(np).ok_or(CollocationError::BadNormal)?;
     let z = height(p, tri);
     if z < R::zero() {
-        return Ok(R::zero());
+        return Ok((R::zero(), Route::Zero));
     }
     if z.is_zero() {
         return if in_closed(p, tri) {
             Err(CollocationError::Singular)
         } else {
-            Ok(R::zero())
+            Ok((R::zero(), Route::Zero))
         };
     }
     let unclipped = tri.v.iter().all(|q| dot(&sub(q, p), &np) >= R::zero());
@@ -484,23 +527,25 @@ fn integral_impl<R: Real>(
         let f = |v: &V3<R>| [v[0].to_f64(), v[1].to_f64(), v[2].to_f64()];
         let t = [f(&tri.v[0]), f(&tri.v[1]), f(&tri.v[2])];
         if let Some(v) = far::integral(&f(p), &f(&np), &t, &f(&tri.n), z.to_f64()) {
-            return Ok(R::from_f64(v));
+            return Ok((R::from_f64(v), Route::Far));
         }
     }
     if R::FIXED
-        && let Some(v) = near_plane(p, &np, tri, &z)
+        && let Some((v, route)) = near_plane(p, &np, tri, &z)
     {
-        return Ok(R::from_f64(v));
+        return Ok((R::from_f64(v), route));
     }
     match star::plan(p, &np, tri, &z) {
-        star::Plan::Empty => return Ok(R::zero()),
-        star::Plan::Star(segs, off, _) => return star::integral(&segs, &off, &np, &tri.n, &z),
+        star::Plan::Empty => return Ok((R::zero(), Route::Zero)),
+        star::Plan::Star(segs, off, _) => {
+            return star::integral(&segs, &off, &np, &tri.n, &z).map(|v| (v, Route::Star));
+        }
         star::Plan::Split => {}
     }
     if let Some(pieces) = pieces
         && unclipped
     {
-        return over_pieces(p, &np, &tri.n, &z, pieces);
+        return over_pieces(p, &np, &tri.n, &z, pieces).map(|v| (v, Route::Split));
     }
     // the altitude split about a local origin (a vertex of Δ): the pieces' feet and P's
     // coordinates then carry rounding errors of the size of Δ, not of its distance from 0
@@ -512,7 +557,7 @@ fn integral_impl<R: Real>(
     for t in geometry::polygon::fan(&poly) {
         sum += over_pieces(&pl, &np, &tri.n, &z, &split_right(&t))?;
     }
-    Ok(sum)
+    Ok((sum, Route::Split))
 }
 
 /// The near-plane routes of f64, for P* within diam/4 of the visible polygon: the edge-tail
@@ -522,7 +567,7 @@ fn integral_impl<R: Real>(
 /// where it cancels more and p is low beside the polygon (P* outside at distance d ≥ 8z:
 /// beside a needle's tip, or a sliver left by the clip), the graded cells of [`graded`], a
 /// sum of positive terms, within their budget; else None (the star or the altitude split).
-fn near_plane<R: Real>(p: &V3<R>, np: &V3<R>, tri: &Triangle<R>, z: &R) -> Option<f64> {
+fn near_plane<R: Real>(p: &V3<R>, np: &V3<R>, tri: &Triangle<R>, z: &R) -> Option<(f64, Route)> {
     let f = |v: &V3<R>| [v[0].to_f64(), v[1].to_f64(), v[2].to_f64()];
     let t = Triangle {
         v: [f(&tri.v[0]), f(&tri.v[1]), f(&tri.v[2])],
@@ -538,15 +583,26 @@ fn near_plane<R: Real>(p: &V3<R>, np: &V3<R>, tri: &Triangle<R>, z: &R) -> Optio
     else {
         return None;
     };
+    // the graded cells where P* is outside and p is low (z ≤ d/8 or z ≤ diam/16) or Δ is thin
+    // (its least altitude below diam/16): the kernel-based star then sums signed parts that
+    // are needles themselves (legs |a| ≪ |t|), and lost up to 10⁻⁶ beside needles 10⁻⁸ wide
+    // with p at any height and P* at any distance short of the far field; over fat triangles
+    // with p high above, the star is accurate and cheaper
+    let thin = 16.0 * area2(&t.v) < diam * diam;
     if 4.0 * d >= diam {
-        return None;
+        return if thin && !inside {
+            graded::integral(&pf, &npf, &t.v, &t.n, zf).map(|v| (v, Route::Graded))
+        } else {
+            None
+        };
     }
-    // the graded cells where p is low beside the polygon (z ≤ d/8): higher up, the tails are
-    // O(1) and the kernel-based routes are the accurate ones
-    let low_outside = !inside && 8.0 * zf <= d;
+    // P* inside a thin Δ with p above it by an eighth of its least altitude or more: the star's
+    // parts are needles there too, and the cells, graded along Δ down to ~z at P*, stay few
+    let thin_high = inside && thin && 8.0 * zf * diam >= area2(&t.v);
+    let use_graded = (!inside && (8.0 * zf <= d || 16.0 * zf <= diam || thin)) || thin_high;
     let graded = || {
-        if low_outside {
-            graded::integral(&pf, &npf, &t.v, &t.n, zf)
+        if use_graded {
+            graded::integral(&pf, &npf, &t.v, &t.n, zf).map(|v| (v, Route::Graded))
         } else {
             None
         }
@@ -554,16 +610,38 @@ fn near_plane<R: Real>(p: &V3<R>, np: &V3<R>, tri: &Triangle<R>, z: &R) -> Optio
     let Some((v, cancel)) = tail::integral(&segs, inside, &npf, &t.n, zf) else {
         return graded();
     };
+    // G ≥ 0 on the visible polygon, so a negative sum is a cancellation the measure missed
+    if v < 0.0 {
+        return graded();
+    }
     let limit = if 8.0 * zf <= d || 16.0 * zf <= diam {
         tail::MAX_CANCELLATION
     } else {
         tail::MAX_CANCELLATION_HIGH
     };
-    // G ≥ 0 on the visible polygon, so a negative sum is a cancellation the measure missed
-    if cancel <= limit && v >= 0.0 {
-        return Some(v);
+    // beside a thin Δ (or over it, p high) the graded cells come first unless the tails do not
+    // cancel: there the
+    // tails of its two long edges cancel by ~100 (P* some widths beside a needle) and lost up
+    // to 1.6e-13. Elsewhere the tails come first: the graded cells' cross-sections are
+    // differences of coordinates along a rotated axis, which lose ε|Δ|/d for P* at distance d
+    // from an edge that is not axis-aligned (1e-5 at d = 1e-12 beside a hypotenuse)
+    let first = if thin && use_graded {
+        tail::MAX_CANCELLATION_FIRST
+    } else {
+        limit
+    };
+    if cancel <= first {
+        return Some((v, Route::Tail));
     }
-    graded()
+    if let Some(g) = graded() {
+        return Some(g);
+    }
+    (cancel <= limit).then_some((v, Route::Tail))
+}
+
+/// Twice the area of a triangle (f64).
+fn area2(v: &[V3<f64>; 3]) -> f64 {
+    geometry::norm(&geometry::area_vector(v))
 }
 
 /// Whether the f64 [`integral`] of an unclipped triangle takes the far-field Gauss rule

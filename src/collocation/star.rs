@@ -141,7 +141,13 @@ pub(super) fn edges<R: Real>(p: &V3<R>, np: &V3<R>, tri: &Triangle<R>, z: &R) ->
     let mut clip = None;
     if clipped {
         let gamma = dot(&tri.n, np);
+        // n_p's part in Δ's plane, projected twice: after one projection it keeps a normal
+        // component ~ε|⟨n_p, n̂⟩| (n̂ is a unit vector only to rounding), which is no longer
+        // small against a nearly normal n_p's in-plane part (tilt t: a relative error ε/t in
+        // the clip line's direction and in every ⟨e₁, n_p⟩ along it); the second projection
+        // leaves ε² of it
         let par = sub(np, &scale(&nhat, &dot(np, &nhat)));
+        let par = sub(&par, &scale(&nhat, &dot(&par, &nhat)));
         let lp = norm(&par);
         let u = scale(&par, &(R::one() / &lp));
         let a = -(z.clone() * gamma / &lp);

@@ -2,12 +2,11 @@
 //! the collocation integral's input space (log-scales of the triangle's width, the foot's
 //! distance from a vertex or an edge, the height, the normal's tilt), f64 against the 384-bit
 //! closed form; the worst find's reference is checked against Lambert's formula at 512 bits.
-//! The strict test (any find above 1e-14 fails) is ignored for now: the hunter still finds
-//! open defects of the f64 route near thin triangles (e.g. `--seed 4`: a triangle 1.1e-4
-//! wide, p's foot 9e-5 outside its obtuse apex at z = 4e-12, relative error 0.84 against the
-//! 384-bit value; its input sensitivity is not measured yet). Its earlier finds are fixed and
-//! kept in tests/hunt_finds.rs. The active test checks the hunter itself: its worst find's
-//! 384-bit reference agrees with Lambert's formula at 512 bits.
+//! The strict test fails on any find above its bound, 1e-14 relative or 4× the find's input
+//! sensitivity where that is larger (`verify::hunt::sensitivity`), on the seeds whose earlier
+//! finds are fixed and kept in tests/hunt_finds.rs (seed 4 found 0.84, seed 7 4.6e-8, seed 3
+//! 9.6e-7 at budget 400). The other test checks the hunter itself: its worst find's 384-bit
+//! reference agrees with Lambert's formula at 512 bits.
 
 use radcol::verify::hunt;
 use radcol::verify::methods::Kernel;
@@ -25,18 +24,25 @@ fn hunt_reference_agrees_with_lambert() {
 }
 
 #[test]
-#[ignore = "finds open f64 defects near needle tips (see the module docs)"]
-fn bounded_collocation_hunt_finds_nothing_above_1e_14() {
-    let h = hunt::hunt(Kernel::Colloc, 400, 7);
-    let w = h.worst.expect("some point has a value");
-    let (how, digits) = hunt::independent_check(Kernel::Colloc, &w);
-    eprintln!(
-        "{} evaluations: worst {:.2e} at {} ({how}: {digits:.0} digits)",
-        h.evaluations, w.rel, w.inputs
-    );
-    assert!(
-        digits >= 30.0,
-        "reference disagrees with {how}: {digits} digits"
-    );
-    assert!(w.rel <= 1e-14, "hunt find {:.2e} at {}", w.rel, w.inputs);
+fn bounded_collocation_hunt_finds_nothing_above_the_bound() {
+    for seed in [3, 4, 7] {
+        let h = hunt::hunt(Kernel::Colloc, 400, seed);
+        let w = h.worst.expect("some point has a value");
+        let (how, digits) = hunt::independent_check(Kernel::Colloc, &w);
+        let bound = 1e-14f64.max(4.0 * w.sensitivity);
+        eprintln!(
+            "seed {seed}, {} evaluations: worst {:.2e} (bound {bound:.1e}, route {}) at {} ({how}: {digits:.0} digits)",
+            h.evaluations, w.rel, w.route, w.inputs
+        );
+        assert!(
+            digits >= 30.0,
+            "reference disagrees with {how}: {digits} digits"
+        );
+        assert!(
+            w.rel <= bound,
+            "seed {seed}: hunt find {:.2e} > {bound:.1e} at {}",
+            w.rel,
+            w.inputs
+        );
+    }
 }

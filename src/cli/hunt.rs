@@ -3,7 +3,8 @@
 //! (see `radcol::verify::hunt`), check the worst find's reference by an independent route, and
 //! print one line per kernel (or JSON). With `--catalogue FILE`, finds above the bound are
 //! appended to that catalogue (reference/extreme.tsv) with their check. Exit code 1 when a
-//! find exceeds the bound (default 1e-14 relative).
+//! find exceeds the bound: relative error above max(B, 4× its input sensitivity), B = 1e-14
+//! by default (the sensitivity is measured for each point above 1e-14).
 
 use crate::verify::hunt;
 use crate::verify::methods::{self, Kernel};
@@ -48,20 +49,35 @@ pub fn run(
             continue;
         };
         let (how, digits) = hunt::independent_check(k, &w);
-        let exceeds = w.rel > bound;
+        let allowed = bound.max(4.0 * w.sensitivity);
+        let exceeds = w.rel > allowed;
         if exceeds {
             above += 1;
             rows.push_str(&format!(
-                "hunt-{}-{}\t{}\t{}\tfound by `radcol hunt --seed {seed}` ({} evaluations)\tvalue\t{}\tclosed form at 384 bits; {how} agrees to {digits:.0} digits\t{bound:e}\t{:e}\texceeds\n",
-                h.kernel, seed, h.kernel, w.inputs, h.evaluations, w.reference, w.rel
+                "hunt-{}-{}\t{}\t{}\tfound by `radcol hunt --seed {seed}` ({} evaluations)\tvalue\t{}\tclosed form at 384 bits; {how} agrees to {digits:.0} digits; route {}; input sensitivity {:.1e}\t{allowed:e}\t{:e}\texceeds\n",
+                h.kernel,
+                seed,
+                h.kernel,
+                w.inputs,
+                h.evaluations,
+                w.reference,
+                if w.route.is_empty() { "-" } else { w.route },
+                w.sensitivity,
+                w.rel
             ));
         }
         if !json {
+            let route = if w.route.is_empty() {
+                String::new()
+            } else {
+                format!("  route {}", w.route)
+            };
             println!(
-                "{:<12} {:>8} evals  worst rel {:.2e}{}  at {}  (reference checked: {how}, {digits:.0} digits)",
+                "{:<12} {:>8} evals  worst rel {:.2e} (sensitivity {:.1e}){}{route}  at {}  (reference checked: {how}, {digits:.0} digits)",
                 h.kernel,
                 h.evaluations,
                 w.rel,
+                w.sensitivity,
                 if exceeds { " > bound" } else { "" },
                 w.inputs
             );

@@ -13,6 +13,15 @@
 //! one coordinate at a time, widened on success and halved on failure), keeping the overall
 //! worst. Everything is deterministic given the seed.
 //!
+//! The search maximises the error against the bound, not the bare error: where the integral is
+//! ill-conditioned in its inputs, a relative error within 4× its input sensitivity (the sum
+//! over the inputs of the relative change of the reference under one ulp of that input, at
+//! 384 bits; [`sensitivity`]) is the binary inputs' own uncertainty, not a defect. The score of a
+//! point is rel / max(1e-14, 4·sensitivity) (the sensitivity is measured only where rel >
+//! 1e-14, and counts as 0 below), so a score above 1 is a find above the bound
+//! ([`SCORE_FLOOR`]). For the collocation integral each find also names the f64 route that
+//! produced it ([`crate::collocation::Route`]).
+//!
 //! Each find carries an independent check of its reference: Lambert's point-to-polygon
 //! formula at 512 bits for the collocation integral, the semi-analytic adaptive quadrature of
 //! `verify::hquad` (p = 4 and p = 2) at 128 bits, tolerance 1e-24, for H.
@@ -35,6 +44,76 @@ pub struct Find {
     pub reference: String,
     /// |f64 − reference| / |reference|.
     pub rel: f64,
+    /// The input sensitivity of the reference ([`sensitivity`]); 0 when rel ≤ [`SCORE_FLOOR`]
+    /// (not measured).
+    pub sensitivity: f64,
+    /// rel / max([`SCORE_FLOOR`], 4·sensitivity): above 1, a find above the bound.
+    pub score: f64,
+    /// The collocation integral's f64 route ("" for the H kernels).
+    pub route: &'static str,
+}
+
+/// The bound the score is measured against where the inputs are well-conditioned.
+pub const SCORE_FLOOR: f64 = 1e-14;
+
+/// Σ over the f64 inputs of |ref(x + ulp) − ref(x)| / |ref(x)| (one input moved up by one ulp
+/// at a time; 0 moves to the least subnormal), the reference at [`methods::REF_BITS`]: for H,
+/// the five inputs a, b, x, y, z; for the collocation integral the fifteen coordinates of p,
+/// n_p and the vertices (n_q, the plane's normal, fixed). None where a moved reference has no value.
+pub fn sensitivity(k: Kernel, c: &Case) -> Option<f64> {
+    let base = match methods::reference(k, c)? {
+        Val::M(w) => w,
+        _ => return None,
+    };
+    if base.is_zero() {
+        return Some(0.0);
+    }
+    let up = |x: f64| {
+        if x == 0.0 {
+            f64::from_bits(1)
+        } else {
+            x + x.abs() * f64::EPSILON / 2.0
+        }
+    };
+    let moved: Vec<Case> = match c {
+        Case::H(h) => (0..5)
+            .map(|i| {
+                let mut m = h.clone();
+                match i {
+                    0 => m.a = up(m.a),
+                    1 => m.b = up(m.b),
+                    2 => m.x = up(m.x),
+                    3 => m.y = up(m.y),
+                    _ => m.z = up(m.z),
+                }
+                Case::H(m)
+            })
+            .collect(),
+        Case::Colloc(cc) => (0..15)
+            .map(|i| {
+                let mut m = cc.clone();
+                match i {
+                    0..=2 => m.p[i] = up(m.p[i]),
+                    3..=5 => m.np[i - 3] = up(m.np[i - 3]),
+                    _ => {
+                        let (v, j) = ((i - 6) / 3, (i - 6) % 3);
+                        m.tri[v][j] = up(m.tri[v][j]);
+                    }
+                }
+                Case::Colloc(m)
+            })
+            .collect(),
+        Case::Li2(_) => return None,
+    };
+    let _p = Precision::set(methods::REF_BITS);
+    let mut sum = 0.0;
+    for m in &moved {
+        let Val::M(v) = methods::reference(k, m)? else {
+            return None;
+        };
+        sum += ((v - &base).abs() / base.clone().abs()).to_f64();
+    }
+    Some(sum)
 }
 
 /// The result of a hunt on one kernel.
@@ -136,15 +215,29 @@ fn case_of(k: Kernel, x: &[f64]) -> Case {
 fn evaluate(k: Kernel, x: &[f64]) -> Option<Find> {
     let c = case_of(k, x);
     let want = methods::reference(k, &c)?;
-    let got = methods::evaluate(k, Method::StableF64, &c)?;
+    let (got, route) = match &c {
+        Case::Colloc(cc) => {
+            let t = crate::collocation::Triangle::with_normal(cc.tri, &cc.nq).ok()?;
+            let (v, r) = crate::collocation::integral_route(&cc.p, &cc.np, &t).ok()?;
+            (Val::F(v), r.name())
+        }
+        _ => (methods::evaluate(k, Method::StableF64, &c)?, ""),
+    };
     let (Val::F(g), Val::M(w)) = (&got, &want) else {
         return None;
     };
     if w.is_zero() || !g.is_finite() {
         return None;
     }
-    let _p = Precision::set(methods::REF_BITS);
-    let rel = ((Float::with_val(methods::REF_BITS, *g) - w).abs() / w.clone().abs()).to_f64();
+    let rel = {
+        let _p = Precision::set(methods::REF_BITS);
+        ((Float::with_val(methods::REF_BITS, *g) - w).abs() / w.clone().abs()).to_f64()
+    };
+    let sens = if rel > SCORE_FLOOR {
+        sensitivity(k, &c).unwrap_or(0.0)
+    } else {
+        0.0
+    };
     Some(Find {
         kernel: k.name(),
         params: x.to_vec(),
@@ -152,6 +245,9 @@ fn evaluate(k: Kernel, x: &[f64]) -> Option<Find> {
         f64_value: *g,
         reference: w.to_string_radix(10, Some(40)),
         rel,
+        sensitivity: sens,
+        score: rel / SCORE_FLOOR.max(4.0 * sens),
+        route,
     })
 }
 
@@ -170,7 +266,7 @@ pub fn hunt(k: Kernel, budget: usize, seed: u64) -> Hunt {
             starts.push(f);
         }
     }
-    starts.sort_by(|a, b| b.rel.total_cmp(&a.rel));
+    starts.sort_by(|a, b| b.score.total_cmp(&a.score));
     let mut worst = starts.first().cloned();
     let n_local = starts.len().min(8);
     let per_start = (budget.saturating_sub(evals)) / n_local.max(1);
@@ -184,14 +280,14 @@ pub fn hunt(k: Kernel, budget: usize, seed: u64) -> Hunt {
             x[i] = (x[i] + dir * step[i] * (0.5 + rng.uniform())).clamp(lo[i], hi[i]);
             evals += 1;
             match evaluate(k, &x) {
-                Some(f) if f.rel > cur.rel => {
+                Some(f) if f.score > cur.score => {
                     cur = f;
                     step[i] *= 1.5;
                 }
                 _ => step[i] = (step[i] * 0.7).max(1e-6),
             }
         }
-        if worst.as_ref().is_none_or(|w| cur.rel > w.rel) {
+        if worst.as_ref().is_none_or(|w| cur.score > w.score) {
             worst = Some(cur);
         }
     }
@@ -259,6 +355,7 @@ pub fn independent_check(k: Kernel, f: &Find) -> (String, f64) {
 impl Find {
     pub fn to_json(&self) -> Value {
         json!({"kernel": self.kernel, "inputs": self.inputs, "f64": self.f64_value,
-               "reference": self.reference, "rel": self.rel})
+               "reference": self.reference, "rel": self.rel, "sensitivity": self.sensitivity,
+               "score": self.score, "route": self.route})
     }
 }

@@ -1,7 +1,8 @@
 //! `radcol collocate --batch --check`: each value with the digits on which it agrees with its
 //! recomputation at 53 + 64 bits. The digit counts are checked against the error measured
 //! independently (Lambert's formula at 512 bits, `verify::lambert`): a value the check calls
-//! good is good, and the open defect of tests/hunt_finds.rs is reported with few digits.
+//! good is good. With `--prec BITS` the values are BITS-bit decimal strings and the check
+//! recomputes at BITS + 64; linear-weighted lines are checked too (quadratic ones refused).
 
 use radcol::collocation::Triangle;
 use radcol::geometry::{lift, unit};
@@ -14,8 +15,13 @@ use std::process::{Command, Stdio};
 type Case = ([f64; 3], [f64; 3], [[f64; 3]; 3]);
 
 fn check(lines: &str) -> Vec<serde_json::Value> {
+    check_with(lines, &[])
+}
+
+fn check_with(lines: &str, extra: &[&str]) -> Vec<serde_json::Value> {
     let mut child = Command::new(env!("CARGO_BIN_EXE_radcol"))
         .args(["collocate", "--batch", "--check"])
+        .args(extra)
         .stdin(Stdio::piped())
         .stdout(Stdio::piped())
         .spawn()
@@ -35,12 +41,18 @@ fn check(lines: &str) -> Vec<serde_json::Value> {
         .collect()
 }
 
-/// −log₁₀ of the relative error of `v` against Lambert's formula at 512 bits.
-fn true_digits(p: [f64; 3], np: [f64; 3], tri: [[f64; 3]; 3], v: f64) -> f64 {
+/// Lambert's formula at 512 bits.
+fn lambert_512(p: [f64; 3], np: [f64; 3], tri: [[f64; 3]; 3]) -> Float {
     let _g = Precision::set(512);
     let t =
         Triangle::<Float>::from_vertices([lift(&tri[0]), lift(&tri[1]), lift(&tri[2])]).unwrap();
-    let w = radcol::verify::lambert::lambert(&lift(&p), &unit(&lift(&np)).unwrap(), &t.n, &t.v);
+    radcol::verify::lambert::lambert(&lift(&p), &unit(&lift(&np)).unwrap(), &t.n, &t.v)
+}
+
+/// −log₁₀ of the relative error of `v` against Lambert's formula at 512 bits.
+fn true_digits(p: [f64; 3], np: [f64; 3], tri: [[f64; 3]; 3], v: f64) -> f64 {
+    let w = lambert_512(p, np, tri);
+    let _g = Precision::set(512);
     let d = ((Float::with_val(512, v) - &w).abs() / w).to_f64();
     if d == 0.0 { 17.0 } else { -d.log10() }
 }
@@ -60,7 +72,7 @@ fn check_digits_follow_the_independent_error() {
             [0.1, 0.0, -1.0],
             [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]],
         ),
-        // the open hunter find beside a needle's tip (tests/hunt_finds.rs: 1.4e-9)
+        // a hunter find beside a needle's tip (tests/hunt_finds.rs: was 1.4e-9)
         (
             [-8.066259185061173e-12, 2.2354489416091075e-10, 1e-14],
             [
@@ -91,10 +103,39 @@ fn check_digits_follow_the_independent_error() {
         assert!((d - truth.min(17.0)).abs() <= 1.0, "{d} vs {truth}");
     }
     assert!(out[0]["digits"].as_f64().unwrap() >= 14.0);
-    assert!(out[2]["digits"].as_f64().unwrap() <= 10.0);
-    // weighted lines are refused with a message, not checked silently
+    assert!(out[2]["digits"].as_f64().unwrap() >= 14.0);
+
+    // --prec 200: the digits of a 200-bit value (at most 60.2) against Lambert at 512 bits
+    let out = check_with(&lines, &["--prec", "200"]);
+    for ((p, np, tri), o) in cases.iter().zip(&out) {
+        let s = o["value"].as_str().expect("a decimal string");
+        let d = o["digits"].as_f64().expect("digits");
+        let w = lambert_512(*p, *np, *tri);
+        let _g = Precision::set(512);
+        let v = Float::with_val(512, Float::parse(s).unwrap());
+        let e = ((v - &w).abs() / w).to_f64();
+        let truth = if e == 0.0 {
+            60.2
+        } else {
+            (-e.log10()).min(60.2)
+        };
+        eprintln!("--prec 200 value {s}: --check {d} digits, against Lambert {truth:.1}");
+        assert!((d - truth).abs() <= 1.0, "{d} vs {truth}");
+    }
+
+    // a linear weight with equal vertex values c: c·I, against c × Lambert at 512 bits (the
+    // f64 value takes the adaptive quadrature, the check the closed-form moments)
+    let (p, np, tri) = cases[1];
+    let w = check(&format!(
+        "{}\n",
+        serde_json::json!({"p": p, "np": np, "tri": tri, "f": [2.0, 2.0, 2.0]})
+    ));
+    let v = w[0]["value"].as_f64().expect("a value") / 2.0;
+    let (d, truth) = (w[0]["digits"].as_f64().unwrap(), true_digits(p, np, tri, v));
+    assert!((d - truth.min(17.0)).abs() <= 1.0, "{d} vs {truth}");
+    // quadratic weights are refused with a message, not checked silently
     let w = check(
-        "{\"p\":[0.2,0.2,1],\"np\":[0,0,-1],\"tri\":[[0,0,0],[1,0,0],[0,1,0]],\"f\":[1,2,3]}\n",
+        "{\"p\":[0.2,0.2,1],\"np\":[0,0,-1],\"tri\":[[0,0,0],[1,0,0],[0,1,0]],\"f\":[1,2,3,4,5,6]}\n",
     );
     assert!(w[0]["error"].as_str().unwrap().contains("--check"));
 }

@@ -27,8 +27,32 @@ pub fn run_batch<R: BufRead, W: Write>(
     })
 }
 
+/// `radcol collocate --batch --prec BITS [--check]`: each value at BITS bits as a decimal
+/// string with all its digits, {"value": "…"}, and with `check` its agreement with the
+/// recomputation at BITS + 64 bits, {"value": "…", "digits": d}; plain and linear-weighted
+/// lines (`validate::lines::collocate_prec_line`).
+pub fn run_batch_prec<R: BufRead, W: Write>(
+    input: R,
+    out: W,
+    bits: u32,
+    check: bool,
+) -> std::io::Result<validate::batch::Stats> {
+    validate::batch::run(
+        input,
+        out,
+        |line| match validate::lines::collocate_prec_line(line, bits, check) {
+            Ok((v, Some(d))) => {
+                serde_json::json!({ "value": v, "digits": (d * 10.0).round() / 10.0 })
+            }
+            Ok((v, None)) => serde_json::json!({ "value": v }),
+            Err(e) => validate::batch::error_line(&e),
+        },
+    )
+}
+
 /// `radcol collocate --batch --check`: as [`run_batch`], with each value's agreement with
-/// its recomputation at 53 + 64 bits: {"value": v, "digits": d} (`validate::lines`).
+/// its recomputation at 53 + 64 bits: {"value": v, "digits": d} (`validate::lines`; plain
+/// and linear-weighted lines).
 pub fn run_batch_check<R: BufRead, W: Write>(
     input: R,
     out: W,

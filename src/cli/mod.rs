@@ -229,10 +229,14 @@ pub enum Command {
         /// Read JSON lines from stdin (the only mode).
         #[arg(long)]
         batch: bool,
-        /// Recompute each value at 53 + 64 bits and add "digits": the decimal digits on which
-        /// the two agree (plain integrals only).
+        /// Recompute each value at 53 + 64 bits (with --prec P: at P + 64) and add "digits":
+        /// the decimal digits on which the two agree (plain and linear-weighted lines).
         #[arg(long)]
         check: bool,
+        /// Working precision in bits (MPFR), 16 to 2048: values as decimal strings with all
+        /// their digits (plain and linear-weighted lines).
+        #[arg(long, value_name = "BITS", value_parser = crate::validate::parse_precision)]
+        prec: Option<u32>,
     },
     /// Print a built-in scene (the paper's model 1, 2 or 3) as a scene file (JSON): a starting
     /// point for your own scenes (`radcol scene 3 > room.json`).
@@ -400,6 +404,10 @@ pub struct EvalArgs {
     /// be 0 or of magnitude 2^±1048576 (about 10^±315 000).
     #[arg(long, global = true, value_name = "BITS", value_parser = crate::validate::parse_precision)]
     pub prec: Option<u32>,
+    /// With --batch: recompute each line at 53 + 64 bits (with --prec P: P + 64) and add
+    /// "digits", the decimal digits on which the two agree.
+    #[arg(long)]
+    pub check: bool,
     /// H lines' formula: stable (default) or paper (the textbook route, for comparison);
     /// Li₂ lines have one formula.
     #[arg(long, default_value = "stable", value_parser = parse_form)]
@@ -695,14 +703,16 @@ fn run_command(command: Command) -> i32 {
                 Err(e) => crate::validate::batch::io_exit(&e),
             }
         }
-        Command::Collocate { batch, check } => {
+        Command::Collocate { batch, check, prec } => {
             if !batch {
                 eprintln!("radcol collocate: only --batch (JSON lines on stdin) is supported");
                 return 2;
             }
             let stdin = std::io::stdin();
             let stdout = std::io::stdout();
-            let run = if check {
+            let run = if let Some(bits) = prec {
+                collocate::run_batch_prec(stdin.lock(), stdout.lock(), bits, check)
+            } else if check {
                 collocate::run_batch_check(stdin.lock(), stdout.lock())
             } else {
                 collocate::run_batch(stdin.lock(), stdout.lock())
@@ -719,7 +729,12 @@ fn run_eval(args: EvalArgs) -> i32 {
     if args.batch {
         let stdin = std::io::stdin();
         let stdout = std::io::stdout();
-        return match eval::run_batch(stdin.lock(), stdout.lock(), args.prec, args.form) {
+        let run = if args.check {
+            eval::run_batch_check(stdin.lock(), stdout.lock(), args.prec, args.form)
+        } else {
+            eval::run_batch(stdin.lock(), stdout.lock(), args.prec, args.form)
+        };
+        return match run {
             Ok(_) => 0,
             Err(e) => crate::validate::batch::io_exit(&e),
         };

@@ -253,26 +253,85 @@ pub fn agreeing_digits(got: f64, reference: &Float) -> f64 {
     }
 }
 
-/// `radcol collocate --batch --check` for one line: the f64 value and the digits on which it
-/// agrees with the same integral recomputed at [`CHECK_BITS`] bits (multiple precision, so
-/// through the kernel-based routes, none of the f64-only ones). Weighted lines ("f") are not
-/// checked yet: an error says so.
-pub fn collocate_check_line(line: &str) -> Result<(f64, f64), Error> {
-    let l: CollocateLine = serde_json::from_str(line).map_err(|e| Error::Json(e.to_string()))?;
-    if l.f.as_ref().is_some_and(|f| !(f.len() == 1 && f[0] == 1.0)) {
-        return Err(Error::field(
+/// The weight of a collocate line for the multiple-precision routes: None (φ = 1) or the
+/// three vertex values of a linear φ; a quadratic φ has no multiple-precision route (its
+/// closed form would need degree-3 moments) and gets an error naming the field.
+fn mp_weight(f: Option<&[f64]>) -> Result<Option<[f64; 3]>, Error> {
+    match f {
+        None => Ok(None),
+        Some([w]) if *w == 1.0 => Ok(None),
+        Some([a, b, c]) => Ok(Some([*a, *b, *c])),
+        Some(_) => Err(Error::field(
             "f",
-            "--check recomputes plain integrals only (no weights) for now",
-        ));
+            "--prec and --check recompute plain and linear-weighted integrals only (a quadratic weight has no multiple-precision route)",
+        )),
     }
-    let v = checked::collocation(l.p, l.np, l.tri, None)?;
-    let _g = Precision::set(CHECK_BITS);
-    let lift = |a: &[f64; 3]| -> [Float; 3] { a.map(|c| Float::with_val(CHECK_BITS, c)) };
+}
+
+/// ∫_Δ G φ at the current MPFR precision through the kernel-based routes (plain: the star
+/// or the altitude split; linear φ: the closed-form moments ∫ G λ_k of `collocation::linear`).
+fn collocation_mp(l: &CollocateLine, w: Option<[f64; 3]>) -> Result<Float, Error> {
+    let bits = <Float as Real>::precision_bits();
+    let lift = |a: &[f64; 3]| -> [Float; 3] { a.map(|c| Float::with_val(bits, c)) };
     let t = crate::collocation::Triangle::<Float>::from_vertices([
         lift(&l.tri[0]),
         lift(&l.tri[1]),
         lift(&l.tri[2]),
     ])?;
-    let r = crate::collocation::integral(&lift(&l.p), &lift(&l.np), &t)?;
+    let (p, np) = (lift(&l.p), lift(&l.np));
+    Ok(match w {
+        None => crate::collocation::integral(&p, &np, &t)?,
+        Some(f) => crate::collocation::linear::lambda_moments(&p, &np, &t)?.apply(&lift(&f)),
+    })
+}
+
+/// `radcol collocate --batch --check` for one line: the f64 value and the digits on which it
+/// agrees with the same integral recomputed at [`CHECK_BITS`] bits (multiple precision, so
+/// through the kernel-based routes, none of the f64-only ones; a linear weight through the
+/// closed-form moments, while the f64 value takes the adaptive quadrature). Quadratic weights
+/// are not checked: an error says so.
+pub fn collocate_check_line(line: &str) -> Result<(f64, f64), Error> {
+    let l: CollocateLine = serde_json::from_str(line).map_err(|e| Error::Json(e.to_string()))?;
+    let w = mp_weight(l.f.as_deref())?;
+    let v = checked::collocation(l.p, l.np, l.tri, l.f.as_deref())?;
+    let _g = Precision::set(CHECK_BITS);
+    let r = collocation_mp(&l, w)?;
     Ok((v, agreeing_digits(v, &r)))
+}
+
+/// `radcol collocate --batch --prec BITS [--check]` for one line: the integral at BITS bits
+/// (all its digits, as a decimal string) and, with `check`, the decimal digits on which it
+/// agrees with the same integral at BITS + 64 bits (at most the digits BITS carries).
+pub fn collocate_prec_line(
+    line: &str,
+    bits: u32,
+    check: bool,
+) -> Result<(String, Option<f64>), Error> {
+    let l: CollocateLine = serde_json::from_str(line).map_err(|e| Error::Json(e.to_string()))?;
+    let w = mp_weight(l.f.as_deref())?;
+    // the f64 path validates the inputs (finite, a triangle, not singular) with its messages
+    checked::collocation(l.p, l.np, l.tri, l.f.as_deref())?;
+    let v = {
+        let _g = Precision::set(bits);
+        collocation_mp(&l, w)?
+    };
+    let digits = if check {
+        let _g = Precision::set(bits + 64);
+        let r = collocation_mp(&l, w)?;
+        let max = f64::from(bits) * std::f64::consts::LOG10_2;
+        let d = if r.is_zero() {
+            if v.is_zero() { max } else { 0.0 }
+        } else {
+            let e = (Float::with_val(bits + 64, &v) - &r).abs() / r.clone().abs();
+            if e.is_zero() {
+                max
+            } else {
+                (-e.to_f64().log10()).clamp(0.0, max)
+            }
+        };
+        Some(d)
+    } else {
+        None
+    };
+    Ok((v.to_decimal(), digits))
 }

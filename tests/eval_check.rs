@@ -1,0 +1,89 @@
+//! `radcol eval --batch --check`: each answer's "digits" (agreement with the line recomputed
+//! at 53 + 64 bits, or P + 64 at `--prec P`) against the error measured independently, on the
+//! mpmath needle table reference/needle.tsv (outer tanh-sinh quadrature of the inner closed
+//! form at 52 and 78 digits, agreeing to 1.6e-31; printed to 35 digits). The reported digits
+//! may be fewer than the true ones (the recomputation itself is not exact), never more than
+//! one digit above them: a digit the check reports is a correct digit.
+
+use rug::Float;
+use std::io::Write;
+use std::process::{Command, Stdio};
+
+fn run(lines: &str, extra: &[&str]) -> Vec<serde_json::Value> {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_radcol"))
+        .args(["eval", "--batch", "--check"])
+        .args(extra)
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .spawn()
+        .expect("radcol runs");
+    child
+        .stdin
+        .take()
+        .unwrap()
+        .write_all(lines.as_bytes())
+        .unwrap();
+    let out = child.wait_with_output().unwrap();
+    assert!(out.status.success());
+    String::from_utf8(out.stdout)
+        .unwrap()
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect()
+}
+
+#[test]
+fn check_digits_are_correct_digits_on_the_mpmath_needle_table() {
+    let table = include_str!("../reference/needle.tsv");
+    let rows: Vec<Vec<&str>> = table
+        .lines()
+        .filter(|l| !l.starts_with('#') && !l.trim().is_empty())
+        .map(|l| l.split('\t').collect())
+        .step_by(4)
+        .take(24)
+        .collect();
+    let lines: String = rows
+        .iter()
+        .map(|r| {
+            let f = |i: usize| r[i].parse::<f64>().unwrap();
+            format!(
+                "{}\n",
+                serde_json::json!({"m": f(0) as u32, "n": f(1) as u32, "p": f(2) as u32,
+                    "a": f(3), "b": f(4), "x": f(5), "y": f(6), "z": f(7)})
+            )
+        })
+        .collect();
+    for (extra, max) in [(&[][..], 17.0), (&["--prec", "200"][..], 34.0)] {
+        let out = run(&lines, extra);
+        assert_eq!(out.len(), rows.len());
+        let mut exact_enough = 0;
+        for (r, o) in rows.iter().zip(&out) {
+            let want = Float::with_val(256, Float::parse(r[8]).unwrap());
+            let got = match &o["value"] {
+                serde_json::Value::Number(n) => Float::with_val(256, n.as_f64().unwrap()),
+                serde_json::Value::String(s) => Float::with_val(256, Float::parse(s).unwrap()),
+                v => panic!("no value: {v}"),
+            };
+            let e = ((got - &want).abs() / want).to_f64();
+            let truth = if e == 0.0 { max } else { (-e.log10()).min(max) };
+            let d = o["digits"].as_f64().expect("digits");
+            eprintln!("{:?}: --check {d}, against mpmath {truth:.1}", &r[..8]);
+            // the table carries 35 digits: beyond 34 it cannot tell
+            assert!(
+                d <= truth + 1.0 || truth >= max,
+                "{d} digits claimed, {truth:.1} true"
+            );
+            if (d.min(max) - truth).abs() <= 1.0 {
+                exact_enough += 1;
+            }
+        }
+        // and the count is sharp on most rows (it is low where the recomputation loses digits:
+        // H_0_1_4 at a = 1e14, b = 1 reports 12.3 of 15.4 true digits, the 117-bit route itself
+        // being off by 5e-13 there)
+        assert!(
+            2 * exact_enough >= rows.len(),
+            "{exact_enough} of {}",
+            rows.len()
+        );
+    }
+}

@@ -583,7 +583,7 @@ fn near_plane<R: Real>(p: &V3<R>, np: &V3<R>, tri: &Triangle<R>, z: &R) -> Optio
     else {
         return None;
     };
-    // the graded cells where P* is outside and p is low (z ≤ d/8 or z ≤ diam/16) or Δ is thin
+    // the graded cells where P* is outside and p is low (z ≤ d/8) or Δ is thin
     // (its least altitude below diam/16): the kernel-based star then sums signed parts that
     // are needles themselves (legs |a| ≪ |t|), and lost up to 10⁻⁶ beside needles 10⁻⁸ wide
     // with p at any height and P* at any distance short of the far field; over fat triangles
@@ -599,7 +599,7 @@ fn near_plane<R: Real>(p: &V3<R>, np: &V3<R>, tri: &Triangle<R>, z: &R) -> Optio
     // P* inside a thin Δ with p above it by an eighth of its least altitude or more: the star's
     // parts are needles there too, and the cells, graded along Δ down to ~z at P*, stay few
     let thin_high = inside && thin && 8.0 * zf * diam >= area2(&t.v);
-    let use_graded = (!inside && (8.0 * zf <= d || 16.0 * zf <= diam || thin)) || thin_high;
+    let use_graded = (!inside && (8.0 * zf <= d || thin)) || thin_high;
     let graded = || {
         if use_graded {
             graded::integral(&pf, &npf, &t.v, &t.n, zf).map(|v| (v, Route::Graded))

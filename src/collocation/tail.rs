@@ -59,7 +59,7 @@ pub(super) const MAX_CANCELLATION: f64 = 128.0;
 
 /// Beside a thin triangle, the cancellation factor up to which the route is taken before the
 /// graded cells of `super::graded` are tried: its rounding error is then a few ε.
-pub(super) const MAX_CANCELLATION_FIRST: f64 = 2.0;
+pub(super) const MAX_CANCELLATION_FIRST: f64 = 4.0;
 
 /// The same bound where p is not low over Δ (z > diam/16 and z > d/8): there the
 /// kernel-based routes lose little, and the route is taken only when it cancels by at most 8.

@@ -10,21 +10,30 @@
 //! w = a(x) − q_j, e = q_{j+1} − q_j (the formula of pyviewfactor's SA-30 rule, with
 //! atan((2A+B)/√Δ) − atan(B/√Δ) written as the angle θ the edge subtends at a(x)). Per Gauss
 //! node the logarithm ln P of each inner vertex is computed once and shared by the two inner
-//! edges that meet there, and one angle per inner edge: with four nodes per AVX2 lane group
-//! ([`super::lanes`]), the whole sum over one outer edge is one pass.
+//! edges that meet there, and one angle per inner edge. Where an outer edge takes every inner
+//! edge by Gauss, the −2 is left out: its coefficients add up to w e·Σ_j e_j = 0 over the
+//! closed inner contour. The nodes of all such outer edges are packed one after another,
+//! eight at a time (two AVX2 registers of four, [`super::lanes`], so that the two dependency
+//! chains of ln and atan2 overlap), so only the last group of a pair has idle lanes.
 //!
-//! **Which edge pairs, which order.** The integrand along an outer edge of length L is
-//! analytic with its nearest complex singularity at least δ/L (in units of the edge) off the
-//! real axis, δ the distance from the edge to the inner polygon; over the edge's centre is the
-//! worst place, so the Bernstein ellipse ρ = h + (1 + h²)^{1/2}, h = 2δ/L, bounds the rule's
-//! convergence. The order is n = ⌈15/ln ρ⌉ + 1 ([`order`]); n = ⌈15/ln ρ⌉ on 315 random edge–polygon
-//! pairs (h from 0.3 to 40) kept the rule's error below 2⁻⁵³ times the sum of the terms'
-//! magnitudes (the rounding scale reported with the value), so the error scale the driver
-//! checks covers truncation too. δ is first bounded below by the two planes (the inner polygon's
-//! distance from the outer plane, the outer edge's from the inner plane); where that bound
-//! is too small, per inner edge by the segment distance, and inner edges closer than order
-//! [`MAX_ORDER`] allows (touching, sharing a vertex or an edge, nearly so) take the exact
-//! closed form of [`super::edges`] with its own limits.
+//! **Which edge pairs, which order.** Along an outer edge p₀p₁ of length L the integrand is
+//! analytic in x except where |a(x) − q|² = 0 for a point q of the inner contour, i.e. at
+//! x₀ ± i d/L (x₀ the foot of q on the edge's line, d its distance from it). In the plane of
+//! z = 2x − 1 that point lies on the ellipse with foci ±1 whose sum of distances to the foci
+//! is 2(|q − p₀| + |q − p₁|)/L, so the Gauss rule converges at the rate of the Bernstein
+//! ellipse ρ = s + (s² − 1)^{1/2}, s = min_q (|q − p₀| + |q − p₁|)/L (the smallest spheroid
+//! with foci p₀, p₁ that touches the inner contour). The order is n = ⌈15/ln ρ⌉ + 1
+//! ([`order_sq`]): with ρ from the exact minimum this kept the rule's error below 2⁻⁵³ times
+//! the sum of the terms' magnitudes on 3110 random edge pairs (`scripts/viewfactor_gauss_order_spheroid.py`,
+//! 40-digit arithmetic), so the error scale the driver checks covers truncation too; a
+//! lower bound on s gives a smaller ρ and so a larger n. Writing s² = 1 + 4X/L² (X = δ² for a
+//! point at distance δ over the edge's midpoint), two lower bounds cost nothing: X = H², H
+//! the inner polygon's least height over the outer plane, and X = h₀h₁, h₀ and h₁ the heights
+//! of the edge's ends over the inner plane (the reflection of p₁ in that plane:
+//! min (|q − p₀| + |q − p₁|)² = L² + 4h₀h₁ over the plane). Where both are too small for
+//! order ≤ [`MAX_ORDER`], per inner edge X = δ² with δ the segment distance, and inner edges
+//! closer than that (touching, sharing a vertex or an edge, nearly so) take the exact closed
+//! form of [`super::edges`] with its own limits.
 //!
 //! The outer polygon is the one with the shorter longest edge (larger h). The sum is
 //! symmetric in A and B, so the choice changes only the rounding.
@@ -41,20 +50,31 @@ pub const MAX_ORDER: usize = 24;
 /// Polygons with more vertices than this use heap buffers (fewer: the stack).
 const STACK: usize = 16;
 
-/// Gauss order for an outer edge of length `l` at distance ≥ `delta` from the inner polygon
-/// (module docs), or None when it would exceed [`MAX_ORDER`].
-pub fn order(delta: f64, l: f64) -> Option<usize> {
-    if !(delta > 0.0 && l > 0.0) {
+/// h² thresholds of the order: n = ⌈15/ln ρ⌉ + 1 is the least n with ln ρ ≥ 15/(n − 1), and
+/// ρ = h + (1 + h²)^{1/2} = e^{asinh h}, so the least n with h² ≥ sinh²(15/(n − 1)).
+fn thresholds() -> &'static [f64; MAX_ORDER + 1] {
+    static T: OnceLock<[f64; MAX_ORDER + 1]> = OnceLock::new();
+    T.get_or_init(|| {
+        std::array::from_fn(|n| {
+            if n < 2 {
+                f64::INFINITY
+            } else {
+                (15.0 / (n - 1) as f64).sinh().powi(2)
+            }
+        })
+    })
+}
+
+/// Gauss order for an outer edge with |e|² = `l2` whose ends' sum of distances to any point
+/// of the inner contour is at least (l2 + 4x)^{1/2} (x = δ² for an edge at distance δ; module
+/// docs), or None when it would exceed [`MAX_ORDER`].
+pub fn order_sq(x: f64, l2: f64) -> Option<usize> {
+    let h2 = 4.0 * x / l2;
+    if !(h2 > 0.0 && h2.is_finite()) {
         return None;
     }
-    let h = 2.0 * delta / l;
-    let rho = h + (1.0 + h * h).sqrt();
-    let n = (15.0 / rho.ln()).ceil() + 1.0;
-    if n.is_finite() && n <= MAX_ORDER as f64 {
-        Some((n as usize).max(4))
-    } else {
-        None
-    }
+    let t = thresholds();
+    (4..=MAX_ORDER).find(|&n| h2 >= t[n])
 }
 
 /// The order-n rule on [0, 1] padded with zero-weight nodes at ½ to a multiple of 4.
@@ -63,9 +83,9 @@ struct Rule {
     w: Vec<f64>,
 }
 
-fn rule(n: usize) -> &'static Rule {
+fn rules() -> &'static [Rule] {
     static RULES: OnceLock<Vec<Rule>> = OnceLock::new();
-    &RULES.get_or_init(|| {
+    RULES.get_or_init(|| {
         (0..=MAX_ORDER)
             .map(|n| {
                 let padded = n.div_ceil(4) * 4;
@@ -80,14 +100,15 @@ fn rule(n: usize) -> &'static Rule {
                 Rule { x, w }
             })
             .collect()
-    })[n]
+    })
 }
 
 /// The inner polygon as the kernel reads it.
 struct Inner<'a> {
     v: &'a [V3<f64>],
     e: &'a [V3<f64>],
-    inv_a: &'a [f64],
+    /// 2/|e_j|²
+    two_inv_a: &'a [f64],
 }
 
 /// Which inner edges one outer edge integrates by Gauss (bit j), and at which order.
@@ -95,6 +116,132 @@ struct Inner<'a> {
 struct Plan {
     mask: u64,
     n: usize,
+    /// all inner edges: the edge's nodes go to the packed kernel
+    packed: bool,
+}
+
+/// The outer polygon as the kernel reads it.
+struct Outer<'a> {
+    v: &'a [V3<f64>],
+    e: &'a [V3<f64>],
+    plans: &'a [Plan],
+}
+
+/// a − q, ln |a − q|² and its magnitude, per lane.
+#[inline(always)]
+fn vertex<L: Lanes>(a: &[L; 3], q: &V3<f64>) -> ([L; 3], L, L) {
+    let w = [
+        a[0].sub(L::splat(q[0])),
+        a[1].sub(L::splat(q[1])),
+        a[2].sub(L::splat(q[2])),
+    ];
+    let p = w[0].fma(w[0], w[1].fma(w[1], w[2].mul(w[2])));
+    let l = ln(p);
+    (w, l, l.abs())
+}
+
+/// One inner edge at a lane group of nodes: ∫₀¹ ln|w0 − y e|² dy + 2 (the −2 is left to
+/// the caller), and the magnitude of its terms without the 2.
+#[inline(always)]
+fn edge_term<L: Lanes>(
+    w0: &[L; 3],
+    w1: &[L; 3],
+    l0: L,
+    al0: L,
+    l1: L,
+    al1: L,
+    ej: &V3<f64>,
+    two_ia: f64,
+) -> (L, L) {
+    let (ex, ey, ez) = (L::splat(ej[0]), L::splat(ej[1]), L::splat(ej[2]));
+    let cx = w0[1].mul(ez).sub(w0[2].mul(ey));
+    let cy = w0[2].mul(ex).sub(w0[0].mul(ez));
+    let cz = w0[0].mul(ey).sub(w0[1].mul(ex));
+    let crn = cx.fma(cx, cy.fma(cy, cz.mul(cz))).sqrt();
+    let dt = w0[0].fma(w1[0], w0[1].fma(w1[1], w0[2].mul(w1[2])));
+    let th = atan2_pos(crn, dt);
+    let tia = L::splat(two_ia);
+    // h = −(w0·e)/|e|²
+    let h = w0[0]
+        .fma(ex, w0[1].fma(ey, w0[2].mul(ez)))
+        .mul(L::splat(-0.5 * two_ia));
+    let t3 = tia.mul(crn).mul(th);
+    let v = h.fma(l1.sub(l0), l1.add(t3));
+    let s = h.abs().fma(al1.add(al0), al1.add(t3));
+    (v, s)
+}
+
+/// Σ over the packed nodes (every outer edge whose plan takes all inner edges, its nodes
+/// one after another, P::N at a time) of Σ_j (w e·e_j) ∫₀¹ ln|a − q_j − y e_j|² dy, and
+/// the sum of the terms' magnitudes. The −2 of each inner integral is left out: its
+/// coefficients add up to w e·Σ_j e_j = 0 over the closed inner contour.
+#[inline(always)]
+fn packed_sum<P: Lanes>(outer: &Outer, inner: &Inner) -> (f64, f64) {
+    const MAXN: usize = 8;
+    assert!(P::N <= MAXN);
+    let m = inner.v.len();
+    let zero = P::splat(0.0);
+    let rules = rules();
+    let (mut acc, mut sc) = (zero, zero);
+    // the next node: outer edge i, node k of its rule
+    let (mut i, mut k) = (0, 0);
+    let next_packed = |mut i: usize| {
+        while i < outer.plans.len() && !outer.plans[i].packed {
+            i += 1;
+        }
+        i
+    };
+    i = next_packed(i);
+    let mut pad: Option<V3<f64>> = None;
+    while i < outer.plans.len() {
+        let mut buf = [[0.0; MAXN]; 6];
+        for l in 0..P::N {
+            if i < outer.plans.len() {
+                let p = &outer.plans[i];
+                let r = &rules[p.n];
+                let (x, w) = (r.x[k], r.w[k]);
+                let (p0, e) = (&outer.v[i], &outer.e[i]);
+                for c in 0..3 {
+                    buf[c][l] = x * e[c] + p0[c];
+                    buf[3 + c][l] = w * e[c];
+                }
+                pad.get_or_insert([buf[0][l], buf[1][l], buf[2][l]]);
+                k += 1;
+                if k == p.n {
+                    k = 0;
+                    i = next_packed(i + 1);
+                }
+            } else {
+                // zero weight at a node already taken (finite terms)
+                let q = pad.expect("a node was taken");
+                for c in 0..3 {
+                    buf[c][l] = q[c];
+                    buf[3 + c][l] = 0.0;
+                }
+            }
+        }
+        let a = [P::load(&buf[0]), P::load(&buf[1]), P::load(&buf[2])];
+        let we = [P::load(&buf[3]), P::load(&buf[4]), P::load(&buf[5])];
+        let first = vertex(&a, &inner.v[0]);
+        let (mut w0, mut l0, mut al0) = first;
+        for j in 0..m {
+            let (w1, l1, al1) = if j + 1 < m {
+                vertex(&a, &inner.v[j + 1])
+            } else {
+                first
+            };
+            let ej = &inner.e[j];
+            let (v, s) = edge_term(&w0, &w1, l0, al0, l1, al1, ej, inner.two_inv_a[j]);
+            let cj = we[0].fma(
+                P::splat(ej[0]),
+                we[1].fma(P::splat(ej[1]), we[2].mul(P::splat(ej[2]))),
+            );
+            acc = cj.fma(v, acc);
+            sc = cj.abs().fma(s, sc);
+            (w0, l0, al0) = (w1, l1, al1);
+        }
+    }
+    (acc.sum(), sc.sum())
 }
 
 /// Σ_{j ∈ mask} (e·e_j) ∫₀¹∫₀¹ ln|p0 + x e − q_j − y e_j|² dy dx with the rule's first
@@ -122,38 +269,22 @@ fn edge_sum<L: Lanes>(
             x.fma(L::splat(e[2]), L::splat(p0[2])),
         ];
         let first = vertex(&a, &inner.v[0]);
-        let (mut w0, mut l0) = first;
+        let (mut w0, mut l0, mut al0) = first;
         let (mut acc, mut sc) = (zero, zero);
         for j in 0..m {
-            let (w1, l1) = if j + 1 < m {
+            let (w1, l1, al1) = if j + 1 < m {
                 vertex(&a, &inner.v[j + 1])
             } else {
                 first
             };
             if (mask >> j) & 1 == 1 {
                 let ej = &inner.e[j];
-                let (ex, ey, ez) = (L::splat(ej[0]), L::splat(ej[1]), L::splat(ej[2]));
-                let cx = w0[1].mul(ez).sub(w0[2].mul(ey));
-                let cy = w0[2].mul(ex).sub(w0[0].mul(ez));
-                let cz = w0[0].mul(ey).sub(w0[1].mul(ex));
-                let crn = cx.fma(cx, cy.fma(cy, cz.mul(cz))).sqrt();
-                let dt = w0[0].fma(w1[0], w0[1].fma(w1[1], w0[2].mul(w1[2])));
-                let th = atan2_pos(crn, dt);
-                let ia = L::splat(inner.inv_a[j]);
-                let h = zero.sub(w0[0].fma(ex, w0[1].fma(ey, w0[2].mul(ez))).mul(ia));
-                let t3 = two.mul(ia).mul(crn).mul(th);
-                let v = l1.add(h.mul(l1.sub(l0))).add(t3).sub(two);
+                let (v, s) = edge_term(&w0, &w1, l0, al0, l1, al1, ej, inner.two_inv_a[j]);
                 let cj = L::splat(dot(e, ej));
-                acc = cj.fma(v, acc);
-                let s = l1
-                    .abs()
-                    .add(h.abs().mul(l1.abs().add(l0.abs())))
-                    .add(t3)
-                    .add(two);
-                sc = cj.abs().fma(s, sc);
+                acc = cj.fma(v.sub(two), acc);
+                sc = cj.abs().fma(s.add(two), sc);
             }
-            w0 = w1;
-            l0 = l1;
+            (w0, l0, al0) = (w1, l1, al1);
         }
         tot = w.fma(acc, tot);
         sct = w.fma(sc, sct);
@@ -162,34 +293,19 @@ fn edge_sum<L: Lanes>(
     (tot.sum(), sct.sum())
 }
 
-/// a − q and ln |a − q|² per lane.
+/// The Gauss part of the sum: the packed nodes (lanes P), then the outer edges whose plan
+/// leaves out some inner edges (lanes L).
 #[inline(always)]
-fn vertex<L: Lanes>(a: &[L; 3], q: &V3<f64>) -> ([L; 3], L) {
-    let w = [
-        a[0].sub(L::splat(q[0])),
-        a[1].sub(L::splat(q[1])),
-        a[2].sub(L::splat(q[2])),
-    ];
-    let p = w[0].fma(w[0], w[1].fma(w[1], w[2].mul(w[2])));
-    (w, ln(p))
-}
-
-/// The Gauss part of the sum over all outer edges, one lane type.
-#[inline(always)]
-fn gauss_all<L: Lanes>(
-    outer: &[V3<f64>],
-    oe: &[V3<f64>],
-    inner: &Inner,
-    plans: &[Plan],
-) -> (f64, f64) {
-    let (mut v, mut s) = (0.0, 0.0);
-    for (i, p) in plans.iter().enumerate() {
-        if p.mask == 0 {
+fn gauss_all<L: Lanes, P: Lanes>(outer: &Outer, inner: &Inner) -> (f64, f64) {
+    let (mut v, mut s) = packed_sum::<P>(outer, inner);
+    let rules = rules();
+    for (i, p) in outer.plans.iter().enumerate() {
+        if p.mask == 0 || p.packed {
             continue;
         }
-        let r = rule(p.n);
+        let r = &rules[p.n];
         let len = if L::N == 1 { p.n } else { r.x.len() };
-        let (vi, si) = edge_sum::<L>(&outer[i], &oe[i], inner, p.mask, r, len);
+        let (vi, si) = edge_sum::<L>(&outer.v[i], &outer.e[i], inner, p.mask, r, len);
         v += vi;
         s += si;
     }
@@ -198,24 +314,19 @@ fn gauss_all<L: Lanes>(
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
-fn gauss_avx2(outer: &[V3<f64>], oe: &[V3<f64>], inner: &Inner, plans: &[Plan]) -> (f64, f64) {
-    gauss_all::<super::lanes::S4>(outer, oe, inner, plans)
+fn gauss_avx2(outer: &Outer, inner: &Inner) -> (f64, f64) {
+    use super::lanes::{S4, Two};
+    gauss_all::<S4, Two<S4>>(outer, inner)
 }
 
-fn gauss(
-    outer: &[V3<f64>],
-    oe: &[V3<f64>],
-    inner: &Inner,
-    plans: &[Plan],
-    simd: bool,
-) -> (f64, f64) {
+fn gauss(outer: &Outer, inner: &Inner, simd: bool) -> (f64, f64) {
     #[cfg(target_arch = "x86_64")]
     if simd {
         // SAFETY: `simd` is true only when the CPU has AVX2 and FMA (see `simd()`)
-        return unsafe { gauss_avx2(outer, oe, inner, plans) };
+        return unsafe { gauss_avx2(outer, inner) };
     }
     let _ = simd;
-    gauss_all::<S1>(outer, oe, inner, plans)
+    gauss_all::<S1, S1>(outer, inner)
 }
 
 /// Whether the four-lane kernel can run here.
@@ -256,74 +367,86 @@ pub fn segment_distance(p0: &V3<f64>, p1: &V3<f64>, q0: &V3<f64>, q1: &V3<f64>) 
     dot(&w, &w).sqrt()
 }
 
+/// Edge vectors of a polygon into `out`, and the largest |e|².
+fn edge_vectors(p: &[V3<f64>], out: &mut [V3<f64>]) -> f64 {
+    let k = p.len();
+    let mut longest: f64 = 0.0;
+    for i in 0..k {
+        out[i] = sub(&p[(i + 1) % k], &p[i]);
+        longest = longest.max(dot(&out[i], &out[i]));
+    }
+    longest
+}
+
 /// 4π A_A F_AB for clipped polygons a, b (unit normals na, nb facing each other), and the
 /// sum of the magnitudes of its terms (the rounding scale: ε · scale bounds the error).
 pub fn exchange4pi(a: &[V3<f64>], na: &V3<f64>, b: &[V3<f64>], nb: &V3<f64>) -> (f64, f64) {
-    let longest = |p: &[V3<f64>]| {
-        (0..p.len())
-            .map(|i| {
-                dot(
-                    &sub(&p[(i + 1) % p.len()], &p[i]),
-                    &sub(&p[(i + 1) % p.len()], &p[i]),
-                )
-            })
-            .fold(0.0, f64::max)
-    };
-    let (outer, no, inner_v, ni) = if longest(a) <= longest(b) {
-        (a, na, b, nb)
-    } else {
-        (b, nb, a, na)
-    };
-    let (ko, m) = (outer.len(), inner_v.len());
-    if m > 64 {
+    let (ka, kb) = (a.len(), b.len());
+    if ka.max(kb) > 64 {
         // the edge mask is one u64: such polygons take the closed form throughout
-        return closed_only(outer, inner_v);
+        return closed_only(a, b);
     }
     let mut buf = [[0.0; 3]; 2 * STACK];
-    let mut bufa = [0.0; STACK];
-    let mut plans_buf = [Plan { mask: 0, n: 0 }; STACK];
+    let mut bufd = [0.0; STACK];
+    let no_plan = Plan {
+        mask: 0,
+        n: 0,
+        packed: false,
+    };
+    let mut plans_buf = [no_plan; STACK];
     let mut heap: (Vec<V3<f64>>, Vec<f64>, Vec<Plan>);
-    let (edges_all, inv_a, plans): (&mut [V3<f64>], &mut [f64], &mut [Plan]) =
-        if ko <= STACK && m <= STACK {
-            (&mut buf[..ko + m], &mut bufa[..m], &mut plans_buf[..ko])
+    let (edges_all, two_inv_a, plans_all): (&mut [V3<f64>], &mut [f64], &mut [Plan]) =
+        if ka <= STACK && kb <= STACK {
+            (&mut buf[..ka + kb], &mut bufd[..], &mut plans_buf[..])
         } else {
             heap = (
-                vec![[0.0; 3]; ko + m],
-                vec![0.0; m],
-                vec![Plan { mask: 0, n: 0 }; ko],
+                vec![[0.0; 3]; ka + kb],
+                vec![0.0; ka.max(kb)],
+                vec![no_plan; ka.max(kb)],
             );
             (&mut heap.0[..], &mut heap.1[..], &mut heap.2[..])
         };
-    let (oe, ie) = edges_all.split_at_mut(ko);
-    for i in 0..ko {
-        oe[i] = sub(&outer[(i + 1) % ko], &outer[i]);
-    }
+    let (ea, eb) = edges_all.split_at_mut(ka);
+    let la = edge_vectors(a, ea);
+    let lb = edge_vectors(b, eb);
+    // the outer polygon: the shorter longest edge (larger h)
+    let (outer, oe, no, inner_v, ie, ni) = if la <= lb {
+        (a, &*ea, na, b, &*eb, nb)
+    } else {
+        (b, &*eb, nb, a, &*ea, na)
+    };
+    let (ko, m) = (outer.len(), inner_v.len());
+    let two_inv_a = &mut two_inv_a[..m];
     for j in 0..m {
-        ie[j] = sub(&inner_v[(j + 1) % m], &inner_v[j]);
-        inv_a[j] = 1.0 / dot(&ie[j], &ie[j]);
+        two_inv_a[j] = 2.0 / dot(&ie[j], &ie[j]);
     }
-    // the inner polygon's distance from the outer plane bounds every δ below
+    // every point of the inner polygon is at least this high over the outer plane
     let inner_off = inner_v
         .iter()
         .map(|q| dot(&sub(q, &outer[0]), no))
-        .fold(f64::INFINITY, f64::min);
+        .fold(f64::INFINITY, f64::min)
+        .max(0.0);
     let simd = simd();
+    let plans = &mut plans_all[..ko];
     let (mut sum, mut scale) = (0.0, 0.0);
     for i in 0..ko {
         let (p0, p1) = (&outer[i], &outer[(i + 1) % ko]);
-        let l = dot(&oe[i], &oe[i]).sqrt();
-        let edge_off = dot(&sub(p0, &inner_v[0]), ni).min(dot(&sub(p1, &inner_v[0]), ni));
-        let bound = inner_off.max(edge_off);
-        let plan = if let Some(n) = order(bound, l) {
+        let l2 = dot(&oe[i], &oe[i]);
+        // heights of the edge's ends over the inner plane
+        let h0 = dot(&sub(p0, &inner_v[0]), ni).max(0.0);
+        let h1 = dot(&sub(p1, &inner_v[0]), ni).max(0.0);
+        plans[i] = if let Some(n) = order_sq((inner_off * inner_off).max(h0 * h1), l2) {
             Plan {
-                mask: if m == 64 { u64::MAX } else { (1u64 << m) - 1 },
+                mask: u64::MAX >> (64 - m),
                 n,
+                packed: true,
             }
         } else {
-            let mut p = Plan { mask: 0, n: 0 };
+            let mut p = no_plan;
             for j in 0..m {
                 let (q0, q1) = (&inner_v[j], &inner_v[(j + 1) % m]);
-                match order(segment_distance(p0, p1, q0, q1), l) {
+                let d = segment_distance(p0, p1, q0, q1);
+                match order_sq(d * d, l2) {
                     Some(n) => {
                         p.mask |= 1 << j;
                         p.n = p.n.max(n);
@@ -337,24 +460,18 @@ pub fn exchange4pi(a: &[V3<f64>], na: &V3<f64>, b: &[V3<f64>], nb: &V3<f64>) -> 
             }
             p
         };
-        plans[i] = Plan {
-            n: if simd && plan.n > 0 {
-                plan.n.div_ceil(4) * 4
-            } else {
-                plan.n
-            },
-            ..plan
-        };
     }
     let (g, gs) = gauss(
-        outer,
-        oe,
+        &Outer {
+            v: outer,
+            e: oe,
+            plans,
+        },
         &Inner {
             v: inner_v,
             e: ie,
-            inv_a,
+            two_inv_a,
         },
-        plans,
         simd,
     );
     (sum + g, scale + gs)

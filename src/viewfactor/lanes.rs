@@ -1,11 +1,13 @@
 //! f64 lanes for the Gauss route of the contour integral ([`super::contour`]): one f64
 //! ([`S1`], any CPU) or four in an AVX2 register (`S4`, x86-64 with AVX2 and FMA, checked at
-//! run time by the caller), with the operations the kernel needs, and branch-free ln and
-//! atan2 built from them so that four Gauss nodes go through one instruction stream:
+//! run time by the caller), or two of either side by side ([`Two`]), with the operations the
+//! kernel needs, and branch-free ln and atan2 built from them so that four (or eight) Gauss
+//! nodes go through one instruction stream:
 //!
-//! - [`ln`]: x = 2^k m with m ∈ [√½, √2), ln m = 2 atanh f = 2f Σ_{j≤11} f^{2j}/(2j+1) with
-//!   f = (m − 1)/(m + 1), |f| ≤ 0.1716 (the first omitted term is below 2⁻⁶⁰), and k ln 2 in
-//!   two parts; for positive normal x only (the caller guarantees it).
+//! - [`ln`]: x = 2^k m with m ∈ [√½, √2), ln m = 2 atanh s = 2s + s R(s²) with
+//!   s = (m − 1)/(m + 1), |s| ≤ 0.1716, and R the degree-7 polynomial of fdlibm's `log`
+//!   (Sun Microsystems; error below 2⁻⁵⁸·⁴⁵ on that range), and k ln 2 in two parts; for
+//!   positive normal x only (the caller guarantees it).
 //! - [`atan2_pos`]: y ≥ 0, reduced to t = min(y,|x|)/max(y,|x|) ∈ [0, 1], t > 0.66 further to
 //!   (t − 1)/(t + 1), then the rational approximation of Cephes' `atan` (S. Moshier; relative
 //!   error about 2e-16 on |t| ≤ 0.66), and the quadrant from the comparisons.
@@ -13,7 +15,8 @@
 //! Both are checked against the standard library's `ln` and `atan2` (a few ulps) in
 //! `tests/viewfactor.rs`.
 
-// the constants are quoted with the digits of their sources (fdlibm's ln 2 split, Cephes)
+// the constants are quoted with the digits of their sources (fdlibm's ln 2 split and log
+// polynomial, Cephes)
 #![allow(clippy::excessive_precision)]
 
 use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI};
@@ -234,20 +237,32 @@ mod x86 {
 const LN2_HI: f64 = 0.693_147_180_369_123_816_49;
 const LN2_LO: f64 = 1.908_214_929_270_587_700_02e-10;
 
-/// ln x for positive normal x: x = 2^k m, ln m = 2 atanh f, f = (m − 1)/(m + 1), |f| ≤ 0.1716,
-/// by the Taylor series 2f Σ f^{2j}/(2j + 1) to j = 11 (f^{22}/23 < 2^{-60}).
+/// fdlibm's `__ieee754_log` polynomial (Lg1…Lg7): R(z) ≈ (ln((1+s)/(1−s)) − 2s)/s, z = s²,
+/// with |R(z) − that| ≤ 2^-58.45 for |s| ≤ 0.1716.
+const LG: [f64; 7] = [
+    6.666666666666735130e-01,
+    3.999999999940941908e-01,
+    2.857142874366239149e-01,
+    2.222219843214978396e-01,
+    1.818357216161805012e-01,
+    1.531383769920937332e-01,
+    1.479819860511658591e-01,
+];
+
+/// ln x for positive normal x: x = 2^k m, m ∈ [√½, √2), s = (m − 1)/(m + 1), |s| ≤ 0.1716,
+/// ln m = 2s + s R(s²) with fdlibm's R.
 #[inline(always)]
 pub fn ln<L: Lanes>(x: L) -> L {
     let (k, m) = x.frexp_sqrt2();
     let one = L::splat(1.0);
     let f = m.sub(one).div(m.add(one));
-    let s = f.mul(f);
-    let mut p = L::splat(1.0 / 23.0);
-    for j in (0..11).rev() {
-        p = p.fma(s, L::splat(1.0 / (2 * j + 1) as f64));
+    let z = f.mul(f);
+    let mut p = L::splat(LG[6]);
+    for c in LG[..6].iter().rev() {
+        p = p.fma(z, L::splat(*c));
     }
-    let lnm = f.add(f).mul(p);
-    k.fma(L::splat(LN2_LO), lnm).add(k.mul(L::splat(LN2_HI)))
+    let lnm = f.mul(z.mul(p)).add(f.add(f));
+    k.fma(L::splat(LN2_HI), k.fma(L::splat(LN2_LO), lnm))
 }
 
 const AP: [f64; 5] = [
@@ -327,4 +342,80 @@ fn ln_atan2_avx2(x: [f64; 4], y: [f64; 4], xa: [f64; 4]) -> ([f64; 4], [f64; 4])
     ln(S4::load(&x)).store(&mut l);
     atan2_pos(S4::load(&y), S4::load(&xa)).store(&mut a);
     (l, a)
+}
+
+/// Two lane groups side by side: every operation twice, on independent registers, so that
+/// the processor overlaps the two dependency chains (the kernel's ln and atan2 are long
+/// chains of dependent operations).
+#[derive(Clone, Copy)]
+pub struct Two<L>(pub L, pub L);
+
+impl<L: Lanes> Lanes for Two<L> {
+    const N: usize = 2 * L::N;
+    #[inline(always)]
+    fn splat(x: f64) -> Self {
+        Two(L::splat(x), L::splat(x))
+    }
+    #[inline(always)]
+    fn load(x: &[f64]) -> Self {
+        Two(L::load(x), L::load(&x[L::N..]))
+    }
+    #[inline(always)]
+    fn store(self, out: &mut [f64]) {
+        self.0.store(out);
+        self.1.store(&mut out[L::N..]);
+    }
+    #[inline(always)]
+    fn add(self, o: Self) -> Self {
+        Two(self.0.add(o.0), self.1.add(o.1))
+    }
+    #[inline(always)]
+    fn sub(self, o: Self) -> Self {
+        Two(self.0.sub(o.0), self.1.sub(o.1))
+    }
+    #[inline(always)]
+    fn mul(self, o: Self) -> Self {
+        Two(self.0.mul(o.0), self.1.mul(o.1))
+    }
+    #[inline(always)]
+    fn div(self, o: Self) -> Self {
+        Two(self.0.div(o.0), self.1.div(o.1))
+    }
+    #[inline(always)]
+    fn fma(self, a: Self, b: Self) -> Self {
+        Two(self.0.fma(a.0, b.0), self.1.fma(a.1, b.1))
+    }
+    #[inline(always)]
+    fn sqrt(self) -> Self {
+        Two(self.0.sqrt(), self.1.sqrt())
+    }
+    #[inline(always)]
+    fn abs(self) -> Self {
+        Two(self.0.abs(), self.1.abs())
+    }
+    #[inline(always)]
+    fn max(self, o: Self) -> Self {
+        Two(self.0.max(o.0), self.1.max(o.1))
+    }
+    #[inline(always)]
+    fn min(self, o: Self) -> Self {
+        Two(self.0.min(o.0), self.1.min(o.1))
+    }
+    #[inline(always)]
+    fn gt_select(self, o: Self, a: Self, b: Self) -> Self {
+        Two(
+            self.0.gt_select(o.0, a.0, b.0),
+            self.1.gt_select(o.1, a.1, b.1),
+        )
+    }
+    #[inline(always)]
+    fn frexp_sqrt2(self) -> (Self, Self) {
+        let (k0, m0) = self.0.frexp_sqrt2();
+        let (k1, m1) = self.1.frexp_sqrt2();
+        (Two(k0, k1), Two(m0, m1))
+    }
+    #[inline(always)]
+    fn sum(self) -> f64 {
+        self.0.sum() + self.1.sum()
+    }
 }

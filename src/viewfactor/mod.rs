@@ -133,8 +133,8 @@ fn area_vector<R: Real>(v: &[V3<R>]) -> V3<R> {
     a
 }
 
-/// Check planarity and convexity (f64 geometry) and build the polygon at precision R.
-pub fn polygon<R: Real>(v: &[[f64; 3]], which: char) -> Result<Polygon<R>, ViewFactorError> {
+/// Check planarity and convexity in f64: the unit normal and |area vector| (twice the area).
+fn check(v: &[[f64; 3]], which: char) -> Result<(V3<f64>, f64), ViewFactorError> {
     if v.len() < 3 {
         return Err(ViewFactorError::TooFewVertices { which, n: v.len() });
     }
@@ -143,46 +143,62 @@ pub fn polygon<R: Real>(v: &[[f64; 3]], which: char) -> Result<Polygon<R>, ViewF
     }
     let av = area_vector(v);
     let an = norm(&av);
-    let mut diam: f64 = 0.0;
+    let mut diam2: f64 = 0.0;
     for (i, a) in v.iter().enumerate() {
         for b in &v[i + 1..] {
-            diam = diam.max(norm(&sub(a, b)));
+            let d = sub(a, b);
+            diam2 = diam2.max(dot(&d, &d));
         }
     }
-    if !an.is_finite() || an <= 1e-14 * diam * diam {
+    if !an.is_finite() || an <= 1e-14 * diam2 {
         return Err(ViewFactorError::Degenerate { which });
     }
+    let diam = diam2.sqrt();
     let n = [av[0] / an, av[1] / an, av[2] / an];
     let k = v.len();
     let mut off: f64 = 0.0;
     for p in v {
-        off = off.max(dot(&sub(p, &v[0]), &n).abs() / diam);
+        off = off.max(dot(&sub(p, &v[0]), &n).abs());
     }
-    if off > 1e-9 {
-        return Err(ViewFactorError::NotPlanar { which, off });
+    if off > 1e-9 * diam {
+        return Err(ViewFactorError::NotPlanar {
+            which,
+            off: off / diam,
+        });
     }
+    // plain products: the test's tolerance 1e-12·diam² is far above their rounding
+    let turn_z = |e1: &V3<f64>, e2: &V3<f64>| {
+        (e1[1] * e2[2] - e1[2] * e2[1]) * n[0]
+            + (e1[2] * e2[0] - e1[0] * e2[2]) * n[1]
+            + (e1[0] * e2[1] - e1[1] * e2[0]) * n[2]
+    };
     for i in 0..k {
         let (a, b, c) = (&v[i], &v[(i + 1) % k], &v[(i + 2) % k]);
-        let t = dot(&cross(&sub(b, a), &sub(c, b)), &n);
-        if t < -1e-12 * diam * diam || norm(&sub(b, a)) == 0.0 {
+        let (e1, e2) = (sub(b, a), sub(c, b));
+        if turn_z(&e1, &e2) < -1e-12 * diam2 || dot(&e1, &e1) == 0.0 {
             return Err(ViewFactorError::NotConvex { which });
         }
     }
     // winding number 1: the turning angles add up to 2π (a star would give 4π, …); with
     // every turn in (0, π) the total is below kπ, so only k ≥ 5 can wind twice
-    let mut turn = 2.0 * std::f64::consts::PI;
-    for i in (0..k).filter(|_| k >= 5) {
-        if i == 0 {
-            turn = 0.0;
+    if k >= 5 {
+        let mut turn = 0.0;
+        for i in 0..k {
+            let (a, b, c) = (&v[i], &v[(i + 1) % k], &v[(i + 2) % k]);
+            let e1 = sub(b, a);
+            let e2 = sub(c, b);
+            turn += turn_z(&e1, &e2).atan2(dot(&e1, &e2));
         }
-        let (a, b, c) = (&v[i], &v[(i + 1) % k], &v[(i + 2) % k]);
-        let e1 = sub(b, a);
-        let e2 = sub(c, b);
-        turn += dot(&cross(&e1, &e2), &n).atan2(dot(&e1, &e2));
+        if (turn - 2.0 * std::f64::consts::PI).abs() > 1e-6 {
+            return Err(ViewFactorError::NotConvex { which });
+        }
     }
-    if (turn - 2.0 * std::f64::consts::PI).abs() > 1e-6 {
-        return Err(ViewFactorError::NotConvex { which });
-    }
+    Ok((n, an))
+}
+
+/// Check planarity and convexity (f64 geometry) and build the polygon at precision R.
+pub fn polygon<R: Real>(v: &[[f64; 3]], which: char) -> Result<Polygon<R>, ViewFactorError> {
+    let (n, an) = check(v, which)?;
     let vr: Vec<V3<R>> = v.iter().map(lift).collect();
     if R::FIXED {
         // f64: the area vector above is already at the working precision
@@ -219,13 +235,13 @@ pub fn clip_front<'a, R: Real>(poly: &'a [V3<R>], o: &V3<R>, n: &V3<R>) -> Clipp
         heap.resize(poly.len(), R::zero());
         &mut heap
     };
-    let mut reach = R::zero();
+    let mut reach2 = R::zero();
     for (gi, q) in g.iter_mut().zip(poly) {
         let d = sub(q, o);
         *gi = dot(&d, n);
-        reach = reach.max(norm(&d));
+        reach2 = reach2.max(dot(&d, &d));
     }
-    let tol = reach * R::epsilon() * R::from_f64(64.0);
+    let tol = reach2.sqrt() * R::epsilon() * R::from_f64(64.0);
     let neg_tol = -tol.clone();
     if g.iter().all(|x| *x >= neg_tol) && g.iter().any(|x| *x > tol) {
         return Cow::Borrowed(poly);
@@ -278,8 +294,8 @@ pub fn exchange<R: Real>(a: &Polygon<R>, b: &Polygon<R>) -> (R, f64) {
         as_f64(&a.n),
         as_f64(&b.n),
     ) {
-        let (v, sc) = contour::exchange4pi(fa, na, fb, nb);
-        return (R::from_f64(v) / &four_pi, sc / (4.0 * std::f64::consts::PI));
+        let (v, sc) = exchange_clipped_f64(fa, na, fb, nb);
+        return (R::from_f64(v), sc);
     }
     let mut sum = R::zero();
     let mut scale = 0.0;
@@ -297,6 +313,13 @@ pub fn exchange<R: Real>(a: &Polygon<R>, b: &Polygon<R>) -> (R, f64) {
     (sum / &four_pi, scale / (4.0 * std::f64::consts::PI))
 }
 
+/// A_A F_AB and the error scale in f64 for polygons already clipped (by [`contour`]).
+fn exchange_clipped_f64(a: &[V3<f64>], na: &V3<f64>, b: &[V3<f64>], nb: &V3<f64>) -> (f64, f64) {
+    let four_pi = 4.0 * std::f64::consts::PI;
+    let (v, sc) = contour::exchange4pi(a, na, b, nb);
+    (v / four_pi, sc / four_pi)
+}
+
 /// F_AB and F_BA at the thread's precision of R (no fallback): (A_A F_AB, A_A, A_B).
 pub fn view_factors_at<R: Real>(
     a: &[[f64; 3]],
@@ -311,16 +334,24 @@ pub fn view_factors_at<R: Real>(
 /// F_AB and F_BA in f64, recomputed with MPFR where the f64 error scale says f64 cannot
 /// deliver [`F64_TOLERANCE`] (see the module docs).
 pub fn view_factors(a: &[[f64; 3]], b: &[[f64; 3]]) -> Result<ViewFactors, ViewFactorError> {
-    let pa = polygon::<f64>(a, 'a')?;
-    let pb = polygon::<f64>(b, 'b')?;
-    let (x, scale) = exchange(&pa, &pb);
+    // f64 needs no polygon of its own: the input is the f64 geometry
+    let (na, twice_a) = check(a, 'a')?;
+    let (nb, twice_b) = check(b, 'b')?;
+    let (area_a, area_b) = (0.5 * twice_a, 0.5 * twice_b);
+    let ca = clip_front(a, &b[0], &nb);
+    let cb = clip_front(b, &a[0], &na);
+    let empty = ca.is_empty() || cb.is_empty();
+    let (x, scale) = if empty {
+        (0.0, 0.0)
+    } else {
+        exchange_clipped_f64(&ca, &na, &cb, &nb)
+    };
     let est = f64::EPSILON * scale;
     let far_order = || {
-        let (ca, cb) = clipped(&pa, &pb);
-        if ca.is_empty() || cb.is_empty() {
+        if empty {
             return None;
         }
-        far::order(&ca, &cb).map(|n| far::exchange(&ca, &pa.n, &cb, n))
+        far::order(&ca, &cb).map(|n| far::exchange(&ca, &na, &cb, n))
     };
     let (x, bits) = if est <= F64_TOLERANCE * x.abs() || (x == 0.0 && scale == 0.0) {
         (x, 53)
@@ -340,11 +371,11 @@ pub fn view_factors(a: &[[f64; 3]], b: &[[f64; 3]]) -> Result<ViewFactors, ViewF
     };
     let x = x.max(0.0);
     Ok(ViewFactors {
-        f_ab: x / pa.area,
-        f_ba: x / pb.area,
+        f_ab: x / area_a,
+        f_ba: x / area_b,
         exchange: x,
-        area_a: pa.area,
-        area_b: pb.area,
+        area_a,
+        area_b,
         bits,
     })
 }

@@ -127,7 +127,8 @@ struct Outer<'a> {
     plans: &'a [Plan],
 }
 
-/// a − q, ln |a − q|² and its magnitude, per lane.
+/// a − q, ln |a − q|² and its magnitude plus one (the rounding of the argument is an
+/// absolute error of a few ε in the logarithm), per lane.
 #[inline(always)]
 fn vertex<L: Lanes>(a: &[L; 3], q: &V3<f64>) -> ([L; 3], L, L) {
     let w = [
@@ -137,11 +138,12 @@ fn vertex<L: Lanes>(a: &[L; 3], q: &V3<f64>) -> ([L; 3], L, L) {
     ];
     let p = w[0].fma(w[0], w[1].fma(w[1], w[2].mul(w[2])));
     let l = ln(p);
-    (w, l, l.abs())
+    (w, l, l.abs().add(L::splat(1.0)))
 }
 
 /// One inner edge at a lane group of nodes: ∫₀¹ ln|w0 − y e|² dy + 2 (the −2 is left to
-/// the caller), and the magnitude of its terms without the 2.
+/// the caller), and the magnitude of its terms without the 2 (with |ln P| + 1 for each
+/// logarithm).
 #[inline(always)]
 fn edge_term<L: Lanes>(
     w0: &[L; 3],

@@ -5,7 +5,11 @@
 //! pyviewfactor's numba kernel computes. The speed target is stated against that kernel.
 //!
 //! Pairs: a triangle pair and a quadrilateral pair, unit size at unit distance, in general
-//! position (no parallel edges), both wholly in front of each other.
+//! position (no parallel edges), both wholly in front of each other; and a set of 64 random
+//! triangle pairs (seeded): A inscribed in the unit circle in z = 0, B likewise, scaled 0.5–2,
+//! turned to a random orientation and moved off by (±1, ±1, d), d log-uniform in 0.5–5, kept
+//! when each is wholly in front of the other. The set's time is the mean per pair, MPFR
+//! fallbacks included (the bench says how many pairs took one).
 //!
 //! With `RADCOL_PYTHON` pointing at a Python that has pyviewfactor and numba, the bench first
 //! times pyviewfactor's own kernel on the same pairs (`scripts/time_pyviewfactor.py`: the numba
@@ -35,11 +39,69 @@ fn best_us(n: usize, mut f: impl FnMut() -> f64) -> f64 {
     best
 }
 
-/// pyviewfactor's kernel per pair in µs (`scripts/time_pyviewfactor.py`), by pair name.
-fn pyviewfactor_us() -> Option<Vec<(String, f64)>> {
+type Tri = Vec<[f64; 3]>;
+
+/// The seeded set of random triangle pairs (module docs).
+fn random_triangle_pairs(n: usize) -> Vec<(Tri, Tri)> {
+    let mut rng = radcol::verify::rng::SplitMix64::new(0x7e_57_5e_7);
+    let tri = |rng: &mut radcol::verify::rng::SplitMix64| -> Vec<[f64; 2]> {
+        let mut ang: Vec<f64> = (0..3)
+            .map(|_| rng.range(0.0, std::f64::consts::TAU))
+            .collect();
+        ang.sort_by(f64::total_cmp);
+        ang.iter().map(|t| [t.cos(), t.sin()]).collect()
+    };
+    let mut out = Vec::new();
+    while out.len() < n {
+        let a: Tri = tri(&mut rng).iter().map(|p| [p[0], p[1], 0.0]).collect();
+        let (u, w0) = (rng.dir(), rng.dir());
+        let d: f64 = (0..3).map(|i| w0[i] * u[i]).sum();
+        let mut v: [f64; 3] = std::array::from_fn(|i| w0[i] - d * u[i]);
+        let nv = v.iter().map(|x| x * x).sum::<f64>().sqrt();
+        if nv < 0.1 {
+            continue;
+        }
+        v.iter_mut().for_each(|x| *x /= nv);
+        let s = rng.log_range(0.5, 2.0);
+        let off = [
+            rng.range(-1.0, 1.0),
+            rng.range(-1.0, 1.0),
+            rng.log_range(0.5, 5.0),
+        ];
+        let mut b: Tri = tri(&mut rng)
+            .iter()
+            .map(|p| std::array::from_fn(|i| off[i] + s * (p[0] * u[i] + p[1] * v[i])))
+            .collect();
+        let nb = [
+            u[1] * v[2] - u[2] * v[1],
+            u[2] * v[0] - u[0] * v[2],
+            u[0] * v[1] - u[1] * v[0],
+        ];
+        let side = |p: &[f64; 3]| (0..3).map(|i| (p[i] - b[0][i]) * nb[i]).sum::<f64>();
+        if b.iter().any(|q| q[2] <= 0.0) {
+            continue;
+        }
+        if a.iter().all(|p| side(p) < 0.0) {
+            b.reverse();
+        } else if !a.iter().all(|p| side(p) > 0.0) {
+            continue;
+        }
+        out.push((a, b));
+    }
+    out
+}
+
+/// pyviewfactor's kernel per pair in µs (`scripts/time_pyviewfactor.py`), by pair name; the
+/// random set (file `set`) as "random triangles".
+fn pyviewfactor_us(set: &std::path::Path) -> Option<Vec<(String, f64)>> {
     let py = std::env::var("RADCOL_PYTHON").ok()?;
     let script = concat!(env!("CARGO_MANIFEST_DIR"), "/scripts/time_pyviewfactor.py");
-    let out = std::process::Command::new(py).arg(script).output().ok()?;
+    let out = std::process::Command::new(py)
+        .arg(script)
+        .arg("--set")
+        .arg(set)
+        .output()
+        .ok()?;
     if !out.status.success() {
         eprintln!(
             "pyviewfactor timing failed: {}",
@@ -114,7 +176,33 @@ fn bench(c: &mut Criterion) {
         [1.2, -0.2, 0.8],
     ];
     let pairs = [("triangle", &tri_a, &tri_b), ("quad", &quad_a, &quad_b)];
-    if let Some(py) = pyviewfactor_us() {
+    let set = random_triangle_pairs(64);
+    let set_file = std::env::temp_dir().join(format!("radcol_vf_set_{}.json", std::process::id()));
+    let spec = serde_json::json!({
+        "name": "random triangles",
+        "a": set.iter().map(|p| p.0.clone()).collect::<Vec<_>>(),
+        "b": set.iter().map(|p| p.1.clone()).collect::<Vec<_>>(),
+    });
+    std::fs::write(&set_file, spec.to_string()).expect("temporary file");
+    let py = pyviewfactor_us(&set_file);
+    let _ = std::fs::remove_file(&set_file);
+    if let Some(py) = py {
+        let ours = best_us(300, || {
+            set.iter()
+                .map(|(a, b)| view_factors(black_box(a), black_box(b)).map_or(0.0, |f| f.f_ab))
+                .sum()
+        }) / set.len() as f64;
+        let mpfr = set
+            .iter()
+            .filter(|(a, b)| view_factors(a, b).is_ok_and(|f| f.bits > 53))
+            .count();
+        if let Some((_, theirs)) = py.iter().find(|(n, _)| n == "random triangles") {
+            eprintln!(
+                "{} random triangle pairs ({mpfr} took MPFR), same window: radcol {ours:.2} µs per pair, pyviewfactor's kernel {theirs:.2} µs: {:.1}× faster",
+                set.len(),
+                theirs / ours
+            );
+        }
         for (name, a, b) in pairs {
             let ours = best_us(20_000, || {
                 view_factors(black_box(a), black_box(b)).map_or(0.0, |f| f.f_ab)

@@ -5,7 +5,11 @@ loop (no Python call per pair), so the time per pair is the kernel's own. Prints
 line per pair: {"pair", "us_per_pair", "a_f_ab"} with A_A F_AB (the bench prints radcol's
 value of the same quantity for comparison).
 
-    python3 scripts/time_pyviewfactor.py [--repeat 7] [--n 20000]
+    python3 scripts/time_pyviewfactor.py [--repeat 7] [--n 20000] [--set FILE]
+
+With --set FILE (JSON: {"name": ..., "a": [triangles], "b": [triangles]}, triangle i of a
+paired with triangle i of b) it also times the kernel over that set of pairs, one numba loop
+over all of them, and prints {"pair": name, "us_per_pair": mean time per pair, "pairs": n}.
 
 Needs numpy, numba and pyviewfactor (a peer for checks, not a dependency of radcol).
 """
@@ -39,10 +43,20 @@ def loop(pts1, pts2, constante, n):
     return s
 
 
+@njit(cache=False)
+def loop_set(pts1, pts2, constante, n):
+    s = 0.0
+    for _ in range(n):
+        for i in range(pts1.shape[0]):
+            s += compute_viewfactor_sa30(pts1[i], pts2[i], constante)
+    return s
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--repeat", type=int, default=7, help="timed runs per pair (the best is kept)")
     ap.add_argument("--n", type=int, default=20000, help="kernel calls per timed run")
+    ap.add_argument("--set", help="JSON file with a set of triangle pairs to time as one")
     args = ap.parse_args()
     for name, (a, b) in PAIRS.items():
         a = np.array(a)
@@ -58,6 +72,20 @@ def main():
             best = min(best, time.perf_counter() - t0)
         x = compute_viewfactor_sa30(b, a, const)
         print(json.dumps({"pair": name, "us_per_pair": best / args.n * 1e6, "a_f_ab": x}))
+    if args.set:
+        with open(args.set) as f:
+            spec = json.load(f)
+        a = np.array(spec["a"], dtype=float)
+        b = np.array(spec["b"], dtype=float)
+        const = 4.0 * np.pi
+        loop_set(b, a, const, 1)  # compile
+        reps = max(1, args.n // len(a))
+        best = float("inf")
+        for _ in range(args.repeat):
+            t0 = time.perf_counter()
+            loop_set(b, a, const, reps)
+            best = min(best, time.perf_counter() - t0)
+        print(json.dumps({"pair": spec["name"], "us_per_pair": best / (reps * len(a)) * 1e6, "pairs": len(a)}))
 
 
 if __name__ == "__main__":

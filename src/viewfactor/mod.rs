@@ -19,8 +19,9 @@
 //!   plane are kept; a pair with nothing in front gives 0.
 //! - **Routes** (f64, [`view_factors`]): the contour sum by [`contour`]: Gauss–Legendre along
 //!   the edges of one polygon with the inner edge integral in closed form, one logarithm per
-//!   inner vertex and one angle per inner edge at each node, four nodes at a time with AVX2;
-//!   the order follows the ratio of the edge's distance from the other polygon to its length.
+//!   inner vertex and one angle per inner edge at each node, eight nodes at a time (two AVX2
+//!   registers); the order follows the Bernstein ellipse of the edge's ends and the other
+//!   polygon.
 //!   Edge pairs too close for order ≤ [`contour::MAX_ORDER`] (touching, sharing a vertex or an
 //!   edge, coplanar neighbours) take the exact closed form of [`edges`] with its own limits
 //!   (parallel, collinear, shared vertex). Every term is added up in absolute value into an

@@ -43,7 +43,7 @@ type Tri = Vec<[f64; 3]>;
 
 /// The seeded set of random triangle pairs (module docs).
 fn random_triangle_pairs(n: usize) -> Vec<(Tri, Tri)> {
-    let mut rng = radcol::verify::rng::SplitMix64::new(0x7e_57_5e_7);
+    let mut rng = radcol::verify::rng::SplitMix64::new(0x07e5_75e7);
     let tri = |rng: &mut radcol::verify::rng::SplitMix64| -> Vec<[f64; 2]> {
         let mut ang: Vec<f64> = (0..3)
             .map(|_| rng.range(0.0, std::f64::consts::TAU))

@@ -127,10 +127,17 @@ struct Outer<'a> {
     plans: &'a [Plan],
 }
 
-/// a − q, ln |a − q|² and its magnitude plus one (the rounding of the argument is an
-/// absolute error of a few ε in the logarithm), per lane.
+/// One inner vertex seen from a lane group of nodes: w = a − q, l = ln |w|², and |l| + 1 (the
+/// rounding of the argument is an absolute error of a few ε in the logarithm).
+#[derive(Clone, Copy)]
+struct Vtx<L> {
+    w: [L; 3],
+    l: L,
+    al: L,
+}
+
 #[inline(always)]
-fn vertex<L: Lanes>(a: &[L; 3], q: &V3<f64>) -> ([L; 3], L, L) {
+fn vertex<L: Lanes>(a: &[L; 3], q: &V3<f64>) -> Vtx<L> {
     let w = [
         a[0].sub(L::splat(q[0])),
         a[1].sub(L::splat(q[1])),
@@ -138,23 +145,19 @@ fn vertex<L: Lanes>(a: &[L; 3], q: &V3<f64>) -> ([L; 3], L, L) {
     ];
     let p = w[0].fma(w[0], w[1].fma(w[1], w[2].mul(w[2])));
     let l = ln(p);
-    (w, l, l.abs().add(L::splat(1.0)))
+    Vtx {
+        w,
+        l,
+        al: l.abs().add(L::splat(1.0)),
+    }
 }
 
-/// One inner edge at a lane group of nodes: ∫₀¹ ln|w0 − y e|² dy + 2 (the −2 is left to
-/// the caller), and the magnitude of its terms without the 2 (with |ln P| + 1 for each
-/// logarithm).
+/// One inner edge q0q1 (e = q1 − q0, `two_ia` = 2/|e|²) at a lane group of nodes:
+/// ∫₀¹ ln|w0 − y e|² dy + 2 (the −2 is left to the caller), and the magnitude of its terms
+/// without the 2.
 #[inline(always)]
-fn edge_term<L: Lanes>(
-    w0: &[L; 3],
-    w1: &[L; 3],
-    l0: L,
-    al0: L,
-    l1: L,
-    al1: L,
-    ej: &V3<f64>,
-    two_ia: f64,
-) -> (L, L) {
+fn edge_term<L: Lanes>(v0: &Vtx<L>, v1: &Vtx<L>, ej: &V3<f64>, two_ia: f64) -> (L, L) {
+    let (w0, w1) = (&v0.w, &v1.w);
     let (ex, ey, ez) = (L::splat(ej[0]), L::splat(ej[1]), L::splat(ej[2]));
     let cx = w0[1].mul(ez).sub(w0[2].mul(ey));
     let cy = w0[2].mul(ex).sub(w0[0].mul(ez));
@@ -168,8 +171,8 @@ fn edge_term<L: Lanes>(
         .fma(ex, w0[1].fma(ey, w0[2].mul(ez)))
         .mul(L::splat(-0.5 * two_ia));
     let t3 = tia.mul(crn).mul(th);
-    let v = h.fma(l1.sub(l0), l1.add(t3));
-    let s = h.abs().fma(al1.add(al0), al1.add(t3));
+    let v = h.fma(v1.l.sub(v0.l), v1.l.add(t3));
+    let s = h.abs().fma(v1.al.add(v0.al), v1.al.add(t3));
     (v, s)
 }
 
@@ -197,6 +200,8 @@ fn packed_sum<P: Lanes>(outer: &Outer, inner: &Inner) -> (f64, f64) {
     let mut pad: Option<V3<f64>> = None;
     while i < outer.plans.len() {
         let mut buf = [[0.0; MAXN]; 6];
+        // lane l of the group is column l of buf (a and w·e, component by component)
+        #[allow(clippy::needless_range_loop)]
         for l in 0..P::N {
             if i < outer.plans.len() {
                 let p = &outer.plans[i];
@@ -225,22 +230,22 @@ fn packed_sum<P: Lanes>(outer: &Outer, inner: &Inner) -> (f64, f64) {
         let a = [P::load(&buf[0]), P::load(&buf[1]), P::load(&buf[2])];
         let we = [P::load(&buf[3]), P::load(&buf[4]), P::load(&buf[5])];
         let first = vertex(&a, &inner.v[0]);
-        let (mut w0, mut l0, mut al0) = first;
+        let mut v0 = first;
         for j in 0..m {
-            let (w1, l1, al1) = if j + 1 < m {
+            let v1 = if j + 1 < m {
                 vertex(&a, &inner.v[j + 1])
             } else {
                 first
             };
             let ej = &inner.e[j];
-            let (v, s) = edge_term(&w0, &w1, l0, al0, l1, al1, ej, inner.two_inv_a[j]);
+            let (v, s) = edge_term(&v0, &v1, ej, inner.two_inv_a[j]);
             let cj = we[0].fma(
                 P::splat(ej[0]),
                 we[1].fma(P::splat(ej[1]), we[2].mul(P::splat(ej[2]))),
             );
             acc = cj.fma(v, acc);
             sc = cj.abs().fma(s, sc);
-            (w0, l0, al0) = (w1, l1, al1);
+            v0 = v1;
         }
     }
     (acc.sum(), sc.sum())
@@ -271,22 +276,22 @@ fn edge_sum<L: Lanes>(
             x.fma(L::splat(e[2]), L::splat(p0[2])),
         ];
         let first = vertex(&a, &inner.v[0]);
-        let (mut w0, mut l0, mut al0) = first;
+        let mut v0 = first;
         let (mut acc, mut sc) = (zero, zero);
         for j in 0..m {
-            let (w1, l1, al1) = if j + 1 < m {
+            let v1 = if j + 1 < m {
                 vertex(&a, &inner.v[j + 1])
             } else {
                 first
             };
             if (mask >> j) & 1 == 1 {
                 let ej = &inner.e[j];
-                let (v, s) = edge_term(&w0, &w1, l0, al0, l1, al1, ej, inner.two_inv_a[j]);
+                let (v, s) = edge_term(&v0, &v1, ej, inner.two_inv_a[j]);
                 let cj = L::splat(dot(e, ej));
                 acc = cj.fma(v.sub(two), acc);
                 sc = cj.abs().fma(s.add(two), sc);
             }
-            (w0, l0, al0) = (w1, l1, al1);
+            v0 = v1;
         }
         tot = w.fma(acc, tot);
         sct = w.fma(sc, sct);

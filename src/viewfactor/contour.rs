@@ -12,9 +12,13 @@
 //! node the logarithm ln P of each inner vertex is computed once and shared by the two inner
 //! edges that meet there, and one angle per inner edge. Where an outer edge takes every inner
 //! edge by Gauss, the −2 is left out: its coefficients add up to w e·Σ_j e_j = 0 over the
-//! closed inner contour. The nodes of all such outer edges are packed one after another,
-//! eight at a time (two AVX2 registers of four, [`super::lanes`], so that the two dependency
-//! chains of ln and atan2 overlap), so only the last group of a pair has idle lanes.
+//! closed inner contour; for the same reason a constant added to every ln P drops out
+//! (its coefficient in edge j's term is (1 + h) − h = 1), so the logarithms are taken of
+//! P/P_ref, P_ref the squared distance between the centroids, which keeps the terms (and
+//! the error scale) of the size of the variation of ln P rather than of ln P. The nodes of
+//! all such outer edges are packed one after another, eight at a time (two AVX2 registers of
+//! four, [`super::lanes`], so that the two dependency chains of ln and atan2 overlap), so
+//! only the last group of a pair has idle lanes.
 //!
 //! **Which edge pairs, which order.** Along an outer edge p₀p₁ of length L the integrand is
 //! analytic in x except where |a(x) − q|² = 0 for a point q of the inner contour, i.e. at
@@ -109,6 +113,8 @@ struct Inner<'a> {
     e: &'a [V3<f64>],
     /// 2/|e_j|²
     two_inv_a: &'a [f64],
+    /// 1/P_ref: the packed kernel's logarithms are of P/P_ref (module docs)
+    inv_pref: f64,
 }
 
 /// Which inner edges one outer edge integrates by Gauss (bit j), and at which order.
@@ -127,8 +133,9 @@ struct Outer<'a> {
     plans: &'a [Plan],
 }
 
-/// One inner vertex seen from a lane group of nodes: w = a − q, l = ln |w|², and |l| + 1 (the
-/// rounding of the argument is an absolute error of a few ε in the logarithm).
+/// One inner vertex seen from a lane group of nodes: w = a − q, l = ln(c |w|²) (c = 1/P_ref
+/// in the packed kernel, module docs; 1 elsewhere), and |l| + 1 (the rounding of the argument
+/// is an absolute error of a few ε in the logarithm).
 #[derive(Clone, Copy)]
 struct Vtx<L> {
     w: [L; 3],
@@ -137,14 +144,14 @@ struct Vtx<L> {
 }
 
 #[inline(always)]
-fn vertex<L: Lanes>(a: &[L; 3], q: &V3<f64>) -> Vtx<L> {
+fn vertex<L: Lanes>(a: &[L; 3], q: &V3<f64>, c: L) -> Vtx<L> {
     let w = [
         a[0].sub(L::splat(q[0])),
         a[1].sub(L::splat(q[1])),
         a[2].sub(L::splat(q[2])),
     ];
     let p = w[0].fma(w[0], w[1].fma(w[1], w[2].mul(w[2])));
-    let l = ln(p);
+    let l = ln(p.mul(c));
     Vtx {
         w,
         l,
@@ -178,14 +185,16 @@ fn edge_term<L: Lanes>(v0: &Vtx<L>, v1: &Vtx<L>, ej: &V3<f64>, two_ia: f64) -> (
 
 /// Σ over the packed nodes (every outer edge whose plan takes all inner edges, its nodes
 /// one after another, P::N at a time) of Σ_j (w e·e_j) ∫₀¹ ln|a − q_j − y e_j|² dy, and
-/// the sum of the terms' magnitudes. The −2 of each inner integral is left out: its
-/// coefficients add up to w e·Σ_j e_j = 0 over the closed inner contour.
+/// the sum of the terms' magnitudes. The −2 of each inner integral is left out and the
+/// logarithms are of P/P_ref (module docs): the coefficients of a constant add up to
+/// w e·Σ_j e_j = 0 over the closed inner contour.
 #[inline(always)]
 fn packed_sum<P: Lanes>(outer: &Outer, inner: &Inner) -> (f64, f64) {
     const MAXN: usize = 8;
     assert!(P::N <= MAXN);
     let m = inner.v.len();
     let zero = P::splat(0.0);
+    let c = P::splat(inner.inv_pref);
     let rules = rules();
     let (mut acc, mut sc) = (zero, zero);
     // the next node: outer edge i, node k of its rule
@@ -229,11 +238,11 @@ fn packed_sum<P: Lanes>(outer: &Outer, inner: &Inner) -> (f64, f64) {
         }
         let a = [P::load(&buf[0]), P::load(&buf[1]), P::load(&buf[2])];
         let we = [P::load(&buf[3]), P::load(&buf[4]), P::load(&buf[5])];
-        let first = vertex(&a, &inner.v[0]);
+        let first = vertex(&a, &inner.v[0], c);
         let mut v0 = first;
         for j in 0..m {
             let v1 = if j + 1 < m {
-                vertex(&a, &inner.v[j + 1])
+                vertex(&a, &inner.v[j + 1], c)
             } else {
                 first
             };
@@ -265,6 +274,7 @@ fn edge_sum<L: Lanes>(
     let m = inner.v.len();
     let two = L::splat(2.0);
     let zero = L::splat(0.0);
+    let one = L::splat(1.0);
     let (mut tot, mut sct) = (zero, zero);
     let mut k = 0;
     while k < len {
@@ -275,12 +285,12 @@ fn edge_sum<L: Lanes>(
             x.fma(L::splat(e[1]), L::splat(p0[1])),
             x.fma(L::splat(e[2]), L::splat(p0[2])),
         ];
-        let first = vertex(&a, &inner.v[0]);
+        let first = vertex(&a, &inner.v[0], one);
         let mut v0 = first;
         let (mut acc, mut sc) = (zero, zero);
         for j in 0..m {
             let v1 = if j + 1 < m {
-                vertex(&a, &inner.v[j + 1])
+                vertex(&a, &inner.v[j + 1], one)
             } else {
                 first
             };
@@ -433,6 +443,18 @@ pub fn exchange4pi(a: &[V3<f64>], na: &V3<f64>, b: &[V3<f64>], nb: &V3<f64>) -> 
         .map(|q| dot(&sub(q, &outer[0]), no))
         .fold(f64::INFINITY, f64::min)
         .max(0.0);
+    // P_ref: the squared distance between the vertex centroids (1 if they coincide)
+    let centroid = |p: &[V3<f64>]| -> V3<f64> {
+        let k = p.len() as f64;
+        std::array::from_fn(|c| p.iter().map(|q| q[c]).sum::<f64>() / k)
+    };
+    let dc = sub(&centroid(outer), &centroid(inner_v));
+    let pref = dot(&dc, &dc);
+    let inv_pref = if pref > 0.0 && (1.0 / pref).is_finite() {
+        1.0 / pref
+    } else {
+        1.0
+    };
     let simd = simd();
     let plans = &mut plans_all[..ko];
     let (mut sum, mut scale) = (0.0, 0.0);
@@ -478,6 +500,7 @@ pub fn exchange4pi(a: &[V3<f64>], na: &V3<f64>, b: &[V3<f64>], nb: &V3<f64>) -> 
             v: inner_v,
             e: ie,
             two_inv_a,
+            inv_pref,
         },
         simd,
     );

@@ -192,15 +192,25 @@ fn bench(c: &mut Criterion) {
                 .map(|(a, b)| view_factors(black_box(a), black_box(b)).map_or(0.0, |f| f.f_ab))
                 .sum()
         }) / set.len() as f64;
-        let mpfr = set
+        // the pairs that stay in f64 (pyviewfactor's kernel costs the same on every pair)
+        let f64_pairs: Vec<_> = set
             .iter()
-            .filter(|(a, b)| view_factors(a, b).is_ok_and(|f| f.bits > 53))
-            .count();
+            .filter(|(a, b)| view_factors(a, b).is_ok_and(|f| f.bits == 53))
+            .collect();
+        let ours_f64 = best_us(300, || {
+            f64_pairs
+                .iter()
+                .map(|(a, b)| view_factors(black_box(a), black_box(b)).map_or(0.0, |f| f.f_ab))
+                .sum()
+        }) / f64_pairs.len().max(1) as f64;
         if let Some((_, theirs)) = py.iter().find(|(n, _)| n == "random triangles") {
             eprintln!(
-                "{} random triangle pairs ({mpfr} took MPFR), same window: radcol {ours:.2} µs per pair, pyviewfactor's kernel {theirs:.2} µs: {:.1}× faster",
+                "{} random triangle pairs, same window: radcol {ours:.2} µs per pair (pyviewfactor's kernel {theirs:.2} µs: {:.2}× faster); the {} that stay in f64 ({} took MPFR): {ours_f64:.2} µs per pair, {:.1}× faster",
                 set.len(),
-                theirs / ours
+                theirs / ours,
+                f64_pairs.len(),
+                set.len() - f64_pairs.len(),
+                theirs / ours_f64
             );
         }
         for (name, a, b) in pairs {

@@ -191,3 +191,83 @@ fn bad_meshes_are_refused_with_the_line() {
     }
     std::fs::remove_dir_all(&d).ok();
 }
+
+/// `radcol import - --format F` reads the mesh from stdin: the surfaces are the ones typed
+/// below (vertices in the OBJ's order, one surface per face, named by group), the same as
+/// importing the file; without --format it is refused with exit 2.
+#[test]
+fn import_reads_a_mesh_from_stdin() {
+    use std::io::Write;
+    use std::process::Stdio;
+    let obj = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\no floor\nf 1 2 3 4\no side\nf 1 5 2\n";
+    let run = |args: &[&str]| {
+        let mut child = radcol()
+            .args(args)
+            .stdin(Stdio::piped())
+            .stdout(Stdio::piped())
+            .stderr(Stdio::piped())
+            .spawn()
+            .expect("radcol runs");
+        child
+            .stdin
+            .take()
+            .expect("stdin")
+            .write_all(obj.as_bytes())
+            .expect("stdin written");
+        child.wait_with_output().expect("radcol finishes")
+    };
+    let out = run(&["import", "-", "--format", "obj", "--rho", "0.5"]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let s = v["surfaces"].as_array().unwrap();
+    assert_eq!(s.len(), 2);
+    assert_eq!(s[0]["name"], "floor#0");
+    assert_eq!(s[1]["name"], "side#0");
+    let verts = |i: usize| -> Vec<Vec<f64>> {
+        s[i]["vertices"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|p| {
+                p.as_array()
+                    .unwrap()
+                    .iter()
+                    .map(|x| x.as_f64().unwrap())
+                    .collect()
+            })
+            .collect()
+    };
+    assert_eq!(
+        verts(0),
+        vec![
+            vec![0.0, 0.0, 0.0],
+            vec![1.0, 0.0, 0.0],
+            vec![1.0, 1.0, 0.0],
+            vec![0.0, 1.0, 0.0]
+        ]
+    );
+    assert_eq!(
+        verts(1),
+        vec![
+            vec![0.0, 0.0, 0.0],
+            vec![0.0, 0.0, 1.0],
+            vec![1.0, 0.0, 0.0]
+        ]
+    );
+    assert!(s.iter().all(|x| x["rho"] == 0.5));
+    // the same mesh from a file: the same surfaces
+    let d = dir("stdin");
+    let path = d.join("two.obj");
+    std::fs::write(&path, obj).unwrap();
+    let from_file = run_ok(radcol().args(["import", path.to_str().unwrap(), "--rho", "0.5"]));
+    let w: serde_json::Value = serde_json::from_slice(&from_file.stdout).unwrap();
+    assert_eq!(w["surfaces"], v["surfaces"]);
+    // no format for stdin: a usage error that says what is missing
+    let out = run(&["import", "-"]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("--format"));
+}

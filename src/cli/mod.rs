@@ -357,8 +357,12 @@ pub enum Command {
     /// accept a mesh file directly (with ρ and emission from its materials, else 0).
     #[command(after_help = exit_help::PLAIN)]
     Import {
-        /// The mesh file (.obj, .stl, .ply).
+        /// The mesh file (.obj, .stl, .ply), or - to read the mesh from stdin (with --format).
         mesh: PathBuf,
+        /// The mesh format, obj, stl or ply (needed with -; for a file it overrides the
+        /// extension).
+        #[arg(long, value_parser = ["obj", "stl", "ply"])]
+        format: Option<String>,
         /// ρ for every face, 0 ≤ ρ < 1 (default: the material's Kd mean, else 0).
         #[arg(long)]
         rho: Option<f64>,
@@ -649,6 +653,7 @@ fn run_command(command: Command) -> i32 {
         } => viewfactors::run(&scene, json, csv, no_visibility, threads.threads),
         Command::Import {
             mesh,
+            format,
             rho,
             emission,
             flip,
@@ -658,14 +663,48 @@ fn run_command(command: Command) -> i32 {
                 emission,
                 flip,
             };
-            if !mesh.is_file() {
+            let stdin = mesh.as_os_str() == "-";
+            if stdin && format.is_none() {
+                eprintln!("radcol import: a mesh on stdin (-) needs --format obj, stl or ply");
+                return 2;
+            }
+            if !stdin && !mesh.is_file() {
                 eprintln!(
                     "radcol import: cannot read '{}': no such file",
                     mesh.display()
                 );
                 return crate::validate::exit::IO;
             }
-            match crate::import::import_file(&mesh, &opts) {
+            let imported = if stdin || format.is_some() {
+                let bytes = if stdin {
+                    let mut b = Vec::new();
+                    if let Err(e) = std::io::Read::read_to_end(&mut std::io::stdin(), &mut b) {
+                        eprintln!("radcol import: cannot read stdin: {e}");
+                        return crate::validate::exit::IO;
+                    }
+                    b
+                } else {
+                    match std::fs::read(&mesh) {
+                        Ok(b) => b,
+                        Err(e) => {
+                            eprintln!("radcol import: cannot read '{}': {e}", mesh.display());
+                            return crate::validate::exit::IO;
+                        }
+                    }
+                };
+                let (file, name) = if stdin {
+                    ("stdin".to_string(), "stdin".to_string())
+                } else {
+                    let stem = mesh.file_stem().map(|s| s.to_string_lossy().into_owned());
+                    (mesh.display().to_string(), stem.unwrap_or_default())
+                };
+                let dir = if stdin { None } else { mesh.parent() };
+                let format = format.as_deref().unwrap_or("");
+                crate::import::import_bytes(&bytes, format, &file, &name, dir, &opts)
+            } else {
+                crate::import::import_file(&mesh, &opts)
+            };
+            match imported {
                 Ok(im) => {
                     if im.dropped > 0 {
                         eprintln!("radcol import: {} degenerate faces dropped", im.dropped);

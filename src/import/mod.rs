@@ -74,35 +74,59 @@ struct Face {
 /// Read a mesh file (format by extension).
 pub fn import_file(path: &Path, opts: &Options) -> Result<Imported, ImportError> {
     let file = path.display().to_string();
-    let err = |line: Option<usize>, message: String| ImportError {
+    let bytes = std::fs::read(path).map_err(|e| ImportError {
         file: file.clone(),
-        line,
-        message,
-    };
-    let bytes = std::fs::read(path).map_err(|e| err(None, format!("cannot read: {e}")))?;
+        line: None,
+        message: format!("cannot read: {e}"),
+    })?;
     let lower = file.to_ascii_lowercase();
-    let faces = if lower.ends_with(".obj") {
-        let text = String::from_utf8_lossy(&bytes);
-        obj(&text, path.parent(), &err)?
-    } else if lower.ends_with(".stl") {
-        stl(&bytes, &err)?
-    } else if lower.ends_with(".ply") {
-        let text = String::from_utf8_lossy(&bytes);
-        ply(&text, &err)?
-    } else {
-        return Err(err(
-            None,
-            "unknown mesh format (radcol reads .obj, .stl and .ply)".into(),
-        ));
-    };
-    if faces.is_empty() {
-        return Err(err(None, "the file has no faces".into()));
-    }
+    let format = ["obj", "stl", "ply"]
+        .into_iter()
+        .find(|x| lower.ends_with(&format!(".{x}")))
+        .unwrap_or("");
     let name = path
         .file_stem()
         .map(|s| s.to_string_lossy().into_owned())
         .unwrap_or_default();
-    Ok(to_scene(name, faces, opts))
+    import_bytes(&bytes, format, &file, &name, path.parent(), opts)
+}
+
+/// Read a mesh from bytes in `format` ("obj", "stl" or "ply"): `file` names it in errors,
+/// `name` is the scene's name, `dir` is where an OBJ's material library is looked for.
+pub fn import_bytes(
+    bytes: &[u8],
+    format: &str,
+    file: &str,
+    name: &str,
+    dir: Option<&Path>,
+    opts: &Options,
+) -> Result<Imported, ImportError> {
+    let err = |line: Option<usize>, message: String| ImportError {
+        file: file.to_string(),
+        line,
+        message,
+    };
+    let faces = match format {
+        "obj" => {
+            let text = String::from_utf8_lossy(bytes);
+            obj(&text, dir, &err)?
+        }
+        "stl" => stl(bytes, &err)?,
+        "ply" => {
+            let text = String::from_utf8_lossy(bytes);
+            ply(&text, &err)?
+        }
+        _ => {
+            return Err(err(
+                None,
+                "unknown mesh format (radcol reads .obj, .stl and .ply)".into(),
+            ));
+        }
+    };
+    if faces.is_empty() {
+        return Err(err(None, "the file has no faces".into()));
+    }
+    Ok(to_scene(name.to_string(), faces, opts))
 }
 
 /// Faces → surfaces (see the module docs).

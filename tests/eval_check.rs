@@ -58,6 +58,11 @@ fn check_digits_are_correct_digits_on_the_mpmath_needle_table() {
         assert_eq!(out.len(), rows.len());
         let mut exact_enough = 0;
         for (r, o) in rows.iter().zip(&out) {
+            if let Some(e) = o["error"].as_str() {
+                // a value radcol declines (its work limit) is not a checked digit either
+                assert!(e.contains("work limit"), "{e}");
+                continue;
+            }
             let want = Float::with_val(256, Float::parse(r[8]).unwrap());
             let got = match &o["value"] {
                 serde_json::Value::Number(n) => Float::with_val(256, n.as_f64().unwrap()),
@@ -66,7 +71,11 @@ fn check_digits_are_correct_digits_on_the_mpmath_needle_table() {
             };
             let e = ((got - &want).abs() / want).to_f64();
             let truth = if e == 0.0 { max } else { (-e.log10()).min(max) };
-            let d = o["digits"].as_f64().expect("digits");
+            let Some(d) = o["digits"].as_f64() else {
+                // no digit claimed: only when the recomputation says why
+                assert!(o["check_error"].is_string(), "{o}");
+                continue;
+            };
             eprintln!("{:?}: --check {d}, against mpmath {truth:.1}", &r[..8]);
             // the table carries 35 digits: beyond 34 it cannot tell
             assert!(

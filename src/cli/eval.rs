@@ -6,7 +6,8 @@
 //! `{"error": "<message>"}`; a bad line never stops the batch. With `--check`, each answer
 //! also carries `"digits"`: the decimal digits on which it agrees with the same line
 //! recomputed at 53 + 64 bits (f64) or P + 64 bits (`--prec P`); for Li₂ the fewer of the real
-//! and imaginary parts' (relative to |Li₂|). Decimal-string inputs are parsed again at the
+//! and imaginary parts' (relative to |Li₂|); `"digits": null` with `"check_error"` when the
+//! recomputation has no value (its work limit). Decimal-string inputs are parsed again at the
 //! higher precision, so the digits are those of the integral of the decimal inputs.
 
 use crate::kernels::Form;
@@ -89,6 +90,12 @@ pub fn run_batch_check<R: BufRead, W: Write>(
             return a;
         }
         let r = eval_line(line, Some(check_bits(prec)), form);
+        if let Some(e) = r.get("error") {
+            // the recomputation has no value (e.g. its work limit): no digit is checked
+            a["digits"] = serde_json::Value::Null;
+            a["check_error"] = e.clone();
+            return a;
+        }
         match agreeing(&a, &r, bits) {
             Some(d) => a["digits"] = ((d * 10.0).round() / 10.0).into(),
             None => {

@@ -41,10 +41,6 @@ pub const FAR_RATIO: f64 = 2.0;
 /// Distance lower bound / diameter from which the far-field rule takes pairs that the
 /// Lambert branch declines.
 pub const NEAR_FAR_RATIO: f64 = 1.0;
-/// Below this distance lower bound / diameter (and from [`FAR_RATIO`]) the Lambert branch is
-/// tried before the far-field rule: the rule's order there (≥ 9 × 9 nodes) costs more than
-/// Lambert's three edge terms.
-pub const LAMBERT_FIRST: f64 = 4.0;
 /// Relative accuracy asked of the Lambert branch (a-posteriori bound).
 pub const LAMBERT_TOL: f64 = 1e-14;
 /// Constant of the a-posteriori bound C·ε·Σγ_i of the Lambert branch's rounding error.
@@ -337,8 +333,9 @@ fn far_coeffs(e: &Prepared, d0: &V3<f64>) -> (f64, f64, f64) {
     (dot(d0, d0), 2.0 * dot(d0, &e.e[0]), 2.0 * dot(d0, &e.e[1]))
 }
 
-/// [`far_sum`] with explicit 256-bit vectors (same operations, same order, no fused
-/// multiply-adds: the same result bit for bit).
+/// [`far_sum`] with explicit 256-bit vectors and fused multiply-adds (the same sums; the
+/// two paths agree to rounding, not bit for bit): per node five fused multiply-adds for
+/// |q − p|², two for ⟨q − p, n_p⟩, one product, one division and one accumulation.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
 #[inline]
@@ -363,19 +360,10 @@ fn far_sum_avx2(e: &Prepared, d0: &V3<f64>, n0: f64, g1: f64, g2: f64, m: usize)
             )
         };
         // r2 = a + u (b2 + u d + w e2) + w (c2 + w f)
-        let inner1 = _mm256_add_pd(
-            _mm256_add_pd(vb2, _mm256_mul_pd(uk, vd)),
-            _mm256_mul_pd(wk, ve2),
-        );
-        let inner2 = _mm256_add_pd(vc2, _mm256_mul_pd(wk, vf));
-        let r2 = _mm256_add_pd(
-            _mm256_add_pd(va, _mm256_mul_pd(uk, inner1)),
-            _mm256_mul_pd(wk, inner2),
-        );
-        let num = _mm256_add_pd(
-            _mm256_add_pd(vn0, _mm256_mul_pd(uk, vg1)),
-            _mm256_mul_pd(wk, vg2),
-        );
+        let inner1 = _mm256_fmadd_pd(uk, vd, _mm256_fmadd_pd(wk, ve2, vb2));
+        let inner2 = _mm256_fmadd_pd(wk, vf, vc2);
+        let r2 = _mm256_fmadd_pd(uk, inner1, _mm256_fmadd_pd(wk, inner2, va));
+        let num = _mm256_fmadd_pd(uk, vg1, _mm256_fmadd_pd(wk, vg2, vn0));
         let t = _mm256_div_pd(_mm256_mul_pd(wt, num), _mm256_mul_pd(r2, r2));
         acc = _mm256_add_pd(acc, t);
         k += 4;
@@ -449,7 +437,8 @@ pub fn integral_route(
 }
 
 /// [`route_impl`] compiled with AVX2 and FMA: `mul_add` is one instruction and the far-field
-/// sum four lanes wide; the arithmetic (and so every result) is the same as without.
+/// sum four lanes wide with fused multiply-adds (results agree with the portable path to
+/// rounding).
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
 fn route_avx2(
@@ -499,45 +488,56 @@ fn route_impl<const SIMD: bool>(
         return closed();
     }
     let lower = norm(&sub(&el.centroid, p)) - el.radius;
-    let far = |ratio: f64| {
-        let numc = n0 + (g1 * 2.0 + g2) / 3.0;
-        let kappa = 1.0 + el.radius / numc;
-        let m = far_order(ratio, kappa);
-        let d0 = sub(&el.v[0], p);
-        let s = far_dispatch::<SIMD>(el, &d0, n0, g1, g2, m);
-        Ok((s * z * el.area2, Route::Far))
-    };
-    // Lambert, stable arrangement, with its a-posteriori cancellation bound
-    let lambert = || {
-        let r = [sub(&el.v[0], p), sub(&el.v[1], p), sub(&el.v[2], p)];
-        let rmin = r.iter().map(|x| dot(x, x)).fold(f64::INFINITY, f64::min);
-        if z * z >= Z_MIN * Z_MIN * rmin
-            && let Some((v, gsum)) = lambert_terms(&r, &el.e, np)
-            && LAMBERT_C * f64::EPSILON * gsum <= LAMBERT_TOL * v.abs()
-        {
-            return Some(v);
-        }
-        None
-    };
     if lower >= FAR_RATIO * el.diam {
-        // between two and LAMBERT_FIRST diameters the Gauss rule needs more nodes than
-        // Lambert's three edge terms cost: Lambert first, where its bound admits it
-        if lower < LAMBERT_FIRST * el.diam
-            && let Some(v) = lambert()
-        {
-            return Ok((v, Route::Lambert));
-        }
-        return far(lower / el.diam);
+        let v = far_value::<SIMD>(el, p, z, n0, g1, g2, lower / el.diam);
+        return Ok((v, Route::Far));
     }
-    if let Some(v) = lambert() {
+    if let Some(v) = lambert_checked(p, np, el, z) {
         return Ok((v, Route::Lambert));
     }
     // the Gauss rule still converges from one diameter (more nodes): cheaper than the
     // closed forms
     if lower >= NEAR_FAR_RATIO * el.diam {
-        return far(lower / el.diam);
+        let v = far_value::<SIMD>(el, p, z, n0, g1, g2, lower / el.diam);
+        return Ok((v, Route::Far));
     }
     closed()
+}
+
+/// The far-field branch: the collapsed Gauss rule at the order of [`far_order`] for distance
+/// ratio `ratio` and the grazing factor κ = 1 + r_c/⟨c − p, n_p⟩ (⟨c − p, n_p⟩ is the mean of
+/// the vertex values n0, n0 + g1, n0 + g1 + g2, a linear function's value at the centroid).
+#[inline(always)]
+fn far_value<const SIMD: bool>(
+    el: &Prepared,
+    p: &V3<f64>,
+    z: f64,
+    n0: f64,
+    g1: f64,
+    g2: f64,
+    ratio: f64,
+) -> f64 {
+    let numc = n0 + (g1 * 2.0 + g2) / 3.0;
+    let kappa = 1.0 + el.radius / numc;
+    let m = far_order(ratio, kappa);
+    let d0 = sub(&el.v[0], p);
+    far_dispatch::<SIMD>(el, &d0, n0, g1, g2, m) * z * el.area2
+}
+
+/// The Lambert branch: the stable sum, when p is not close to Δ's plane
+/// (z ≥ [`Z_MIN`]·min|R_i|) and its a-posteriori cancellation bound C·ε·Σγ_i ≤
+/// [`LAMBERT_TOL`]·|I| holds; None otherwise.
+#[inline(always)]
+fn lambert_checked(p: &V3<f64>, np: &V3<f64>, el: &Prepared, z: f64) -> Option<f64> {
+    let r = [sub(&el.v[0], p), sub(&el.v[1], p), sub(&el.v[2], p)];
+    let rmin = r.iter().map(|x| dot(x, x)).fold(f64::INFINITY, f64::min);
+    if z * z >= Z_MIN * Z_MIN * rmin
+        && let Some((v, gsum)) = lambert_terms(&r, &el.e, np)
+        && LAMBERT_C * f64::EPSILON * gsum <= LAMBERT_TOL * v.abs()
+    {
+        return Some(v);
+    }
+    None
 }
 
 /// Lambert's sum in the stable arrangement (c_i = R_i × e_i) and Σ γ_i, the scale of its

@@ -8,7 +8,8 @@
 //! with `RADCOL_SURVEY_MP=1` also the 256-bit closed forms against the reference).
 
 use radcol::collocation::lambert::{
-    Node, Plain, Prepared, Route, integral_route, lambert, lambert_plain, lambert_stable,
+    Node, Plain, Prepared, Route, far_at_order, far_params, integral_route, lambert, lambert_plain,
+    lambert_stable,
 };
 use radcol::collocation::{Triangle, integral};
 use radcol::geometry::{V3, lift, unit};
@@ -195,12 +196,66 @@ fn sweep_grid_to_1e_14() {
     assert!(n > 690);
 }
 
+/// The far-field order's estimate (collocation::lambert's module docs): on every far pair
+/// (every `stride`-th), the error of the Gauss rule at one order below the one taken stays
+/// under 10·κ·ρ^(−2(m′−1)) against 256-bit Lambert, so the order taken truncates at most
+/// 10·κ·ρ^(−2m) ≤ 1e-15. Returns the largest constant seen and the count of far pairs.
+fn far_order_constant(elems: &[Element], stride: usize) -> (f64, usize) {
+    let prep: Vec<Prepared> = elems.iter().map(|e| Prepared::new(&e.tri)).collect();
+    let (mut worst, mut n, mut k) = (0.0f64, 0, 0usize);
+    for ei in elems {
+        let node = Node::new(&ei.centroid, &ei.tri.n).unwrap();
+        for (j, ej) in elems.iter().enumerate() {
+            if ei.surface == ej.surface {
+                continue;
+            }
+            let (_, route) = integral_route(&node, &prep[j], &ej.pieces).unwrap();
+            if route != Route::Far {
+                continue;
+            }
+            k += 1;
+            if !k.is_multiple_of(stride) {
+                continue;
+            }
+            let (r, kappa, m) = far_params(&node, &prep[j]);
+            let rho = 2.0 * r + (4.0 * r * r - 1.0).sqrt();
+            let want = reference(&ei.centroid, &ei.tri.n, &ej.tri);
+            let below = m - 1;
+            let e = rel(
+                far_at_order(&node, &prep[j], below),
+                &want,
+                f64::MIN_POSITIVE,
+            );
+            // e ≤ C·κ·ρ^(−2(m′−1)) at m′ = m − 1
+            worst = worst.max(e * rho.powi(2 * (below as i32 - 1)) / kappa);
+            n += 1;
+        }
+    }
+    (worst, n)
+}
+
+#[test]
+fn far_order_estimate_holds_on_models_1_to_3() {
+    let mut seen = 0;
+    for (name, elems) in model_meshes(4, 4) {
+        let (c, n) = far_order_constant(&elems, 1);
+        eprintln!("{name}: {n} far pairs, largest constant {c:.2}");
+        assert!(c <= 10.0, "{name}: constant {c}");
+        seen += n;
+    }
+    assert!(seen > 10_000, "{seen} far pairs");
+}
+
 /// Larger meshes, sampled: the numbers behind the performance page.
 #[test]
 #[ignore]
 fn survey_larger_meshes() {
     for (k12, k3, stride) in [(8, 4, 1), (16, 8, 7), (32, 16, 97)] {
         for (name, elems) in model_meshes(k12, k3) {
+            let (c, n) = far_order_constant(&elems, stride);
+            eprintln!(
+                "{name}: far-field order estimate, {n} far pairs: largest constant {c:.2} (≤ 10 asked)"
+            );
             // the 256-bit closed forms beside the reference only on request (slow)
             let s = survey(
                 &name,

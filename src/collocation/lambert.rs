@@ -16,9 +16,12 @@
 //!   at hand:
 //!   * far (the distance lower bound |p − c| − r_c at least [`FAR_RATIO`] diameters, Δ wholly
 //!     in front of p): the collapsed Gauss product rule of G over Δ, its order from the
-//!     Bernstein-ellipse bound of the distance ratio, raised for grazing n_p (the relative
+//!     Bernstein-ellipse estimate of the distance ratio, raised for grazing n_p (the relative
 //!     error of a linear factor ⟨q − p, n_p⟩ that is small at the centroid grows like
-//!     1 + r_c/⟨c − p, n_p⟩); every term positive, no cancellation;
+//!     κ = 1 + r_c/⟨c − p, n_p⟩); every term positive, no cancellation. Lambert's formula is
+//!     not tried first there: its a-posteriori bound declines almost every such pair (about
+//!     95 % between two and four diameters on model 1, n = 1024), and its three atan2 cost
+//!     more than the Gauss rule's nodes;
 //!   * near, unclipped: Lambert's formula in the stable arrangement c_i = R_i × e_i (e_i the
 //!     element's own edge vector, so a small triangle's c_i keeps its relative accuracy), with
 //!     an a-posteriori bound of its cancellation, 8ε Σ γ_i against |I|; accepted when that bound
@@ -30,6 +33,25 @@
 //!     [`super::integral_prepared`] (star or altitude split, H functions of (49)).
 //!
 //! No allocation, dynamic dispatch or multiple precision on the first two branches.
+//!
+//! **The far-field order.** Along every segment the collapsed map integrates over (the rays
+//! from v₀ and the segments parallel to e₁, all at most one diameter long), the
+//! singularities of ⟨q − p, n_p⟩/|q − p|⁴ (the complex zeros of |q − p|²) lie outside the
+//! Bernstein ellipse of parameter ρ = 2r + √(4r² − 1), r = (|p − c| − r_c)/diam, and the
+//! m-point Gauss–Legendre error decays like ρ^(−2m). [`far_order`] takes the least m with
+//! ρ^(2m) ≥ 10¹⁶κ, plus one. That is an estimate with a measured constant, not a proven
+//! bound: on the far pairs of models 1–3 (every pair at n ≤ 256, every seventh at
+//! n = 1024; 256-bit Lambert as the reference, `tests/fast_route.rs`), the error at order m′
+//! stayed below 10·κ·ρ^(−2(m′−1)) (largest constant seen 9.6), so the order taken leaves a
+//! truncation of at most 10·κ·ρ^(−2m) ≤ 10⁻¹⁵ with m the estimate's order. One order less
+//! (the bare estimate) gave errors up to 2.6e-13 there. A rigorous Bernstein bound (the
+//! integrand's maximum on a smaller ellipse) would cost about one order more than this rule.
+//!
+//! The far-field sum is the per-node cost floor of this route: per node five fused
+//! multiply-adds for |q − p|², two for the numerator, a product and a division, four nodes per
+//! AVX2 register (measured alternatives, lanes over the outer Gauss nodes with the inner
+//! ones broadcast, one division per two nodes, a single-precision reciprocal with Newton
+//! steps, were not faster on this machine type: the division throughput bounds them all).
 
 use super::{CollocationError, Triangle};
 use crate::geometry::{Piece, V3, cross, dot, norm, sub, unit};
@@ -161,6 +183,8 @@ pub struct Prepared {
     /// max_i |v_i − centroid|.
     radius: f64,
     diam: f64,
+    /// 1 / diam.
+    inv_diam: f64,
     /// |e₀ × e₁| = 2·area.
     area2: f64,
     /// Gram entries of the collapsed map q = v₀ + s e₀ + s t e₁: |e₀|², e₀·e₁, |e₁|².
@@ -199,6 +223,7 @@ impl Prepared {
             centroid,
             radius,
             diam,
+            inv_diam: 1.0 / diam,
             area2,
             g00: dot(&e[0], &e[0]),
             g01: dot(&e[0], &e[1]),
@@ -288,21 +313,23 @@ fn rules() -> &'static [Rule] {
     })
 }
 
-/// Far-field Gauss order for distance ratio `r` (≥ [`FAR_RATIO`]) and grazing amplification
-/// `kappa` ≥ 1: the least m with ρ^(2m) ≥ 1e16·κ, ρ = 2r + √(4r² − 1) the Bernstein-ellipse
-/// parameter, plus one node for the linear factor and one of margin (no logarithm: powers).
+/// Far-field Gauss order for distance ratio `r` (≥ [`NEAR_FAR_RATIO`]) and grazing
+/// amplification κ = 1 + r_c/g_c (g_c = ⟨c − p, n_p⟩ > 0, r_c the bounding radius): the
+/// least m with ρ^(2m) ≥ 10¹⁶·κ, ρ = 2r + √(4r² − 1) the Bernstein-ellipse parameter of the
+/// distance ratio, plus one (module docs: the measured constant of the estimate). The test
+/// is written ρ^(2m)·g_c ≥ 10¹⁶(g_c + r_c): no division on the way to the order.
 #[inline(always)]
-fn far_order(r: f64, kappa: f64) -> usize {
+fn far_order(r: f64, gc: f64, rc: f64) -> usize {
     let rho = 2.0 * r + (4.0 * r * r - 1.0).sqrt();
     let rho2 = rho * rho;
-    let target = 1e16 * kappa;
+    let target = 1e16 * (gc + rc);
     let mut m = 1;
-    let mut pw = rho2;
+    let mut pw = rho2 * gc;
     while pw < target && m < MAX_ORDER {
         pw *= rho2;
         m += 1;
     }
-    (m + 2).clamp(3, MAX_ORDER)
+    (m + 1).clamp(3, MAX_ORDER)
 }
 
 /// ∫_Δ ⟨q − p, n_p⟩/|q − p|⁴ dS by the collapsed rule of order m (times z outside), four
@@ -489,7 +516,7 @@ fn route_impl<const SIMD: bool>(
     }
     let lower = norm(&sub(&el.centroid, p)) - el.radius;
     if lower >= FAR_RATIO * el.diam {
-        let v = far_value::<SIMD>(el, p, z, n0, g1, g2, lower / el.diam);
+        let v = far_value::<SIMD>(el, p, z, n0, g1, g2, lower * el.inv_diam);
         return Ok((v, Route::Far));
     }
     if let Some(v) = lambert_checked(p, np, el, z) {
@@ -498,7 +525,7 @@ fn route_impl<const SIMD: bool>(
     // the Gauss rule still converges from one diameter (more nodes): cheaper than the
     // closed forms
     if lower >= NEAR_FAR_RATIO * el.diam {
-        let v = far_value::<SIMD>(el, p, z, n0, g1, g2, lower / el.diam);
+        let v = far_value::<SIMD>(el, p, z, n0, g1, g2, lower * el.inv_diam);
         return Ok((v, Route::Far));
     }
     closed()
@@ -517,9 +544,8 @@ fn far_value<const SIMD: bool>(
     g2: f64,
     ratio: f64,
 ) -> f64 {
-    let numc = n0 + (g1 * 2.0 + g2) / 3.0;
-    let kappa = 1.0 + el.radius / numc;
-    let m = far_order(ratio, kappa);
+    let numc = n0 + (g1 * 2.0 + g2) * (1.0 / 3.0);
+    let m = far_order(ratio, numc, el.radius);
     let d0 = sub(&el.v[0], p);
     far_dispatch::<SIMD>(el, &d0, n0, g1, g2, m) * z * el.area2
 }
@@ -591,8 +617,8 @@ pub fn far_params(node: &Node, el: &Prepared) -> (f64, f64, usize) {
     let g1 = dot(&el.e[0], &node.np);
     let g2 = dot(&el.e[1], &node.np);
     let lower = norm(&sub(&el.centroid, p)) - el.radius;
-    let numc = n0 + (g1 * 2.0 + g2) / 3.0;
+    let numc = n0 + (g1 * 2.0 + g2) * (1.0 / 3.0);
     let kappa = 1.0 + el.radius / numc;
-    let r = lower / el.diam;
-    (r, kappa, far_order(r.max(0.6), kappa))
+    let r = lower * el.inv_diam;
+    (r, kappa, far_order(r.max(0.6), numc, el.radius))
 }

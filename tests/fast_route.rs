@@ -196,10 +196,15 @@ fn sweep_grid_to_1e_14() {
     assert!(n > 690);
 }
 
+/// The rounding floor of the far-field sum (its error at orders well above the one taken
+/// reaches 1.1e-15 on these meshes).
+const ROUNDING: f64 = 1e-15;
+
 /// The far-field order's estimate (collocation::lambert's module docs): on every far pair
-/// (every `stride`-th), the error of the Gauss rule at one order below the one taken stays
-/// under 10·κ·ρ^(−2(m′−1)) against 256-bit Lambert, so the order taken truncates at most
-/// 10·κ·ρ^(−2m) ≤ 1e-15. Returns the largest constant seen and the count of far pairs.
+/// (every `stride`-th), the error of the Gauss rule at one and two orders below the one taken
+/// stays under C·κ·ρ^(−2(m′−1)) + [`ROUNDING`] against 256-bit Lambert, with C ≤ 10, so the order
+/// taken truncates at most 10·κ·ρ^(−2m) ≤ 1e-15. Returns the largest C seen and the count of
+/// far pairs.
 fn far_order_constant(elems: &[Element], stride: usize) -> (f64, usize) {
     let prep: Vec<Prepared> = elems.iter().map(|e| Prepared::new(&e.tri)).collect();
     let (mut worst, mut n, mut k) = (0.0f64, 0, 0usize);
@@ -220,14 +225,16 @@ fn far_order_constant(elems: &[Element], stride: usize) -> (f64, usize) {
             let (r, kappa, m) = far_params(&node, &prep[j]);
             let rho = 2.0 * r + (4.0 * r * r - 1.0).sqrt();
             let want = reference(&ei.centroid, &ei.tri.n, &ej.tri);
-            let below = m - 1;
-            let e = rel(
-                far_at_order(&node, &prep[j], below),
-                &want,
-                f64::MIN_POSITIVE,
-            );
-            // e ≤ C·κ·ρ^(−2(m′−1)) at m′ = m − 1
-            worst = worst.max(e * rho.powi(2 * (below as i32 - 1)) / kappa);
+            // e ≤ C·κ·ρ^(−2(m′−1)) + ROUNDING at m′ = m − 1 and m − 2
+            for below in [m - 1, m - 2] {
+                let e = rel(
+                    far_at_order(&node, &prep[j], below),
+                    &want,
+                    f64::MIN_POSITIVE,
+                );
+                let c = (e - ROUNDING).max(0.0) * rho.powi(2 * (below as i32 - 1)) / kappa;
+                worst = worst.max(c);
+            }
             n += 1;
         }
     }

@@ -40,18 +40,20 @@
 //! Bernstein ellipse of parameter ρ = 2r + √(4r² − 1), r = (|p − c| − r_c)/diam, and the
 //! m-point Gauss–Legendre error decays like ρ^(−2m). [`far_order`] takes the least m with
 //! ρ^(2m) ≥ 10¹⁶κ, plus one. That is an estimate with a measured constant, not a proven
-//! bound: on the far pairs of models 1–3 (every pair at n ≤ 256, every seventh at
-//! n = 1024; 256-bit Lambert as the reference, `tests/fast_route.rs`), the error at order m′
-//! stayed below 10·κ·ρ^(−2(m′−1)) (largest constant seen 9.6), so the order taken leaves a
-//! truncation of at most 10·κ·ρ^(−2m) ≤ 10⁻¹⁵ with m the estimate's order. One order less
-//! (the bare estimate) gave errors up to 2.6e-13 there. A rigorous Bernstein bound (the
-//! integrand's maximum on a smaller ellipse) would cost about one order more than this rule.
+//! bound: on the far pairs of models 1–3 (every pair at n ≤ 256, one in 7 at n = 1024, one in
+//! 97 at n = 4096; 256-bit Lambert as the reference; `tests/fast_route.rs`, its ignored
+//! survey for the larger meshes), the error at the orders m′ one and two below the one taken
+//! stayed below C·κ·ρ^(−2(m′−1)) + 10⁻¹⁵ (the rounding floor) with C at most 1.52, so the
+//! order taken truncates at about 1.5·κ·ρ^(−2m_b) ≤ 1.5·10⁻¹⁶ (m_b the estimate's order; the
+//! test asks C ≤ 10). The bare estimate (one order less) gave errors up to 2.6e-13 there. A
+//! rigorous bound (the integrand's maximum on a smaller Bernstein ellipse) is not derived
+//! here.
 //!
 //! The far-field sum is the per-node cost floor of this route: per node five fused
 //! multiply-adds for |q − p|², two for the numerator, a product and a division, four nodes per
 //! AVX2 register (measured alternatives, lanes over the outer Gauss nodes with the inner
 //! ones broadcast, one division per two nodes, a single-precision reciprocal with Newton
-//! steps, were not faster on this machine type: the division throughput bounds them all).
+//! steps, were not faster on this machine type in microbenchmarks at orders 5–12).
 
 use super::{CollocationError, Triangle};
 use crate::geometry::{Piece, V3, cross, dot, norm, sub, unit};

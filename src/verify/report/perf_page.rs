@@ -524,7 +524,7 @@ const ROUTES: &str = "## Routes of the degree-0 integral
 
 | method | what it computes |
 |---|---|
-| `analytic` (default, also plan/solve/tables) | per pair the cheapest route that keeps f64 accuracy: collapsed Gauss rule of G from two diameters (distance lower bound), Lambert's formula in the stable arrangement c_i = R_i × e_i when its a-posteriori bound ε·Σγ_i ≤ 1e-14·\\|I\\| holds, the Gauss rule from one diameter, otherwise the closed forms of the paper |
+| `analytic` (default, also plan/solve/tables) | per pair the cheapest route that keeps f64 accuracy: collapsed Gauss rule of G from two diameters (distance lower bound; order from the Bernstein-ellipse estimate plus one, its constant measured against 256-bit values), below that Lambert's formula in the stable arrangement c_i = R_i × e_i when its a-posteriori bound ε·Σγ_i ≤ 1e-14·\\|I\\| holds, the Gauss rule from one diameter, otherwise the closed forms of the paper |
 | `closed` | the closed forms (star / altitude split, H functions of (49)) for every pair |
 | `lambert` | Lambert's point-to-polygon formula in plain f64 (R_i × R_{i+1}, atan2, vertices oriented once per element): the cost baseline |
 | `stroud:MU` | composite 7-point rule over 4^μ subtriangles |
@@ -550,10 +550,14 @@ element's orientation per pair and took the compensated cross product of the geo
 whose fused multiply-adds are library calls on a target without FMA. It now orients the
 vertices once per element and uses the textbook cross product, within about 10 % of the C.
 In that run the analytic route cost 1.75–2.0 × the C; the table before this note gives its
-ratio to radcol's own baseline in this page's run. Where the analytic route's time goes: its
-far pairs (99 % of them at n = 4096) take a Gauss product rule of up to 11 × 11 nodes, its near
-pairs the stable Lambert sum with compensated heights, and the ill-conditioned ones the closed
-forms; Lambert's formula needs three atan2 per pair, but loses up to 7e-10 of relative accuracy
+ratio to radcol's own baseline in this page's run. Where the analytic route's time goes
+(model 1, one thread, measured beside this page's run): its far pairs (96 % of the pairs at
+n = 1024, 99.5 % at n = 4096) take a collapsed Gauss product rule of 60 nodes on average at
+n = 1024 and 43 at n = 4096 (25–49 for most; up to 16 × 16 between one and two diameters), at
+about half a nanosecond per node (bounded by the division's throughput); its near pairs the
+stable Lambert sum with compensated heights (3 % at n = 1024), and the ill-conditioned ones
+the closed forms, about 2.6 µs each (0.5 % of the pairs at n = 1024, an eighth of the route's
+time there); Lambert's formula needs three atan2 per pair, but loses up to 7e-10 of relative accuracy
 on these meshes (the accuracy table below).
 
 ";

@@ -51,6 +51,8 @@ fn rel(got: f64, want: &Float, floor: f64) -> f64 {
 /// different surfaces, and the route counts.
 struct Survey {
     worst_fast: (f64, String),
+    /// The fast route's worst on the pairs it sends to the far-field rule.
+    worst_far: f64,
     worst_lambert: (f64, String),
     /// The cost baseline (`lambert_plain`: textbook cross products).
     worst_plain: (f64, String),
@@ -66,6 +68,7 @@ fn survey(name: &str, elems: &[Element], stride: usize, mp_check: bool) -> Surve
     let plain: Vec<Plain> = elems.iter().map(|e| Plain::new(&e.tri)).collect();
     let mut s = Survey {
         worst_fast: (0.0, String::new()),
+        worst_far: 0.0,
         worst_lambert: (0.0, String::new()),
         worst_plain: (0.0, String::new()),
         worst_closed_mp: (0.0, String::new()),
@@ -92,6 +95,9 @@ fn survey(name: &str, elems: &[Element], stride: usize, mp_check: bool) -> Surve
             let e = rel(got, &want, f64::MIN_POSITIVE);
             if e > s.worst_fast.0 {
                 s.worst_fast = (e, format!("{name} node {i} element {j} ({route:?})"));
+            }
+            if route == Route::Far {
+                s.worst_far = s.worst_far.max(e);
             }
             if mp_check {
                 let cm = closed_mp(&ei.centroid, &ei.tri.n, &ej.tri);
@@ -279,6 +285,7 @@ fn survey_larger_meshes() {
                 s.worst_lambert.0,
                 s.worst_lambert.1
             );
+            eprintln!("   far-field pairs: worst {:.2e}", s.worst_far);
             eprintln!(
                 "   the cost baseline (lambert_plain) worst {:.2e} at {}",
                 s.worst_plain.0, s.worst_plain.1

@@ -537,24 +537,26 @@ const C_BASELINE: &str =
 `scripts/lambert_c/run.sh` compiles `scripts/lambert_c/lambert.c` (`cc -O3`, glibc's atan2;
 it meshes model 1 itself exactly as radcol does) and runs it beside `radcol assemble --method
 lambert|analytic --threads 1 --repeat 5 --json` at n = 1024 and 4096, one thread, in one run
-(the sums of the matrices agree to 1e-15). Measured 2026-12-18 on this machine type under load
-(load average 12.2 before, 10.7 after; process CPU time, best of 5, 10 ms resolution):
+(the sums of the matrices agree to 1e-14). Measured 2026-12-18 on this machine type under load
+(load average 9.0 before and after; best of 5; process CPU time has 10 ms resolution, so at
+n = 1024 (0.04 s per pass) only the wall time is meaningful and the ratios use it; at
+n = 4096 the CPU ratios, wall in brackets):
 
 | n | C Lambert (ns CPU / wall) | radcol lambert | radcol analytic | lambert / C | analytic / C |
 |---|---|---|---|---|---|
-| 1024 | 86 / 192 | 95 / 317 | 172 / 633 | 1.10 | 1.99 |
-| 4096 | 82 / 248 | 91 / 201 | 144 / 447 | 1.10 | 1.75 |
+| 1024 | 77 / 77 | 76 / 81 | 95 / 111 | 1.05 (wall) | 1.44 (wall) |
+| 4096 | 71 / 71 | 77 / 79 | 81 / 83 | 1.10 (1.11) | 1.15 (1.17) |
 
 radcol's Lambert baseline used to cost 170–240 ns per pair, twice the C: it tested each
 element's orientation per pair and took the compensated cross product of the geometry module,
 whose fused multiply-adds are library calls on a target without FMA. It now orients the
 vertices once per element and uses the textbook cross product, within about 10 % of the C.
-In that run the analytic route cost 1.75–2.0 × the C; the table before this note gives its
-ratio to radcol's own baseline in this page's run. Where the analytic route's time goes
+The table before this note gives the analytic route's ratio to radcol's own baseline in this
+page's run. Where the analytic route's time goes
 (model 1, one thread, measured beside this page's run): its far pairs (96 % of the pairs at
 n = 1024, 99.5 % at n = 4096) take a collapsed Gauss product rule of 60 nodes on average at
-n = 1024 and 43 at n = 4096 (25–49 for most; up to 16 × 16 between one and two diameters), at
-about half a nanosecond per node (bounded by the division's throughput); its near pairs the
+n = 1024 and 43 at n = 4096 (36–64 and 36–49 for most pairs; up to 16 × 16 between one and
+two diameters), at about half a nanosecond per node; its near pairs the
 stable Lambert sum with compensated heights (3 % at n = 1024), and the ill-conditioned ones
 the closed forms, about 2.6 µs each (0.5 % of the pairs at n = 1024, an eighth of the route's
 time there); Lambert's formula needs three atan2 per pair, but loses up to 7e-10 of relative accuracy
@@ -614,13 +616,18 @@ above (textbook cross products):
 | model 3, n = 128 / 160 (every pair) | 10 240 / 16 384 | 1.7e-15 | 4.9e-14 | 7.1e-14 |
 | model 1, n = 1024 (1 pair in 7) | 74 898 | 7.2e-15 | 4.3e-11 | 4.1e-11 |
 | model 2, n = 1024 (1 in 7) | 74 898 | 5.2e-15 | 1.1e-12 | 1.4e-12 |
-| model 3, n = 512 / 640 (1 in 7) | 23 405 / 37 449 | 1.6e-15 | 1.2e-13 | 3.7e-13 |
+| model 3, n = 512 / 640 (1 in 7) | 23 405 / 37 449 | 6.7e-16 | 1.2e-13 | 3.7e-13 |
 | model 1, n = 4096 (1 in 97) | 86 480 | 6.0e-15 | 2.2e-10 | 6.7e-10 |
 | model 2, n = 4096 (1 in 97) | 86 480 | 5.2e-15 | 4.7e-12 | 3.2e-12 |
-| model 3, n = 2048 / 2560 (1 in 97) | 27 025 / 43 240 | 8.3e-16 | 4.4e-13 | 1.3e-12 |
+| model 3, n = 2048 / 2560 (1 in 97) | 27 025 / 43 240 | 7.5e-16 | 4.4e-13 | 1.3e-12 |
 
 Every worst case of the analytic route at n ≥ 256 on models 1–2 is a pair it sends to the
-closed forms; at n = 4096 99 % of the sampled pairs take the far-field rule.
+closed forms; at n = 4096 99 % of the sampled pairs take the far-field rule, whose worst in
+the survey is 1.1e-15. Its order is the Bernstein-ellipse estimate plus one, an estimate
+with a measured constant: the same survey checks that the rule's error one and two orders
+below the order taken stays below C·κ·ρ^(−2(m′−1)) + 1e-15 (ρ the ellipse parameter of the
+distance ratio, κ the grazing factor), with C at most 1.52 up to n = 4096 (the test asks
+C ≤ 10), so the order taken truncates at about 1.5e-16.
 
 Where plain Lambert loses digits: far from the element (its edge terms cancel: error about
 ε·d·perimeter/area) and for grazing pairs near the shared edge. Its stable arrangement

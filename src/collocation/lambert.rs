@@ -38,7 +38,7 @@
 //! from v₀ and the segments parallel to e₁, all at most one diameter long), the
 //! singularities of ⟨q − p, n_p⟩/|q − p|⁴ (the complex zeros of |q − p|²) lie outside the
 //! Bernstein ellipse of parameter ρ = 2r + √(4r² − 1), r = (|p − c| − r_c)/diam, and the
-//! m-point Gauss–Legendre error decays like ρ^(−2m). [`far_order`] takes the least m with
+//! m-point Gauss–Legendre error decays like ρ^(−2m). `far_order` takes the least m with
 //! ρ^(2m) ≥ 10¹⁶κ, plus one. That is an estimate with a measured constant, not a proven
 //! bound: on the far pairs of models 1–3 (every pair at n ≤ 256, one in 7 at n = 1024, one in
 //! 97 at n = 4096; 256-bit Lambert as the reference; `tests/fast_route.rs`, its ignored
@@ -335,7 +335,8 @@ fn far_order(r: f64, gc: f64, rc: f64) -> usize {
 }
 
 /// ∫_Δ ⟨q − p, n_p⟩/|q − p|⁴ dS by the collapsed rule of order m (times z outside), four
-/// running sums (one per lane); [`far_sum_avx2`] is the same arithmetic in AVX2 registers.
+/// running sums (one per lane); [`far_sum_avx2`] is the same sum in AVX2 registers, with
+/// fused multiply-adds.
 #[inline(always)]
 fn far_sum(e: &Prepared, d0: &V3<f64>, n0: f64, g1: f64, g2: f64, m: usize) -> f64 {
     let r = &rules()[m];

@@ -1,7 +1,7 @@
 //! `radcol eval --batch --check`: each answer's "digits" (agreement with the line recomputed
 //! at 53 + 64 bits, or P + 64 at `--prec P`) against the error measured independently, on the
 //! mpmath needle table reference/needle.tsv (outer tanh-sinh quadrature of the inner closed
-//! form at 52 and 78 digits, agreeing to 1.6e-31; printed to 35 digits). The reported digits
+//! form at 70 and 100 digits, agreeing to 9.6e-36; printed to 35 digits). The reported digits
 //! may be fewer than the true ones (the recomputation itself is not exact), never more than
 //! one digit above them: a digit the check reports is a correct digit.
 

@@ -8,7 +8,8 @@
 //! with `RADCOL_SURVEY_MP=1` also the 256-bit closed forms against the reference).
 
 use radcol::collocation::lambert::{
-    Node, Plain, Prepared, Route, integral_route, lambert, lambert_plain, lambert_stable,
+    Node, Plain, Prepared, Route, far_at_order, far_params, integral_route, lambert, lambert_plain,
+    lambert_stable,
 };
 use radcol::collocation::{Triangle, integral};
 use radcol::geometry::{V3, lift, unit};
@@ -50,6 +51,8 @@ fn rel(got: f64, want: &Float, floor: f64) -> f64 {
 /// different surfaces, and the route counts.
 struct Survey {
     worst_fast: (f64, String),
+    /// The fast route's worst on the pairs it sends to the far-field rule.
+    worst_far: f64,
     worst_lambert: (f64, String),
     /// The cost baseline (`lambert_plain`: textbook cross products).
     worst_plain: (f64, String),
@@ -65,6 +68,7 @@ fn survey(name: &str, elems: &[Element], stride: usize, mp_check: bool) -> Surve
     let plain: Vec<Plain> = elems.iter().map(|e| Plain::new(&e.tri)).collect();
     let mut s = Survey {
         worst_fast: (0.0, String::new()),
+        worst_far: 0.0,
         worst_lambert: (0.0, String::new()),
         worst_plain: (0.0, String::new()),
         worst_closed_mp: (0.0, String::new()),
@@ -91,6 +95,9 @@ fn survey(name: &str, elems: &[Element], stride: usize, mp_check: bool) -> Surve
             let e = rel(got, &want, f64::MIN_POSITIVE);
             if e > s.worst_fast.0 {
                 s.worst_fast = (e, format!("{name} node {i} element {j} ({route:?})"));
+            }
+            if route == Route::Far {
+                s.worst_far = s.worst_far.max(e);
             }
             if mp_check {
                 let cm = closed_mp(&ei.centroid, &ei.tri.n, &ej.tri);
@@ -195,12 +202,73 @@ fn sweep_grid_to_1e_14() {
     assert!(n > 690);
 }
 
+/// The rounding floor of the far-field sum (its error at orders well above the one taken
+/// reaches 1.1e-15 on these meshes).
+const ROUNDING: f64 = 1e-15;
+
+/// The far-field order's estimate (collocation::lambert's module docs): on every far pair
+/// (every `stride`-th), the error of the Gauss rule at one and two orders below the one taken
+/// stays under C·κ·ρ^(−2(m′−1)) + [`ROUNDING`] against 256-bit Lambert, with C ≤ 10, so the order
+/// taken truncates at most 10·κ·ρ^(−2m) ≤ 1e-15. Returns the largest C seen and the count of
+/// far pairs.
+fn far_order_constant(elems: &[Element], stride: usize) -> (f64, usize) {
+    let prep: Vec<Prepared> = elems.iter().map(|e| Prepared::new(&e.tri)).collect();
+    let (mut worst, mut n, mut k) = (0.0f64, 0, 0usize);
+    for ei in elems {
+        let node = Node::new(&ei.centroid, &ei.tri.n).unwrap();
+        for (j, ej) in elems.iter().enumerate() {
+            if ei.surface == ej.surface {
+                continue;
+            }
+            let (_, route) = integral_route(&node, &prep[j], &ej.pieces).unwrap();
+            if route != Route::Far {
+                continue;
+            }
+            k += 1;
+            if !k.is_multiple_of(stride) {
+                continue;
+            }
+            let (r, kappa, m) = far_params(&node, &prep[j]);
+            let rho = 2.0 * r + (4.0 * r * r - 1.0).sqrt();
+            let want = reference(&ei.centroid, &ei.tri.n, &ej.tri);
+            // e ≤ C·κ·ρ^(−2(m′−1)) + ROUNDING at m′ = m − 1 and m − 2
+            for below in [m - 1, m - 2] {
+                let e = rel(
+                    far_at_order(&node, &prep[j], below),
+                    &want,
+                    f64::MIN_POSITIVE,
+                );
+                let c = (e - ROUNDING).max(0.0) * rho.powi(2 * (below as i32 - 1)) / kappa;
+                worst = worst.max(c);
+            }
+            n += 1;
+        }
+    }
+    (worst, n)
+}
+
+#[test]
+fn far_order_estimate_holds_on_models_1_to_3() {
+    let mut seen = 0;
+    for (name, elems) in model_meshes(4, 4) {
+        let (c, n) = far_order_constant(&elems, 1);
+        eprintln!("{name}: {n} far pairs, largest constant {c:.2}");
+        assert!(c <= 10.0, "{name}: constant {c}");
+        seen += n;
+    }
+    assert!(seen > 10_000, "{seen} far pairs");
+}
+
 /// Larger meshes, sampled: the numbers behind the performance page.
 #[test]
 #[ignore]
 fn survey_larger_meshes() {
     for (k12, k3, stride) in [(8, 4, 1), (16, 8, 7), (32, 16, 97)] {
         for (name, elems) in model_meshes(k12, k3) {
+            let (c, n) = far_order_constant(&elems, stride);
+            eprintln!(
+                "{name}: far-field order estimate, {n} far pairs: largest constant {c:.2} (≤ 10 asked)"
+            );
             // the 256-bit closed forms beside the reference only on request (slow)
             let s = survey(
                 &name,
@@ -217,6 +285,7 @@ fn survey_larger_meshes() {
                 s.worst_lambert.0,
                 s.worst_lambert.1
             );
+            eprintln!("   far-field pairs: worst {:.2e}", s.worst_far);
             eprintln!(
                 "   the cost baseline (lambert_plain) worst {:.2e} at {}",
                 s.worst_plain.0, s.worst_plain.1

@@ -229,10 +229,14 @@ pub enum Command {
         /// Read JSON lines from stdin (the only mode).
         #[arg(long)]
         batch: bool,
-        /// Recompute each value at 53 + 64 bits and add "digits": the decimal digits on which
-        /// the two agree (plain integrals only).
+        /// Recompute each value at 53 + 64 bits (with --prec P: at P + 64) and add "digits":
+        /// the decimal digits on which the two agree (plain and linear-weighted lines).
         #[arg(long)]
         check: bool,
+        /// Working precision in bits (MPFR), 16 to 2048: values as decimal strings with all
+        /// their digits (plain and linear-weighted lines).
+        #[arg(long, value_name = "BITS", value_parser = crate::validate::parse_precision)]
+        prec: Option<u32>,
     },
     /// Print a built-in scene (the paper's model 1, 2 or 3) as a scene file (JSON): a starting
     /// point for your own scenes (`radcol scene 3 > room.json`).
@@ -357,8 +361,12 @@ pub enum Command {
     /// accept a mesh file directly (with ρ and emission from its materials, else 0).
     #[command(after_help = exit_help::PLAIN)]
     Import {
-        /// The mesh file (.obj, .stl, .ply).
+        /// The mesh file (.obj, .stl, .ply), or - to read the mesh from stdin (with --format).
         mesh: PathBuf,
+        /// The mesh format, obj, stl or ply (needed with -; for a file it overrides the
+        /// extension).
+        #[arg(long, value_parser = ["obj", "stl", "ply"])]
+        format: Option<String>,
         /// ρ for every face, 0 ≤ ρ < 1 (default: the material's Kd mean, else 0).
         #[arg(long)]
         rho: Option<f64>,
@@ -400,6 +408,10 @@ pub struct EvalArgs {
     /// be 0 or of magnitude 2^±1048576 (about 10^±315 000).
     #[arg(long, global = true, value_name = "BITS", value_parser = crate::validate::parse_precision)]
     pub prec: Option<u32>,
+    /// With --batch: recompute each line at 53 + 64 bits (with --prec P: P + 64) and add
+    /// "digits", the decimal digits on which the two agree.
+    #[arg(long)]
+    pub check: bool,
     /// H lines' formula: stable (default) or paper (the textbook route, for comparison);
     /// Li₂ lines have one formula.
     #[arg(long, default_value = "stable", value_parser = parse_form)]
@@ -649,6 +661,7 @@ fn run_command(command: Command) -> i32 {
         } => viewfactors::run(&scene, json, csv, no_visibility, threads.threads),
         Command::Import {
             mesh,
+            format,
             rho,
             emission,
             flip,
@@ -658,14 +671,48 @@ fn run_command(command: Command) -> i32 {
                 emission,
                 flip,
             };
-            if !mesh.is_file() {
+            let stdin = mesh.as_os_str() == "-";
+            if stdin && format.is_none() {
+                eprintln!("radcol import: a mesh on stdin (-) needs --format obj, stl or ply");
+                return 2;
+            }
+            if !stdin && !mesh.is_file() {
                 eprintln!(
                     "radcol import: cannot read '{}': no such file",
                     mesh.display()
                 );
                 return crate::validate::exit::IO;
             }
-            match crate::import::import_file(&mesh, &opts) {
+            let imported = if stdin || format.is_some() {
+                let bytes = if stdin {
+                    let mut b = Vec::new();
+                    if let Err(e) = std::io::Read::read_to_end(&mut std::io::stdin(), &mut b) {
+                        eprintln!("radcol import: cannot read stdin: {e}");
+                        return crate::validate::exit::IO;
+                    }
+                    b
+                } else {
+                    match std::fs::read(&mesh) {
+                        Ok(b) => b,
+                        Err(e) => {
+                            eprintln!("radcol import: cannot read '{}': {e}", mesh.display());
+                            return crate::validate::exit::IO;
+                        }
+                    }
+                };
+                let (file, name) = if stdin {
+                    ("stdin".to_string(), "stdin".to_string())
+                } else {
+                    let stem = mesh.file_stem().map(|s| s.to_string_lossy().into_owned());
+                    (mesh.display().to_string(), stem.unwrap_or_default())
+                };
+                let dir = if stdin { None } else { mesh.parent() };
+                let format = format.as_deref().unwrap_or("");
+                crate::import::import_bytes(&bytes, format, &file, &name, dir, &opts)
+            } else {
+                crate::import::import_file(&mesh, &opts)
+            };
+            match imported {
                 Ok(im) => {
                     if im.dropped > 0 {
                         eprintln!("radcol import: {} degenerate faces dropped", im.dropped);
@@ -695,14 +742,16 @@ fn run_command(command: Command) -> i32 {
                 Err(e) => crate::validate::batch::io_exit(&e),
             }
         }
-        Command::Collocate { batch, check } => {
+        Command::Collocate { batch, check, prec } => {
             if !batch {
                 eprintln!("radcol collocate: only --batch (JSON lines on stdin) is supported");
                 return 2;
             }
             let stdin = std::io::stdin();
             let stdout = std::io::stdout();
-            let run = if check {
+            let run = if let Some(bits) = prec {
+                collocate::run_batch_prec(stdin.lock(), stdout.lock(), bits, check)
+            } else if check {
                 collocate::run_batch_check(stdin.lock(), stdout.lock())
             } else {
                 collocate::run_batch(stdin.lock(), stdout.lock())
@@ -719,7 +768,12 @@ fn run_eval(args: EvalArgs) -> i32 {
     if args.batch {
         let stdin = std::io::stdin();
         let stdout = std::io::stdout();
-        return match eval::run_batch(stdin.lock(), stdout.lock(), args.prec, args.form) {
+        let run = if args.check {
+            eval::run_batch_check(stdin.lock(), stdout.lock(), args.prec, args.form)
+        } else {
+            eval::run_batch(stdin.lock(), stdout.lock(), args.prec, args.form)
+        };
+        return match run {
             Ok(_) => 0,
             Err(e) => crate::validate::batch::io_exit(&e),
         };

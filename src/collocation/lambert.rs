@@ -16,9 +16,12 @@
 //!   at hand:
 //!   * far (the distance lower bound |p − c| − r_c at least [`FAR_RATIO`] diameters, Δ wholly
 //!     in front of p): the collapsed Gauss product rule of G over Δ, its order from the
-//!     Bernstein-ellipse bound of the distance ratio, raised for grazing n_p (the relative
+//!     Bernstein-ellipse estimate of the distance ratio, raised for grazing n_p (the relative
 //!     error of a linear factor ⟨q − p, n_p⟩ that is small at the centroid grows like
-//!     1 + r_c/⟨c − p, n_p⟩); every term positive, no cancellation;
+//!     κ = 1 + r_c/⟨c − p, n_p⟩); every term positive, no cancellation. Lambert's formula is
+//!     not tried first there: its a-posteriori bound declines almost every such pair (about
+//!     95 % between two and four diameters on model 1, n = 1024), and its three atan2 cost
+//!     more than the Gauss rule's nodes;
 //!   * near, unclipped: Lambert's formula in the stable arrangement c_i = R_i × e_i (e_i the
 //!     element's own edge vector, so a small triangle's c_i keeps its relative accuracy), with
 //!     an a-posteriori bound of its cancellation, 8ε Σ γ_i against |I|; accepted when that bound
@@ -30,6 +33,27 @@
 //!     [`super::integral_prepared`] (star or altitude split, H functions of (49)).
 //!
 //! No allocation, dynamic dispatch or multiple precision on the first two branches.
+//!
+//! **The far-field order.** Along every segment the collapsed map integrates over (the rays
+//! from v₀ and the segments parallel to e₁, all at most one diameter long), the
+//! singularities of ⟨q − p, n_p⟩/|q − p|⁴ (the complex zeros of |q − p|²) lie outside the
+//! Bernstein ellipse of parameter ρ = 2r + √(4r² − 1), r = (|p − c| − r_c)/diam, and the
+//! m-point Gauss–Legendre error decays like ρ^(−2m). `far_order` takes the least m with
+//! ρ^(2m) ≥ 10¹⁶κ, plus one. That is an estimate with a measured constant, not a proven
+//! bound: on the far pairs of models 1–3 (every pair at n ≤ 256, one in 7 at n = 1024, one in
+//! 97 at n = 4096; 256-bit Lambert as the reference; `tests/fast_route.rs`, its ignored
+//! survey for the larger meshes), the error at the orders m′ one and two below the one taken
+//! stayed below C·κ·ρ^(−2(m′−1)) + 10⁻¹⁵ (the rounding floor) with C at most 1.52, so the
+//! order taken truncates at about 1.5·κ·ρ^(−2m_b) ≤ 1.5·10⁻¹⁶ (m_b the estimate's order; the
+//! test asks C ≤ 10). The bare estimate (one order less) gave errors up to 2.6e-13 there. A
+//! rigorous bound (the integrand's maximum on a smaller Bernstein ellipse) is not derived
+//! here.
+//!
+//! The far-field sum is the per-node cost floor of this route: per node five fused
+//! multiply-adds for |q − p|², two for the numerator, a product and a division, four nodes per
+//! AVX2 register (measured alternatives, lanes over the outer Gauss nodes with the inner
+//! ones broadcast, one division per two nodes, a single-precision reciprocal with Newton
+//! steps, were not faster on this machine type in microbenchmarks at orders 5–12).
 
 use super::{CollocationError, Triangle};
 use crate::geometry::{Piece, V3, cross, dot, norm, sub, unit};
@@ -41,10 +65,6 @@ pub const FAR_RATIO: f64 = 2.0;
 /// Distance lower bound / diameter from which the far-field rule takes pairs that the
 /// Lambert branch declines.
 pub const NEAR_FAR_RATIO: f64 = 1.0;
-/// Below this distance lower bound / diameter (and from [`FAR_RATIO`]) the Lambert branch is
-/// tried before the far-field rule: the rule's order there (≥ 9 × 9 nodes) costs more than
-/// Lambert's three edge terms.
-pub const LAMBERT_FIRST: f64 = 4.0;
 /// Relative accuracy asked of the Lambert branch (a-posteriori bound).
 pub const LAMBERT_TOL: f64 = 1e-14;
 /// Constant of the a-posteriori bound C·ε·Σγ_i of the Lambert branch's rounding error.
@@ -165,6 +185,8 @@ pub struct Prepared {
     /// max_i |v_i − centroid|.
     radius: f64,
     diam: f64,
+    /// 1 / diam.
+    inv_diam: f64,
     /// |e₀ × e₁| = 2·area.
     area2: f64,
     /// Gram entries of the collapsed map q = v₀ + s e₀ + s t e₁: |e₀|², e₀·e₁, |e₁|².
@@ -203,6 +225,7 @@ impl Prepared {
             centroid,
             radius,
             diam,
+            inv_diam: 1.0 / diam,
             area2,
             g00: dot(&e[0], &e[0]),
             g01: dot(&e[0], &e[1]),
@@ -292,25 +315,28 @@ fn rules() -> &'static [Rule] {
     })
 }
 
-/// Far-field Gauss order for distance ratio `r` (≥ [`FAR_RATIO`]) and grazing amplification
-/// `kappa` ≥ 1: the least m with ρ^(2m) ≥ 1e16·κ, ρ = 2r + √(4r² − 1) the Bernstein-ellipse
-/// parameter, plus one node for the linear factor and one of margin (no logarithm: powers).
+/// Far-field Gauss order for distance ratio `r` (≥ [`NEAR_FAR_RATIO`]) and grazing
+/// amplification κ = 1 + r_c/g_c (g_c = ⟨c − p, n_p⟩ > 0, r_c the bounding radius): the
+/// least m with ρ^(2m) ≥ 10¹⁶·κ, ρ = 2r + √(4r² − 1) the Bernstein-ellipse parameter of the
+/// distance ratio, plus one (module docs: the measured constant of the estimate). The test
+/// is written ρ^(2m)·g_c ≥ 10¹⁶(g_c + r_c): no division on the way to the order.
 #[inline(always)]
-fn far_order(r: f64, kappa: f64) -> usize {
+fn far_order(r: f64, gc: f64, rc: f64) -> usize {
     let rho = 2.0 * r + (4.0 * r * r - 1.0).sqrt();
     let rho2 = rho * rho;
-    let target = 1e16 * kappa;
+    let target = 1e16 * (gc + rc);
     let mut m = 1;
-    let mut pw = rho2;
+    let mut pw = rho2 * gc;
     while pw < target && m < MAX_ORDER {
         pw *= rho2;
         m += 1;
     }
-    (m + 2).clamp(3, MAX_ORDER)
+    (m + 1).clamp(3, MAX_ORDER)
 }
 
 /// ∫_Δ ⟨q − p, n_p⟩/|q − p|⁴ dS by the collapsed rule of order m (times z outside), four
-/// running sums (one per lane); [`far_sum_avx2`] is the same arithmetic in AVX2 registers.
+/// running sums (one per lane); [`far_sum_avx2`] is the same sum in AVX2 registers, with
+/// fused multiply-adds.
 #[inline(always)]
 fn far_sum(e: &Prepared, d0: &V3<f64>, n0: f64, g1: f64, g2: f64, m: usize) -> f64 {
     let r = &rules()[m];
@@ -337,8 +363,9 @@ fn far_coeffs(e: &Prepared, d0: &V3<f64>) -> (f64, f64, f64) {
     (dot(d0, d0), 2.0 * dot(d0, &e.e[0]), 2.0 * dot(d0, &e.e[1]))
 }
 
-/// [`far_sum`] with explicit 256-bit vectors (same operations, same order, no fused
-/// multiply-adds: the same result bit for bit).
+/// [`far_sum`] with explicit 256-bit vectors and fused multiply-adds (the same sums; the
+/// two paths agree to rounding, not bit for bit): per node five fused multiply-adds for
+/// |q − p|², two for ⟨q − p, n_p⟩, one product, one division and one accumulation.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
 #[inline]
@@ -363,19 +390,10 @@ fn far_sum_avx2(e: &Prepared, d0: &V3<f64>, n0: f64, g1: f64, g2: f64, m: usize)
             )
         };
         // r2 = a + u (b2 + u d + w e2) + w (c2 + w f)
-        let inner1 = _mm256_add_pd(
-            _mm256_add_pd(vb2, _mm256_mul_pd(uk, vd)),
-            _mm256_mul_pd(wk, ve2),
-        );
-        let inner2 = _mm256_add_pd(vc2, _mm256_mul_pd(wk, vf));
-        let r2 = _mm256_add_pd(
-            _mm256_add_pd(va, _mm256_mul_pd(uk, inner1)),
-            _mm256_mul_pd(wk, inner2),
-        );
-        let num = _mm256_add_pd(
-            _mm256_add_pd(vn0, _mm256_mul_pd(uk, vg1)),
-            _mm256_mul_pd(wk, vg2),
-        );
+        let inner1 = _mm256_fmadd_pd(uk, vd, _mm256_fmadd_pd(wk, ve2, vb2));
+        let inner2 = _mm256_fmadd_pd(wk, vf, vc2);
+        let r2 = _mm256_fmadd_pd(uk, inner1, _mm256_fmadd_pd(wk, inner2, va));
+        let num = _mm256_fmadd_pd(uk, vg1, _mm256_fmadd_pd(wk, vg2, vn0));
         let t = _mm256_div_pd(_mm256_mul_pd(wt, num), _mm256_mul_pd(r2, r2));
         acc = _mm256_add_pd(acc, t);
         k += 4;
@@ -449,7 +467,8 @@ pub fn integral_route(
 }
 
 /// [`route_impl`] compiled with AVX2 and FMA: `mul_add` is one instruction and the far-field
-/// sum four lanes wide; the arithmetic (and so every result) is the same as without.
+/// sum four lanes wide with fused multiply-adds (results agree with the portable path to
+/// rounding).
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
 fn route_avx2(
@@ -499,45 +518,55 @@ fn route_impl<const SIMD: bool>(
         return closed();
     }
     let lower = norm(&sub(&el.centroid, p)) - el.radius;
-    let far = |ratio: f64| {
-        let numc = n0 + (g1 * 2.0 + g2) / 3.0;
-        let kappa = 1.0 + el.radius / numc;
-        let m = far_order(ratio, kappa);
-        let d0 = sub(&el.v[0], p);
-        let s = far_dispatch::<SIMD>(el, &d0, n0, g1, g2, m);
-        Ok((s * z * el.area2, Route::Far))
-    };
-    // Lambert, stable arrangement, with its a-posteriori cancellation bound
-    let lambert = || {
-        let r = [sub(&el.v[0], p), sub(&el.v[1], p), sub(&el.v[2], p)];
-        let rmin = r.iter().map(|x| dot(x, x)).fold(f64::INFINITY, f64::min);
-        if z * z >= Z_MIN * Z_MIN * rmin
-            && let Some((v, gsum)) = lambert_terms(&r, &el.e, np)
-            && LAMBERT_C * f64::EPSILON * gsum <= LAMBERT_TOL * v.abs()
-        {
-            return Some(v);
-        }
-        None
-    };
     if lower >= FAR_RATIO * el.diam {
-        // between two and LAMBERT_FIRST diameters the Gauss rule needs more nodes than
-        // Lambert's three edge terms cost: Lambert first, where its bound admits it
-        if lower < LAMBERT_FIRST * el.diam
-            && let Some(v) = lambert()
-        {
-            return Ok((v, Route::Lambert));
-        }
-        return far(lower / el.diam);
+        let v = far_value::<SIMD>(el, p, z, n0, g1, g2, lower * el.inv_diam);
+        return Ok((v, Route::Far));
     }
-    if let Some(v) = lambert() {
+    if let Some(v) = lambert_checked(p, np, el, z) {
         return Ok((v, Route::Lambert));
     }
     // the Gauss rule still converges from one diameter (more nodes): cheaper than the
     // closed forms
     if lower >= NEAR_FAR_RATIO * el.diam {
-        return far(lower / el.diam);
+        let v = far_value::<SIMD>(el, p, z, n0, g1, g2, lower * el.inv_diam);
+        return Ok((v, Route::Far));
     }
     closed()
+}
+
+/// The far-field branch: the collapsed Gauss rule at the order of [`far_order`] for distance
+/// ratio `ratio` and the grazing factor κ = 1 + r_c/⟨c − p, n_p⟩ (⟨c − p, n_p⟩ is the mean of
+/// the vertex values n0, n0 + g1, n0 + g1 + g2, a linear function's value at the centroid).
+#[inline(always)]
+fn far_value<const SIMD: bool>(
+    el: &Prepared,
+    p: &V3<f64>,
+    z: f64,
+    n0: f64,
+    g1: f64,
+    g2: f64,
+    ratio: f64,
+) -> f64 {
+    let numc = n0 + (g1 * 2.0 + g2) * (1.0 / 3.0);
+    let m = far_order(ratio, numc, el.radius);
+    let d0 = sub(&el.v[0], p);
+    far_dispatch::<SIMD>(el, &d0, n0, g1, g2, m) * z * el.area2
+}
+
+/// The Lambert branch: the stable sum, when p is not close to Δ's plane
+/// (z ≥ [`Z_MIN`]·min|R_i|) and its a-posteriori cancellation bound C·ε·Σγ_i ≤
+/// [`LAMBERT_TOL`]·|I| holds; None otherwise.
+#[inline(always)]
+fn lambert_checked(p: &V3<f64>, np: &V3<f64>, el: &Prepared, z: f64) -> Option<f64> {
+    let r = [sub(&el.v[0], p), sub(&el.v[1], p), sub(&el.v[2], p)];
+    let rmin = r.iter().map(|x| dot(x, x)).fold(f64::INFINITY, f64::min);
+    if z * z >= Z_MIN * Z_MIN * rmin
+        && let Some((v, gsum)) = lambert_terms(&r, &el.e, np)
+        && LAMBERT_C * f64::EPSILON * gsum <= LAMBERT_TOL * v.abs()
+    {
+        return Some(v);
+    }
+    None
 }
 
 /// Lambert's sum in the stable arrangement (c_i = R_i × e_i) and Σ γ_i, the scale of its
@@ -591,8 +620,8 @@ pub fn far_params(node: &Node, el: &Prepared) -> (f64, f64, usize) {
     let g1 = dot(&el.e[0], &node.np);
     let g2 = dot(&el.e[1], &node.np);
     let lower = norm(&sub(&el.centroid, p)) - el.radius;
-    let numc = n0 + (g1 * 2.0 + g2) / 3.0;
+    let numc = n0 + (g1 * 2.0 + g2) * (1.0 / 3.0);
     let kappa = 1.0 + el.radius / numc;
-    let r = lower / el.diam;
-    (r, kappa, far_order(r.max(0.6), kappa))
+    let r = lower * el.inv_diam;
+    (r, kappa, far_order(r.max(0.6), numc, el.radius))
 }

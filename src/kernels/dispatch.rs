@@ -3,7 +3,8 @@
 //! query, normalises the scale ([`super::scale`]) and chooses the route — the far-field Gauss
 //! rule ([`super::farfield`]), the needle route ([`super::needle`], f64, tried first on thin
 //! triangles when P is not far), the stable closed forms ([`super::stable`], [`super::h2`]), the
-//! recursion of Lemma 4.2 ([`super::recursion`]), the Gauss panels ([`super::panels`]) or the
+//! recursion of Lemma 4.2 ([`super::recursion`]), the polar split ([`super::polar`], f64,
+//! where the closed forms' error estimate is above 1e-14), the Gauss panels ([`super::panels`]) or the
 //! paper's textbook form ([`super::paper`]) — at the working precision, with guard bits where
 //! multiple precision needs them. The route files never call back into this one.
 
@@ -305,7 +306,8 @@ fn h4_table_at<R: Real>(q: &Query<R>, deg: u32) -> Vec<R> {
 }
 
 /// H_{m,n,2} for m + n ≤ 2 in f64 precision: the closed forms with the error estimate of
-/// [`f64_error_estimates`], recomputed in MPFR where it exceeds [`F64_TOL`].
+/// [`super::recursion::f64_error_estimates`], recomputed where it exceeds [`F64_TOL`] by
+/// [`polar`], else the panels, else MPFR.
 pub fn moments2_checked<R: Real>(q: &Query<R>) -> Vec<R> {
     let qf = q.to_f64();
     let e = Edges::new(&qf);

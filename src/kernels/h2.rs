@@ -48,8 +48,9 @@
 //! H_{1,0,2} = xH + J₁₀, H_{2,0,2} = x²H + 2xJ₁₀ + J₂₀, H_{1,1,2} = xyH + xJ₀₁ + yJ₁₀ + J₁₁, etc.
 //! That assembly cancels when |x| (or |y|) is large against where the weight sits; in f64 a
 //! running error estimate ([`super::recursion::f64_error_estimates`]) sends such points to
-//! the Gauss panels of [`super::panels`] (or, too close to Δ for them, to MPFR at the precision
-//! it asks for), and at multiple precision it sets the guard bits.
+//! the polar split of [`super::polar`] (where it does not apply, foot in Δ at z = 0, to the
+//! Gauss panels of [`super::panels`], or to MPFR at the precision it asks for), and at
+//! multiple precision it sets the guard bits.
 //!
 //! Verified: against [`crate::verify::hquad`] at 256 bits (tests/h2.rs: ≤ 1e-50 relative
 //! on inside, edge, vertex, outside and z = 0 points); f64 against 256 bits over 1e5 random

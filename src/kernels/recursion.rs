@@ -22,12 +22,14 @@
 //! step cancels like |P|/diam, so f64 takes the Gauss route there (the p = 4 geometric test)
 //! and multiple precision adds guard bits per degree. Near Δ the steps still cancel when P lies
 //! beside the triangle far (in ξ or η) from where the weight sits; f64 detects this with a
-//! running error estimate and recomputes by the Gauss panels of [`super::panels`] (weights
+//! running error estimate and recomputes by the polar split of [`super::polar`] (a sum of
+//! positive terms; every such point with z > 0, or with P's foot off Δ), and only where that
+//! does not apply (foot in Δ at z = 0) by the Gauss panels of [`super::panels`] (weights
 //! ξ^m η^n directly, no recursion; ≤ NEAR_BUDGET panels), or in MPFR where P is too close to
-//! Δ for the panels (see below). Measured on 2100 points of the seven sweep regions (300 each,
+//! Δ for the panels. Before the polar route (measured on 2100 points of the seven sweep regions (300 each,
 //! seed 0x5eed + region): 864 take the far/needle panel route, 478 need the fallback, of which
 //! the panels serve 208 within 64 panels and 335 within 256 (NEAR_BUDGET is 128), MPFR the rest (P over Δ or within ~1e-4 diam of it at small z,
-//! 0.2–10 ms each); worst f64 error over m + n ≤ 4 then 1.1e-14 (5e-15 for all but H_{1,3}).
+//! 0.2–10 ms each); worst f64 error over m + n ≤ 4 then 1.1e-14 (5e-15 for all but H_{1,3}).)
 //! The panel count is checked by a dry subdivision first ([`super::panels::fits`]), so that a
 //! point beyond the budget does not pay for panels it throws away. Raising the budget does not
 //! pay: budget 256 serves 79 more points at ~0.8 ms each, MPFR takes ~0.2 ms for them.

@@ -23,15 +23,27 @@
 //! legitimately tiny by symmetry; for them only overflow is an error and an underflow is
 //! returned as IEEE gradual underflow.
 //!
-//! Multiple precision needs none of this: MPFR's exponent range (±2³⁰ bits) holds every
-//! square and fourth power of any f64 input, so at > 64 bits the entry points run unscaled
-//! and unchecked (the f64 helper estimates they use internally are normalised here too, see
-//! [`f64_query`]). MPFR at ≤ 64 bits takes the f64 routes and is scaled like f64, without
-//! the range check. A value that is exactly 0 at scale ~1 (the paper form cancelling, a
-//! point ≳ 2^500 diameters away) is returned as 0.
+//! Multiple precision needs no scaling: MPFR's exponent range (±2³⁰ bits) holds every
+//! square and fourth power of any f64 input, so there the entry points run unscaled and
+//! without the range check (the f64 helper estimates they use internally are normalised here
+//! too, see [`f64_query`]). A value that is exactly 0 at scale ~1 (the paper form
+//! cancelling, a point ≳ 2^500 diameters away) is returned as 0.
+//!
+//! Instead, at multiple precision every entry point is *verified* (the mpmath way, Ziv's
+//! strategy): the routes pick their guard bits from a-priori estimates of the cancellation
+//! (edge terms, thin triangles, the recursion's x and y factors), and an estimate can fall
+//! short — on a needle 10¹⁴ long, H_{0,1,4} at 64 bits with the estimated guard bits was off
+//! by a factor of 10⁴. So [`run`] evaluates at the working precision P and again at P + 32,
+//! P + 64, P + 128, … bits until two successive values agree to within 4 ulps of P (relative,
+//! for the positive outputs; for a signed moment, relative to the bound |J_{0,0}|·L^{i+j} its
+//! integrand obeys, L the largest input), and returns the wider one rounded to P. The doubling
+//! stops at [`MAX_VERIFY_BITS`] extra bits or where a [`crate::precision::WorkBudget`] caps
+//! the precision (the budget then reports it, and the checked entry points answer with a
+//! work-limit error). Two agreeing precisions are evidence, not proof; the tests check the
+//! outcome against mpmath (reference/needle.tsv, tests/mp_verified.rs).
 
 use super::query::{HError, Query};
-use crate::precision::Real;
+use crate::precision::{Precision, Real, Rounded};
 
 /// ⌊log₂ |v|⌋ for a finite nonzero f64 (subnormals included).
 /// ⌊log₂ |v|⌋ for finite non-zero v (subnormals included), from the exponent bits.
@@ -132,10 +144,10 @@ pub fn ldexp(v: f64, e: i32) -> f64 {
 /// the module docs); at multiple precision `f` runs on `q` as it is.
 pub fn run<R: Real, F>(q: &Query<R>, outs: &[Out], f: F) -> Result<Vec<R>, HError>
 where
-    F: FnOnce(&Query<R>) -> Result<Vec<R>, HError>,
+    F: Fn(&Query<R>) -> Result<Vec<R>, HError>,
 {
     if !R::FIXED {
-        return f(q);
+        return verified(q, outs, f);
     }
     let k = exponent(q);
     let v = if k == 0 { f(q)? } else { f(&scaled(q, k))? };
@@ -149,14 +161,67 @@ where
 /// [`run`] for one output (no allocation: [`super::h00`] is the assembly's hot path).
 pub fn run1<R: Real, F>(q: &Query<R>, out: Out, f: F) -> Result<R, HError>
 where
-    F: FnOnce(&Query<R>) -> Result<R, HError>,
+    F: Fn(&Query<R>) -> Result<R, HError>,
 {
     if !R::FIXED {
-        return f(q);
+        return verified(q, &[out], |q| f(q).map(|v| vec![v])).map(|mut v| v.swap_remove(0));
     }
     let k = exponent(q);
     let v = if k == 0 { f(q)? } else { f(&scaled(q, k))? };
     back(v.to_f64(), k, out).map(R::from_f64)
+}
+
+/// Most extra bits the verification of [`run`] at multiple precision adds to the working
+/// precision (then it returns its widest value; see the module docs).
+pub const MAX_VERIFY_BITS: u32 = 4096;
+
+/// Multiple precision: `f` at the working precision P, then at P + 32, P + 64, P + 128, …
+/// until two successive values agree to within 4 ulps of P, the wider one rounded to P (see
+/// the module docs).
+fn verified<R: Real, F>(q: &Query<R>, outs: &[Out], f: F) -> Result<Vec<R>, HError>
+where
+    F: Fn(&Query<R>) -> Result<Vec<R>, HError>,
+{
+    let p = R::precision_bits();
+    let mut prev = f(q)?;
+    let mut extra = 32;
+    loop {
+        let (wide, reached) = {
+            let _g = Precision::set(p + extra);
+            let reached = R::precision_bits() == p + extra;
+            (f(&q.rounded())?, reached)
+        };
+        if !reached || extra >= MAX_VERIFY_BITS || agree(q, outs, &prev, &wide, p) {
+            return Ok(wide.rounded());
+        }
+        prev = wide;
+        extra *= 2;
+    }
+}
+
+/// Whether `lo` (the narrower evaluation) and `hi` agree to within 4 ulps of `p` bits: relative
+/// for positive outputs; a signed moment of degree d relative to max(|v|, |v₀|·L^{d − d₀})
+/// over the positive outputs v₀ of degree d₀, the bound its integrand obeys (|ξ − x| ≤ 2L,
+/// L the largest |input|).
+fn agree<R: Real>(q: &Query<R>, outs: &[Out], lo: &[R], hi: &[R], p: u32) -> bool {
+    let tol = R::one().ldexp(2 - p as i32);
+    let l = [&q.a, &q.b, &q.x, &q.y, &q.z]
+        .iter()
+        .map(|v| v.abs())
+        .fold(R::zero(), |m, v| if v > m { v } else { m })
+        .ldexp(1);
+    lo.iter().zip(hi).zip(outs).all(|((a, b), o)| {
+        let mut scale = b.abs();
+        if !o.positive {
+            for (v0, o0) in hi.iter().zip(outs).filter(|(_, o0)| o0.positive) {
+                let s = v0.abs() * l.powi(o.degree - o0.degree);
+                if s > scale {
+                    scale = s;
+                }
+            }
+        }
+        (a.clone() - b).abs() <= tol.clone() * &scale
+    })
 }
 
 #[cfg(test)]

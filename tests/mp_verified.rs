@@ -1,0 +1,71 @@
+//! Multiple precision is correct to a few ulps of its working precision, or says it has no
+//! value: never a wrong one. Independent source: reference/needle.tsv (mpmath 1.4.1, outer
+//! tanh-sinh quadrature of the inner closed form on the exact binary inputs, at mp.dps 70 and
+//! 100, agreeing to 9.6e-36; printed to 35 digits, i.e. to about 2^-116 relative). Needles up to
+//! 10¹⁴ long are where the a-priori guard bits of the closed forms fell short (H_{0,1,4} at 64
+//! bits was off by a factor of 10⁴, at 53 bits by 2·10⁷ or negative); the verification of
+//! `kernels::scale::run` (recompute at 32, 64, … more bits until two values agree) is what the
+//! test holds to account, through `radcol eval --batch --prec BITS` with its work limit.
+
+mod common;
+use common::run_json_lines;
+use rug::Float;
+
+/// Ulps of the working precision (relative error · 2^bits) allowed: the verification asks for
+/// agreement within 4; rounding the wider value to the working precision adds half of one.
+const MAX_ULPS: f64 = 5.0;
+
+#[test]
+fn needle_table_at_53_64_and_100_bits_within_a_few_ulps_or_a_work_limit_error() {
+    let table = include_str!("../reference/needle.tsv");
+    let rows: Vec<Vec<&str>> = table
+        .lines()
+        .filter(|l| !l.starts_with('#') && !l.trim().is_empty())
+        .map(|l| l.split('\t').collect())
+        .collect();
+    assert!(rows.len() >= 190, "the table has {} rows", rows.len());
+    let input: String = rows
+        .iter()
+        .map(|r| {
+            let f = |i: usize| r[i].parse::<f64>().unwrap();
+            format!(
+                "{}\n",
+                serde_json::json!({"m": f(0) as u32, "n": f(1) as u32, "p": f(2) as u32,
+                    "a": f(3), "b": f(4), "x": f(5), "y": f(6), "z": f(7)})
+            )
+        })
+        .collect();
+    for bits in [53u32, 64, 100] {
+        let prec = bits.to_string();
+        let out = run_json_lines(&["eval", "--batch", "--prec", &prec], &input);
+        assert_eq!(out.len(), rows.len());
+        let (mut values, mut worst) = (0, (0.0f64, String::new()));
+        for (r, o) in rows.iter().zip(&out) {
+            if let Some(e) = o.get("error") {
+                let e = e.as_str().unwrap();
+                assert!(e.contains("work limit"), "{bits} bits, row {r:?}: {e}");
+                continue;
+            }
+            let v = Float::with_val(256, Float::parse(o["value"].as_str().unwrap()).unwrap());
+            let exact = Float::with_val(256, Float::parse(r[8].trim()).unwrap());
+            let rel = Float::with_val(256, (v - &exact) / &exact).abs().to_f64();
+            let ulps = rel * 2f64.powi(bits as i32);
+            if ulps > worst.0 {
+                worst = (ulps, r[..8].join(" "));
+            }
+            values += 1;
+        }
+        assert!(
+            worst.0 <= MAX_ULPS,
+            "{bits} bits: {:.3} ulps at {}",
+            worst.0,
+            worst.1
+        );
+        // the work limit is for the few points where the closed forms need > P + 1024 bits
+        assert!(
+            values + 4 >= rows.len(),
+            "{bits} bits: only {values} of {} values",
+            rows.len()
+        );
+    }
+}

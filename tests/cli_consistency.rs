@@ -11,20 +11,7 @@
 
 mod common;
 use common::*;
-use std::io::Write;
-use std::process::{Output, Stdio};
-
-fn run_with_stdin(args: &[&str], input: &[u8]) -> Output {
-    let mut child = radcol()
-        .args(args)
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .unwrap();
-    child.stdin.take().unwrap().write_all(input).unwrap();
-    child.wait_with_output().unwrap()
-}
+use std::process::Output;
 
 fn json(out: &Output) -> serde_json::Value {
     assert!(
@@ -128,7 +115,7 @@ fn results_are_bit_identical_on_one_and_two_threads() {
 #[test]
 fn dash_reads_the_scene_from_stdin() {
     let scene = radcol().args(["scene", "3"]).output().unwrap().stdout;
-    let from_stdin = json(&run_with_stdin(
+    let from_stdin = json(&run_with_input(
         &["solve", "-", "--k", "2", "--json"],
         &scene,
     ));
@@ -139,15 +126,15 @@ fn dash_reads_the_scene_from_stdin() {
             .unwrap(),
     );
     assert_eq!(from_stdin["radiosity"], from_model["radiosity"]);
-    let p = json(&run_with_stdin(
+    let p = json(&run_with_input(
         &["plan", "-", "--n", "32", "--json"],
         &scene,
     ));
     assert_eq!(p["elements"], 32);
-    let f = json(&run_with_stdin(&["viewfactors", "-", "--json"], &scene));
+    let f = json(&run_with_input(&["viewfactors", "-", "--json"], &scene));
     assert_eq!(f["F"].as_array().unwrap().len(), 4);
     // a bad scene on stdin: bad input, named as standard input
-    let out = run_with_stdin(&["solve", "-"], b"{\"surfaces\": [");
+    let out = run_with_input(&["solve", "-"], b"{\"surfaces\": [");
     assert_eq!(out.status.code(), Some(2));
     assert!(stderr(&out).contains("standard input"), "{}", stderr(&out));
 }
@@ -228,7 +215,7 @@ fn prec_has_one_range_everywhere() {
         vec!["eval", "--batch", "--prec", "8"],
         vec!["viewfactor", "--batch", "--prec", "8"],
     ] {
-        let out = run_with_stdin(&args, b"");
+        let out = run_with_input(&args, b"");
         assert_eq!(out.status.code(), Some(2), "{args:?}");
         assert!(stderr(&out).contains("2048"), "{args:?}: {}", stderr(&out));
     }

@@ -8,8 +8,8 @@ use radcol::collocation::Triangle;
 use radcol::geometry::{lift, unit};
 use radcol::precision::Precision;
 use rug::Float;
-use std::io::Write;
-use std::process::{Command, Stdio};
+mod common;
+use common::run_json_lines;
 
 /// p, n_p, the triangle's vertices.
 type Case = ([f64; 3], [f64; 3], [[f64; 3]; 3]);
@@ -19,26 +19,9 @@ fn check(lines: &str) -> Vec<serde_json::Value> {
 }
 
 fn check_with(lines: &str, extra: &[&str]) -> Vec<serde_json::Value> {
-    let mut child = Command::new(env!("CARGO_BIN_EXE_radcol"))
-        .args(["collocate", "--batch", "--check"])
-        .args(extra)
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .spawn()
-        .expect("radcol runs");
-    child
-        .stdin
-        .take()
-        .unwrap()
-        .write_all(lines.as_bytes())
-        .unwrap();
-    let out = child.wait_with_output().unwrap();
-    assert!(out.status.success());
-    String::from_utf8(out.stdout)
-        .unwrap()
-        .lines()
-        .map(|l| serde_json::from_str(l).unwrap())
-        .collect()
+    let mut args = vec!["collocate", "--batch", "--check"];
+    args.extend_from_slice(extra);
+    run_json_lines(&args, lines)
 }
 
 /// Lambert's formula at 512 bits.

@@ -5,54 +5,20 @@
 //! may be fewer than the true ones (the recomputation itself is not exact), never more than
 //! one digit above them: a digit the check reports is a correct digit.
 
+mod common;
+use common::{needle_line, needle_rows, run_json_lines};
 use rug::Float;
-use std::io::Write;
-use std::process::{Command, Stdio};
 
 fn run(lines: &str, extra: &[&str]) -> Vec<serde_json::Value> {
-    let mut child = Command::new(env!("CARGO_BIN_EXE_radcol"))
-        .args(["eval", "--batch", "--check"])
-        .args(extra)
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .spawn()
-        .expect("radcol runs");
-    child
-        .stdin
-        .take()
-        .unwrap()
-        .write_all(lines.as_bytes())
-        .unwrap();
-    let out = child.wait_with_output().unwrap();
-    assert!(out.status.success());
-    String::from_utf8(out.stdout)
-        .unwrap()
-        .lines()
-        .map(|l| serde_json::from_str(l).unwrap())
-        .collect()
+    let mut args = vec!["eval", "--batch", "--check"];
+    args.extend_from_slice(extra);
+    run_json_lines(&args, lines)
 }
 
 #[test]
 fn check_digits_are_correct_digits_on_the_mpmath_needle_table() {
-    let table = include_str!("../reference/needle.tsv");
-    let rows: Vec<Vec<&str>> = table
-        .lines()
-        .filter(|l| !l.starts_with('#') && !l.trim().is_empty())
-        .map(|l| l.split('\t').collect())
-        .step_by(4)
-        .take(24)
-        .collect();
-    let lines: String = rows
-        .iter()
-        .map(|r| {
-            let f = |i: usize| r[i].parse::<f64>().unwrap();
-            format!(
-                "{}\n",
-                serde_json::json!({"m": f(0) as u32, "n": f(1) as u32, "p": f(2) as u32,
-                    "a": f(3), "b": f(4), "x": f(5), "y": f(6), "z": f(7)})
-            )
-        })
-        .collect();
+    let rows: Vec<Vec<&str>> = needle_rows().into_iter().step_by(4).take(24).collect();
+    let lines: String = rows.iter().map(|r| needle_line(r)).collect();
     for (extra, max) in [(&[][..], 17.0), (&["--prec", "200"][..], 34.0)] {
         let out = run(&lines, extra);
         assert_eq!(out.len(), rows.len());

@@ -8,27 +8,6 @@ use common::*;
 use std::io::Write;
 use std::process::{Command, Output, Stdio};
 
-fn run_with_input(args: &[&str], input: &[u8]) -> Output {
-    let mut child = radcol()
-        .args(args)
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .expect("radcol runs");
-    // radcol may refuse its flags and exit before reading: a closed pipe is not a failure here
-    let _ = child.stdin.take().expect("stdin").write_all(input);
-    child.wait_with_output().expect("radcol finishes")
-}
-
-fn lines(out: &Output) -> Vec<serde_json::Value> {
-    String::from_utf8(out.stdout.clone())
-        .expect("UTF-8 output")
-        .lines()
-        .map(|l| serde_json::from_str(l).expect("each line is JSON"))
-        .collect()
-}
-
 fn error_of(v: &serde_json::Value) -> &str {
     v["error"]
         .as_str()
@@ -56,7 +35,7 @@ fn huge_m_is_an_error_and_the_batch_goes_on() {
     let out = run_with_input(&["eval", "--batch"], input.as_bytes());
     no_panic(&out);
     assert!(out.status.success());
-    let v = lines(&out);
+    let v = json_lines(&out);
     assert_eq!(v.len(), 3);
     assert!(error_of(&v[0]).contains("m = 4294967295"));
     assert!((v[1]["value"].as_f64().unwrap() - GOOD_VALUE).abs() < 1e-14);
@@ -113,7 +92,7 @@ fn huge_decimal_inputs_at_high_precision_are_errors_not_nan() {
     for prec in ["53", "128"] {
         let out = run_with_input(&["eval", "--batch", "--prec", prec], line.as_bytes());
         no_panic(&out);
-        let v = lines(&out);
+        let v = json_lines(&out);
         assert_eq!(v.len(), 1);
         assert!(error_of(&v[0]).contains("out of range"), "{}", v[0]);
     }
@@ -126,7 +105,7 @@ fn a_zero_for_a_positive_integral_is_refused() {
     let line = r#"{"m":0,"n":0,"p":4,"a":"1e3000","b":1,"x":0.5,"y":0.2,"z":1e-6}"#;
     let out = run_with_input(&["eval", "--batch", "--prec", "128"], line.as_bytes());
     no_panic(&out);
-    let v = lines(&out);
+    let v = json_lines(&out);
     if let Some(s) = v[0]["value"].as_str() {
         // if a value is given, it must be positive
         assert!(!s.starts_with('0') && !s.starts_with('-'), "{s}");
@@ -143,7 +122,7 @@ fn precision_is_bounded() {
     assert!(String::from_utf8_lossy(&out.stderr).contains("2048"));
     let out = run_with_input(&["eval", "--batch", "--prec", "2048"], GOOD.as_bytes());
     assert!(out.status.success());
-    let v = lines(&out);
+    let v = json_lines(&out);
     // reference/h4.tsv row "generic": 6.18132653918545429235040660574199866884938...
     assert!(
         v[0]["value"]
@@ -158,7 +137,7 @@ fn subnormal_leg_is_an_error() {
     let line = r#"{"m":0,"n":1,"p":4,"a":5e-324,"b":0.1,"x":0,"y":0.05,"z":1e-8}"#;
     let out = run_with_input(&["eval", "--batch"], line.as_bytes());
     no_panic(&out);
-    let v = lines(&out);
+    let v = json_lines(&out);
     assert!(error_of(&v[0]).contains("subnormal"), "{}", v[0]);
 }
 
@@ -167,7 +146,7 @@ fn collocation_in_the_plane_to_rounding_is_an_error_not_minus_half_pi() {
     let line = r#"{"p":[0.8489114227123123,1.5764430596497656,1.8114717705146344],"np":[0.4688178999381611,-0.022086586322422132,-0.883018663110919],"tri":[[-1.0115432762646377,0.8130929460981551,0.842800662574728],[2.7093661216892624,2.339793173201376,2.780142878454541],[1.6149084961514326,-2.145992455521628,2.311267585825224]]}"#;
     let out = run_with_input(&["collocate", "--batch"], line.as_bytes());
     no_panic(&out);
-    let v = lines(&out);
+    let v = json_lines(&out);
     match v[0]["value"].as_f64() {
         // ∫ G is a projected solid angle: in [0, π]
         Some(x) => assert!((0.0..=std::f64::consts::PI).contains(&x), "{x}"),
@@ -188,7 +167,7 @@ fn weighted_collocation_on_a_sliver_answers_within_its_budget() {
     );
     let out = run_with_input(&["collocate", "--batch"], input.as_bytes());
     no_panic(&out);
-    let v = lines(&out);
+    let v = json_lines(&out);
     assert_eq!(v.len(), 2);
     if v[0].get("error").is_some() {
         assert!(error_of(&v[0]).contains("4096 cells"), "{}", v[0]);
@@ -214,7 +193,7 @@ fn every_line_is_answered_in_order() {
         let out = run_with_input(args, &input);
         no_panic(&out);
         assert!(out.status.success());
-        let v = lines(&out);
+        let v = json_lines(&out);
         assert_eq!(v.len(), 7, "{args:?}: one answer per line");
         assert!(error_of(&v[1]).contains("blank"));
         assert!(error_of(&v[2]).contains("blank"));

@@ -197,25 +197,8 @@ fn bad_meshes_are_refused_with_the_line() {
 /// importing the file; without --format it is refused with exit 2.
 #[test]
 fn import_reads_a_mesh_from_stdin() {
-    use std::io::Write;
-    use std::process::Stdio;
     let obj = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\no floor\nf 1 2 3 4\no side\nf 1 5 2\n";
-    let run = |args: &[&str]| {
-        let mut child = radcol()
-            .args(args)
-            .stdin(Stdio::piped())
-            .stdout(Stdio::piped())
-            .stderr(Stdio::piped())
-            .spawn()
-            .expect("radcol runs");
-        child
-            .stdin
-            .take()
-            .expect("stdin")
-            .write_all(obj.as_bytes())
-            .expect("stdin written");
-        child.wait_with_output().expect("radcol finishes")
-    };
+    let run = |args: &[&str]| run_with_input(args, obj.as_bytes());
     let out = run(&["import", "-", "--format", "obj", "--rho", "0.5"]);
     assert!(
         out.status.success(),

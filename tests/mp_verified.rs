@@ -8,7 +8,7 @@
 //! test holds to account, through `radcol eval --batch --prec BITS` with its work limit.
 
 mod common;
-use common::run_json_lines;
+use common::{needle_line, needle_rows, run_json_lines};
 use rug::Float;
 
 /// Ulps of the working precision (relative error · 2^bits) allowed: the verification asks for
@@ -17,24 +17,9 @@ const MAX_ULPS: f64 = 5.0;
 
 #[test]
 fn needle_table_at_53_64_and_100_bits_within_a_few_ulps_or_a_work_limit_error() {
-    let table = include_str!("../reference/needle.tsv");
-    let rows: Vec<Vec<&str>> = table
-        .lines()
-        .filter(|l| !l.starts_with('#') && !l.trim().is_empty())
-        .map(|l| l.split('\t').collect())
-        .collect();
+    let rows = needle_rows();
     assert!(rows.len() >= 190, "the table has {} rows", rows.len());
-    let input: String = rows
-        .iter()
-        .map(|r| {
-            let f = |i: usize| r[i].parse::<f64>().unwrap();
-            format!(
-                "{}\n",
-                serde_json::json!({"m": f(0) as u32, "n": f(1) as u32, "p": f(2) as u32,
-                    "a": f(3), "b": f(4), "x": f(5), "y": f(6), "z": f(7)})
-            )
-        })
-        .collect();
+    let input: String = rows.iter().map(|r| needle_line(r)).collect();
     for bits in [53u32, 64, 100] {
         let prec = bits.to_string();
         let out = run_json_lines(&["eval", "--batch", "--prec", &prec], &input);

@@ -2,33 +2,63 @@
 #![allow(dead_code)] // each test file uses its own subset
 
 use std::io::Write;
-use std::process::{Command, Stdio};
+use std::process::{Command, Output, Stdio};
 
 pub fn radcol() -> Command {
     Command::new(env!("CARGO_BIN_EXE_radcol"))
 }
 
-/// Run `radcol ARGS` with `input` on stdin; every output line parsed as JSON.
-pub fn run_json_lines(args: &[&str], input: &str) -> Vec<serde_json::Value> {
+/// Run `radcol ARGS` with `input` on stdin, whatever its exit status. radcol may refuse its
+/// flags and exit before reading: a closed pipe is not a failure here.
+pub fn run_with_input(args: &[&str], input: &[u8]) -> Output {
     let mut child = radcol()
         .args(args)
         .stdin(Stdio::piped())
         .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
         .spawn()
         .expect("radcol runs");
-    child
-        .stdin
-        .take()
-        .expect("stdin")
-        .write_all(input.as_bytes())
-        .expect("stdin written");
-    let out = child.wait_with_output().expect("radcol finishes");
-    assert!(out.status.success(), "radcol {args:?} failed");
-    String::from_utf8(out.stdout)
+    let _ = child.stdin.take().expect("stdin").write_all(input);
+    child.wait_with_output().expect("radcol finishes")
+}
+
+/// Every line of `out`'s standard output parsed as JSON.
+pub fn json_lines(out: &Output) -> Vec<serde_json::Value> {
+    String::from_utf8(out.stdout.clone())
         .expect("UTF-8 output")
         .lines()
         .map(|l| serde_json::from_str(l).expect("each line is JSON"))
         .collect()
+}
+
+/// Run `radcol ARGS` with `input` on stdin, asserting exit 0; every output line parsed as JSON.
+pub fn run_json_lines(args: &[&str], input: &str) -> Vec<serde_json::Value> {
+    let out = run_with_input(args, input.as_bytes());
+    assert!(
+        out.status.success(),
+        "radcol {args:?} failed: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    json_lines(&out)
+}
+
+/// The rows of reference/needle.tsv (mpmath; see its header): m n p a b x y z value.
+pub fn needle_rows() -> Vec<Vec<&'static str>> {
+    include_str!("../../reference/needle.tsv")
+        .lines()
+        .filter(|l| !l.starts_with('#') && !l.trim().is_empty())
+        .map(|l| l.split('\t').collect())
+        .collect()
+}
+
+/// A needle-table row as an `eval --batch` line (with its newline).
+pub fn needle_line(r: &[&str]) -> String {
+    let f = |i: usize| r[i].parse::<f64>().expect("a number");
+    format!(
+        "{}\n",
+        serde_json::json!({"m": f(0) as u32, "n": f(1) as u32, "p": f(2) as u32,
+            "a": f(3), "b": f(4), "x": f(5), "y": f(6), "z": f(7)})
+    )
 }
 
 /// `radcol eval --batch ARGS` on `input`.

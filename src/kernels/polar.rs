@@ -82,27 +82,19 @@ pub fn integrate(q: &Query<f64>, p: u32, deg: u32) -> Option<Vec<f64>> {
     let mut tmp = vec![0.0; len];
     // summed per τ panel, then over panels
     let mut pan = vec![0.0; len];
-    let rule = gauss_legendre::<f64>(N_T);
     for ed in &e.edges {
         let h = ed.h;
         if h == 0.0 {
             // a degenerate sub-triangle: F on this edge's line
             continue;
         }
-        let s = h.hypot(z);
-        let (ta, tb) = ((ed.t1 / s).asinh(), (ed.t2 / s).asinh());
-        if tb.is_nan() || ta.is_nan() || tb <= ta {
-            continue;
-        }
-        let panels = ((tb - ta) / (2.0 * TAU_HALF)).ceil().max(1.0) as usize;
-        let half = (tb - ta) / (2.0 * panels as f64);
-        for k in 0..panels {
-            let mid = ta + half * (2 * k + 1) as f64;
-            pan.iter_mut().for_each(|o| *o = 0.0);
-            for &(node, w) in rule {
-                let tau = mid + half * node;
-                let t = s * tau.sinh();
-                let dt = s * tau.cosh() * w * half;
+        tau_panels(
+            ed.t1,
+            ed.t2,
+            h.hypot(z),
+            &mut acc,
+            &mut pan,
+            |t, dt, pan| {
                 let u = h * ed.nu_u + t * ed.tau_u;
                 let v = h * ed.nu_v + t * ed.tau_v;
                 let r2 = h * h + t * t;
@@ -111,13 +103,42 @@ pub fn integrate(q: &Query<f64>, p: u32, deg: u32) -> Option<Vec<f64>> {
                 for (a, b) in pan.iter_mut().zip(&tmp) {
                     *a += f * b;
                 }
-            }
-            for (a, b) in acc.iter_mut().zip(&pan) {
-                *a += b;
-            }
-        }
+            },
+        );
     }
     Some(acc)
+}
+
+/// The t integral along one edge line of a polar split, from t1 to t2: t = s·sinh τ (s the
+/// grading scale about the foot of the perpendicular), Gauss panels of half-length ≤
+/// [`TAU_HALF`] in τ. `node(t, dt, pan)` adds one node's terms (dt its weight in t) into
+/// `pan`, which is summed per panel and then added to `acc` (nested sums: the terms span many
+/// orders of magnitude).
+fn tau_panels(
+    t1: f64,
+    t2: f64,
+    s: f64,
+    acc: &mut [f64],
+    pan: &mut [f64],
+    mut node: impl FnMut(f64, f64, &mut [f64]),
+) {
+    let (ta, tb) = ((t1 / s).asinh(), (t2 / s).asinh());
+    if tb.is_nan() || ta.is_nan() || tb <= ta {
+        return;
+    }
+    let panels = ((tb - ta) / (2.0 * TAU_HALF)).ceil().max(1.0) as usize;
+    let half = (tb - ta) / (2.0 * panels as f64);
+    for k in 0..panels {
+        let mid = ta + half * (2 * k + 1) as f64;
+        pan.iter_mut().for_each(|o| *o = 0.0);
+        for &(x, w) in gauss_legendre::<f64>(N_T) {
+            let tau = mid + half * x;
+            node(s * tau.sinh(), s * tau.cosh() * w * half, pan);
+        }
+        for (a, b) in acc.iter_mut().zip(pan.iter()) {
+            *a += b;
+        }
+    }
 }
 
 /// I_{m,n} = ∫₀¹ σ ξ^m η^n / (σ²r² + z²)^{p/2} dσ for m + n ≤ deg into `out`.
@@ -279,7 +300,6 @@ pub fn outside(q: &Query<f64>, e: &Edges<f64>, p: u32, deg: u32) -> Option<Vec<f
     // sums per σ panel, per ray and per τ panel, then over panels: the terms span many
     // orders of magnitude, and one running sum of ~10⁴ of them lost 1e-13
     let (mut seg, mut loc, mut pan) = (vec![0.0; len], vec![0.0; len], vec![0.0; len]);
-    let rule = gauss_legendre::<f64>(N_T);
     let srule = gauss_legendre::<f64>(N_OUT);
     let mut pw = [0.0f64; 5];
     let mut qw = [0.0f64; 5];
@@ -288,20 +308,14 @@ pub fn outside(q: &Query<f64>, e: &Edges<f64>, p: u32, deg: u32) -> Option<Vec<f
         if h == 0.0 {
             continue;
         }
-        let s = (h * h + c).sqrt();
-        let (ta, tb) = ((ed.t1 / s).asinh(), (ed.t2 / s).asinh());
-        if tb.is_nan() || ta.is_nan() || tb <= ta {
-            continue;
-        }
-        let panels = ((tb - ta) / (2.0 * TAU_HALF)).ceil().max(1.0) as usize;
-        let half = (tb - ta) / (2.0 * panels as f64);
-        for k in 0..panels {
-            let mid = ta + half * (2 * k + 1) as f64;
-            pan.iter_mut().for_each(|o| *o = 0.0);
-            for &(node, w) in rule {
-                let tau = mid + half * node;
-                let t = s * tau.sinh();
-                let f = h * s * tau.cosh() * w * half;
+        tau_panels(
+            ed.t1,
+            ed.t2,
+            (h * h + c).sqrt(),
+            &mut acc,
+            &mut pan,
+            |t, dt, pan| {
+                let f = h * dt;
                 loc.iter_mut().for_each(|o| *o = 0.0);
                 let u = h * ed.nu_u + t * ed.tau_u;
                 let v = h * ed.nu_v + t * ed.tau_v;
@@ -344,11 +358,8 @@ pub fn outside(q: &Query<f64>, e: &Edges<f64>, p: u32, deg: u32) -> Option<Vec<f
                 for (o, v) in pan.iter_mut().zip(&loc) {
                     *o += f * v;
                 }
-            }
-            for (o, v) in acc.iter_mut().zip(&pan) {
-                *o += v;
-            }
-        }
+            },
+        );
     }
     Some(acc)
 }

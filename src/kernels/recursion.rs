@@ -50,7 +50,7 @@ pub enum Order {
 
 /// The per-edge data the boundary integrals need: foot of P (absolute coordinates), direction,
 /// normal, the moments L_k = ∫ t^k/(s²+t²) dt, k ≤ 3, and the coefficients of ξ^i and η^j
-/// (i, j ≤ 3) as polynomials in t along the edge (`pu[i]`, `pv[j]`, from [`lin_pow`]).
+/// (i, j ≤ 3) as polynomials in t along the edge (`pu[i]`, `pv[j]`, from `lin_pow`).
 pub struct EdgeMoments<R> {
     pub foot: (R, R),
     pub tau: (R, R),

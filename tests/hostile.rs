@@ -399,3 +399,30 @@ fn solve_is_bit_identical_on_one_and_two_threads() {
     };
     assert_eq!(run("1"), run("2"));
 }
+
+/// Found by the long hostile run: P in a needle's plane, 10⁻¹⁵⁵ diameters beside its vertex
+/// (0,0), outside it. The polar split's distance c = d² underflowed to a subnormal and its sum
+/// came out infinite, which the f64 answer reported as a value "beyond the range of f64".
+/// The value exists; it must match the same line at 200 bits (MPFR, closed forms with guard
+/// bits, verified at a second precision: an independent route from the f64 split) to 1e-14.
+#[test]
+fn a_point_beside_a_needle_vertex_in_its_plane_has_its_value() {
+    let line = r#"{"a":1.3782615910391144e+153,"b":3.081902609229017e+147,"m":0,"n":1,"p":2,"x":7.439939273470228e-242,"y":0.021910476211216293,"z":0.0}"#;
+    let f64_out = run_with_input(&["eval", "--batch"], line.as_bytes());
+    no_panic(&f64_out);
+    let got = json_lines(&f64_out)[0]["value"]
+        .as_f64()
+        .unwrap_or_else(|| panic!("no value: {:?}", json_lines(&f64_out)[0]));
+    let mp = json_lines(&run_with_input(
+        &["eval", "--batch", "--prec", "200"],
+        line.as_bytes(),
+    ))[0]["value"]
+        .as_str()
+        .expect("a 200-bit value")
+        .parse::<f64>()
+        .unwrap();
+    assert!(
+        ((got - mp) / mp).abs() <= 1e-14,
+        "f64 {got:e}, 200 bits {mp:e}"
+    );
+}

@@ -58,6 +58,10 @@ const N_T: usize = 20;
 const TAU_HALF: f64 = 1.0;
 /// Gauss order per σ panel of the direct radial rule.
 const N_SIGMA: usize = 20;
+/// Least c = d² + z² (at scale ~1) the split outside Δ takes: its σ panels grow by 4× from
+/// √c, so their number grows like log₄(1/√c), and below ~1e-154 the powers of D underflow.
+/// A point closer than 10⁻³⁰ diameters to Δ without being over it goes to the next route.
+const MIN_OUTSIDE_C: f64 = 1e-60;
 /// r/z at and above which the radial moments are taken in closed form.
 const RHO_CLOSED: f64 = 4.0;
 
@@ -70,6 +74,13 @@ pub fn applies(q: &Query<f64>, e: &Edges<f64>) -> bool {
 /// does not apply ([`applies`]). p = 2 (deg ≤ 2) or p = 4 (deg ≤ 4); input validated and at
 /// scale ~1 ([`super::scale`]).
 pub fn integrate(q: &Query<f64>, p: u32, deg: u32) -> Option<Vec<f64>> {
+    // every output is an H_{m,n,p} > 0: a non-finite or non-positive sum (an underflowed
+    // distance, say) is no value, and the caller's next route takes the point
+    integrate_split(q, p, deg).filter(|v| v.iter().all(|h| h.is_finite() && *h > 0.0))
+}
+
+/// [`integrate`] without the check of its outputs.
+fn integrate_split(q: &Query<f64>, p: u32, deg: u32) -> Option<Vec<f64>> {
     debug_assert!((p == 2 && deg <= 2) || (p == 4 && deg <= 4));
     let e = Edges::new(q);
     if !applies(q, &e) {
@@ -290,7 +301,7 @@ pub fn outside(q: &Query<f64>, e: &Edges<f64>, p: u32, deg: u32) -> Option<Vec<f
     let (fx, fy) = nearest(q);
     let (dx, dy) = (fx - q.x, fy - q.y);
     let c = dx * dx + dy * dy + q.z * q.z;
-    if c <= 0.0 || !c.is_finite() {
+    if !(c >= MIN_OUTSIDE_C) || !c.is_finite() {
         return None;
     }
     let qp = Query::new(q.a, q.b, fx, fy, 0.0);

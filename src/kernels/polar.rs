@@ -301,7 +301,7 @@ pub fn outside(q: &Query<f64>, e: &Edges<f64>, p: u32, deg: u32) -> Option<Vec<f
     let (fx, fy) = nearest(q);
     let (dx, dy) = (fx - q.x, fy - q.y);
     let c = dx * dx + dy * dy + q.z * q.z;
-    if !(c >= MIN_OUTSIDE_C) || !c.is_finite() {
+    if !(MIN_OUTSIDE_C..=f64::MAX).contains(&c) {
         return None;
     }
     let qp = Query::new(q.a, q.b, fx, fy, 0.0);

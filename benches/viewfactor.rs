@@ -43,50 +43,27 @@ type Tri = Vec<[f64; 3]>;
 
 /// The seeded set of random triangle pairs (module docs).
 fn random_triangle_pairs(n: usize) -> Vec<(Tri, Tri)> {
-    let mut rng = radcol::verify::rng::SplitMix64::new(0x07e5_75e7);
-    let tri = |rng: &mut radcol::verify::rng::SplitMix64| -> Vec<[f64; 2]> {
-        let mut ang: Vec<f64> = (0..3)
-            .map(|_| rng.range(0.0, std::f64::consts::TAU))
-            .collect();
-        ang.sort_by(f64::total_cmp);
-        ang.iter().map(|t| [t.cos(), t.sin()]).collect()
-    };
+    use radcol::verify::rng::{SplitMix64, place_facing};
+    let mut rng = SplitMix64::new(0x07e5_75e7);
     let mut out = Vec::new();
     while out.len() < n {
-        let a: Tri = tri(&mut rng).iter().map(|p| [p[0], p[1], 0.0]).collect();
-        let (u, w0) = (rng.dir(), rng.dir());
-        let d: f64 = (0..3).map(|i| w0[i] * u[i]).sum();
-        let mut v: [f64; 3] = std::array::from_fn(|i| w0[i] - d * u[i]);
-        let nv = v.iter().map(|x| x * x).sum::<f64>().sqrt();
-        if nv < 0.1 {
+        let a: Tri = rng
+            .convex_polygon(3)
+            .iter()
+            .map(|p| [p[0], p[1], 0.0])
+            .collect();
+        let Some(frame) = rng.plane_frame() else {
             continue;
-        }
-        v.iter_mut().for_each(|x| *x /= nv);
+        };
         let s = rng.log_range(0.5, 2.0);
         let off = [
             rng.range(-1.0, 1.0),
             rng.range(-1.0, 1.0),
             rng.log_range(0.5, 5.0),
         ];
-        let mut b: Tri = tri(&mut rng)
-            .iter()
-            .map(|p| std::array::from_fn(|i| off[i] + s * (p[0] * u[i] + p[1] * v[i])))
-            .collect();
-        let nb = [
-            u[1] * v[2] - u[2] * v[1],
-            u[2] * v[0] - u[0] * v[2],
-            u[0] * v[1] - u[1] * v[0],
-        ];
-        let side = |p: &[f64; 3]| (0..3).map(|i| (p[i] - b[0][i]) * nb[i]).sum::<f64>();
-        if b.iter().any(|q| q[2] <= 0.0) {
-            continue;
+        if let Some(b) = place_facing(&a, &rng.convex_polygon(3), frame, s, off) {
+            out.push((a, b));
         }
-        if a.iter().all(|p| side(p) < 0.0) {
-            b.reverse();
-        } else if !a.iter().all(|p| side(p) > 0.0) {
-            continue;
-        }
-        out.push((a, b));
     }
     out
 }

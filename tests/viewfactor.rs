@@ -19,6 +19,17 @@ fn rel(a: f64, b: f64) -> f64 {
 
 type M = rug::Float;
 
+/// The f64 route on (a, b) and its relative error against the closed form for every edge pair
+/// at 300 bits (`view_factors_at`, MPFR: the independent route).
+fn against_300_bits(a: &[[f64; 3]], b: &[[f64; 3]]) -> (viewfactor::ViewFactors, f64, f64) {
+    let f = view_factors(a, b).unwrap();
+    let _g = Precision::set(300);
+    let (x, _, _) = view_factors_at::<M>(a, b).unwrap();
+    let x = x.to_f64();
+    let e = rel(f.exchange, x);
+    (f, x, e)
+}
+
 /// A closed form evaluated at 256 bits (the textbook forms cancel in f64 when the
 /// rectangles are small against their distance), rounded to f64.
 fn at256(f: impl FnOnce() -> M) -> f64 {
@@ -456,16 +467,12 @@ fn f64_routes_agree_with_the_multiple_precision_closed_form() {
         if u[0] * v[1] - u[1] * v[0] > 0.0 {
             b.reverse();
         }
-        let f = view_factors(&a, &b).unwrap();
-        let _g = Precision::set(300);
-        let (x, _, _) = view_factors_at::<M>(&a, &b).unwrap();
-        let e = rel(f.exchange, x.to_f64());
+        let (f, x, e) = against_300_bits(&a, &b);
         worst = worst.max(e);
         assert!(
             e < 1e-13,
-            "dz {dz}: {:e} vs {:e} ({} bits)",
+            "dz {dz}: {:e} vs {x:e} ({} bits)",
             f.exchange,
-            x.to_f64(),
             f.bits
         );
     }
@@ -478,15 +485,8 @@ fn f64_routes_agree_with_the_multiple_precision_closed_form() {
 #[test]
 fn hard_geometry_shared_vertex_thin_nearly_coplanar() {
     let check = |a: &[[f64; 3]], b: &[[f64; 3]], what: &str| {
-        let f = view_factors(a, b).unwrap();
-        let _g = Precision::set(300);
-        let (x, _, _) = view_factors_at::<M>(a, b).unwrap();
-        assert!(
-            rel(f.exchange, x.to_f64()) < 1e-13,
-            "{what}: {:e} vs {:e}",
-            f.exchange,
-            x.to_f64()
-        );
+        let (f, x, e) = against_300_bits(a, b);
+        assert!(e < 1e-13, "{what}: {:e} vs {x:e}", f.exchange);
         assert!(f.exchange > 0.0, "{what}");
     };
     // two triangles meeting at one vertex, at an angle
@@ -584,66 +584,38 @@ fn lane_ln_and_atan2_match_the_standard_library() {
 /// random triangles and quadrilaterals in random orientations, from 0.05 to 20 sizes apart.
 #[test]
 fn f64_route_agrees_with_300_bits_on_random_polygons_in_any_orientation() {
+    use radcol::verify::rng::place_facing;
     let mut rng = radcol::verify::rng::SplitMix64::new(0x0c_7a_11);
-    let poly = |rng: &mut radcol::verify::rng::SplitMix64, k: usize| -> Vec<[f64; 2]> {
-        // k points on the unit circle at sorted angles: convex, counter-clockwise
-        let mut ang: Vec<f64> = (0..k).map(|_| rng.range(0.0, 2.0 * PI)).collect();
-        ang.sort_by(f64::total_cmp);
-        ang.iter().map(|t| [t.cos(), t.sin()]).collect()
-    };
     let (mut worst, mut tried, mut mpfr) = (0.0f64, 0, 0);
     while tried < 80 {
         let ka = 3 + rng.below(2);
         let kb = 3 + rng.below(2);
-        let a: Vec<[f64; 3]> = poly(&mut rng, ka)
+        let a: Vec<[f64; 3]> = rng
+            .convex_polygon(ka)
             .iter()
             .map(|p| [p[0], p[1], 0.0])
             .collect();
-        // B: in the plane spanned by a random orthonormal pair (u, v), moved off by a random vector
-        let (u, w0) = (rng.dir(), rng.dir());
-        let d = w0[0] * u[0] + w0[1] * u[1] + w0[2] * u[2];
-        let mut v: [f64; 3] = std::array::from_fn(|i| w0[i] - d * u[i]);
-        let nv = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
-        if nv < 0.1 {
+        // B: in the plane spanned by a random orthonormal pair (u, v), moved off by a random
+        // vector; only pairs wholly in front of each other, B's normal toward A
+        let Some(frame) = rng.plane_frame() else {
             continue;
-        }
-        v.iter_mut().for_each(|x| *x /= nv);
+        };
         let s = rng.log_range(0.2, 3.0);
         let dist = rng.log_range(0.05, 20.0);
         let off = [rng.range(-1.0, 1.0), rng.range(-1.0, 1.0), dist];
-        let mut b: Vec<[f64; 3]> = poly(&mut rng, kb)
-            .iter()
-            .map(|p| std::array::from_fn(|i| off[i] + s * (p[0] * u[i] + p[1] * v[i])))
-            .collect();
-        // only pairs wholly in front of each other, B's normal toward A
-        let nb = [
-            u[1] * v[2] - u[2] * v[1],
-            u[2] * v[0] - u[0] * v[2],
-            u[0] * v[1] - u[1] * v[0],
-        ];
-        let side = |p: &[f64; 3]| (0..3).map(|i| (p[i] - b[0][i]) * nb[i]).sum::<f64>();
-        if b.iter().any(|q| q[2] <= 0.0) {
+        let Some(b) = place_facing(&a, &rng.convex_polygon(kb), frame, s, off) else {
             continue;
-        }
-        if a.iter().all(|p| side(p) < 0.0) {
-            b.reverse();
-        } else if !a.iter().all(|p| side(p) > 0.0) {
-            continue;
-        }
+        };
         tried += 1;
-        let f = view_factors(&a, &b).unwrap();
+        let (f, x, e) = against_300_bits(&a, &b);
         if f.bits > 53 {
             mpfr += 1;
         }
-        let _g = Precision::set(300);
-        let (x, _, _) = view_factors_at::<M>(&a, &b).unwrap();
-        let e = rel(f.exchange, x.to_f64());
         worst = worst.max(e);
         assert!(
             e < 1e-13,
-            "{a:?} {b:?}: {:e} vs {:e} ({} bits)",
+            "{a:?} {b:?}: {:e} vs {x:e} ({} bits)",
             f.exchange,
-            x.to_f64(),
             f.bits
         );
     }

@@ -190,8 +190,6 @@ fn radial_gauss(
     let xq = (x + u).max(0.0);
     let yq = (y + v).max(0.0);
     let rule = gauss_legendre::<f64>(N_SIGMA);
-    let mut pw = [0.0f64; 5];
-    let mut qw = [0.0f64; 5];
     for (lo, hi) in [(0.0, 0.25), (0.25, 1.0)] {
         let (c, hl) = ((lo + hi) / 2.0, (hi - lo) / 2.0);
         for &(node, w) in rule {
@@ -200,17 +198,23 @@ fn radial_gauss(
             let eta = (1.0 - sg) * y + sg * yq;
             let d = sg * sg * r2 + z2;
             let k = if p == 2 { sg / d } else { sg / (d * d) } * w * hl;
-            pw[0] = k;
-            qw[0] = 1.0;
-            for i in 1..=deg as usize {
-                pw[i] = pw[i - 1] * xi;
-                qw[i] = qw[i - 1] * eta;
-            }
-            for dd in 0..=deg {
-                for n in 0..=dd {
-                    out[idx(dd - n, n)] += pw[(dd - n) as usize] * qw[n as usize];
-                }
-            }
+            add_monomials(out, k, xi, eta, deg);
+        }
+    }
+}
+
+/// out[idx(m, n)] += k·ξ^m·η^n for every m + n ≤ deg (≤ 4).
+fn add_monomials(out: &mut [f64], k: f64, xi: f64, eta: f64, deg: u32) {
+    let (mut pw, mut qw) = ([0.0f64; 5], [0.0f64; 5]);
+    pw[0] = k;
+    qw[0] = 1.0;
+    for i in 1..=deg as usize {
+        pw[i] = pw[i - 1] * xi;
+        qw[i] = qw[i - 1] * eta;
+    }
+    for dd in 0..=deg {
+        for n in 0..=dd {
+            out[idx(dd - n, n)] += pw[(dd - n) as usize] * qw[n as usize];
         }
     }
 }
@@ -312,8 +316,6 @@ pub fn outside(q: &Query<f64>, e: &Edges<f64>, p: u32, deg: u32) -> Option<Vec<f
     // orders of magnitude, and one running sum of ~10⁴ of them lost 1e-13
     let (mut seg, mut loc, mut pan) = (vec![0.0; len], vec![0.0; len], vec![0.0; len]);
     let srule = gauss_legendre::<f64>(N_OUT);
-    let mut pw = [0.0f64; 5];
-    let mut qw = [0.0f64; 5];
     for ed in &ep.edges {
         let h = ed.h;
         if h == 0.0 {
@@ -345,17 +347,7 @@ pub fn outside(q: &Query<f64>, e: &Edges<f64>, p: u32, deg: u32) -> Option<Vec<f
                         let (ex, ey) = (dx + sg * u, dy + sg * v);
                         let d = ex * ex + ey * ey + q.z * q.z;
                         let kk = if p == 2 { sg / d } else { sg / (d * d) };
-                        pw[0] = kk * sw;
-                        qw[0] = 1.0;
-                        for i in 1..=deg as usize {
-                            pw[i] = pw[i - 1] * xi;
-                            qw[i] = qw[i - 1] * eta;
-                        }
-                        for dd in 0..=deg {
-                            for n in 0..=dd {
-                                seg[idx(dd - n, n)] += pw[(dd - n) as usize] * qw[n as usize];
-                            }
-                        }
+                        add_monomials(&mut seg, kk * sw, xi, eta, deg);
                     }
                     for (o, v) in loc.iter_mut().zip(&seg) {
                         *o += hl * v;

@@ -1,5 +1,7 @@
 //! A small deterministic generator (SplitMix64) for sweeps and reference cases, so that a
-//! sweep names its seed and is reproduced exactly on any machine.
+//! sweep names its seed and is reproduced exactly on any machine; and the random polygon
+//! pairs the view-factor tests and bench draw with it ([`SplitMix64::convex_polygon`],
+//! [`SplitMix64::plane_frame`], [`place_facing`]).
 
 #[derive(Clone, Debug)]
 pub struct SplitMix64(u64);
@@ -44,4 +46,57 @@ impl SplitMix64 {
     pub fn below(&mut self, n: usize) -> usize {
         (self.uniform() * n as f64) as usize % n.max(1)
     }
+    /// k points on the unit circle at sorted uniform angles: a convex polygon, counter-clockwise.
+    pub fn convex_polygon(&mut self, k: usize) -> Vec<[f64; 2]> {
+        let mut ang: Vec<f64> = (0..k)
+            .map(|_| self.range(0.0, std::f64::consts::TAU))
+            .collect();
+        ang.sort_by(f64::total_cmp);
+        ang.iter().map(|t| [t.cos(), t.sin()]).collect()
+    }
+    /// An orthonormal pair (u, v) spanning a random plane: u a random direction, v a second one
+    /// made orthogonal to it; `None` (draw again) when the second lies within 0.1 of ±u.
+    pub fn plane_frame(&mut self) -> Option<([f64; 3], [f64; 3])> {
+        let (u, w) = (self.dir(), self.dir());
+        let d = w[0] * u[0] + w[1] * u[1] + w[2] * u[2];
+        let mut v: [f64; 3] = std::array::from_fn(|i| w[i] - d * u[i]);
+        let nv = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+        if nv < 0.1 {
+            return None;
+        }
+        v.iter_mut().for_each(|x| *x /= nv);
+        Some((u, v))
+    }
+}
+
+/// Polygon `b` (planar coordinates) placed at `off + s·(p₀u + p₁v)` so that it and `a` (in the
+/// plane z = 0, normal +z) lie wholly in front of each other, `b`'s vertex order turned so its
+/// right-hand normal faces `a`; `None` when they do not (`b` touching or below z = 0, or `a`
+/// straddling `b`'s plane).
+pub fn place_facing(
+    a: &[[f64; 3]],
+    b: &[[f64; 2]],
+    (u, v): ([f64; 3], [f64; 3]),
+    s: f64,
+    off: [f64; 3],
+) -> Option<Vec<[f64; 3]>> {
+    let mut b: Vec<[f64; 3]> = b
+        .iter()
+        .map(|p| std::array::from_fn(|i| off[i] + s * (p[0] * u[i] + p[1] * v[i])))
+        .collect();
+    if b.iter().any(|q| q[2] <= 0.0) {
+        return None;
+    }
+    let nb = [
+        u[1] * v[2] - u[2] * v[1],
+        u[2] * v[0] - u[0] * v[2],
+        u[0] * v[1] - u[1] * v[0],
+    ];
+    let side = |p: &[f64; 3]| (0..3).map(|i| (p[i] - b[0][i]) * nb[i]).sum::<f64>();
+    if a.iter().all(|p| side(p) < 0.0) {
+        b.reverse();
+    } else if !a.iter().all(|p| side(p) > 0.0) {
+        return None;
+    }
+    Some(b)
 }

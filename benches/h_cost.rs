@@ -5,14 +5,28 @@
 //! routes differ most in cost.
 //!
 //! Before criterion's own measurement (the mean over all queries, per kernel) each query is
-//! timed alone (the fastest of 5 runs) and the median and worst per value are printed, with
-//! the number of queries that took an MPFR fallback (`kernels::mpfr_fallbacks`).
-//! `cargo bench --bench h_cost`; `H_COST_N` sets the queries per region (default 64).
+//! timed alone (the fastest of 5 runs) and printed:
+//! - per kernel: the median and worst time per value (with the worst query), the number of
+//!   queries that took an MPFR fallback (`kernels::mpfr_fallbacks`), and the worst relative
+//!   error of the f64 values against radcol's 256-bit closed forms (`kernels::h4_table` and
+//!   `kernels::moments2` on MPFR numbers, a route that shares no arithmetic with the f64
+//!   needle, polar and panel routes);
+//! - per route, over all kernels: the count, median, p99 and worst time and the worst
+//!   relative error. A value's route is read from the routes' call counters
+//!   (`polar::calls`, `needle::calls`, `panels::calls`, `kernels::mpfr_fallbacks`) around its
+//!   first evaluation; where one value tries several, it is filed under the last of
+//!   closed, far (one panel), needle, polar-in, polar-out, panels, mpfr that it entered.
+//!
+//! `cargo bench --bench h_cost`; `H_COST_N` sets the queries per region (default 64),
+//! `H_COST_CRITERION=0` skips criterion's measurement (the per-value tables only).
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use radcol::kernels::{self, Form, Query};
+use radcol::kernels::table::idx;
+use radcol::kernels::{self, Form, Query, needle, panels, polar};
+use radcol::precision::{Precision, Real};
 use radcol::verify::rng::SplitMix64;
 use radcol::verify::sweep::{REGIONS, sample};
+use rug::Float;
 use std::hint::black_box;
 use std::time::Instant;
 
@@ -58,42 +72,153 @@ fn queries() -> Vec<Query<f64>> {
     out
 }
 
+/// The 256-bit reference of every kernel at `q`: (H_{m,n,4} for m + n ≤ 4, H_{m,n,2} for
+/// m + n ≤ 2), in the order of `kernels::table::idx`.
+fn reference(q: &Query<f64>) -> (Vec<f64>, Vec<f64>) {
+    let _g = Precision::set(256);
+    let f = |v: f64| <Float as Real>::from_f64(v);
+    let qq = Query::new(f(q.a), f(q.b), f(q.x), f(q.y), f(q.z));
+    let v4 = kernels::h4_table(&qq, 4).expect("a 256-bit value");
+    let v2 = kernels::moments2(&qq).expect("a 256-bit value");
+    let g = |v: Vec<Float>| v.iter().map(|x| x.to_f64()).collect();
+    (g(v4), g(v2))
+}
+
+const ROUTES: [&str; 7] = [
+    "closed",
+    "far",
+    "needle",
+    "polar-in",
+    "polar-out",
+    "panels",
+    "mpfr",
+];
+
+/// The route counters, in the order of [`ROUTES`] from "far" on.
+fn counters() -> [u64; 6] {
+    let (pin, pout) = polar::calls();
+    let (pan, far) = panels::calls();
+    [
+        far,
+        needle::calls(),
+        pin,
+        pout,
+        pan,
+        kernels::mpfr_fallbacks(),
+    ]
+}
+
+fn route_of(before: [u64; 6], after: [u64; 6]) -> usize {
+    (0..6)
+        .rev()
+        .find(|&i| after[i] > before[i])
+        .map_or(0, |i| i + 1)
+}
+
+struct Sample {
+    secs: f64,
+    err: f64,
+    route: usize,
+}
+
+fn quantile(sorted: &[f64], q: f64) -> f64 {
+    sorted[((sorted.len() - 1) as f64 * q).round() as usize]
+}
+
 fn per_value(c: &mut Criterion) {
     let qs = queries();
-    let mut g = c.benchmark_group("h-cost");
-    g.sample_size(10);
+    let refs: Vec<_> = qs.iter().map(reference).collect();
     eprintln!(
-        "{} queries; per value: median, worst (fastest of 5 runs each), MPFR fallbacks",
+        "{} queries; per value: median, worst (fastest of 5 runs each), MPFR fallbacks, worst relative error against 256 bits",
         qs.len()
     );
+    let mut all: Vec<Sample> = Vec::new();
     for (m, n, p) in kernels_list() {
         let mut times = Vec::with_capacity(qs.len());
         let mut fallbacks = 0;
-        let mut worst_q = None;
-        for q in &qs {
+        let mut worst: Option<(f64, &Query<f64>)> = None;
+        let mut worst_err = (0.0f64, None::<&Query<f64>>);
+        for (q, (r4, r2)) in qs.iter().zip(&refs) {
+            let c0 = counters();
             let f0 = kernels::mpfr_fallbacks();
+            let v = kernels::h(m, n, p, q, Form::Stable).expect("an f64 value");
+            let route = route_of(c0, counters());
+            if kernels::mpfr_fallbacks() > f0 {
+                fallbacks += 1;
+            }
+            let want = if p == 4 { r4[idx(m, n)] } else { r2[idx(m, n)] };
+            let err = ((v - want) / want).abs();
+            if !(err <= worst_err.0) {
+                worst_err = (err, Some(q));
+            }
             let mut best = f64::INFINITY;
             for _ in 0..5 {
                 let t = Instant::now();
                 let _ = black_box(kernels::h(m, n, p, black_box(q), Form::Stable));
                 best = best.min(t.elapsed().as_secs_f64());
             }
-            if kernels::mpfr_fallbacks() > f0 {
-                fallbacks += 1;
-            }
-            if times.iter().all(|&t| t < best) {
-                worst_q = Some(q.clone());
+            if worst.is_none_or(|(w, _)| best > w) {
+                worst = Some((best, q));
             }
             times.push(best);
+            all.push(Sample {
+                secs: best,
+                err,
+                route,
+            });
         }
         times.sort_by(f64::total_cmp);
-        let med = times[times.len() / 2] * 1e6;
-        let worst = times[times.len() - 1] * 1e6;
-        let wq = worst_q.expect("queries");
+        let med = quantile(&times, 0.5) * 1e6;
+        let p99 = quantile(&times, 0.99) * 1e6;
+        let (w, wq) = worst.expect("queries");
+        let eq = worst_err.1.expect("queries");
         eprintln!(
-            "H_{m}_{n}_{p}: median {med:.3} µs, worst {worst:.1} µs (a={:e} b={:e} x={:e} y={:e} z={:e}), MPFR fallbacks {fallbacks}",
-            wq.a, wq.b, wq.x, wq.y, wq.z
+            "H_{m}_{n}_{p}: median {med:.3} µs, p99 {p99:.1} µs, worst {:.1} µs (a={:e} b={:e} x={:e} y={:e} z={:e}), MPFR fallbacks {fallbacks}, worst error {:.2e} (a={:e} b={:e} x={:e} y={:e} z={:e})",
+            w * 1e6,
+            wq.a,
+            wq.b,
+            wq.x,
+            wq.y,
+            wq.z,
+            worst_err.0,
+            eq.a,
+            eq.b,
+            eq.x,
+            eq.y,
+            eq.z
         );
+    }
+    eprintln!("per route, over all kernels: values, median, p99, worst µs, worst relative error");
+    for (ri, name) in ROUTES.iter().enumerate() {
+        let mut t: Vec<f64> = all
+            .iter()
+            .filter(|s| s.route == ri)
+            .map(|s| s.secs * 1e6)
+            .collect();
+        if t.is_empty() {
+            eprintln!("{name:>10}: 0 values");
+            continue;
+        }
+        t.sort_by(f64::total_cmp);
+        let err = all
+            .iter()
+            .filter(|s| s.route == ri)
+            .map(|s| s.err)
+            .fold(0.0, f64::max);
+        eprintln!(
+            "{name:>10}: {:5} values, median {:8.3}, p99 {:8.1}, worst {:8.1}, error {err:.2e}",
+            t.len(),
+            quantile(&t, 0.5),
+            quantile(&t, 0.99),
+            t[t.len() - 1]
+        );
+    }
+    if std::env::var("H_COST_CRITERION").is_ok_and(|v| v == "0") {
+        return;
+    }
+    let mut g = c.benchmark_group("h-cost");
+    g.sample_size(10);
+    for (m, n, p) in kernels_list() {
         g.bench_function(format!("H_{m}_{n}_{p}/all-queries"), |bch| {
             bch.iter(|| {
                 for q in &qs {

@@ -243,6 +243,16 @@ fn seg_distance((re, im): (f64, f64), ta: f64, tb: f64) -> f64 {
     dx.hypot(im)
 }
 
+thread_local! {
+    static CALLS: std::cell::Cell<u64> = const { std::cell::Cell::new(0) };
+}
+
+/// How many values this thread's needle route has returned (for per-route cost statistics,
+/// like `kernels::mpfr_fallbacks`: read before and after an evaluation).
+pub fn calls() -> u64 {
+    CALLS.with(|c| c.get())
+}
+
 /// Whether the needle route applies and, if so, the integrals of `w` against D^{−p/2} over Δ
 /// (slots of [`Weights::slots`]). f64 only; the caller normalises the scale.
 pub fn integrate(q: &Query<f64>, p: u32, w: Weights) -> Option<Vec<f64>> {
@@ -380,5 +390,6 @@ pub fn integrate_kind(q: &Query<f64>, p: u32, w: Kind) -> Option<Vec<f64>> {
             }
         }
     }
+    CALLS.with(|c| c.set(c.get() + 1));
     Some(acc)
 }

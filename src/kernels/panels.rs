@@ -163,6 +163,22 @@ fn polygon_distance<R: Real>(c: &[(R, R)]) -> R {
     }
 }
 
+thread_local! {
+    static CALLS: [std::cell::Cell<u64>; 2] =
+        const { [std::cell::Cell::new(0), std::cell::Cell::new(0)] };
+}
+
+/// How many times this thread has integrated by subdivided panels ([`integrate`]) and by the
+/// one far panel ([`integrate_far`]) (for per-route cost statistics, like
+/// `kernels::mpfr_fallbacks`: read before and after an evaluation).
+pub fn calls() -> (u64, u64) {
+    CALLS.with(|c| (c[0].get(), c[1].get()))
+}
+
+fn count(i: usize) {
+    CALLS.with(|c| c[i].set(c[i].get() + 1));
+}
+
 /// Integrate the weights `w` against D^{−p/2} over Δ by panels at least `min_ratio` diameters
 /// from P (at most [`PIECE_RATIO`]), adding into `acc` (length `w.len()`). Returns false,
 /// leaving `acc` unspecified, when more than `budget` panels (or more than `MAX_DEPTH`
@@ -176,6 +192,7 @@ pub fn integrate<R: Real>(
     acc: &mut [R],
 ) -> bool {
     debug_assert_eq!(acc.len(), w.slots());
+    count(0);
     walk(q, p, w, min_ratio, budget, Some(acc))
 }
 
@@ -229,6 +246,7 @@ fn walk<R: Real>(
 /// (the far route's cheap test, a lower bound on the true distance ratio): no distance
 /// computation, order from that ratio in both directions.
 pub fn integrate_far<R: Real>(q: &Query<R>, p: u32, w: Weights, ratio: f64, acc: &mut [R]) {
+    count(1);
     let tall = q.a < q.b;
     let zero = R::zero();
     let (e1, e2) = if tall {

@@ -65,6 +65,22 @@ const MIN_OUTSIDE_C: f64 = 1e-60;
 /// r/z at and above which the radial moments are taken in closed form.
 const RHO_CLOSED: f64 = 4.0;
 
+thread_local! {
+    static CALLS: [std::cell::Cell<u64>; 2] =
+        const { [std::cell::Cell::new(0), std::cell::Cell::new(0)] };
+}
+
+/// How many times this thread has entered the split with the foot inside Δ and outside it
+/// (for per-route cost statistics, like `kernels::mpfr_fallbacks`: read before and after an
+/// evaluation; one `Cell` increment per entry, on a route that costs microseconds).
+pub fn calls() -> (u64, u64) {
+    CALLS.with(|c| (c[0].get(), c[1].get()))
+}
+
+fn count(i: usize) {
+    CALLS.with(|c| c[i].set(c[i].get() + 1));
+}
+
 /// True when the route applies: F in the closed triangle (every edge's h ≥ 0) and z > 0 finite.
 pub fn applies(q: &Query<f64>, e: &Edges<f64>) -> bool {
     q.z > 0.0 && q.z.is_finite() && e.edges.iter().all(|ed| ed.h >= 0.0)
@@ -86,6 +102,7 @@ fn integrate_split(q: &Query<f64>, p: u32, deg: u32) -> Option<Vec<f64>> {
     if !applies(q, &e) {
         return outside(q, &e, p, deg);
     }
+    count(0);
     let (x, y, z) = (q.x, q.y, q.z);
     let z2 = z * z;
     let len = table_len(deg);
@@ -308,6 +325,7 @@ pub fn outside(q: &Query<f64>, e: &Edges<f64>, p: u32, deg: u32) -> Option<Vec<f
     if !(MIN_OUTSIDE_C..=f64::MAX).contains(&c) {
         return None;
     }
+    count(1);
     let qp = Query::new(q.a, q.b, fx, fy, 0.0);
     let ep = Edges::new(&qp);
     let len = table_len(deg);

@@ -148,7 +148,7 @@ fn per_value(c: &mut Criterion) {
             }
             let want = if p == 4 { r4[idx(m, n)] } else { r2[idx(m, n)] };
             let err = ((v - want) / want).abs();
-            if !(err <= worst_err.0) {
+            if err > worst_err.0 || err.is_nan() {
                 worst_err = (err, Some(q));
             }
             let mut best = f64::INFINITY;

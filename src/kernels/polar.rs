@@ -4,6 +4,7 @@
 //! vertex (0,0) at small z, where the recursion multiplies by x against moments of size a):
 //! the polar split of Δ about the foot F = (x, y) of P when F lies in the closed triangle and
 //! z > 0, and about the point F' of Δ nearest to F when F lies outside ([`outside`], z ≥ 0).
+//! (`polar::calls` counts the entries, for the cost bench's per-route statistics.)
 //! The dispatcher tries it before the Gauss panels and MPFR wherever the closed forms' error
 //! estimate exceeds 1e-14.
 //!
@@ -46,6 +47,32 @@
 //! integrand's size on the ρ = 3 ellipse, where h·I·dt/dτ is at most ~4 times its real-axis
 //! size (1/|cosh τ| at Im τ = 1.33). This is the geometric grading towards the foot of the
 //! perpendicular from F that the edge terms need: the panel count grows like ln(len/s).
+//!
+//! # Foot outside Δ: the radial moments
+//!
+//! Outside ([`outside`]) a ray from F' to Q = F' + w, r = |w|, has D(σ) = r²σ² + 2gσ + c with
+//! d = F' − F, g = d·w ≥ 0 (F' is Δ's nearest point, so Q ∈ Δ lies on the far side of the
+//! supporting line through F'), c = d² + z², and r²c − g² = (d × w)² + z²r² ≥ 0 (Lagrange's
+//! identity, which gives it without cancellation). With s = σS, S = r/√c, γ = g/(r√c) = cos θ,
+//! ω = sin θ (θ ∈ [0, π/2]) and Q(s) = s² + 2γs + 1 (roots on |s| = 1, Re s ≤ 0), the moments
+//! are M_k = ∫₀¹ σ^{k+1}/D^{p/2} = c^{−p/2} S^{−(k+2)} K_{k+1}, K_j = ∫₀^S s^j/Q^{p/2} ds. For
+//! S ≥ 8 ([`S_CLOSED`]) they are taken in closed form ([`outside_moments`]):
+//! - p = 2: K₀ = A·atan(ωA)/(ωA), A = S/(1 + γS) (the difference of two arctangents as one,
+//!   smooth as ω → 0); K₁ = ½ ln Q(S) − γK₀; K_j = S^{j−1}/(j−1) − 2γK_{j−1} − K_{j−2}.
+//! - p = 4: K₁, K₂ are their values on [0, ∞), (sin θ − θ cos θ)/(2 sin³θ) and
+//!   (θ − sin θ cos θ)/(2 sin³θ) (numerators as power series in θ, no cancellation as θ → 0),
+//!   less the tails ∫_S^∞, which s = 1/t turns into ∫₀^{1/S} t/Q(t)² and ∫₀^{1/S} 1/Q(t)²
+//!   (6-point Gauss: Bernstein parameter ≥ 33 on [0, ⅛]); then
+//!   K_j = K^{(p=2)}_{j−2} − 2γK_{j−1} − K_{j−2} (from Q/Q² = 1/Q).
+//!
+//! Every subtraction here takes away a bounded fraction of the first term once S ≥ 8 (at
+//! S = 4 the z = 0, γ = 1 rays lost 1e-14 in tests/polar.rs): compared with 25-digit mpmath
+//! quadrature over γ ∈ [0, 1] and S from 8 to 10¹², every K_j was within 7e-16. The expansion
+//! of ξ^m η^n in σ that multiplies the moments is accepted only where its condition number
+//! Σ|terms|/Σ terms is ≤ 8 ([`COND_MAX`]); rays below S = 8 or beyond that condition take the
+//! Gauss panels of [`outside_gauss`]. On the sliver of the edge through F' (F' off its line
+//! by rounding) g is slightly negative, −h·|d|: it is kept (clamping it to 0 cost 1e-15 near
+//! the hypotenuse), and rays with 1 + γS < ¾ go to the Gauss panels.
 
 use super::edges::Edges;
 use super::query::Query;
@@ -312,8 +339,8 @@ const N_OUT: usize = 20;
 /// D = |F' − F + σ(Q − F')|² + z² ≥ d² + z², d = |F − F'| > 0. The sub-triangles (F', e) are
 /// signed (F' is on Δ's boundary up to rounding, so a sub-triangle of the edge through F' is
 /// a sliver of either sign, integrated like the others), and along each ray the roots of
-/// D(σ) lie in Re σ ≤ 0 at |σ| ≥ √c/r, c = d² + z²: Gauss panels in σ on [0, β], [β, 4β], …
-/// with β = √c/(2r) (Bernstein parameter ≥ 3 on each), and in t the sinh grading of
+/// D(σ) lie in Re σ ≤ 0 at |σ| = √c/r, c = d² + z²: the closed-form moments of the module
+/// comment where r ≥ 8√c, else Gauss panels ([`outside_gauss`]); in t the sinh grading of
 /// [`integrate`] with s = √(h'² + c) about the foot of F' on the edge line.
 pub fn outside(q: &Query<f64>, e: &Edges<f64>, p: u32, deg: u32) -> Option<Vec<f64>> {
     if !(q.z >= 0.0 && q.z.is_finite()) || e.edges.iter().all(|ed| ed.h >= 0.0) {
@@ -333,6 +360,7 @@ pub fn outside(q: &Query<f64>, e: &Edges<f64>, p: u32, deg: u32) -> Option<Vec<f
     // sums per σ panel, per ray and per τ panel, then over panels: the terms span many
     // orders of magnitude, and one running sum of ~10⁴ of them lost 1e-13
     let (mut seg, mut loc, mut pan) = (vec![0.0; len], vec![0.0; len], vec![0.0; len]);
+    let z2 = q.z * q.z;
     let srule = gauss_legendre::<f64>(N_OUT);
     for ed in &ep.edges {
         let h = ed.h;
@@ -347,34 +375,38 @@ pub fn outside(q: &Query<f64>, e: &Edges<f64>, p: u32, deg: u32) -> Option<Vec<f
             &mut pan,
             |t, dt, pan| {
                 let f = h * dt;
-                loc.iter_mut().for_each(|o| *o = 0.0);
                 let u = h * ed.nu_u + t * ed.tau_u;
                 let v = h * ed.nu_v + t * ed.tau_v;
                 let r = (h * h + t * t).sqrt();
                 let xq = (fx + u).max(0.0);
                 let yq = (fy + v).max(0.0);
-                let mut lo = 0.0;
-                let mut hi = (c.sqrt() / (2.0 * r)).min(1.0);
-                loop {
-                    let (cm, hl) = ((lo + hi) / 2.0, (hi - lo) / 2.0);
-                    seg.iter_mut().for_each(|o| *o = 0.0);
-                    for &(sn, sw) in srule {
-                        let sg = cm + hl * sn;
-                        let xi = (1.0 - sg) * fx + sg * xq;
-                        let eta = (1.0 - sg) * fy + sg * yq;
-                        let (ex, ey) = (dx + sg * u, dy + sg * v);
-                        let d = ex * ex + ey * ey + q.z * q.z;
-                        let kk = if p == 2 { sg / d } else { sg / (d * d) };
-                        add_monomials(&mut seg, kk * sw, xi, eta, deg);
-                    }
-                    for (o, v) in loc.iter_mut().zip(&seg) {
-                        *o += hl * v;
-                    }
-                    if hi >= 1.0 {
-                        break;
-                    }
-                    lo = hi;
-                    hi = (4.0 * hi).min(1.0);
+                let (ux, vy) = (xq - fx, yq - fy);
+                // the ray's quadratic D(σ) = r²σ² + 2gσ + c: g ≥ 0 where Q is in Δ (F' is
+                // Δ's nearest point), slightly negative on the sliver of the edge through F'
+                // (where F' is off that edge's line by rounding); r²c − g² = (d × w)² + z²r²
+                // (Lagrange's identity)
+                let g = dx * u + dy * v;
+                let cross = dx * v - dy * u;
+                let nperp = (cross * cross + z2 * r * r).sqrt();
+                let closed = r >= S_CLOSED * c.sqrt() && g >= -0.25 * c && {
+                    let m = outside_moments(r, g, nperp, c, p, deg);
+                    expand(fx, fy, ux, vy, &m, deg, &mut loc) <= COND_MAX
+                };
+                if !closed {
+                    outside_gauss(
+                        (fx, fy),
+                        (xq, yq),
+                        (dx, dy),
+                        (u, v),
+                        r,
+                        c,
+                        z2,
+                        p,
+                        deg,
+                        srule,
+                        &mut seg,
+                        &mut loc,
+                    );
                 }
                 for (o, v) in pan.iter_mut().zip(&loc) {
                     *o += f * v;
@@ -405,4 +437,189 @@ fn nearest(q: &Query<f64>) -> (f64, f64) {
         }
     }
     cands[best]
+}
+
+/// One ray of [`outside`] by Gauss panels in σ on [0, β], [β, 4β], … with β = √c/(2r)
+/// (Bernstein parameter ≥ 3 on each: the roots of D lie in Re σ ≤ 0 at |σ| = √c/r), into
+/// `loc` (overwritten).
+#[allow(clippy::too_many_arguments)]
+fn outside_gauss(
+    (fx, fy): (f64, f64),
+    (xq, yq): (f64, f64),
+    (dx, dy): (f64, f64),
+    (u, v): (f64, f64),
+    r: f64,
+    c: f64,
+    z2: f64,
+    p: u32,
+    deg: u32,
+    srule: &[(f64, f64)],
+    seg: &mut [f64],
+    loc: &mut [f64],
+) {
+    loc.iter_mut().for_each(|o| *o = 0.0);
+    let mut lo = 0.0;
+    let mut hi = (c.sqrt() / (2.0 * r)).min(1.0);
+    loop {
+        let (cm, hl) = ((lo + hi) / 2.0, (hi - lo) / 2.0);
+        seg.iter_mut().for_each(|o| *o = 0.0);
+        for &(sn, sw) in srule {
+            let sg = cm + hl * sn;
+            let xi = (1.0 - sg) * fx + sg * xq;
+            let eta = (1.0 - sg) * fy + sg * yq;
+            let (ex, ey) = (dx + sg * u, dy + sg * v);
+            let d = ex * ex + ey * ey + z2;
+            let kk = if p == 2 { sg / d } else { sg / (d * d) };
+            add_monomials(seg, kk * sw, xi, eta, deg);
+        }
+        for (o, v) in loc.iter_mut().zip(seg.iter()) {
+            *o += hl * v;
+        }
+        if hi >= 1.0 {
+            break;
+        }
+        lo = hi;
+        hi = (4.0 * hi).min(1.0);
+    }
+}
+
+/// Least S = r/√c at which a ray of [`outside`] takes the closed-form moments
+/// ([`outside_moments`]); below it the roots of D are at |σ| > 1/8 and the ray takes Gauss
+/// panels ([`outside_gauss`], at most four).
+const S_CLOSED: f64 = 8.0;
+/// Largest condition number Σ|terms| / Σ terms of a ray's σ-expansion
+/// ([`expand`]) that the closed-form ray accepts; beyond it the ray takes Gauss panels.
+const COND_MAX: f64 = 8.0;
+
+/// (sin θ − θ cos θ)/θ³ = Σ_{k≥1} (−1)^{k+1} 2k θ^{2k−2}/(2k+1)!, in powers of θ².
+const P1: [f64; 14] = [
+    0.3333333333333333,
+    -0.03333333333333333,
+    0.0011904761904761906,
+    -2.2045855379188714e-05,
+    2.505210838544172e-07,
+    -1.9270852604185937e-09,
+    1.0706029224547743e-11,
+    -4.498331606952833e-14,
+    1.4797143443923793e-16,
+    -3.9145882126782523e-19,
+    8.509974375387505e-22,
+    -1.5472680682522736e-24,
+    2.387759364586842e-27,
+    -3.166789608205361e-30,
+];
+/// (2θ − sin 2θ)/θ³ = Σ_{k≥1} (−1)^{k+1} 2^{2k+1} θ^{2k−2}/(2k+1)!, in powers of θ².
+const P0: [f64; 14] = [
+    1.3333333333333333,
+    -0.26666666666666666,
+    0.025396825396825397,
+    -0.0014109347442680777,
+    5.130671797338464e-05,
+    -1.3155568711124266e-06,
+    2.5058226116427174e-08,
+    -3.685033252415761e-10,
+    4.3099804121821765e-12,
+    -4.104743249697311e-14,
+    3.244856323871392e-16,
+    -2.163237549247595e-18,
+    1.2326139881752676e-20,
+    -6.071990089533338e-23,
+];
+
+fn horner(c: &[f64], x: f64) -> f64 {
+    c.iter().rev().fold(0.0, |acc, &k| acc * x + k)
+}
+
+/// The radial moments M_k = ∫₀¹ σ^{k+1} / D(σ)^{p/2} dσ (k ≤ deg) of one ray of
+/// [`outside`], D = r²σ² + 2gσ + c with 0 ≤ g ≤ r√c, r ≥ [`S_CLOSED`]·√c, and
+/// `nperp` = √(r²c − g²) formed without cancellation; see the module comment.
+fn outside_moments(r: f64, g: f64, nperp: f64, c: f64, p: u32, deg: u32) -> [f64; 5] {
+    let sc = c.sqrt();
+    let big_s = r / sc;
+    let rc = r * sc;
+    let gam = (g / rc).clamp(-1.0, 1.0);
+    let om = (nperp / rc).min(1.0);
+    let jmax = deg as usize + 1;
+    // n = 1: K_j = ∫₀^S s^j / Q, Q = s² + 2γs + 1
+    let a = big_s / (1.0 + gam * big_s);
+    let x = om * a;
+    let atc = if x > 0.0 { x.atan() / x } else { 1.0 };
+    let mut k1 = [0.0f64; 6];
+    k1[0] = a * atc;
+    let q_s = big_s * big_s + 2.0 * gam * big_s + 1.0;
+    k1[1] = 0.5 * q_s.ln() - gam * k1[0];
+    let mut sp = 1.0;
+    for j in 2..=jmax {
+        sp *= big_s;
+        k1[j] = sp / (j - 1) as f64 - 2.0 * gam * k1[j - 1] - k1[j - 2];
+    }
+    let (kk, cn) = if p == 2 {
+        (k1, 1.0 / c)
+    } else {
+        // n = 2: K_1, K_2 as their values on [0, ∞) less the tails ∫_S^∞, which are
+        // ∫₀^{1/S} t/Q(t)² and ∫₀^{1/S} 1/Q(t)² (s = 1/t), by 6-point Gauss
+        let th = nperp.atan2(g);
+        let sinc = if th > 0.0 { om / th } else { 1.0 };
+        let s3 = sinc * sinc * sinc;
+        let t2 = th * th;
+        let f1 = horner(&P1, t2) / (2.0 * s3);
+        let f0 = horner(&P0, t2) / (4.0 * s3);
+        let eps = 1.0 / big_s;
+        let (mut tail1, mut tail2) = (0.0, 0.0);
+        for &(xn, w) in gauss_legendre::<f64>(N_TAIL) {
+            let t = eps * (1.0 + xn) * 0.5;
+            let qt = t * t + 2.0 * gam * t + 1.0;
+            let k = w / (qt * qt);
+            tail1 += k * t;
+            tail2 += k;
+        }
+        let mut k2 = [0.0f64; 6];
+        k2[1] = f1 - tail1 * eps * 0.5;
+        k2[2] = f0 - tail2 * eps * 0.5;
+        for j in 3..=jmax {
+            k2[j] = k1[j - 2] - 2.0 * gam * k2[j - 1] - k2[j - 2];
+        }
+        (k2, 1.0 / (c * c))
+    };
+    // M_k = c^{−p/2} S^{−(k+2)} K_{k+1}
+    let mut m = [0.0f64; 5];
+    let is = 1.0 / big_s;
+    let mut f = cn * is * is;
+    for k in 0..=deg as usize {
+        m[k] = f * kk[k + 1];
+        f *= is;
+    }
+    m
+}
+
+/// Gauss order of the tails of [`outside_moments`] (on [0, 1/S], 1/S ≤ 1/8, with the roots
+/// of Q on |t| = 1: Bernstein parameter ≥ 33).
+const N_TAIL: usize = 6;
+
+/// out[idx(m, n)] = ∫₀¹ σ (x + σu)^m (y + σv)^n / D^{p/2} dσ from the moments `mk`, for every
+/// m + n ≤ deg; returns the largest condition number Σ|terms| / |Σ terms| over the outputs.
+fn expand(x: f64, y: f64, u: f64, v: f64, mk: &[f64; 5], deg: u32, out: &mut [f64]) -> f64 {
+    let px = binom_pows(x, u, deg);
+    let py = binom_pows(y, v, deg);
+    let mut cond = 1.0f64;
+    for dd in 0..=deg {
+        for n in 0..=dd {
+            let mm = dd - n;
+            let (a, b) = (&px[mm as usize], &py[n as usize]);
+            let (mut sum, mut abs) = (0.0, 0.0);
+            for i in 0..=mm as usize {
+                for j in 0..=n as usize {
+                    let t = a[i] * b[j] * mk[i + j];
+                    sum += t;
+                    abs += t.abs();
+                }
+            }
+            out[idx(mm, n)] = sum;
+            // every term 0 (η ≡ 0 along the ray, say): the output is exactly 0
+            if abs > 0.0 {
+                cond = cond.max(if sum > 0.0 { abs / sum } else { f64::INFINITY });
+            }
+        }
+    }
+    cond
 }

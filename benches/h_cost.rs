@@ -119,6 +119,8 @@ struct Sample {
     secs: f64,
     err: f64,
     route: usize,
+    kernel: (u32, u32, u32),
+    q: [f64; 5],
 }
 
 fn quantile(sorted: &[f64], q: f64) -> f64 {
@@ -165,6 +167,8 @@ fn per_value(c: &mut Criterion) {
                 secs: best,
                 err,
                 route,
+                kernel: (m, n, p),
+                q: [q.a, q.b, q.x, q.y, q.z],
             });
         }
         times.sort_by(f64::total_cmp);
@@ -205,12 +209,19 @@ fn per_value(c: &mut Criterion) {
             .filter(|s| s.route == ri)
             .map(|s| s.err)
             .fold(0.0, f64::max);
+        let w = all
+            .iter()
+            .filter(|s| s.route == ri)
+            .max_by(|a, b| a.secs.total_cmp(&b.secs))
+            .expect("values");
+        let (m, n, p) = w.kernel;
         eprintln!(
-            "{name:>10}: {:5} values, median {:8.3}, p99 {:8.1}, worst {:8.1}, error {err:.2e}",
+            "{name:>10}: {:5} values, median {:8.3}, p99 {:8.1}, worst {:8.1} (H_{m}_{n}_{p} at {:?}), error {err:.2e}",
             t.len(),
             quantile(&t, 0.5),
             quantile(&t, 0.99),
-            t[t.len() - 1]
+            t[t.len() - 1],
+            w.q
         );
     }
     if std::env::var("H_COST_CRITERION").is_ok_and(|v| v == "0") {

@@ -32,20 +32,21 @@
 //!   Each subtraction takes away at most a fraction α²·O(λ) ≤ 0.1 of the first term. The σ
 //!   expansion of ξ^m has mixed signs only where u < 0, and then |u| ≤ x (Q is in Δ, ξ_Q ≥ 0), so
 //!   its terms are at most 2^m times the value where the weight sits (σ ≲ 1/4 for r ≥ 4z).
-//! - r < 4z: Gauss–Legendre in σ (20 nodes on [0, ¼] and on [¼, 1]) with ξ = (1 − σ)x + σξ_Q
-//!   formed from non-negative terms. The integrand's poles are at σ = ±iz/r, |z/r| > ¼: each
-//!   panel's Bernstein ellipse parameter is ≥ 3.4, so the error is below 3⁻⁴⁰ times the
-//!   integrand's size on that ellipse.
+//! - r < 4z: Gauss–Legendre in σ with ξ = (1 − σ)x + σξ_Q formed from non-negative terms.
+//!   The integrand's poles are at σ = ±iz/r, |z/r| > ¼; the order comes from the Bernstein
+//!   ellipse through the pole ([`pole_order`]: ρ^(−2n) ≤ 1e-20, plus nodes for the
+//!   polynomial weight), on [0, 1], or on [0, ¼] and [¼, 1] where one panel would need more
+//!   than [`SPLIT_ORDER`] nodes ([`sigma_panels`]).
 //!
 //! # Along the edge
 //!
 //! I(t) is analytic in t except where σ²r² + z² = 0 for some σ ∈ [0, 1], i.e. on the cuts
 //! t = ±i·c, c ≥ s = √(h² + z²), and the polynomial factors are entire. With t = s sinh τ the
 //! cuts lie on Im τ = ±π/2 (r² + z² = s² cosh²τ), whatever h and z are; the τ range
-//! [asinh(t₁/s), asinh(t₂/s)] is cut into panels of half-length ≤ 1 with a 20-point Gauss rule
-//! each: Bernstein parameter 3.43 (ellipse through ±iπ/2), error ≲ 3⁻⁴⁰ times the
-//! integrand's size on the ρ = 3 ellipse, where h·I·dt/dτ is at most ~4 times its real-axis
-//! size (1/|cosh τ| at Im τ = 1.33). This is the geometric grading towards the foot of the
+//! [asinh(t₁/s), asinh(t₂/s)] is cut into panels of half-length ≤ 1.25 with a 20-point Gauss
+//! rule each: Bernstein parameter 2.86 (ellipse through ±iπ/2), error ≲ 2.7⁻⁴⁰ ≈ 6e-18 times
+//! the integrand's size on the ρ = 2.7 ellipse, where h·I·dt/dτ is at most ~9 times its
+//! real-axis size (1/|cosh τ| at Im τ = 1.46). This is the geometric grading towards the foot of the
 //! perpendicular from F that the edge terms need: the panel count grows like ln(len/s).
 //!
 //! # Foot outside Δ: the radial moments
@@ -82,9 +83,7 @@ use crate::quadrature::gauss::gauss_legendre;
 /// Gauss order per τ panel along an edge.
 const N_T: usize = 20;
 /// Largest half-length of a τ panel.
-const TAU_HALF: f64 = 1.0;
-/// Gauss order per σ panel of the direct radial rule.
-const N_SIGMA: usize = 20;
+const TAU_HALF: f64 = 1.25;
 /// Least c = d² + z² (at scale ~1) the split outside Δ takes: its σ panels grow by 4× from
 /// √c, so their number grows like log₄(1/√c), and below ~1e-154 the powers of D underflow.
 /// A point closer than 10⁻³⁰ diameters to Δ without being over it goes to the next route.
@@ -217,7 +216,8 @@ fn radial(
     }
 }
 
-/// [`radial`] by Gauss in σ on [0, ¼] and [¼, 1] (r < 4z).
+/// [`radial`] by Gauss in σ (r < 4z: the poles ±iz/r are beyond |σ| = ¼), on the panels of
+/// [`sigma_panels`].
 #[allow(clippy::too_many_arguments)]
 fn radial_gauss(
     x: f64,
@@ -233,10 +233,10 @@ fn radial_gauss(
     out.iter_mut().for_each(|o| *o = 0.0);
     let xq = (x + u).max(0.0);
     let yq = (y + v).max(0.0);
-    let rule = gauss_legendre::<f64>(N_SIGMA);
-    for (lo, hi) in [(0.0, 0.25), (0.25, 1.0)] {
+    let (pans, np) = sigma_panels(0.0, (z2 / r2).sqrt(), deg);
+    for &(lo, hi, n) in &pans[..np] {
         let (c, hl) = ((lo + hi) / 2.0, (hi - lo) / 2.0);
-        for &(node, w) in rule {
+        for &(node, w) in gauss_legendre::<f64>(n) {
             let sg = c + hl * node;
             let xi = (1.0 - sg) * x + sg * xq;
             let eta = (1.0 - sg) * y + sg * yq;
@@ -245,6 +245,43 @@ fn radial_gauss(
             add_monomials(out, k, xi, eta, deg);
         }
     }
+}
+
+/// Gauss order for [lo, hi] with the integrand's nearest pole at σ = pr + i·pi: the
+/// Bernstein ellipse through the pole has ρ = a + √(a² − 1), a = (|ζ − 1| + |ζ + 1|)/2 for
+/// the pole's image ζ on [−1, 1]; the order takes ρ^(−2n) ≤ e^(−46) ≈ 1e-20, plus nodes for
+/// the polynomial weight of degree `deg` (as in [`super::panels`]).
+fn pole_order(pr: f64, pi: f64, lo: f64, hi: f64, deg: u32) -> usize {
+    let (m, h) = ((lo + hi) / 2.0, (hi - lo) / 2.0);
+    let (zr, zi) = ((pr - m) / h, pi / h);
+    let a = ((zr - 1.0).hypot(zi) + (zr + 1.0).hypot(zi)) / 2.0;
+    let rho = a + (a * a - 1.0).max(0.0).sqrt();
+    let n = if rho > 1.0 {
+        (23.0 / rho.ln()).ceil()
+    } else {
+        64.0
+    };
+    (n.min(56.0) as usize).max(4) + deg.div_ceil(2) as usize + 1
+}
+
+/// Order above which the one σ panel [0, 1] is split into [0, ¼] and [¼, 1].
+const SPLIT_ORDER: usize = 28;
+
+/// The σ panels (lo, hi, order) of a ray whose radial integrand has its nearest poles at
+/// pr ± i·pi (|pr + i·pi| ≥ ⅛, pr ≤ 0 up to rounding): [0, 1] alone where its order
+/// ([`pole_order`]) is at most [`SPLIT_ORDER`], else [0, ¼] and [¼, 1] with theirs.
+fn sigma_panels(pr: f64, pi: f64, deg: u32) -> ([(f64, f64, usize); 2], usize) {
+    let n = pole_order(pr, pi, 0.0, 1.0, deg);
+    if n <= SPLIT_ORDER {
+        return ([(0.0, 1.0, n), (0.0, 0.0, 0)], 1);
+    }
+    (
+        [
+            (0.0, 0.25, pole_order(pr, pi, 0.0, 0.25, deg)),
+            (0.25, 1.0, pole_order(pr, pi, 0.25, 1.0, deg)),
+        ],
+        2,
+    )
 }
 
 /// out[idx(m, n)] += k·ξ^m·η^n for every m + n ≤ deg (≤ 4).
@@ -332,9 +369,6 @@ fn binom_pows(c: f64, d: f64, deg: u32) -> [[f64; 5]; 5] {
     p
 }
 
-/// Gauss order per σ panel of the outside route.
-const N_OUT: usize = 20;
-
 /// The foot F outside Δ (some h < 0): the split about the point F' of Δ nearest to F, where
 /// D = |F' − F + σ(Q − F')|² + z² ≥ d² + z², d = |F − F'| > 0. The sub-triangles (F', e) are
 /// signed (F' is on Δ's boundary up to rounding, so a sub-triangle of the edge through F' is
@@ -361,7 +395,6 @@ pub fn outside(q: &Query<f64>, e: &Edges<f64>, p: u32, deg: u32) -> Option<Vec<f
     // orders of magnitude, and one running sum of ~10⁴ of them lost 1e-13
     let (mut seg, mut loc, mut pan) = (vec![0.0; len], vec![0.0; len], vec![0.0; len]);
     let z2 = q.z * q.z;
-    let srule = gauss_legendre::<f64>(N_OUT);
     for ed in &ep.edges {
         let h = ed.h;
         if h == 0.0 {
@@ -398,12 +431,10 @@ pub fn outside(q: &Query<f64>, e: &Edges<f64>, p: u32, deg: u32) -> Option<Vec<f
                         (xq, yq),
                         (dx, dy),
                         (u, v),
-                        r,
-                        c,
+                        (r, g, nperp),
                         z2,
                         p,
                         deg,
-                        srule,
                         &mut seg,
                         &mut loc,
                     );
@@ -439,31 +470,29 @@ fn nearest(q: &Query<f64>) -> (f64, f64) {
     cands[best]
 }
 
-/// One ray of [`outside`] by Gauss panels in σ on [0, β], [β, 4β], … with β = √c/(2r)
-/// (Bernstein parameter ≥ 3 on each: the roots of D lie in Re σ ≤ 0 at |σ| = √c/r), into
-/// `loc` (overwritten).
+/// One ray of [`outside`] by Gauss in σ, into `loc` (overwritten). The roots of D are at
+/// σ = (−g ± i·√(r²c − g²))/r² (`nperp` = √(r²c − g²)), |σ| = √c/r: beyond ⅛ (rays below
+/// [`S_CLOSED`]) the panels of [`sigma_panels`]; within it (a longer ray whose closed form
+/// was turned down) panels [0, β], [β, 4β], … with β = √c/(2r), Bernstein parameter ≥ 3 on
+/// each, of [`N_NEAR`] nodes.
 #[allow(clippy::too_many_arguments)]
 fn outside_gauss(
     (fx, fy): (f64, f64),
     (xq, yq): (f64, f64),
     (dx, dy): (f64, f64),
     (u, v): (f64, f64),
-    r: f64,
-    c: f64,
+    (r, g, nperp): (f64, f64, f64),
     z2: f64,
     p: u32,
     deg: u32,
-    srule: &[(f64, f64)],
     seg: &mut [f64],
     loc: &mut [f64],
 ) {
     loc.iter_mut().for_each(|o| *o = 0.0);
-    let mut lo = 0.0;
-    let mut hi = (c.sqrt() / (2.0 * r)).min(1.0);
-    loop {
+    let mut panel = |lo: f64, hi: f64, n: usize| {
         let (cm, hl) = ((lo + hi) / 2.0, (hi - lo) / 2.0);
         seg.iter_mut().for_each(|o| *o = 0.0);
-        for &(sn, sw) in srule {
+        for &(sn, sw) in gauss_legendre::<f64>(n) {
             let sg = cm + hl * sn;
             let xi = (1.0 - sg) * fx + sg * xq;
             let eta = (1.0 - sg) * fy + sg * yq;
@@ -475,6 +504,21 @@ fn outside_gauss(
         for (o, v) in loc.iter_mut().zip(seg.iter()) {
             *o += hl * v;
         }
+    };
+    let r2 = r * r;
+    let (pr, pi) = (-g / r2, nperp / r2);
+    let dist = pr.hypot(pi);
+    if dist >= 0.125 {
+        let (pans, np) = sigma_panels(pr, pi, deg);
+        for &(lo, hi, n) in &pans[..np] {
+            panel(lo, hi, n);
+        }
+        return;
+    }
+    let mut lo = 0.0;
+    let mut hi = (0.5 * dist).min(1.0);
+    loop {
+        panel(lo, hi, N_NEAR);
         if hi >= 1.0 {
             break;
         }
@@ -482,6 +526,9 @@ fn outside_gauss(
         hi = (4.0 * hi).min(1.0);
     }
 }
+
+/// Gauss order per σ panel of [`outside_gauss`]'s geometric panels.
+const N_NEAR: usize = 20;
 
 /// Least S = r/√c at which a ray of [`outside`] takes the closed-form moments
 /// ([`outside_moments`]); below it the roots of D are at |σ| > 1/8 and the ray takes Gauss

@@ -9,22 +9,9 @@ use radcol::verify::hquad::{h_numerical_f64, h_semi_analytic};
 use rug::Float;
 use std::hint::black_box;
 
-/// Points typical of collocation: near above the element, beside it, and far from it.
-fn points() -> [(&'static str, Query<f64>); 6] {
-    [
-        ("inside", Query::new(2.0, 1.0, 1.5, 0.3, 0.5)),
-        ("outside", Query::new(2.0, 1.0, 3.0, -1.0, 0.2)),
-        ("small-z", Query::new(2.0, 1.0, 3.0, -1.0, 1e-9)),
-        ("far", Query::new(2.0, 1.0, 30.0, 12.0, 5.0)),
-        // a needle (b/a = 1e-6) seen from 4 widths above its middle
-        ("thin-near", Query::new(1.0, 1e-6, 0.5, 2.5e-7, 4e-6)),
-        // beside the small-angle vertex of a thin-ish triangle, within a width of it
-        (
-            "beside-wedge",
-            Query::new(0.93, 0.048, 0.00076, -0.0165, 4.3e-6),
-        ),
-    ]
-}
+#[path = "common/points.rs"]
+mod common_points;
+use common_points::points;
 
 fn f64_kernels(c: &mut Criterion) {
     let mut g = c.benchmark_group("f64");

@@ -2,6 +2,8 @@
 
 use std::path::Path;
 
+mod common;
+
 fn linked_images(md: &str) -> Vec<String> {
     md.match_indices("](")
         .filter_map(|(i, _)| md[i + 2..].split(')').next().map(str::to_string))
@@ -30,18 +32,7 @@ fn check_page(dir: &Path, page: &str) {
         );
     }
     // every table row has as many cells as its header
-    let mut cols = None;
-    for line in md.lines() {
-        if line.starts_with('|') {
-            let n = line.matches('|').count();
-            match cols {
-                None => cols = Some(n),
-                Some(c) => assert_eq!(c, n, "ragged table row: {line}"),
-            }
-        } else {
-            cols = None;
-        }
-    }
+    common::assert_tables_not_ragged(&md);
 }
 
 #[test]

@@ -33,18 +33,7 @@ fn check_page(dir: &Path, page: &str, min_plots: usize) {
         let closes = svg.matches('>').count();
         assert_eq!(opens, closes, "{img}: unbalanced angle brackets");
     }
-    let mut cols = None;
-    for line in md.lines() {
-        if line.starts_with('|') {
-            let n = line.matches('|').count();
-            match cols {
-                None => cols = Some(n),
-                Some(c) => assert_eq!(c, n, "ragged row: {line}"),
-            }
-        } else {
-            cols = None;
-        }
-    }
+    common::assert_tables_not_ragged(&md);
 }
 
 #[test]

@@ -66,6 +66,41 @@ impl MeshSize {
     }
 }
 
+/// The scene a computing command works on and how it is meshed, shared by `plan` and `solve`
+/// so that their flags are one definition: the SCENE argument, the mesh size, the collocation
+/// degree, model 3's discontinuity meshing and `--no-visibility`.
+#[derive(Args, Debug, Clone)]
+pub struct SceneSetup {
+    /// A model number (1, 2, 3), a scene file (JSON, see `radcol scene`), a mesh file
+    /// (.obj, .stl, .ply) or - (a scene file on standard input).
+    pub scene: String,
+    #[command(flatten)]
+    pub size: MeshSize,
+    /// Collocation degree: 0 (piecewise constant, centroids) or 1 (piecewise linear, three
+    /// Gauss nodes per triangle).
+    #[arg(long, default_value_t = 0)]
+    pub degree: u32,
+    /// Model 3's discontinuity meshing (S4 cut at x = 240).
+    #[arg(long)]
+    pub discontinuity: bool,
+    /// Treat every surface as transparent (V = 1).
+    #[arg(long)]
+    pub no_visibility: bool,
+}
+
+impl SceneSetup {
+    /// The scene with the mesh size applied, after checking the degree (0 or 1).
+    pub fn load(&self) -> Result<Scene, LoadError> {
+        if self.degree > 1 {
+            return Err(LoadError {
+                code: exit::BAD_INPUT,
+                message: format!("--degree {}: radcol has degrees 0 and 1", self.degree),
+            });
+        }
+        scene(&self.scene, self.size, self.discontinuity)
+    }
+}
+
 /// The global mesh.k that meshes `scene` into exactly `n` elements (the count grows with k;
 /// surfaces with their own size do not change with it).
 pub fn k_for_n(scene: &Scene, n: usize) -> Result<usize, String> {

@@ -258,20 +258,8 @@ pub enum Command {
     /// "fully_hidden", "kernels", …}; pairs are ordered node–element pairs, i ≠ j.
     #[command(after_help = exit_help::PLAIN)]
     Plan {
-        /// A model number (1, 2, 3), a scene file (JSON, see `radcol scene`), a mesh file
-        /// (.obj, .stl, .ply) or - (a scene file on standard input).
-        scene: String,
         #[command(flatten)]
-        size: flags::MeshSize,
-        /// Collocation degree: 0 (centroids) or 1 (three nodes per triangle).
-        #[arg(long, default_value_t = 0)]
-        degree: u32,
-        /// Model 3's discontinuity meshing (S4 cut at x = 240).
-        #[arg(long)]
-        discontinuity: bool,
-        /// Treat every surface as transparent (V = 1).
-        #[arg(long)]
-        no_visibility: bool,
+        setup: flags::SceneSetup,
         /// Print the plan as JSON (keys above).
         #[arg(long)]
         json: bool,
@@ -283,27 +271,15 @@ pub enum Command {
     /// text or JSON, and a VTK (ParaView) or PLY (MeshLab) file with per-face values.
     #[command(after_help = exit_help::SOLVE)]
     Solve {
-        /// A model number (1, 2, 3), a scene file (JSON, see `radcol scene`), a mesh file
-        /// (.obj, .stl, .ply) or - (a scene file on standard input).
-        scene: String,
         #[command(flatten)]
-        size: flags::MeshSize,
-        /// Collocation degree: 0 (piecewise constant, centroids) or 1 (piecewise linear, three
-        /// Gauss nodes per triangle; JSON adds "nodes" and "nodal" per element, files get the
-        /// element means).
-        #[arg(long, default_value_t = 0)]
-        degree: u32,
-        /// Model 3's discontinuity meshing (S4 cut at x = 240).
-        #[arg(long)]
-        discontinuity: bool,
-        /// Treat every surface as transparent (V = 1).
-        #[arg(long)]
-        no_visibility: bool,
+        setup: flags::SceneSetup,
         /// JSON: {"scene", "elements", "plan", "residual_inf", "radiosity": [{"surface",
         /// "centroid", "area", "radiosity"}, …], …}.
         #[arg(long)]
         json: bool,
-        /// Write a legacy VTK file (per-cell scalar "radiosity").
+        /// Write a legacy VTK UNSTRUCTURED_GRID file (ParaView, meshio, pyvista): shared
+        /// points; cell data radiosity, surface, rho, emission; degree 1 adds point data
+        /// radiosity.
         #[arg(long)]
         vtk: Option<PathBuf>,
         /// Write an ASCII PLY file (per-face quality and grey colour).
@@ -622,31 +598,19 @@ fn run_command(command: Command) -> i32 {
             discontinuity,
         } => scene::run(model, size, discontinuity),
         Command::Plan {
-            scene,
-            size,
-            degree,
-            discontinuity,
-            no_visibility,
+            setup,
             json,
             threads: _,
-        } => plan::run(&scene, size, degree, discontinuity, no_visibility, json),
+        } => plan::run(&setup, json),
         Command::Solve {
-            scene,
-            size,
-            degree,
-            discontinuity,
-            no_visibility,
+            setup,
             json,
             vtk,
             ply,
             solver,
             threads: _,
         } => solve::run(solve::SolveOpts {
-            scene,
-            size,
-            degree,
-            discontinuity,
-            no_visibility,
+            setup,
             json,
             vtk,
             ply,

@@ -1,29 +1,19 @@
 //! `radcol plan`: what a scene's collocation system needs and what radcol leaves out
 //! (pair classes, visibility work, kernels), as text or JSON.
 
-use super::flags::{self, MeshSize};
+use super::flags::SceneSetup;
 use crate::radiosity::plan::plan_degree;
 use std::fmt::Write as _;
 
-pub fn run(
-    scene_arg: &str,
-    size: MeshSize,
-    degree: u32,
-    discontinuity: bool,
-    no_visibility: bool,
-    json: bool,
-) -> i32 {
-    let scene = match flags::scene(scene_arg, size, discontinuity) {
+pub fn run(setup: &SceneSetup, json: bool) -> i32 {
+    let scene_arg = &setup.scene;
+    let scene = match setup.load() {
         Ok(s) => s,
         Err(e) => {
             eprintln!("radcol plan: {e}");
             return e.code;
         }
     };
-    if degree > 1 {
-        eprintln!("radcol plan: --degree {degree}: radcol has degrees 0 and 1");
-        return 2;
-    }
     let ms = match scene.mesh() {
         Ok(m) => m,
         Err(e) => {
@@ -31,7 +21,7 @@ pub fn run(
             return 2;
         }
     };
-    let p = plan_degree(&ms, !no_visibility, degree);
+    let p = plan_degree(&ms, !setup.no_visibility, setup.degree);
     if json {
         let text = serde_json::to_string(&p).expect("plan serialises");
         return crate::validate::files::print_exit("plan", &format!("{text}\n"));

@@ -15,11 +15,7 @@ use std::path::{Path, PathBuf};
 /// Options of `radcol solve`.
 #[derive(Debug, Clone)]
 pub struct SolveOpts {
-    pub scene: String,
-    pub size: super::flags::MeshSize,
-    pub degree: u32,
-    pub discontinuity: bool,
-    pub no_visibility: bool,
+    pub setup: super::flags::SceneSetup,
     pub json: bool,
     pub vtk: Option<PathBuf>,
     pub ply: Option<PathBuf>,
@@ -52,20 +48,18 @@ pub fn run(o: SolveOpts) -> i32 {
 }
 
 fn run_inner(o: &SolveOpts) -> Result<String, Fail> {
-    if o.degree > 1 {
-        return Err(format!("--degree {}: radcol has degrees 0 and 1", o.degree).into());
-    }
-    let scene = super::flags::scene(&o.scene, o.size, o.discontinuity)
-        .map_err(|e| Fail(e.code, e.message))?;
+    let scene = o.setup.load().map_err(|e| Fail(e.code, e.message))?;
     let options = Options {
-        degree: o.degree,
-        visibility: !o.no_visibility,
-        iteration_check: o.degree == 0,
+        degree: o.setup.degree,
+        visibility: !o.setup.no_visibility,
+        iteration_check: o.setup.degree == 0,
         solver: o.solver,
     };
     // before any work: refuse a system that would not fit in memory
-    check_memory(&scene, &options).map_err(|e| format!("{}: {e}", o.scene))?;
-    let ms = scene.mesh().map_err(|e| format!("{}: {e}", o.scene))?;
+    check_memory(&scene, &options).map_err(|e| format!("{}: {e}", o.setup.scene))?;
+    let ms = scene
+        .mesh()
+        .map_err(|e| format!("{}: {e}", o.setup.scene))?;
     // output paths checked (and their temporary files created) before the work, never the
     // scene file itself
     let outs: Vec<&Path> = [&o.vtk, &o.ply]
@@ -73,7 +67,7 @@ fn run_inner(o: &SolveOpts) -> Result<String, Fail> {
         .flatten()
         .map(|p| p.as_path())
         .collect();
-    let input = Path::new(&o.scene);
+    let input = Path::new(&o.setup.scene);
     let inputs: Vec<&Path> = if input.is_file() { vec![input] } else { vec![] };
     let prepared = files::prepare(&outs, &inputs)?;
     let bar = super::progress_bar(
@@ -187,7 +181,7 @@ fn table(o: &SolveOpts, sol: &Solution) -> String {
         ms.elements.len(),
         sol.degree,
         sol.values.len(),
-        if o.no_visibility {
+        if o.setup.no_visibility {
             "off (V = 1)"
         } else {
             "exact"

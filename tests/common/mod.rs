@@ -112,3 +112,19 @@ pub fn run_ok(cmd: &mut Command) -> std::process::Output {
     );
     out
 }
+
+/// Every Markdown table row of `md` has as many cells as its header row.
+pub fn assert_tables_not_ragged(md: &str) {
+    let mut cols = None;
+    for line in md.lines() {
+        if line.starts_with('|') {
+            let n = line.matches('|').count();
+            match cols {
+                None => cols = Some(n),
+                Some(c) => assert_eq!(c, n, "ragged table row: {line}"),
+            }
+        } else {
+            cols = None;
+        }
+    }
+}

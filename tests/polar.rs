@@ -111,3 +111,56 @@ fn polar_within_1e_14_of_512_bits() {
     assert!(worst.0 <= 1e-14, "worst {:.2e}: {}", worst.0, worst.1);
     eprintln!("polar: {count} tables, worst {:.2e}: {}", worst.0, worst.1);
 }
+
+/// The split outside Δ where its rays take the closed-form radial moments at every S = r/√c
+/// from 8 up (feet 1e-4…1 diameters beyond an edge or a vertex, z = 0 or up to a diameter, on
+/// fat and thin triangles): the same 512-bit closed forms, the same bound (measured worst
+/// 1.4e-15, 224 tables).
+#[test]
+fn outside_split_within_1e_14_of_512_bits() {
+    let mut rng = SplitMix64::new(0x0d7);
+    let mut worst = (0.0f64, String::new());
+    let mut count = 0;
+    for &(a, b) in &[(1.0, 1.0), (1.0, 0.3), (0.13, 1.0), (1.0, 1e-3)] {
+        let l = f64::hypot(a, b);
+        for k in 0..28 {
+            let d = 10f64.powf(-4.0 + 4.0 * rng.uniform()) * l;
+            let w = rng.uniform();
+            let (x, y) = match k % 7 {
+                0 => (w * a, -d),
+                1 => (a + d, w * b),
+                2 => (w * a - d * b / l, w * b + d * a / l),
+                3 => (-d, -d * w),
+                4 => (-d * w, d * w * 0.5),
+                5 => (a + d * w, -d),
+                _ => (a + d * w, b + d),
+            };
+            let z = if k % 3 == 0 {
+                0.0
+            } else {
+                10f64.powf(-14.0 + 14.0 * rng.uniform()) * l
+            };
+            let q = [a, b, x, y, z];
+            let qq = Query::new(a, b, x, y, z);
+            for (p, deg) in [(4u32, 4u32), (2, 2)] {
+                let Some(got) = polar::integrate(&qq, p, deg) else {
+                    continue;
+                };
+                count += 1;
+                let want = mp(q, p);
+                for (i, (g, w)) in got.iter().zip(&want).enumerate() {
+                    let e = (Float::with_val(512, *g - w) / w).to_f64().abs();
+                    if e > worst.0 || e.is_nan() {
+                        worst = (e, format!("p {p} slot {i} at {q:?}"));
+                    }
+                }
+            }
+        }
+    }
+    assert!(count >= 200, "the route applied to only {count} tables");
+    assert!(worst.0 <= 1e-14, "worst {:.2e}: {}", worst.0, worst.1);
+    eprintln!(
+        "outside: {count} tables, worst {:.2e}: {}",
+        worst.0, worst.1
+    );
+}

@@ -35,10 +35,19 @@
 //!   (Φ'' = ln(x² + d²); d = 0: collinear edges, a shared edge).
 //!
 //! Every term is also added up in absolute value, with the conditioning of the dilogarithm
-//! near its branch point, into an error scale ([`EdgePair::scale`]): `ε · scale` bounds the
-//! rounding error of I (within a small factor), which is what the driver uses to decide
-//! whether f64 is enough (nearly parallel skew edges make d²/sin α large; far-apart polygons
-//! make the terms much larger than their sum).
+//! near its branch point, into an error scale ([`EdgePair::scale`]), which is what the
+//! driver uses to decide whether f64 is enough (nearly parallel skew edges make d²/sin α
+//! large; far-apart polygons make the terms much larger than their sum). For skew edges the
+//! sum of the terms' magnitudes is not enough: the closest points s*, l* of the two lines are
+//! computed with an absolute error of about ε|w₀|/sin²α, and the corner sum is sensitive to
+//! them, so the f64 error grows as fast as 1/sin²α beyond ε·Σ|term|; and the factor cos α
+//! carries an error of 3ε. The scale is therefore (2 + 4/sin²α)·|cos α|·Σ|term| + 3|Σ ± G|,
+//! and infinite when the value is not finite (f64 overflows in the dilogarithm terms of
+//! edges within about 1e-7 rad of parallel). The factors are measured, not derived: on two
+//! sets of 60 000 random edge pairs (half of them within 1e-8–1 rad of parallel, 1e-3–5
+//! apart) the f64 error against 300 bits reached 0.50 and 0.16 of ε·scale (and 3·10⁵ times
+//! ε·Σ|term| without the factors);
+//! `tests/viewfactor_routes.rs` repeats the check on 6 000.
 
 use crate::geometry::{V3, cross, dot, norm, sub};
 use crate::precision::Real;
@@ -199,11 +208,17 @@ pub fn edge_pair<R: Real>(a0: &V3<R>, a1: &V3<R>, b0: &V3<R>, b1: &V3<R>) -> Edg
             }
         }
     }
-    scale *= c.abs().to_f64();
-    EdgePair {
-        value: total * &c,
-        scale,
-    }
+    // the terms' magnitudes times the sensitivity to the rounding of the closest points
+    // (which grows as 1/sin²α: module docs), and the rounding of cos α itself
+    let sg = sg.to_f64();
+    let scale = scale * c.abs().to_f64() * (2.0 + 4.0 / (sg * sg)) + 3.0 * total.abs().to_f64();
+    let value = total * &c;
+    let scale = if value.is_finite() {
+        scale
+    } else {
+        f64::INFINITY
+    };
+    EdgePair { value, scale }
 }
 
 /// Parallel (or antiparallel) edges: both along u, the second from t0 to t1.

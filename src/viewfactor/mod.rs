@@ -28,9 +28,11 @@
 //!   error scale; where ε·scale exceeds [`F64_TOLERANCE`] of the result (polygons far apart
 //!   relative to their size: the contour sum adds terms of size L² ln r to get
 //!   A_A F_AB ~ L⁴/r², so it loses about (r/L)² ε; or seen nearly edge-on), the pair is
-//!   integrated by [`far`] (Lambert's point-to-polygon formula over a Gauss rule on the
-//!   emitter) when the polygons are far enough apart for it, else recomputed by the closed
-//!   form in MPFR at as many bits as the error scale asks for. [`ViewFactors::bits`] says
+//!   integrated by [`far`] (Lambert's point-to-polygon formula over a Gauss rule on one
+//!   polygon, its order from the true distance between the two) when they are far enough
+//!   apart for it and its own error estimate is below [`F64_TOLERANCE`], else recomputed by
+//!   the closed form in MPFR at as many bits as the error scale asks for. [`ViewFactors::route`]
+//!   says which route gave the value, [`ViewFactors::bits`]
 //!   whether MPFR ran. `tests/viewfactor.rs` measures the result against the closed form at
 //!   300 bits on random triangles and quadrilaterals in random orientations.
 //! - **Precision** ([`exchange`], [`view_factors_at`]): the closed form for every edge pair at
@@ -112,6 +114,22 @@ pub struct ViewFactors {
     pub area_b: f64,
     /// 53 when f64 sufficed, else the MPFR precision used.
     pub bits: u32,
+    /// Which route gave the value.
+    pub route: Route,
+    /// The route's own estimate of the relative error of `exchange` (f64 routes: the bound
+    /// each route's docs derive; MPFR: the final rounding to f64, ε).
+    pub estimate: f64,
+}
+
+/// The route of an f64 view factor ([`view_factors`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Route {
+    /// The f64 contour sum of [`contour`] (nothing in front: 0).
+    Contour,
+    /// The emitter integral of Lambert's formula of [`far`].
+    Far,
+    /// The closed form in MPFR.
+    Mpfr,
 }
 
 /// A validated polygon: vertices, unit normal, area.
@@ -348,27 +366,35 @@ pub fn view_factors(a: &[[f64; 3]], b: &[[f64; 3]]) -> Result<ViewFactors, ViewF
         exchange_clipped_f64(&ca, &na, &cb, &nb)
     };
     let est = f64::EPSILON * scale;
-    let far_order = || {
+    let far_route = || {
         if empty {
             return None;
         }
-        far::order(&ca, &cb).map(|n| far::exchange(&ca, &na, &cb, n))
+        let plan = far::plan(&ca, &na, &cb, &nb)?;
+        let (xf, ef) = far::exchange(&ca, &na, &cb, &nb, plan);
+        (ef <= F64_TOLERANCE * xf.abs()).then_some((xf, ef))
     };
-    let (x, bits) = if est <= F64_TOLERANCE * x.abs() || (x == 0.0 && scale == 0.0) {
-        (x, 53)
-    } else if let Some(xf) = far_order() {
-        (xf, 53)
+    let (x, bits, route, err) = if est <= F64_TOLERANCE * x.abs() || (x == 0.0 && scale == 0.0) {
+        (x, 53, Route::Contour, est)
+    } else if let Some((xf, ef)) = far_route() {
+        (xf, 53, Route::Far, ef)
     } else {
         // bits so that 2^(1−bits)·scale ≤ 1e-17·|x| (|x| from f64, or a tiny fraction of
         // the scale when f64 lost everything), plus a margin
         let want = 1e-17 * x.abs().max(est * 1e-30);
-        let bits = (1.0 + (scale / want).log2()).ceil() as i64 + 16;
-        let bits = bits.clamp(113, 4096) as u32;
+        let need = 1.0 + (scale / want).log2();
+        // a non-finite scale (f64 overflowed): a precision far beyond any finite need
+        let bits = if need.is_finite() {
+            (need.ceil() + 16.0).clamp(113.0, 4096.0) as u32
+        } else {
+            1024
+        };
         let _g = Precision::set(bits);
         let pa = polygon::<rug::Float>(a, 'a')?;
         let pb = polygon::<rug::Float>(b, 'b')?;
         let (xm, _) = exchange(&pa, &pb);
-        (xm.to_f64(), bits)
+        let xm = xm.to_f64();
+        (xm, bits, Route::Mpfr, f64::EPSILON * xm.abs())
     };
     let x = x.max(0.0);
     Ok(ViewFactors {
@@ -378,5 +404,7 @@ pub fn view_factors(a: &[[f64; 3]], b: &[[f64; 3]]) -> Result<ViewFactors, ViewF
         area_a,
         area_b,
         bits,
+        route,
+        estimate: if x > 0.0 { err / x } else { 0.0 },
     })
 }

@@ -25,19 +25,30 @@
 //!   Bernstein-ellipse rate ρ = h + (1 + h²)^{1/2}, h = 2δ/D (the spheroid argument of
 //!   [`super::contour`]: a point q at distance δ from a segment of length L has
 //!   |q − p₀| + |q − p₁| ≥ (L² + 4δ²)^{1/2}). The order is n = ⌈[`ORDER_K`]/ln ρ⌉ + 1
-//!   (ρ^{−2(n−1)} ≤ e^{−2·ORDER_K}); the side with fewer points is taken. δ is the distance of
+//!   (ρ^{−2(n−1)} ≤ e^{−2·ORDER_K}); the side with fewer points is tried first, the other
+//!   when the first one's estimate is too large. δ is the distance of
 //!   the two convex polygons: the least of the edge-to-edge distances and the distances of
 //!   each one's vertices to the other where they project inside it.
-//! - **The error estimate.** Every term t = θ_k⟨n, c_k⟩/|c_k| is computed from R_k (relative
-//!   error ε per component, with p's own rounding), E_k (exact up to ε) and θ_k (atan2 of
-//!   |c_k| and R_k·R_{k+1}, a few ε relative): the rounding of ⟨n, c_k⟩ is at most about
-//!   3ε|R_k||E_k| (a component error of 2ε|R_k||E_k| and the perturbation of R_k), the rest
-//!   relative. So the estimate is ε Σ w (4|t| + 3θ_k|R_k||E_k|/|c_k|)/(2π), which also covers
-//!   the cancellation of Σ_k when R is seen nearly edge-on or nearly in E's plane. The driver
-//!   ([`super::view_factors`]) takes the result only when the estimate is below
-//!   [`super::F64_TOLERANCE`] of it. `tests/viewfactor_routes.rs` checks the route and its
-//!   estimate against 300-bit values on random pairs.
+//! - **The cosine factor in double-double.** ⟨n, c_k⟩ is what cancels where R is seen nearly
+//!   edge-on from E (or lies near E's plane): it is the triple product det(n, R_k, E_k), and
+//!   rounding R_k, E_k or n to f64 changes it by about ε|R_k||E_k|, far more than its value.
+//!   Over one fan triangle it is affine in the rule's (s, u): α_k − sβ_k − uγ_k, with α_k,
+//!   β_k, γ_k triple products of E's area vector N (divided by |N|) and exact vertex
+//!   differences, computed once per triangle and edge in double-double ([`super::dd`]), and
+//!   evaluated at each point with the products' and sums' rounding errors added back. Every
+//!   other factor of a term (θ_k from |c_k| and R_k·R_{k+1}, |c_k|) is then computed with a
+//!   relative error of a few ε.
+//! - **The error estimate.** With every term t = θ_k⟨n, c_k⟩/|c_k| accurate to a few ε
+//!   relative, the rounding error of the sum is bounded by about ε Σ w|t| (the sum's own
+//!   cancellation, which is large where R nearly touches E's plane), and the estimate is
+//!   [`ERROR_FACTOR`]·ε·Σ w|t|/(2π). The factor is measured, not derived: on 400 random pairs
+//!   (`tests/viewfactor_routes.rs`, checked there on every run against 300-bit values) the
+//!   error reached 0.42 of the estimate. The driver ([`super::view_factors`]) takes the result
+//!   only when the estimate is below [`super::F64_TOLERANCE`] of it. The estimate does not
+//!   include the rule's truncation (the order's target e^{−2·ORDER_K} ≈ 3e-17 relative to the
+//!   integrand's size on the Bernstein ellipse); the 300-bit comparisons measure both.
 
+use super::dd::{self, Dd};
 use super::lanes::{Lanes, S1, atan2_pos};
 use crate::geometry::{V3, cross, dot, norm, sub};
 use crate::quadrature::gauss::gauss_legendre;
@@ -45,7 +56,10 @@ use std::f64::consts::PI;
 use std::sync::OnceLock;
 
 /// Largest order per direction of the emitter rule.
-pub const MAX_ORDER: usize = 40;
+pub const MAX_ORDER: usize = 64;
+
+/// The estimate's factor: ERROR_FACTOR · ε · Σ w|t| (module docs).
+pub const ERROR_FACTOR: f64 = 4.0;
 
 /// The order's constant: n = ⌈ORDER_K / ln ρ⌉ + 1.
 pub const ORDER_K: f64 = 19.0;
@@ -161,15 +175,19 @@ pub struct Plan {
     pub n: usize,
 }
 
-/// The cheaper of the two sides for clipped polygons a, b, or None when they are too close.
-pub fn plan(a: &[V3<f64>], na: &V3<f64>, b: &[V3<f64>], nb: &V3<f64>) -> Option<Plan> {
+/// The two sides for clipped polygons a, b, the cheaper first; None for a side too close
+/// for [`MAX_ORDER`].
+pub fn plans(a: &[V3<f64>], na: &V3<f64>, b: &[V3<f64>], nb: &V3<f64>) -> [Option<Plan>; 2] {
     let delta = distance(a, na, b, nb);
-    let cost = |v: &[V3<f64>]| order(delta, diameter(v)).map(|n| (n, (v.len() - 2) * n * n));
-    match (cost(a), cost(b)) {
-        (Some((n, ca)), Some((_, cb))) if ca <= cb => Some(Plan { over_a: true, n }),
-        (_, Some((n, _))) => Some(Plan { over_a: false, n }),
-        (Some((n, _)), None) => Some(Plan { over_a: true, n }),
-        (None, None) => None,
+    let side = |v: &[V3<f64>], over_a: bool| {
+        order(delta, diameter(v)).map(|n| ((v.len() - 2) * n * n, Plan { over_a, n }))
+    };
+    match (side(a, true), side(b, false)) {
+        (Some((ca, pa)), Some((cb, pb))) if cb < ca => [Some(pb), Some(pa)],
+        (pa, pb) => {
+            let (pa, pb) = (pa.map(|p| p.1), pb.map(|p| p.1));
+            if pa.is_some() { [pa, pb] } else { [pb, pa] }
+        }
     }
 }
 
@@ -191,9 +209,40 @@ pub fn point_to_polygon(p: &V3<f64>, np: &V3<f64>, b: &[V3<f64>]) -> f64 {
     -s / (2.0 * PI)
 }
 
-/// Σ over one lane group of points of Σ_k θ_k⟨n, c_k⟩/|c_k| and of its error terms.
+/// ⟨n, c_k⟩ = α − sβ − uγ for one receiver edge k over one fan triangle of the emitter, the
+/// coefficients as double-doubles (hi, lo), β and γ negated.
+#[derive(Clone, Copy, Default)]
+struct Coef {
+    a: (f64, f64),
+    nb: (f64, f64),
+    ng: (f64, f64),
+}
+
+/// α + s·β' + u·γ' (β' = −β, γ' = −γ) with the products' and sums' rounding errors added
+/// back (FMA products, TwoSum): relative error about ε plus 2⁻¹⁰⁴ of the terms.
 #[inline(always)]
-fn group<L: Lanes>(p: &[L; 3], n: &V3<f64>, r: &[V3<f64>], e: &[(V3<f64>, f64)]) -> (L, L) {
+fn affine_dd<L: Lanes>(c: &Coef, s: L, u: L) -> L {
+    let zero = L::splat(0.0);
+    let (bh, gh) = (L::splat(c.nb.0), L::splat(c.ng.0));
+    let p1 = s.mul(bh);
+    let e1 = s.fma(bh, zero.sub(p1));
+    let p2 = u.mul(gh);
+    let e2 = u.fma(gh, zero.sub(p2));
+    let ah = L::splat(c.a.0);
+    let t1 = ah.add(p1);
+    let bb = t1.sub(ah);
+    let f1 = ah.sub(t1.sub(bb)).add(p1.sub(bb));
+    let t2 = t1.add(p2);
+    let bb = t2.sub(t1);
+    let f2 = t1.sub(t2.sub(bb)).add(p2.sub(bb));
+    let lo = s.fma(L::splat(c.nb.1), u.fma(L::splat(c.ng.1), L::splat(c.a.1)));
+    t2.add(lo.add(f1.add(f2).add(e1.add(e2))))
+}
+
+/// Σ over one lane group of points (p = v₀ + s e₁ + u e₂) of Σ_k θ_k⟨n, c_k⟩/|c_k| and of
+/// its error terms |θ_k⟨n, c_k⟩/|c_k||.
+#[inline(always)]
+fn group<L: Lanes>(p: &[L; 3], s: L, u: L, r: &[V3<f64>], e: &[V3<f64>], co: &[Coef]) -> (L, L) {
     let m = r.len();
     let rel = |q: &V3<f64>| {
         [
@@ -203,13 +252,12 @@ fn group<L: Lanes>(p: &[L; 3], n: &V3<f64>, r: &[V3<f64>], e: &[(V3<f64>, f64)])
         ]
     };
     let zero = L::splat(0.0);
-    let (nx, ny, nz) = (L::splat(n[0]), L::splat(n[1]), L::splat(n[2]));
     let first = rel(&r[0]);
     let mut r0 = first;
-    let (mut v, mut s) = (zero, zero);
+    let (mut v, mut sc) = (zero, zero);
     for k in 0..m {
         let r1 = if k + 1 < m { rel(&r[k + 1]) } else { first };
-        let (ek, elen) = &e[k];
+        let ek = &e[k];
         let (ex, ey, ez) = (L::splat(ek[0]), L::splat(ek[1]), L::splat(ek[2]));
         let cx = r0[1].mul(ez).sub(r0[2].mul(ey));
         let cy = r0[2].mul(ex).sub(r0[0].mul(ez));
@@ -217,44 +265,62 @@ fn group<L: Lanes>(p: &[L; 3], n: &V3<f64>, r: &[V3<f64>], e: &[(V3<f64>, f64)])
         let cn = cx.fma(cx, cy.fma(cy, cz.mul(cz))).sqrt();
         let d = r0[0].fma(r1[0], r0[1].fma(r1[1], r0[2].mul(r1[2])));
         let th = atan2_pos(cn, d);
-        let nc = cx.fma(nx, cy.fma(ny, cz.mul(nz)));
+        let nc = affine_dd(&co[k], s, u);
         // θ/|c| (0 where c = 0: p on the line of the edge, outside it, θ = 0)
         let q = cn.gt_select(zero, th.div(cn), zero);
-        let r0n = r0[0].fma(r0[0], r0[1].fma(r0[1], r0[2].mul(r0[2]))).sqrt();
-        v = q.fma(nc, v);
-        s = q.fma(
-            L::splat(4.0)
-                .mul(nc.abs())
-                .add(L::splat(3.0 * elen).mul(r0n)),
-            s,
-        );
+        let t = q.mul(nc);
+        v = v.add(t);
+        sc = sc.add(t.abs());
         r0 = r1;
     }
-    (v, s)
+    (v, sc)
 }
 
-/// ∫_E Σ_k θ_k⟨n, c_k⟩/|c_k| dE by the order-n rule, and the same of the error terms.
+/// ∫_E Σ_k θ_k⟨n, c_k⟩/|c_k| dE by the order-n rule, and the same of the terms' magnitudes.
 #[inline(always)]
-fn integrate<L: Lanes>(em: &[V3<f64>], n: &V3<f64>, r: &[V3<f64>], order: usize) -> (f64, f64) {
+fn integrate<L: Lanes>(em: &[V3<f64>], r: &[V3<f64>], order: usize) -> (f64, f64) {
     let rule = &rules()[order];
     let m = r.len();
-    let mut ebuf = [([0.0; 3], 0.0); 16];
-    let mut eheap = Vec::new();
-    let e: &mut [(V3<f64>, f64)] = if m <= 16 {
-        &mut ebuf[..m]
+    let mut ebuf = [[0.0; 3]; 16];
+    let mut cbuf = [Coef::default(); 16];
+    let mut heap = (Vec::new(), Vec::new());
+    let (e, co): (&mut [V3<f64>], &mut [Coef]) = if m <= 16 {
+        (&mut ebuf[..m], &mut cbuf[..m])
     } else {
-        eheap.resize(m, ([0.0; 3], 0.0));
-        &mut eheap
+        heap.0.resize(m, [0.0; 3]);
+        heap.1.resize(m, Coef::default());
+        (&mut heap.0, &mut heap.1)
     };
     for k in 0..m {
-        let ek = sub(&r[(k + 1) % m], &r[k]);
-        e[k] = (ek, norm(&ek));
+        e[k] = sub(&r[(k + 1) % m], &r[k]);
     }
+    // the emitter's area vector N from the exact vertex differences, and 1/|N|
+    let v0 = &em[0];
+    let mut area = [Dd::default(); 3];
+    for k in 1..em.len() - 1 {
+        let c = dd::cross(&dd::vdiff(&em[k], v0), &dd::vdiff(&em[k + 1], v0));
+        area = std::array::from_fn(|i| area[i].add(c[i]));
+    }
+    let inv_n = 1.0 / norm(&area.map(|x| x.hi));
     let (mut tot, mut sct) = (0.0, 0.0);
     for k in 1..em.len() - 1 {
-        let v0 = &em[0];
         let e1 = sub(&em[k], v0);
         let e2 = sub(&em[k + 1], &em[k]);
+        let (e1d, e2d) = (dd::vdiff(&em[k], v0), dd::vdiff(&em[k + 1], &em[k]));
+        for j in 0..m {
+            let ej = dd::vdiff(&r[(j + 1) % m], &r[j]);
+            let tp = |x: &dd::V3dd| {
+                let t = dd::dot(&area, &dd::cross(x, &ej)).scale(inv_n);
+                (t.hi, t.lo)
+            };
+            let nb = tp(&e1d);
+            let ng = tp(&e2d);
+            co[j] = Coef {
+                a: tp(&dd::vdiff(&r[j], v0)),
+                nb: (-nb.0, -nb.1),
+                ng: (-ng.0, -ng.1),
+            };
+        }
         let jac = norm(&cross(&e1, &e2));
         let (mut acc, mut sc) = (L::splat(0.0), L::splat(0.0));
         let mut i = 0;
@@ -265,7 +331,7 @@ fn integrate<L: Lanes>(em: &[V3<f64>], n: &V3<f64>, r: &[V3<f64>], order: usize)
             let p: [L; 3] = std::array::from_fn(|c| {
                 s.fma(L::splat(e1[c]), u.fma(L::splat(e2[c]), L::splat(v0[c])))
             });
-            let (v, sv) = group(&p, n, r, e);
+            let (v, sv) = group(&p, s, u, r, e, co);
             acc = w.fma(v, acc);
             sc = w.fma(sv, sc);
             i += L::N;
@@ -278,15 +344,15 @@ fn integrate<L: Lanes>(em: &[V3<f64>], n: &V3<f64>, r: &[V3<f64>], order: usize)
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
-fn integrate_avx2(em: &[V3<f64>], n: &V3<f64>, r: &[V3<f64>], order: usize) -> (f64, f64) {
+fn integrate_avx2(em: &[V3<f64>], r: &[V3<f64>], order: usize) -> (f64, f64) {
     use super::lanes::{S4, Two};
-    integrate::<Two<S4>>(em, n, r, order)
+    integrate::<Two<S4>>(em, r, order)
 }
 
-/// A_A F_AB for clipped polygons a, b (unit normals facing each other) by the plan's side
-/// and order, and its error estimate (module docs).
-pub fn exchange(a: &[V3<f64>], na: &V3<f64>, b: &[V3<f64>], nb: &V3<f64>, p: Plan) -> (f64, f64) {
-    let (em, n, r) = if p.over_a { (a, na, b) } else { (b, nb, a) };
+/// A_A F_AB for clipped polygons a, b (normals facing each other) by the plan's side and
+/// order, and its error estimate (module docs; the emitter's normal is its vertices' own).
+pub fn exchange(a: &[V3<f64>], b: &[V3<f64>], p: Plan) -> (f64, f64) {
+    let (em, r) = if p.over_a { (a, b) } else { (b, a) };
     let (v, s) = {
         #[cfg(target_arch = "x86_64")]
         {
@@ -294,13 +360,16 @@ pub fn exchange(a: &[V3<f64>], na: &V3<f64>, b: &[V3<f64>], nb: &V3<f64>, p: Pla
                 && std::arch::is_x86_feature_detected!("fma")
             {
                 // SAFETY: the CPU has AVX2 and FMA (checked just above)
-                unsafe { integrate_avx2(em, n, r, p.n) }
+                unsafe { integrate_avx2(em, r, p.n) }
             } else {
-                integrate::<S1>(em, n, r, p.n)
+                integrate::<S1>(em, r, p.n)
             }
         }
         #[cfg(not(target_arch = "x86_64"))]
-        integrate::<S1>(em, n, r, p.n)
+        integrate::<S1>(em, r, p.n)
     };
-    (-v / (2.0 * PI), f64::EPSILON * s / (2.0 * PI))
+    (
+        -v / (2.0 * PI),
+        ERROR_FACTOR * f64::EPSILON * s / (2.0 * PI),
+    )
 }

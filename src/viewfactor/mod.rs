@@ -40,6 +40,7 @@
 
 pub mod clausen;
 pub mod contour;
+pub mod dd;
 pub mod edges;
 pub mod far;
 pub mod lanes;
@@ -370,9 +371,11 @@ pub fn view_factors(a: &[[f64; 3]], b: &[[f64; 3]]) -> Result<ViewFactors, ViewF
         if empty {
             return None;
         }
-        let plan = far::plan(&ca, &na, &cb, &nb)?;
-        let (xf, ef) = far::exchange(&ca, &na, &cb, &nb, plan);
-        (ef <= F64_TOLERANCE * xf.abs()).then_some((xf, ef))
+        far::plans(&ca, &na, &cb, &nb)
+            .into_iter()
+            .flatten()
+            .map(|plan| far::exchange(&ca, &cb, plan))
+            .find(|(xf, ef)| *ef <= F64_TOLERANCE * xf.abs())
     };
     let (x, bits, route, err) = if est <= F64_TOLERANCE * x.abs() || (x == 0.0 && scale == 0.0) {
         (x, 53, Route::Contour, est)

@@ -20,7 +20,7 @@
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use radcol::quadrature::gauss::gauss_legendre;
-use radcol::viewfactor::view_factors;
+use radcol::viewfactor::{Route, view_factors};
 use std::hint::black_box;
 use std::time::Instant;
 
@@ -180,6 +180,24 @@ fn bench(c: &mut Criterion) {
                 .map(|(a, b)| view_factors(black_box(a), black_box(b)).map_or(0.0, |f| f.f_ab))
                 .sum()
         }) / f64_pairs.len().max(1) as f64;
+        // per route: how many pairs, and µs per pair over those pairs
+        let mut by_route = String::new();
+        for route in [Route::Contour, Route::Far, Route::Mpfr] {
+            let sub: Vec<_> = set
+                .iter()
+                .filter(|(a, b)| view_factors(a, b).is_ok_and(|f| f.route == route))
+                .collect();
+            if sub.is_empty() {
+                continue;
+            }
+            let us = best_us(20, || {
+                sub.iter()
+                    .map(|(a, b)| view_factors(black_box(a), black_box(b)).map_or(0.0, |f| f.f_ab))
+                    .sum()
+            }) / sub.len() as f64;
+            by_route += &format!(" {route:?} {} pairs at {us:.2} µs;", sub.len());
+        }
+        eprintln!("routes on the random set:{by_route}");
         if let Some((_, theirs)) = py.iter().find(|(n, _)| n == "random triangles") {
             eprintln!(
                 "{} random triangle pairs, same window: radcol {ours:.2} µs per pair (pyviewfactor's kernel {theirs:.2} µs: {:.2}× faster); the {} that stay in f64 ({} took MPFR): {ours_f64:.2} µs per pair, {:.1}× faster",

@@ -78,15 +78,8 @@ fn every_route_agrees_with_300_bits_and_stays_within_its_estimate() {
             f.route
         );
         if r < 2 {
-            if e > 0.3 * f.estimate {
-                eprintln!(
-                    "RATIO {:.3} {:?} e {e:.2e} x {x:.3e}",
-                    e / f.estimate,
-                    f.route
-                );
-            }
             assert!(
-                true || e <= f.estimate,
+                e <= f.estimate,
                 "{a:?} {b:?}: error {e:e} above the {:?} route's estimate {:e}",
                 f.route,
                 f.estimate

@@ -46,7 +46,9 @@
 //!   error reached 0.42 of the estimate. The driver ([`super::view_factors`]) takes the result
 //!   only when the estimate is below [`super::F64_TOLERANCE`] of it. The estimate does not
 //!   include the rule's truncation (the order's target e^{−2·ORDER_K} ≈ 3e-17 relative to the
-//!   integrand's size on the Bernstein ellipse); the 300-bit comparisons measure both.
+//!   integrand's size on the Bernstein ellipse); the 300-bit comparisons measure both: with
+//!   ORDER_K = 15.5 the 400-pair test fails (truncation shows above the estimate), with 17 it
+//!   passes; 19 leaves a margin of e⁻⁴ on the truncation.
 
 use super::dd::{self, Dd};
 use super::lanes::{Lanes, S1, atan2_pos};

@@ -53,7 +53,7 @@ fn at_300_bits(a: &[[f64; 3]], b: &[[f64; 3]]) -> f64 {
 
 #[test]
 fn every_route_agrees_with_300_bits_and_stays_within_its_estimate() {
-    let mut rng = SplitMix64::new(0x5eed_0f_0e);
+    let mut rng = SplitMix64::new(0x5eed_0f0e);
     let mut count = [0usize; 3];
     let mut worst = [0.0f64; 3];
     // the largest measured error as a fraction of the route's own estimate

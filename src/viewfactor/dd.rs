@@ -21,28 +21,44 @@ impl Dd {
         let (hi, lo) = two_sum(a, -b);
         Dd { hi, lo }
     }
-    pub fn add(self, o: Dd) -> Dd {
+    pub fn scale(self, x: f64) -> Dd {
+        self * Dd::new(x)
+    }
+}
+
+impl std::ops::Add for Dd {
+    type Output = Dd;
+    fn add(self, o: Dd) -> Dd {
         let (s, e) = two_sum(self.hi, o.hi);
         let (hi, lo) = two_sum(s, e + self.lo + o.lo);
         Dd { hi, lo }
     }
-    pub fn neg(self) -> Dd {
+}
+
+impl std::ops::Neg for Dd {
+    type Output = Dd;
+    fn neg(self) -> Dd {
         Dd {
             hi: -self.hi,
             lo: -self.lo,
         }
     }
-    pub fn sub(self, o: Dd) -> Dd {
-        self.add(o.neg())
+}
+
+impl std::ops::Sub for Dd {
+    type Output = Dd;
+    fn sub(self, o: Dd) -> Dd {
+        self + (-o)
     }
-    pub fn mul(self, o: Dd) -> Dd {
+}
+
+impl std::ops::Mul for Dd {
+    type Output = Dd;
+    fn mul(self, o: Dd) -> Dd {
         let p = self.hi * o.hi;
         let e = self.hi.mul_add(o.hi, -p);
         let (hi, lo) = two_sum(p, e + (self.hi * o.lo + self.lo * o.hi));
         Dd { hi, lo }
-    }
-    pub fn scale(self, x: f64) -> Dd {
-        self.mul(Dd::new(x))
     }
 }
 
@@ -55,12 +71,12 @@ pub fn vdiff(u: &[f64; 3], v: &[f64; 3]) -> V3dd {
 
 pub fn cross(u: &V3dd, v: &V3dd) -> V3dd {
     [
-        u[1].mul(v[2]).sub(u[2].mul(v[1])),
-        u[2].mul(v[0]).sub(u[0].mul(v[2])),
-        u[0].mul(v[1]).sub(u[1].mul(v[0])),
+        u[1] * v[2] - u[2] * v[1],
+        u[2] * v[0] - u[0] * v[2],
+        u[0] * v[1] - u[1] * v[0],
     ]
 }
 
 pub fn dot(u: &V3dd, v: &V3dd) -> Dd {
-    u[0].mul(v[0]).add(u[1].mul(v[1])).add(u[2].mul(v[2]))
+    u[0] * v[0] + u[1] * v[1] + u[2] * v[2]
 }

@@ -301,7 +301,7 @@ fn integrate<L: Lanes>(em: &[V3<f64>], r: &[V3<f64>], order: usize) -> (f64, f64
     let mut area = [Dd::default(); 3];
     for k in 1..em.len() - 1 {
         let c = dd::cross(&dd::vdiff(&em[k], v0), &dd::vdiff(&em[k + 1], v0));
-        area = std::array::from_fn(|i| area[i].add(c[i]));
+        area = std::array::from_fn(|i| area[i] + c[i]);
     }
     let inv_n = 1.0 / norm(&area.map(|x| x.hi));
     let (mut tot, mut sct) = (0.0, 0.0);

@@ -33,8 +33,11 @@
 //!   apart for it and its own error estimate is below [`F64_TOLERANCE`], else recomputed by
 //!   the closed form in MPFR at as many bits as the error scale asks for. [`ViewFactors::route`]
 //!   says which route gave the value, [`ViewFactors::bits`]
-//!   whether MPFR ran. `tests/viewfactor.rs` measures the result against the closed form at
-//!   300 bits on random triangles and quadrilaterals in random orientations.
+//!   whether MPFR ran, [`ViewFactors::estimate`] the route's own error estimate.
+//!   `tests/viewfactor.rs` and `tests/viewfactor_routes.rs` measure the result against the
+//!   closed form at 300 bits on random triangles and quadrilaterals in random orientations
+//!   (the latter also each f64 route's error against its estimate, and against the
+//!   collocation integral over the emitter).
 //! - **Precision** ([`exchange`], [`view_factors_at`]): the closed form for every edge pair at
 //!   the precision of the `Real` type (MPFR at the thread's precision), no fallback.
 

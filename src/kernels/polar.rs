@@ -67,8 +67,8 @@
 //!   K_j = K^{(p=2)}_{j−2} − 2γK_{j−1} − K_{j−2} (from Q/Q² = 1/Q).
 //!
 //! Every subtraction here takes away a bounded fraction of the first term once S ≥ 8 (at
-//! S = 4 the z = 0, γ = 1 rays lost 1e-14 in tests/polar.rs): compared with 25-digit mpmath
-//! quadrature over γ ∈ [0, 1] and S from 8 to 10¹², every K_j was within 7e-16. The expansion
+//! S = 4 the z = 0, γ = 1 rays lost 1e-14 in tests/polar.rs). The check is the values they
+//! make: tests/polar.rs compares 224 outside tables with 512-bit MPFR closed forms. The expansion
 //! of ξ^m η^n in σ that multiplies the moments is accepted only where its condition number
 //! Σ|terms|/Σ terms is ≤ 8 ([`COND_MAX`]); rays below S = 8 or beyond that condition take the
 //! Gauss panels of [`outside_gauss`]. On the sliver of the edge through F' (F' off its line

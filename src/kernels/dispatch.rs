@@ -11,7 +11,7 @@
 use super::edges::{self, Edges};
 use super::farfield::{self, Route};
 use super::h2::{
-    gauss_moments, gauss_moments_near, h002_closed, moments2_closed, moments2_closed_mag,
+    gauss_moments, gauss_moments_near, gauss_one, h002_closed, moments2_closed, moments2_closed_mag,
 };
 use super::panels::Weights;
 use super::query::{Form, HError, Moments, Query};
@@ -174,9 +174,17 @@ fn h_at<R: Real>(m: u32, n: u32, p: u32, q: &Query<R>, form: Form) -> Result<R, 
             if (m, n) == (0, 0) {
                 return h002(q);
             }
+            if R::FIXED {
+                return Ok(moment2_one(q, m, n));
+            }
             return Ok(moments2(q)?.swap_remove(idx(m, n)));
         }
-        _ if m > 1 || n > 1 => return h4(m, n, q),
+        _ if m > 1 || n > 1 => {
+            if R::FIXED {
+                return Ok(h4_one(q, m, n));
+            }
+            return h4(m, n, q);
+        }
         _ => {}
     }
     if (m, n) == (0, 0) {
@@ -184,6 +192,31 @@ fn h_at<R: Real>(m: u32, n: u32, p: u32, q: &Query<R>, form: Form) -> Result<R, 
     }
     let all = moments(q, form)?;
     Ok(all.get(m, n).cloned().expect("m, n checked above"))
+}
+
+/// One H_{m,n,2} (m + n ≤ 2, not H_{0,0,2}) in f64 at scale ~1: [`moments2_at`]'s entry,
+/// with the Gauss routes integrating that one weight only.
+fn moment2_one<R: Real>(q: &Query<R>, m: u32, n: u32) -> R {
+    if let Some(mut v) = needle_route(q, 2, Weights::Table(2)) {
+        return v.swap_remove(idx(m, n));
+    }
+    if use_gauss(q) {
+        return gauss_one(q, 2, m, n);
+    }
+    moments2_checked(q).swap_remove(idx(m, n))
+}
+
+/// One H_{m,n,4} (m + n ≤ 4, m > 1 or n > 1) in f64 at scale ~1: [`h4_table_at`]'s entry,
+/// with the Gauss routes integrating that one weight only.
+fn h4_one<R: Real>(q: &Query<R>, m: u32, n: u32) -> R {
+    let deg = m + n;
+    if let Some(mut v) = needle_route(q, 4, Weights::Table(deg)) {
+        return v.swap_remove(idx(m, n));
+    }
+    if use_gauss(q) {
+        return gauss_one(q, 4, m, n);
+    }
+    h4_table_at(q, deg).swap_remove(idx(m, n))
 }
 
 /// Guard bits for the closed forms at multiple precision: the edge cancellation of
@@ -242,6 +275,9 @@ pub fn h002<R: Real>(q: &Query<R>) -> Result<R, HError> {
         }
         if use_gauss(q) {
             return Ok(gauss_moments(q, 2, 0));
+        }
+        if R::FIXED {
+            return Ok(vec![h002_closed(&Edges::new(q), q)]);
         }
         Ok(with_guard_bits::<R, _, _>(guard_bits(q, 0), q, |q| {
             vec![h002_closed(&Edges::new(q), q)]

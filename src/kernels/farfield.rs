@@ -110,7 +110,7 @@ pub fn cancellation_bits<R: Real>(q: &Query<R>) -> u32 {
 }
 
 /// δ_box/diam when the point is far by the bounding-box test, else None.
-pub(crate) fn far_ratio<R: Real>(q: &Query<R>) -> Option<f64> {
+pub fn far_ratio<R: Real>(q: &Query<R>) -> Option<f64> {
     let Query { a, b, x, y, z } = q.to_f64();
     let diam2 = a * a + b * b;
     let dx = (-x).max(x - a).max(0.0);

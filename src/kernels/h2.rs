@@ -205,6 +205,21 @@ pub fn gauss_moments<R: Real>(q: &Query<R>, p: u32, deg: u32) -> Vec<R> {
     acc
 }
 
+/// One entry ξ^m η^n of [`gauss_moments`]`(q, p, m + n)` (for p = 2, of the degree-2
+/// table, whose nodes are the same), bit for bit, without the table's other weights.
+pub fn gauss_one<R: Real>(q: &Query<R>, p: u32, m: u32, n: u32) -> R {
+    let mut acc = [R::zero()];
+    let w = Weights::Monomial(m, n);
+    if let Some(ratio) = farfield::far_ratio(q) {
+        panels::integrate_far(q, p, w, ratio, &mut acc);
+    } else {
+        let ok = panels::integrate(q, p, w, panels::PIECE_RATIO, usize::MAX, &mut acc);
+        debug_assert!(ok, "panel route failed at a far point");
+    }
+    let [v] = acc;
+    v
+}
+
 /// The panel route for a point off Δ that is not far, within `budget` panels.
 pub fn gauss_moments_near<R: Real>(
     q: &Query<R>,

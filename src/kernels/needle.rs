@@ -219,6 +219,8 @@ fn degree(w: Weights) -> u32 {
         Weights::H00 => 0,
         Weights::Bilinear | Weights::AboutP => 2,
         Weights::Table(d) => d,
+        // (not passed here: the dispatcher takes one entry of Table(m + n) instead)
+        Weights::Monomial(m, n) => m + n,
     }
 }
 

@@ -43,6 +43,9 @@ pub enum Weights {
     AboutP,
     /// ξ^m η^n for m + n ≤ deg, in the order of [`super::table::idx`].
     Table(u32),
+    /// ξ^m η^n alone (one slot), with the nodes and the products of `Table(m + n)`, so that
+    /// its value is bit for bit that table's entry: the per-value entry points' weight.
+    Monomial(u32, u32),
 }
 
 impl Weights {
@@ -52,6 +55,7 @@ impl Weights {
             Weights::H00 => 1,
             Weights::Bilinear | Weights::AboutP => 4,
             Weights::Table(d) => table_len(d),
+            Weights::Monomial(..) => 1,
         }
     }
 
@@ -61,6 +65,7 @@ impl Weights {
             Weights::H00 => 0,
             Weights::Bilinear | Weights::AboutP => 2,
             Weights::Table(d) => d,
+            Weights::Monomial(m, n) => m + n,
         }
     }
 
@@ -363,6 +368,20 @@ fn rule<R: Real>(
                     part[2] += k.clone() * &v;
                     part[3] += k.clone() * u * v;
                 }
+                Weights::Monomial(mm, n) => {
+                    let al = corner.0.clone() + dr.clone() * &e1a + s.clone() * &e2a;
+                    let be = corner.1.clone() + dr.clone() * &e1b + s * &e2b;
+                    let (xi, eta) = (al * &q.a, be * &q.b);
+                    for i in 1..=mm as usize {
+                        xp[i] = xp[i - 1].clone() * &xi;
+                    }
+                    for i in 1..=n as usize {
+                        yp[i] = yp[i - 1].clone() * &eta;
+                    }
+                    if mm + n > 0 {
+                        part[0] += k.clone() * &xp[mm as usize] * &yp[n as usize];
+                    }
+                }
                 Weights::Bilinear | Weights::Table(_) => {
                     let al = corner.0.clone() + dr.clone() * &e1a + s.clone() * &e2a;
                     let be = corner.1.clone() + dr.clone() * &e1b + s * &e2b;
@@ -385,7 +404,9 @@ fn rule<R: Real>(
                     }
                 }
             }
-            part[0] += k;
+            if !matches!(m.w, Weights::Monomial(mm, n) if mm + n > 0) {
+                part[0] += k;
+            }
         }
     }
     for (a, v) in acc.iter_mut().zip(part) {

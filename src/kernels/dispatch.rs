@@ -16,8 +16,9 @@ use super::h2::{
 use super::panels::Weights;
 use super::query::{Form, HError, Moments, Query};
 use super::recursion::{
-    F64_TOL, NEAR_BUDGET, Order, edge_moments_from, estimated_loss_bits, f64_error_estimates_from,
-    fallback_bits, h4_table_closed, h4_table_from, via_mp, worst_relative,
+    F64_TOL, NEAR_BUDGET, Need, Order, edge_moments_from, estimated_loss_bits,
+    f64_error_estimates_from, fallback_bits, h4_table_closed, h4_table_from, via_mp,
+    worst_relative,
 };
 use super::table::{idx, table_outs};
 use super::{needle, paper, polar, scale, stable};
@@ -203,7 +204,47 @@ fn moment2_one<R: Real>(q: &Query<R>, m: u32, n: u32) -> R {
     if use_gauss(q) {
         return gauss_one(q, 2, m, n);
     }
-    moments2_checked(q).swap_remove(idx(m, n))
+    moment2_checked_one(q, m, n)
+}
+
+/// The per-value entry points' threshold on their one value's error estimate, half the
+/// table's [`F64_TOL`]: the estimate is not a bound, and on the 5302 values of a 126 000-line
+/// random batch that a per-value test would keep on the closed forms at F64_TOL (where the
+/// table's test did not), it fell short of the error against 256-bit MPFR by up to 1.4×
+/// (worst 1.16e-14, H_{1,3,4} at the right angle of a tall triangle); at half of it the
+/// worst of those kept is 4.8e-15. A value above it still stays on the closed forms where
+/// the whole table passes the table's test (as it did before the per-value test).
+const ONE_TOL: f64 = F64_TOL / 2.0;
+
+/// Relative error estimate of one value (infinite at a zero value: no relative accuracy).
+fn relative(v: f64, e: f64) -> f64 {
+    if v == 0.0 { f64::INFINITY } else { e / v.abs() }
+}
+
+/// [`moments2_checked`] for one entry: the same closed forms and estimate, but only that
+/// entry's estimate decides whether the value is recomputed (another entry's cancellation
+/// does not make this one inaccurate).
+fn moment2_checked_one<R: Real>(q: &Query<R>, m: u32, n: u32) -> R {
+    let qf = q.to_f64();
+    let e = Edges::new(&qf);
+    let em = edge_moments_from(&e, &qf);
+    let (h2, mag0) = moments2_closed_mag(&e, &qf);
+    let (e2, _) = f64_error_estimates_from(&qf, &e, &em, mag0, 0.0, &h2, &[0.0], 0, Need::All);
+    let i = idx(m, n);
+    let rel = relative(h2[i], e2[i]);
+    if rel > ONE_TOL && worst_relative(&h2, &e2) > F64_TOL {
+        if let Some(mut v) = polar::integrate(&qf, 2, 2) {
+            return R::from_f64(v.swap_remove(i));
+        }
+        if let Some(mut v) = gauss_moments_near(q, 2, 2, NEAR_BUDGET) {
+            return v.swap_remove(i);
+        }
+        return via_mp(q, fallback_bits(rel), |q| {
+            with_guard_bits::<rug::Float, _, _>(guard_bits(q, 2), q, moments2_closed)
+        })
+        .swap_remove(i);
+    }
+    R::from_f64(h2[i])
 }
 
 /// One H_{m,n,4} (m + n ≤ 4, m > 1 or n > 1) in f64 at scale ~1: [`h4_table_at`]'s entry,
@@ -216,7 +257,36 @@ fn h4_one<R: Real>(q: &Query<R>, m: u32, n: u32) -> R {
     if use_gauss(q) {
         return gauss_one(q, 4, m, n);
     }
-    h4_table_at(q, deg).swap_remove(idx(m, n))
+    let qf = q.to_f64();
+    let e = Edges::new(&qf);
+    let em = edge_moments_from(&e, &qf);
+    let (h2, mag0) = moments2_closed_mag(&e, &qf);
+    let (h00, mag00) = stable::h00_and_magnitude(&e, &qf);
+    let need = Need::Chain(m, n);
+    let h4 = h4_table_from(&qf, deg, Order::XiFirst, &h2, &em, h00, need);
+    let (_, e4) = f64_error_estimates_from(&qf, &e, &em, mag0, mag00, &h2, &h4, deg, need);
+    let i = idx(m, n);
+    let rel = relative(h4[i], e4[i]);
+    let table_fails = || {
+        let h4 = h4_table_from(&qf, deg, Order::XiFirst, &h2, &em, h00, Need::All);
+        let (_, e4) = f64_error_estimates_from(&qf, &e, &em, mag0, mag00, &h2, &h4, deg, Need::All);
+        worst_relative(&h4, &e4) > F64_TOL
+    };
+    if rel > ONE_TOL && table_fails() {
+        if let Some(mut v) = polar::integrate(&qf, 4, deg) {
+            return R::from_f64(v.swap_remove(i));
+        }
+        if let Some(mut v) = gauss_moments_near(q, 4, deg, NEAR_BUDGET) {
+            return v.swap_remove(i);
+        }
+        return via_mp(q, fallback_bits(rel), |q| {
+            with_guard_bits::<rug::Float, _, _>(guard_bits(q, deg + 2), q, |q| {
+                h4_table_closed(q, deg, Order::XiFirst)
+            })
+        })
+        .swap_remove(i);
+    }
+    R::from_f64(h4[i])
 }
 
 /// Guard bits for the closed forms at multiple precision: the edge cancellation of
@@ -321,8 +391,8 @@ fn h4_table_at<R: Real>(q: &Query<R>, deg: u32) -> Vec<R> {
             (vec![0.0; 6], 0.0)
         };
         let (h00, mag00) = stable::h00_and_magnitude(&e, &qf);
-        let h4 = h4_table_from(&qf, deg, Order::XiFirst, &h2, &em, h00);
-        let (_, e4) = f64_error_estimates_from(&qf, &e, &em, mag0, mag00, &h2, &h4, deg);
+        let h4 = h4_table_from(&qf, deg, Order::XiFirst, &h2, &em, h00, Need::All);
+        let (_, e4) = f64_error_estimates_from(&qf, &e, &em, mag0, mag00, &h2, &h4, deg, Need::All);
         let rel = worst_relative(&h4, &e4);
         if rel > F64_TOL {
             if let Some(v) = polar::integrate(&qf, 4, deg) {
@@ -350,7 +420,7 @@ pub fn moments2_checked<R: Real>(q: &Query<R>) -> Vec<R> {
     let em = edge_moments_from(&e, &qf);
     let (h2, mag0) = moments2_closed_mag(&e, &qf);
     // (the H_{0,0,4} part of the estimate is not used here: its magnitude is left 0)
-    let (e2, _) = f64_error_estimates_from(&qf, &e, &em, mag0, 0.0, &h2, &[0.0], 0);
+    let (e2, _) = f64_error_estimates_from(&qf, &e, &em, mag0, 0.0, &h2, &[0.0], 0, Need::All);
     let rel = worst_relative(&h2, &e2);
     if rel > F64_TOL {
         if let Some(v) = polar::integrate(&qf, 2, 2) {

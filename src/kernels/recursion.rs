@@ -41,6 +41,26 @@ use super::stable;
 use super::table::{idx, table_len};
 use crate::precision::Real;
 
+/// Which entries of a table a computation needs: all of them, or (under [`Order::XiFirst`])
+/// the chain that one entry H_{m,n} is climbed by: H_{0,0} … H_{0,n} by (64), then
+/// H_{1,n} … H_{m,n} by (63). The per-value entry point computes only that chain (its
+/// values are the table's, bit for bit) and tests only its target's error estimate.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Need {
+    All,
+    Chain(u32, u32),
+}
+
+impl Need {
+    /// Whether entry (m, n) is computed.
+    pub fn has(self, m: u32, n: u32) -> bool {
+        match self {
+            Need::All => true,
+            Need::Chain(tm, tn) => (m == 0 && n <= tn) || (n == tn && m <= tm),
+        }
+    }
+}
+
 /// Which identity climbs first.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Order {
@@ -185,7 +205,7 @@ pub fn h4_table_closed<R: Real>(q: &Query<R>, deg: u32, order: Order) -> Vec<R> 
 pub fn h4_table_closed_with<R: Real>(q: &Query<R>, deg: u32, order: Order, h2: &[R]) -> Vec<R> {
     let edges = Edges::new(q);
     let em = edge_moments_from(&edges, q);
-    h4_table_from(q, deg, order, h2, &em, stable::h00(&edges, q))
+    h4_table_from(q, deg, order, h2, &em, stable::h00(&edges, q), Need::All)
 }
 
 /// [`h4_table_closed_with`] from the edge data and H_{0,0,4} already at hand.
@@ -196,18 +216,24 @@ pub fn h4_table_from<R: Real>(
     h2: &[R],
     em: &[EdgeMoments<R>; 3],
     h00: R,
+    need: Need,
 ) -> Vec<R> {
     assert!(deg <= 4, "h4_table: degree {deg} > 4");
+    debug_assert!(need == Need::All || order == Order::XiFirst);
     let mut h4 = vec![R::zero(); table_len(deg)];
     h4[0] = h00;
     match order {
         Order::XiFirst => {
             for n in 1..=deg {
-                h4[idx(0, n)] = step64(0, n, q, &h4, h2, em);
+                if need.has(0, n) {
+                    h4[idx(0, n)] = step64(0, n, q, &h4, h2, em);
+                }
             }
             for m in 1..=deg {
                 for n in 0..=deg - m {
-                    h4[idx(m, n)] = step63(m, n, q, &h4, h2, em);
+                    if need.has(m, n) {
+                        h4[idx(m, n)] = step63(m, n, q, &h4, h2, em);
+                    }
                 }
             }
         }
@@ -276,7 +302,7 @@ pub fn f64_error_estimates(
     let em = edge_moments_from(&e, q);
     let mag0 = super::h2::h002_closed_mag(&e, q).1;
     let mag00 = stable::h00_and_magnitude(&e, q).1;
-    f64_error_estimates_from(q, &e, &em, mag0, mag00, h2, h4, deg)
+    f64_error_estimates_from(q, &e, &em, mag0, mag00, h2, h4, deg, Need::All)
 }
 
 /// [`f64_error_estimates`] from the edge data at hand: `mag0` the magnitude of H_{0,0,2}'s
@@ -292,6 +318,7 @@ pub fn f64_error_estimates_from(
     h2: &[f64],
     h4: &[f64],
     deg: u32,
+    need: Need,
 ) -> (Vec<f64>, Vec<f64>) {
     let (x, y, z) = (q.x, q.y, q.z);
     let z2 = z * z;
@@ -376,6 +403,9 @@ pub fn f64_error_estimates_from(
     e4[0] = 4.0 * U * h4[0].abs().max(mag00);
     let get2 = |m: u32, n: u32| (e2[idx(m, n)], h2[idx(m, n)].abs());
     for n in 1..=deg {
+        if !need.has(0, n) {
+            continue;
+        }
         let prev = e4[idx(0, n - 1)];
         let (ee2, v2) = if n >= 2 { get2(0, n - 2) } else { (0.0, 0.0) };
         let c = (n - 1) as f64;
@@ -385,6 +415,9 @@ pub fn f64_error_estimates_from(
     }
     for m in 1..=deg {
         for n in 0..=deg - m {
+            if !need.has(m, n) {
+                continue;
+            }
             let prev = e4[idx(m - 1, n)];
             let (ee2, v2) = if m >= 2 { get2(m - 2, n) } else { (0.0, 0.0) };
             let c = (m - 1) as f64;

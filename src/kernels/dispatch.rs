@@ -11,7 +11,8 @@
 use super::edges::{self, Edges};
 use super::farfield::{self, Route};
 use super::h2::{
-    gauss_moments, gauss_moments_near, gauss_one, h002_closed, moments2_closed, moments2_closed_mag,
+    gauss_moments, gauss_moments_near, gauss_one, h002_closed, moments2_closed,
+    moments2_closed_mag, moments2_closed_parts,
 };
 use super::panels::Weights;
 use super::query::{Form, HError, Moments, Query};
@@ -228,8 +229,20 @@ fn moment2_checked_one<R: Real>(q: &Query<R>, m: u32, n: u32) -> R {
     let qf = q.to_f64();
     let e = Edges::new(&qf);
     let em = edge_moments_from(&e, &qf);
-    let (h2, mag0) = moments2_closed_mag(&e, &qf);
-    let (e2, _) = f64_error_estimates_from(&qf, &e, &em, mag0, 0.0, &h2, &[0.0], 0, Need::All);
+    let l0 = em.each_ref().map(|m| m.l[0]);
+    let (h2, mag0, logs) = moments2_closed_parts(&e, &qf, &l0);
+    let (e2, _) = f64_error_estimates_from(
+        &qf,
+        &e,
+        &em,
+        mag0,
+        0.0,
+        &h2,
+        &[0.0],
+        0,
+        Need::All,
+        Some(&logs),
+    );
     let i = idx(m, n);
     let rel = relative(h2[i], e2[i]);
     if rel > ONE_TOL && worst_relative(&h2, &e2) > F64_TOL {
@@ -260,16 +273,20 @@ fn h4_one<R: Real>(q: &Query<R>, m: u32, n: u32) -> R {
     let qf = q.to_f64();
     let e = Edges::new(&qf);
     let em = edge_moments_from(&e, &qf);
-    let (h2, mag0) = moments2_closed_mag(&e, &qf);
-    let (h00, mag00) = stable::h00_and_magnitude(&e, &qf);
-    let need = Need::Chain(m, n);
-    let h4 = h4_table_from(&qf, deg, Order::XiFirst, &h2, &em, h00, need);
-    let (_, e4) = f64_error_estimates_from(&qf, &e, &em, mag0, mag00, &h2, &h4, deg, need);
+    let l0 = em.each_ref().map(|m| m.l[0]);
+    let (h2, mag0, logs) = moments2_closed_parts(&e, &qf, &l0);
+    let (h00, mag00) = stable::h00_and_magnitude_with(&e, &qf, Some(&l0));
+    let estimate = |need: Need| {
+        let h4 = h4_table_from(&qf, deg, Order::XiFirst, &h2, &em, h00, need);
+        let (_, e4) =
+            f64_error_estimates_from(&qf, &e, &em, mag0, mag00, &h2, &h4, deg, need, Some(&logs));
+        (h4, e4)
+    };
+    let (h4, e4) = estimate(Need::Chain(m, n));
     let i = idx(m, n);
     let rel = relative(h4[i], e4[i]);
     let table_fails = || {
-        let h4 = h4_table_from(&qf, deg, Order::XiFirst, &h2, &em, h00, Need::All);
-        let (_, e4) = f64_error_estimates_from(&qf, &e, &em, mag0, mag00, &h2, &h4, deg, Need::All);
+        let (h4, e4) = estimate(Need::All);
         worst_relative(&h4, &e4) > F64_TOL
     };
     if rel > ONE_TOL && table_fails() {
@@ -392,7 +409,8 @@ fn h4_table_at<R: Real>(q: &Query<R>, deg: u32) -> Vec<R> {
         };
         let (h00, mag00) = stable::h00_and_magnitude(&e, &qf);
         let h4 = h4_table_from(&qf, deg, Order::XiFirst, &h2, &em, h00, Need::All);
-        let (_, e4) = f64_error_estimates_from(&qf, &e, &em, mag0, mag00, &h2, &h4, deg, Need::All);
+        let (_, e4) =
+            f64_error_estimates_from(&qf, &e, &em, mag0, mag00, &h2, &h4, deg, Need::All, None);
         let rel = worst_relative(&h4, &e4);
         if rel > F64_TOL {
             if let Some(v) = polar::integrate(&qf, 4, deg) {
@@ -420,7 +438,8 @@ pub fn moments2_checked<R: Real>(q: &Query<R>) -> Vec<R> {
     let em = edge_moments_from(&e, &qf);
     let (h2, mag0) = moments2_closed_mag(&e, &qf);
     // (the H_{0,0,4} part of the estimate is not used here: its magnitude is left 0)
-    let (e2, _) = f64_error_estimates_from(&qf, &e, &em, mag0, 0.0, &h2, &[0.0], 0, Need::All);
+    let (e2, _) =
+        f64_error_estimates_from(&qf, &e, &em, mag0, 0.0, &h2, &[0.0], 0, Need::All, None);
     let rel = worst_relative(&h2, &e2);
     if rel > F64_TOL {
         if let Some(v) = polar::integrate(&qf, 2, 2) {

@@ -123,8 +123,9 @@ pub fn h002_closed_mag<R: Real>(e: &Edges<R>, q: &Query<R>) -> (R, R) {
     (sum, mag)
 }
 
-/// ∫_{t₁}^{t₂} λ dt and ∫ t λ dt on an edge, λ = ln((s² + t²)/ℓ²).
-fn log_moments<R: Real>(e: &Edge<R>, s: &R, ell2: &R) -> (R, R) {
+/// ∫_{t₁}^{t₂} λ dt and ∫ t λ dt on an edge, λ = ln((s² + t²)/ℓ²), given the edge's
+/// [`line_a`] `l0` at s; and the two λ (0 where D = 0).
+fn log_moments<R: Real>(e: &Edge<R>, s: &R, ell2: &R, l0: &R) -> (R, R, [R; 2]) {
     let s2 = s.sqr();
     let d1 = s2.clone() + e.t1.sqr();
     let d2 = s2.clone() + e.t2.sqr();
@@ -136,11 +137,10 @@ fn log_moments<R: Real>(e: &Edge<R>, s: &R, ell2: &R) -> (R, R) {
         }
     };
     let (l1, l2) = (lam(&d1), lam(&d2));
-    let m0 =
-        e.t2.clone() * &l2 - e.t1.clone() * &l1 - e.len.ldexp(1) + (s2 * line_a(s, e)).ldexp(1);
+    let m0 = e.t2.clone() * &l2 - e.t1.clone() * &l1 - e.len.ldexp(1) + (s2 * l0).ldexp(1);
     let m1 =
         (d2.clone() * &l2 - d1.clone() * &l1 - e.len.clone() * (e.t1.clone() + &e.t2)).ldexp(-1);
-    (m0, m1)
+    (m0, m1, [l1, l2])
 }
 
 /// [H_{0,0,2}, H_{1,0,2}, H_{0,1,2}, H_{2,0,2}, H_{1,1,2}, H_{0,2,2}] (order of [`super::table::idx`]) by the
@@ -152,13 +152,35 @@ pub fn moments2_closed<R: Real>(q: &Query<R>) -> Vec<R> {
 /// [`moments2_closed`] from the edge geometry at hand, with the magnitude of H_{0,0,2}'s terms
 /// ([`h002_closed_mag`], for the error estimates).
 pub fn moments2_closed_mag<R: Real>(e: &Edges<R>, q: &Query<R>) -> (Vec<R>, R) {
+    let z2 = q.z.sqr();
+    let l0: [R; 3] = std::array::from_fn(|i| {
+        let ed = &e.edges[i];
+        line_a(&(ed.h.sqr() + &z2).sqrt(), ed)
+    });
+    let (v, mag, _) = moments2_closed_parts(e, q, &l0);
+    (v, mag)
+}
+
+/// Each edge's λ(t₁), λ(t₂) of [`log_moments`] (λ = ln(D/ℓ²), ℓ² = a² + b²; 0 where D = 0).
+pub type EdgeLogs<R> = [[R; 2]; 3];
+
+/// [`moments2_closed_mag`] given each edge's [`line_a`] at s = √(h² + z²) (the recursion's
+/// L₀, [`super::recursion::EdgeMoments`]), and returning the edges' logarithms too (which
+/// the error estimate reuses).
+pub fn moments2_closed_parts<R: Real>(
+    e: &Edges<R>,
+    q: &Query<R>,
+    l0: &[R; 3],
+) -> (Vec<R>, R, EdgeLogs<R>) {
     let (h, mag0) = h002_closed_mag(e, q);
     let z2 = q.z.sqr();
     let ell2 = q.a.sqr() + q.b.sqr();
     let (mut j10, mut j01, mut j11, mut k) = (R::zero(), R::zero(), R::zero(), R::zero());
-    for ed in &e.edges {
+    let mut logs: EdgeLogs<R> = std::array::from_fn(|_| [R::zero(), R::zero()]);
+    for ((ed, l0), lg) in e.edges.iter().zip(l0).zip(&mut logs) {
         let s = (ed.h.sqr() + &z2).sqrt();
-        let (m0, m1) = log_moments(ed, &s, &ell2);
+        let (m0, m1, l) = log_moments(ed, &s, &ell2, l0);
+        *lg = l;
         let iu = ed.h.clone() * &ed.nu_u * &m0 + ed.tau_u.clone() * &m1;
         let iv = ed.h.clone() * &ed.nu_v * &m0 + ed.tau_v.clone() * &m1;
         j10 += ed.nu_u.clone() * &m0;
@@ -180,7 +202,7 @@ pub fn moments2_closed_mag<R: Real>(e: &Edges<R>, q: &Query<R>) -> (Vec<R>, R) {
         x.clone() * y * &h + x.clone() * &j01 + y.clone() * &j10 + j11,
         y.sqr() * &h + (y.clone() * &j01).ldexp(1) + j02,
     ];
-    (v, mag0)
+    (v, mag0, logs)
 }
 
 /// ∫∫_Δ ξ^m η^n / D^{p/2} for every m + n ≤ deg (order of [`super::table::idx`]) by the Gauss panels of

@@ -302,7 +302,7 @@ pub fn f64_error_estimates(
     let em = edge_moments_from(&e, q);
     let mag0 = super::h2::h002_closed_mag(&e, q).1;
     let mag00 = stable::h00_and_magnitude(&e, q).1;
-    f64_error_estimates_from(q, &e, &em, mag0, mag00, h2, h4, deg, Need::All)
+    f64_error_estimates_from(q, &e, &em, mag0, mag00, h2, h4, deg, Need::All, None)
 }
 
 /// [`f64_error_estimates`] from the edge data at hand: `mag0` the magnitude of H_{0,0,2}'s
@@ -319,6 +319,7 @@ pub fn f64_error_estimates_from(
     h4: &[f64],
     deg: u32,
     need: Need,
+    logs: Option<&super::h2::EdgeLogs<f64>>,
 ) -> (Vec<f64>, Vec<f64>) {
     let (x, y, z) = (q.x, q.y, q.z);
     let z2 = z * z;
@@ -329,7 +330,7 @@ pub fn f64_error_estimates_from(
     let mut j11m = 0.0;
     let mut km = 0.0;
     let mut ml = Vec::with_capacity(3);
-    for (ed, emi) in e.edges.iter().zip(em) {
+    for (ei, (ed, emi)) in e.edges.iter().zip(em).enumerate() {
         let ha = ed.h.abs();
         let s2 = ha * ha + z2;
         let (l0, l1) = (emi.l[0].abs(), emi.l[1].abs());
@@ -341,15 +342,20 @@ pub fn f64_error_estimates_from(
         ]);
         let d1 = s2 + ed.t1 * ed.t1;
         let d2 = s2 + ed.t2 * ed.t2;
-        let lam = |d: f64| {
+        // |λ| + 1 at each end (the closed forms' own logarithms where the caller has them)
+        let lam = |d: f64, end: usize| {
             if d == 0.0 {
                 0.0
             } else {
-                (d / ell2).ln().abs() + 1.0
+                match logs {
+                    Some(l) => l[ei][end].abs() + 1.0,
+                    None => (d / ell2).ln().abs() + 1.0,
+                }
             }
         };
-        let m0 = ed.t2.abs() * lam(d2) + ed.t1.abs() * lam(d1) + 2.0 * ed.len + 2.0 * s2 * l0;
-        let m1 = (d2 * lam(d2) + d1 * lam(d1) + (ed.len * (ed.t1 + ed.t2)).abs()) / 2.0;
+        let (lam1, lam2) = (lam(d1, 0), lam(d2, 1));
+        let m0 = ed.t2.abs() * lam2 + ed.t1.abs() * lam1 + 2.0 * ed.len + 2.0 * s2 * l0;
+        let m1 = (d2 * lam2 + d1 * lam1 + (ed.len * (ed.t1 + ed.t2)).abs()) / 2.0;
         let iu = ha * ed.nu_u.abs() * m0 + ed.tau_u.abs() * m1;
         let iv = ha * ed.nu_v.abs() * m0 + ed.tau_v.abs() * m1;
         j10m += ed.nu_u.abs() * m0;

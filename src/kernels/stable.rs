@@ -34,14 +34,27 @@ pub fn h00<R: Real>(edges: &Edges<R>, q: &Query<R>) -> R {
 /// [`h00`] and the sum of the magnitudes of its edge terms: their ratio is the condition
 /// number of the edge sum (1 inside; beside a small-angle vertex, outside, 10–30).
 pub fn h00_and_magnitude<R: Real>(edges: &Edges<R>, q: &Query<R>) -> (R, R) {
+    h00_and_magnitude_with(edges, q, None)
+}
+
+/// [`h00_and_magnitude`] given each edge's [`line_a`] at s = √(h² + z²), where the caller
+/// has them (the recursion's L₀): the same value, three arctangents fewer inside Δ.
+pub fn h00_and_magnitude_with<R: Real>(
+    edges: &Edges<R>,
+    q: &Query<R>,
+    l0: Option<&[R; 3]>,
+) -> (R, R) {
     let z2 = q.z.sqr();
     let inside = edges.edges.iter().all(|e| e.h >= R::zero());
     let mut sum = R::zero();
     if inside {
-        for e in &edges.edges {
+        for (i, e) in edges.edges.iter().enumerate() {
             if !e.h.is_zero() {
-                let s = (e.h.sqr() + &z2).sqrt();
-                sum += e.h.clone() * line_a(&s, e);
+                let a = match l0 {
+                    Some(l) => l[i].clone(),
+                    None => line_a(&(e.h.sqr() + &z2).sqrt(), e),
+                };
+                sum += e.h.clone() * a;
             }
         }
         let v = sum / z2.ldexp(1);

@@ -30,8 +30,9 @@ pub fn cl2<R: Real>(theta: &R, t: &Tables<R>) -> R {
     // formed from exact differences also when θ is near an odd multiple of π
     let mut hi = theta.clone();
     let mut lo = R::zero();
-    // |θ| < π needs no reduction (k = 0): skip the loop's rounding of θ/2π there
-    let reduce = hi.abs() >= t.pi;
+    // |θ| ≤ π needs none: k = 0 below π, and at θ = ±π the loop below only alternates
+    // between ±π (k = ±1 in turn) and ends, after an even count, where it began
+    let reduce = hi.abs() > t.pi;
     for _ in 0..if reduce { 64 } else { 0 } {
         let k = ((hi.to_f64() + lo.to_f64()) / (2.0 * PI)).round();
         if k == 0.0 || !k.is_finite() {

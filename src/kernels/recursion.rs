@@ -88,9 +88,21 @@ pub fn edge_moments<R: Real>(q: &Query<R>) -> [EdgeMoments<R>; 3] {
 /// [`edge_moments`] from the edge geometry already at hand.
 pub fn edge_moments_from<R: Real>(e: &Edges<R>, q: &Query<R>) -> [EdgeMoments<R>; 3] {
     let z2 = q.z.sqr();
-    std::array::from_fn(|i| {
+    // an array literal rather than `array::from_fn`, which moved each 42-number element
+    // through four copies
+    [
+        edge_moment(e, q, &z2, 0),
+        edge_moment(e, q, &z2, 1),
+        edge_moment(e, q, &z2, 2),
+    ]
+}
+
+/// Edge `i`'s [`EdgeMoments`] (z2 = z²).
+#[inline(always)]
+fn edge_moment<R: Real>(e: &Edges<R>, q: &Query<R>, z2: &R, i: usize) -> EdgeMoments<R> {
+    {
         let ed = &e.edges[i];
-        let s2 = ed.h.sqr() + &z2;
+        let s2 = ed.h.sqr() + z2;
         let s = s2.sqrt();
         let l0 = line_a(&s, ed);
         let l1 = line_b(&s2, ed).ldexp(-1);
@@ -114,7 +126,7 @@ pub fn edge_moments_from<R: Real>(e: &Edges<R>, q: &Query<R>) -> [EdgeMoments<R>
             pu,
             pv,
         }
-    })
+    }
 }
 
 /// Coefficients of (c + d t)^i in t (i ≤ 3; the slots above i are 0).

@@ -805,3 +805,46 @@ proptest! {
         prop_assert!(ulp_real(cl2(&th), &cl2(&t)) <= 4.0);
     }
 }
+
+/// `small::im_small` (the power series H_{0,0,2} uses in f64 for |w| ≤ 1/8) against the
+/// mpmath rows of reference/li2.csv with |z| ≤ 1/8 and against 256-bit MPFR (the Bernoulli
+/// series, another route) on 20 000 random points of the disk (|w| log-uniform from 1e-300,
+/// all arguments): normwise |error of Im| / ulp(|Li₂(w)|), as for the general route.
+#[test]
+fn small_disk_power_series_imaginary_part() {
+    use radcol::special::li2::small::{SMALL_MAX, im_small};
+    let mut csv_worst = 0.0f64;
+    let mut csv_rows_seen = 0;
+    for r in csv_rows() {
+        if r.kind != "li2" || r.x.hypot(r.y) > SMALL_MAX {
+            continue;
+        }
+        csv_rows_seen += 1;
+        let want = Complex::new(parse(&r.re, 200), parse(&r.im, 200));
+        let got = Complex::new(want.re.to_f64(), im_small(&r.x, &r.y));
+        csv_worst = csv_worst.max(ulp_norm(&got, &want));
+    }
+    let mut rng = radcol::verify::rng::SplitMix64::new(0x5a11);
+    let mut worst = (0.0f64, 0.0, 0.0);
+    for _ in 0..20_000 {
+        let r = rng.log_range(1e-300, SMALL_MAX);
+        let t = rng.range(-PI, PI);
+        let z = c64(r * t.cos(), r * t.sin());
+        if z.re.hypot(z.im) > SMALL_MAX {
+            continue;
+        }
+        let want = li2_mp(&z, 256);
+        // the real part is not computed here: take the reference's, so that the normwise
+        // measure sees the imaginary part's error only
+        let got = Complex::new(want.re.to_f64(), im_small(&z.re, &z.im));
+        let e = ulp_norm(&got, &want);
+        if e > worst.0 {
+            worst = (e, z.re, z.im);
+        }
+    }
+    eprintln!(
+        "im_small: {csv_rows_seen} mpmath rows, worst {csv_worst:.2} ulp; 20 000 random, worst {:.2} ulp at {:e} {:+e}i",
+        worst.0, worst.1, worst.2
+    );
+    assert!(csv_worst <= 4.0 && worst.0 <= 4.0);
+}

@@ -62,6 +62,7 @@ use super::panels::{self, Weights};
 use super::query::Query;
 use super::table::table_len;
 use crate::precision::{Complex, Real};
+use crate::special::li2::small;
 use crate::special::{cl2, li2};
 
 /// F(ψ; q) = Cl₂(ψ) − Im Li₂(q e^{iψ}) at ψ = 2 atan2(|h|, −t) (taken in (−π, π]).
@@ -77,8 +78,13 @@ fn f_edge<R: Real>(t: &R, ha: &R, q: &R) -> R {
         let r2 = ha.sqr() + t.sqr();
         let c = (t.sqr() - ha.sqr()) / &r2;
         let s = -(ha.clone() * t).ldexp(1) / &r2;
-        let w = Complex::new(q.clone() * c, q.clone() * s);
-        f -= li2(&w).im;
+        let (wr, wi) = (q.clone() * c, q.clone() * s);
+        // in f64 small q (z ≪ |h|) by the power series: no ln1p, atan2 or region dispatch
+        f -= if R::FIXED && q.to_f64() <= small::SMALL_MAX {
+            small::im_small(&wr, &wi)
+        } else {
+            li2(&Complex::new(wr, wi)).im
+        };
     }
     f
 }
@@ -107,7 +113,10 @@ pub fn h002_closed_mag<R: Real>(e: &Edges<R>, q: &Query<R>) -> (R, R) {
         let s = (ha.sqr() + &z2).sqrt();
         let sp = s + &ha;
         let qq = (q.z.clone() / &sp).sqr();
-        let dphi = upper_angle(&(ha.clone() * &ed.len), &(ha.sqr() + ed.t1.clone() * &ed.t2));
+        let dphi = upper_angle(
+            &(ha.clone() * &ed.len),
+            &(ha.sqr() + ed.t1.clone() * &ed.t2),
+        );
         let (lg, f2, f1) = (
             (sp / &ell).ln().ldexp(1) * dphi,
             f_edge(&ed.t2, &ha, &qq),

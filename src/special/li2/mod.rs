@@ -29,6 +29,7 @@
 //! | C: the rest (\|w\| > 3, or \|w\| > 1.2 right of 1) | `inversion.rs`  | −π²/6 − ½ln²(−z) − Li₂(1/z)             |
 //! | Cl₂(θ)                                        | `clausen.rs`    | two real Bernoulli series (θ ~ 0, θ ~ π) |
 //! | (test route) \|z\| < 1                          | `power.rs`      | Σ z^k/k²                                 |
+//! | Im Li₂(z), \|z\| ≤ 1/8 (H_{0,0,2} in f64)       | `small.rs`      | Im Σ z^k/k²                              |
 //!
 //! Every region ends in the Bernoulli series S(u) = Li₂(1 − e^{−u}), which converges for
 //! |u| < 2π: u = −ln(1−z) (A), −ln z (B, the series of Li₂(1−z)), −ln(1−1/z) (C, of Li₂(1/z)).
@@ -64,6 +65,7 @@ pub mod power;
 pub mod real;
 pub mod reflection;
 pub mod series;
+pub mod small;
 
 use crate::precision::{Complex, Real, with_guard_bits};
 

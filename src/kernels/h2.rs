@@ -56,7 +56,7 @@
 //! on inside, edge, vertex, outside and z = 0 points); f64 against 256 bits over 1e5 random
 //! points: worst 3.5e-15 relative (23 ulps).
 
-use super::edges::{Edge, Edges, line_a, upper_angle};
+use super::edges::{Edge, Edges, line_a};
 use super::farfield;
 use super::panels::{self, Weights};
 use super::query::Query;
@@ -67,11 +67,10 @@ use crate::special::{cl2, li2};
 
 /// F(ψ; q) = Cl₂(ψ) − Im Li₂(q e^{iψ}) at ψ = 2 atan2(|h|, −t) (taken in (−π, π]).
 fn f_edge<R: Real>(t: &R, ha: &R, q: &R) -> R {
-    // atan2 as one division and atan (|h| ≥ 0: the upper half-plane)
     let psi = if *t <= R::zero() {
-        upper_angle(ha, &(-t.clone())).ldexp(1)
+        ha.atan2(&(-t.clone())).ldexp(1)
     } else {
-        -upper_angle(ha, t).ldexp(1)
+        -ha.atan2(t).ldexp(1)
     };
     let mut f = cl2(&psi);
     if !q.is_zero() {
@@ -113,10 +112,7 @@ pub fn h002_closed_mag<R: Real>(e: &Edges<R>, q: &Query<R>) -> (R, R) {
         let s = (ha.sqr() + &z2).sqrt();
         let sp = s + &ha;
         let qq = (q.z.clone() / &sp).sqr();
-        let dphi = upper_angle(
-            &(ha.clone() * &ed.len),
-            &(ha.sqr() + ed.t1.clone() * &ed.t2),
-        );
+        let dphi = (ha.clone() * &ed.len).atan2(&(ha.sqr() + ed.t1.clone() * &ed.t2));
         let (lg, f2, f1) = (
             (sp / &ell).ln().ldexp(1) * dphi,
             f_edge(&ed.t2, &ha, &qq),

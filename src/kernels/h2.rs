@@ -62,6 +62,7 @@ use super::panels::{self, Weights};
 use super::query::Query;
 use super::table::table_len;
 use crate::precision::{Complex, Real};
+use crate::special::li2::small;
 use crate::special::{cl2, li2};
 
 /// F(ψ; q) = Cl₂(ψ) − Im Li₂(q e^{iψ}) at ψ = 2 atan2(|h|, −t) (taken in (−π, π]).
@@ -76,8 +77,13 @@ fn f_edge<R: Real>(t: &R, ha: &R, q: &R) -> R {
         let r2 = ha.sqr() + t.sqr();
         let c = (t.sqr() - ha.sqr()) / &r2;
         let s = -(ha.clone() * t).ldexp(1) / &r2;
-        let w = Complex::new(q.clone() * c, q.clone() * s);
-        f -= li2(&w).im;
+        let (wr, wi) = (q.clone() * c, q.clone() * s);
+        // in f64 small q (z ≪ |h|) by the power series: no ln1p, atan2 or region dispatch
+        f -= if R::FIXED && q.to_f64() <= small::SMALL_MAX {
+            small::im_small(&wr, &wi)
+        } else {
+            li2(&Complex::new(wr, wi)).im
+        };
     }
     f
 }
@@ -123,8 +129,9 @@ pub fn h002_closed_mag<R: Real>(e: &Edges<R>, q: &Query<R>) -> (R, R) {
     (sum, mag)
 }
 
-/// ∫_{t₁}^{t₂} λ dt and ∫ t λ dt on an edge, λ = ln((s² + t²)/ℓ²).
-fn log_moments<R: Real>(e: &Edge<R>, s: &R, ell2: &R) -> (R, R) {
+/// ∫_{t₁}^{t₂} λ dt and ∫ t λ dt on an edge, λ = ln((s² + t²)/ℓ²), given the edge's
+/// [`line_a`] `l0` at s; and the two λ (0 where D = 0).
+fn log_moments<R: Real>(e: &Edge<R>, s: &R, ell2: &R, l0: &R) -> (R, R, [R; 2]) {
     let s2 = s.sqr();
     let d1 = s2.clone() + e.t1.sqr();
     let d2 = s2.clone() + e.t2.sqr();
@@ -136,11 +143,10 @@ fn log_moments<R: Real>(e: &Edge<R>, s: &R, ell2: &R) -> (R, R) {
         }
     };
     let (l1, l2) = (lam(&d1), lam(&d2));
-    let m0 =
-        e.t2.clone() * &l2 - e.t1.clone() * &l1 - e.len.ldexp(1) + (s2 * line_a(s, e)).ldexp(1);
+    let m0 = e.t2.clone() * &l2 - e.t1.clone() * &l1 - e.len.ldexp(1) + (s2 * l0).ldexp(1);
     let m1 =
         (d2.clone() * &l2 - d1.clone() * &l1 - e.len.clone() * (e.t1.clone() + &e.t2)).ldexp(-1);
-    (m0, m1)
+    (m0, m1, [l1, l2])
 }
 
 /// [H_{0,0,2}, H_{1,0,2}, H_{0,1,2}, H_{2,0,2}, H_{1,1,2}, H_{0,2,2}] (order of [`super::table::idx`]) by the
@@ -152,13 +158,35 @@ pub fn moments2_closed<R: Real>(q: &Query<R>) -> Vec<R> {
 /// [`moments2_closed`] from the edge geometry at hand, with the magnitude of H_{0,0,2}'s terms
 /// ([`h002_closed_mag`], for the error estimates).
 pub fn moments2_closed_mag<R: Real>(e: &Edges<R>, q: &Query<R>) -> (Vec<R>, R) {
+    let z2 = q.z.sqr();
+    let l0: [R; 3] = std::array::from_fn(|i| {
+        let ed = &e.edges[i];
+        line_a(&(ed.h.sqr() + &z2).sqrt(), ed)
+    });
+    let (v, mag, _) = moments2_closed_parts(e, q, &l0);
+    (v, mag)
+}
+
+/// Each edge's λ(t₁), λ(t₂) of [`log_moments`] (λ = ln(D/ℓ²), ℓ² = a² + b²; 0 where D = 0).
+pub type EdgeLogs<R> = [[R; 2]; 3];
+
+/// [`moments2_closed_mag`] given each edge's [`line_a`] at s = √(h² + z²) (the recursion's
+/// L₀, [`super::recursion::EdgeMoments`]), and returning the edges' logarithms too (which
+/// the error estimate reuses).
+pub fn moments2_closed_parts<R: Real>(
+    e: &Edges<R>,
+    q: &Query<R>,
+    l0: &[R; 3],
+) -> (Vec<R>, R, EdgeLogs<R>) {
     let (h, mag0) = h002_closed_mag(e, q);
     let z2 = q.z.sqr();
     let ell2 = q.a.sqr() + q.b.sqr();
     let (mut j10, mut j01, mut j11, mut k) = (R::zero(), R::zero(), R::zero(), R::zero());
-    for ed in &e.edges {
+    let mut logs: EdgeLogs<R> = std::array::from_fn(|_| [R::zero(), R::zero()]);
+    for ((ed, l0), lg) in e.edges.iter().zip(l0).zip(&mut logs) {
         let s = (ed.h.sqr() + &z2).sqrt();
-        let (m0, m1) = log_moments(ed, &s, &ell2);
+        let (m0, m1, l) = log_moments(ed, &s, &ell2, l0);
+        *lg = l;
         let iu = ed.h.clone() * &ed.nu_u * &m0 + ed.tau_u.clone() * &m1;
         let iv = ed.h.clone() * &ed.nu_v * &m0 + ed.tau_v.clone() * &m1;
         j10 += ed.nu_u.clone() * &m0;
@@ -180,7 +208,7 @@ pub fn moments2_closed_mag<R: Real>(e: &Edges<R>, q: &Query<R>) -> (Vec<R>, R) {
         x.clone() * y * &h + x.clone() * &j01 + y.clone() * &j10 + j11,
         y.sqr() * &h + (y.clone() * &j01).ldexp(1) + j02,
     ];
-    (v, mag0)
+    (v, mag0, logs)
 }
 
 /// ∫∫_Δ ξ^m η^n / D^{p/2} for every m + n ≤ deg (order of [`super::table::idx`]) by the Gauss panels of
@@ -203,6 +231,21 @@ pub fn gauss_moments<R: Real>(q: &Query<R>, p: u32, deg: u32) -> Vec<R> {
     );
     debug_assert!(ok, "panel route failed at a far point");
     acc
+}
+
+/// One entry ξ^m η^n of [`gauss_moments`]`(q, p, m + n)` (for p = 2, of the degree-2
+/// table, whose nodes are the same), bit for bit, without the table's other weights.
+pub fn gauss_one<R: Real>(q: &Query<R>, p: u32, m: u32, n: u32) -> R {
+    let mut acc = [R::zero()];
+    let w = Weights::Monomial(m, n);
+    if let Some(ratio) = farfield::far_ratio(q) {
+        panels::integrate_far(q, p, w, ratio, &mut acc);
+    } else {
+        let ok = panels::integrate(q, p, w, panels::PIECE_RATIO, usize::MAX, &mut acc);
+        debug_assert!(ok, "panel route failed at a far point");
+    }
+    let [v] = acc;
+    v
 }
 
 /// The panel route for a point off Δ that is not far, within `budget` panels.

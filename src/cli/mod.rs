@@ -89,6 +89,9 @@ pub enum Command {
         /// Only this kernel (H_m_n_p, Li2 or collocation).
         #[arg(long)]
         kernel: Option<String>,
+        /// Only this grid family (e.g. "needle", "near outside", "near-plane outside").
+        #[arg(long)]
+        family: Option<String>,
         /// Instead of the sweep, write the extreme-case catalogue to this file.
         #[arg(long, value_name = "FILE")]
         write_catalogue: Option<PathBuf>,
@@ -539,11 +542,12 @@ fn run_command(command: Command) -> i32 {
             json,
             csv,
             kernel,
+            family,
             write_catalogue,
             threads: _,
         } => match write_catalogue {
             Some(f) => sweep::write_catalogue(&f),
-            None => sweep::run(quick, json, csv, kernel),
+            None => sweep::run(quick, json, csv, kernel, family),
         },
         Command::Hunt {
             kernel,

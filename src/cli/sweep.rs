@@ -1,4 +1,4 @@
-//! `radcol sweep [--quick] [--json | --csv] [--out DIR] [--write-catalogue FILE]`: every H
+//! `radcol sweep [--quick] [--json | --csv] [--kernel K] [--family F] [--write-catalogue FILE]`: every H
 //! function, Li₂ and the collocation integral, every method (closed forms in f64 and MPFR,
 //! the 7-point rule, adaptive quadrature) against 384-bit references on a deterministic grid,
 //! with the cost of each method and of a model-1 assembly (see `radcol::verify::grid_sweep`).
@@ -53,7 +53,13 @@ pub fn write_catalogue(out: &std::path::Path) -> i32 {
     0
 }
 
-pub fn run(quick: bool, json: bool, csv: bool, only: Option<String>) -> i32 {
+pub fn run(
+    quick: bool,
+    json: bool,
+    csv: bool,
+    only: Option<String>,
+    family: Option<String>,
+) -> i32 {
     let t0 = std::time::Instant::now();
     let mut kernels = if quick {
         methods::quick_kernels()
@@ -73,10 +79,21 @@ pub fn run(quick: bool, json: bool, csv: bool, only: Option<String>) -> i32 {
         }
     }
     let pb = bar(1, "sweep");
-    let runs = grid_sweep::run(&kernels, quick, &|d, t| {
+    let keep = |m: &crate::verify::grid::Meta| family.as_deref().is_none_or(|f| m.family == f);
+    let runs = grid_sweep::run_filtered(&kernels, quick, &keep, &|d, t| {
         pb.set_length(t as u64);
         pb.set_position(d as u64);
     });
+    if runs
+        .iter()
+        .all(|r| r.cases.is_empty() && r.no_reference == 0)
+    {
+        eprintln!(
+            "radcol sweep: no grid point in family '{}' (families: z-scan, thin, near outside, needle, scale 1e150, height-scan, far, near-plane outside, rotated near-plane outside, offset 1e6, ray, unit circle, …)",
+            family.as_deref().unwrap_or("")
+        );
+        return 2;
+    }
     pb.finish_and_clear();
     let s = grid_sweep::summaries(&runs);
     if json {

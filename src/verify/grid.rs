@@ -4,13 +4,18 @@
 //! - [`h_cases`]: inputs (a, b, x, y, z) of the H functions (eq. 49) on the standard triangle:
 //!   z/size log-spaced 1e-14 … 1e4 at positions inside, at the centroid, near and on each edge,
 //!   at and near each vertex, on edge extensions, near and far outside (and z = 0 off the
-//!   closed triangle); thin triangles b/a down to 1e-8; scales 1e±150.
+//!   closed triangle); thin triangles b/a down to 1e-8; scales 1e±150; family "near outside":
+//!   P's foot 1e-12 … 1e-3 outside each edge and vertex of a fat and a thin triangle, z = 0 and
+//!   1e-14 … 1e-4; family "needle": a = 1e4 … 1e14, b = 1 and 100, P by the small-angle tip,
+//!   along the needle and beyond its wide end, z = 1 and 1e-6.
 //! - [`li2_cases`]: complex z for Li₂ (eqs. 70–80): rays, the unit circle from both sides,
 //!   around z = 1 and around e^{iπ/3}.
 //! - [`colloc_cases`]: (p, n_p, Δ) for the collocation integral (84): acute, right (type D:
 //!   foot of the altitude at an end point), nearly right (a piece of width 1e-12), obtuse and
 //!   thin triangles, p over the centroid, an edge, a vertex, an edge extension, far away, with
-//!   facing, tilted (clipped) and grazing (value → 0) normals; offsets 1e6 and scales 1e±150.
+//!   facing, tilted (clipped) and grazing (value → 0) normals; offsets 1e6 and scales 1e±150;
+//!   p's foot 1e-12 … 1e-3 outside each edge and vertex of a fat and a thin triangle at heights
+//!   1e-14 … 1e-4, facing and tilted, with the triangles on the axes and turned in their plane.
 
 use serde_json::{Value, json};
 
@@ -142,6 +147,8 @@ pub fn h_cases(quick: bool) -> Vec<HCase> {
             }
         }
     }
+    h_near_outside(quick, &mut out);
+    h_needles(quick, &mut out);
     // huge and tiny scales: the z-scan's centroid, outside and edge points scaled by s
     for s in [1e150, 1e-150] {
         for (label, x, y, z) in [
@@ -171,6 +178,198 @@ pub fn h_cases(quick: bool) -> Vec<HCase> {
         }
     }
     out
+}
+
+/// (label, base point, outward unit direction, sideways unit direction) of a foot.
+pub type Foot = (String, [f64; 2], [f64; 2], [f64; 2]);
+
+/// The feet just outside the triangle `v` (counter-clockwise): outside each edge's midpoint
+/// (along its outward normal), outside each vertex along the outer bisector of its angle, and beyond each vertex
+/// on the extension of each of its two edges (moved sideways, outward, by 1/1000 of the
+/// distance, so that the foot is off the line).
+pub fn outside_feet(v: [[f64; 2]; 3]) -> Vec<Foot> {
+    let u = |a: [f64; 2], b: [f64; 2]| {
+        let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
+        let l = dx.hypot(dy);
+        [dx / l, dy / l]
+    };
+    let out_n = |i: usize| {
+        let e = u(v[i], v[(i + 1) % 3]);
+        [e[1], -e[0]]
+    };
+    let mut feet = Vec::new();
+    for i in 0..3 {
+        let (a, b) = (v[i], v[(i + 1) % 3]);
+        feet.push((
+            format!("outside edge {i}'s midpoint"),
+            [0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1])],
+            out_n(i),
+            [0.0, 0.0],
+        ));
+    }
+    for i in 0..3 {
+        let (prev, next) = ((i + 2) % 3, (i + 1) % 3);
+        let (p, q) = (u(v[next], v[i]), u(v[prev], v[i]));
+        let (bx, by) = (p[0] + q[0], p[1] + q[1]);
+        let l = bx.hypot(by);
+        feet.push((
+            format!("outside vertex {i}, bisector"),
+            v[i],
+            [bx / l, by / l],
+            [0.0, 0.0],
+        ));
+        // beyond v_i on edge i's line (away from v_{i+1}), offset off edge i outward
+        feet.push((
+            format!("beyond vertex {i} on edge {i}'s extension"),
+            v[i],
+            p,
+            out_n(i),
+        ));
+        // beyond v_i on edge (i−1)'s line (away from v_{i−1}), offset off that edge outward
+        feet.push((
+            format!("beyond vertex {i} on edge {prev}'s extension"),
+            v[i],
+            q,
+            out_n(prev),
+        ));
+    }
+    feet
+}
+
+/// Family "near outside" of the H functions: P's foot at in-plane distance d = 1e-12 … 1e-3
+/// just outside each edge and each vertex ([`outside_feet`]) of a fat triangle (a, b) = (2, 1)
+/// and thin ones (1, 1e-4) and (1, 1e-8), at heights z = 0 and 1e-14 … 1e-4 (the regions of the polar
+/// split and the nearby panels, where the closed forms' edge terms cancel).
+fn h_near_outside(quick: bool, out: &mut Vec<HCase>) {
+    let ds: &[f64] = if quick {
+        &[1e-12, 1e-6]
+    } else {
+        &[1e-12, 1e-9, 1e-6, 1e-3]
+    };
+    let zs: &[f64] = if quick {
+        &[0.0, 1e-14, 1e-8]
+    } else {
+        &[0.0, 1e-14, 1e-12, 1e-10, 1e-8, 1e-6, 1e-4]
+    };
+    for (tname, a, b) in [
+        ("fat 2×1", 2.0, 1.0),
+        ("thin 1e-4", 1.0, 1e-4),
+        ("thin 1e-8", 1.0, 1e-8),
+    ] {
+        if quick && b == 1e-8 {
+            continue;
+        }
+        let feet = outside_feet([[0.0, 0.0], [a, 0.0], [a, b]]);
+        for (k, (fname, base, o, side)) in feet.iter().enumerate() {
+            // --quick: the three edges and the three bisectors of the fat triangle, the
+            // small-angle vertex's three feet of the thin one
+            // --quick: the fat triangle's edges and bisectors, the thin one's long edges and
+            // the three feet at its small-angle vertex
+            let keep = if tname.starts_with("fat") {
+                k < 3 || (k - 3) % 3 == 0
+            } else {
+                k == 0 || k == 2 || (3..6).contains(&k)
+            };
+            // the thinnest triangle (full grid only) at the same feet as the thin one in --quick
+            if (quick || b == 1e-8) && !keep {
+                continue;
+            }
+            for &d in ds {
+                for &z in zs {
+                    out.push(HCase {
+                        a,
+                        b,
+                        x: base[0] + d * o[0] + 1e-3 * d * side[0],
+                        y: base[1] + d * o[1] + 1e-3 * d * side[1],
+                        z,
+                        meta: Meta {
+                            family: "near outside",
+                            position: format!("{tname}: {fname}, d = {d:e}"),
+                            z_over_size: z / a,
+                            aspect: b / a,
+                        },
+                    });
+                }
+            }
+        }
+    }
+}
+
+/// Family "needle" of the H functions: (0,0), (a,0), (a,b) with a = 1e4 … 1e14 and b = 1, 100;
+/// P by the small-angle tip (beside it, on the axis before it, above the tip's first unit),
+/// beside and over the needle's middle, and beyond its wide end; z = 1 and 1e-6; and tall
+/// needles (a ≪ b: the small angle at (a, b)) with P by that tip, beyond it, beside the middle
+/// and beyond the wide end (the edge η = 0). Long needles
+/// at large absolute scale, where the closed forms' long edges cancel by a/b and the tip's
+/// angle b/a enters the error of every edge term.
+fn h_needles(quick: bool, out: &mut Vec<HCase>) {
+    let avals: &[f64] = if quick {
+        &[1e4, 1e14]
+    } else {
+        &[1e4, 1e6, 1e8, 1e10, 1e12, 1e14]
+    };
+    for &a in avals {
+        for b in [1.0, 100.0] {
+            let pos: [(&str, f64, f64); 7] = [
+                ("by the tip (0.5, −2)", 0.5, -2.0),
+                ("by the tip (4, 2)", 4.0, 2.0),
+                ("before the tip on the axis", -1.0, 0.0),
+                ("over the tip (1e-3, 1e-9)", 1e-3, 1e-9),
+                ("beside the middle", a / 2.0, -1.0),
+                ("over the middle", a / 2.0, b / 4.0),
+                ("beyond the wide end", a + 1.0, b / 2.0),
+            ];
+            for (k, (pname, x, y)) in pos.into_iter().enumerate() {
+                if quick && k % 2 == 1 {
+                    continue;
+                }
+                for z in [1.0, 1e-6] {
+                    out.push(HCase {
+                        a,
+                        b,
+                        x,
+                        y,
+                        z,
+                        meta: Meta {
+                            family: "needle",
+                            position: format!("a = {a:e}, b = {b}: {pname}"),
+                            z_over_size: z / a,
+                            aspect: b / a,
+                        },
+                    });
+                }
+            }
+        }
+    }
+    let tall: &[(f64, f64)] = if quick {
+        &[(1.0, 1e14)]
+    } else {
+        &[(1.0, 1e8), (1.0, 1e14), (100.0, 1e12)]
+    };
+    for &(a, b) in tall {
+        for (pname, x, y) in [
+            ("tall: beside the tip", a + 2.0, b - 0.5),
+            ("tall: beyond the tip", a - 0.5, b + 1.0),
+            ("tall: beside the middle", a + 1.0, b / 2.0),
+            ("tall: beyond the wide end", 0.5 * a, -1.0),
+        ] {
+            for z in [1.0, 1e-6] {
+                out.push(HCase {
+                    a,
+                    b,
+                    x,
+                    y,
+                    z,
+                    meta: Meta {
+                        family: "needle",
+                        position: format!("a = {a}, b = {b:e}: {pname}"),
+                        z_over_size: z / b,
+                        aspect: a / b,
+                    },
+                });
+            }
+        }
+    }
 }
 
 #[derive(Clone, Debug)]
@@ -299,14 +498,13 @@ pub fn colloc_triangles() -> Vec<(&'static str, [V; 3], f64)> {
     ]
 }
 
-/// (label, base point, outward direction, sideways offset direction) of a foot.
-type Foot = (&'static str, [f64; 2], [f64; 2], [f64; 2]);
-
-/// Family "near-plane outside": p's foot at in-plane distance d just outside an edge's
-/// midpoint, outside a vertex along its outer bisector and beyond a vertex on an edge's
-/// extension (offset d/1000 off the line), at heights z ≪ d and z ~ d, facing and tilted
-/// normals, on the unit right triangle and the thin 1e-4 triangle (where the signed parts
-/// of Lambert's decomposition about the foot cancel as (d/z)²).
+/// Families "near-plane outside" and "rotated near-plane outside": p's foot at in-plane
+/// distance d = 1e-12 … 1e-3 just outside each edge and each vertex of Δ ([`outside_feet`]),
+/// at heights z = 1e-14 … 1e-4, facing and tilted normals, on the unit right triangle and the
+/// thin 1e-4 triangle (where the signed parts of Lambert's decomposition about the foot cancel
+/// as (d/z)²). The rotated family turns both triangles in their plane (by 0.5 and 2 rad about
+/// the origin, vertices rounded to f64; the normal stays e₃, so heights are exact), so that no
+/// edge lies on an axis: the graded cells and edge tails follow the edges' directions there.
 fn near_plane_outside(quick: bool, out: &mut Vec<CollocCase>) {
     let ds: &[f64] = if quick {
         &[1e-12, 1e-8, 1e-4]
@@ -318,74 +516,63 @@ fn near_plane_outside(quick: bool, out: &mut Vec<CollocCase>) {
     } else {
         &[1e-14, 1e-12, 1e-10, 1e-8, 1e-6, 1e-4]
     };
-    let tris: [(&str, [V; 3], f64); 2] = [
-        (
-            "unit right",
-            [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]],
-            1.0,
-        ),
-        (
-            "thin 1e-4",
-            [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.5, 1e-4, 0.0]],
-            1e-4,
-        ),
+    let tris: [(&str, [[f64; 2]; 3], f64); 2] = [
+        ("unit right", [[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]], 1.0),
+        ("thin 1e-4", [[0.0, 0.0], [1.0, 0.0], [0.5, 1e-4]], 1e-4),
     ];
-    for (tname, t, width) in tris {
-        // (label, base point, outward direction, sideways offset direction)
-        let e1 = [t[2][0] - t[1][0], t[2][1] - t[1][1]];
-        let l1 = e1[0].hypot(e1[1]);
-        let feet: [Foot; 4] = [
-            (
-                "outside edge 0's midpoint",
-                [0.5, 0.0],
-                [0.0, -1.0],
-                [0.0, 0.0],
-            ),
-            (
-                "outside edge 1's midpoint",
-                [0.5 * (t[1][0] + t[2][0]), 0.5 * (t[1][1] + t[2][1])],
-                [e1[1] / l1, -e1[0] / l1],
-                [0.0, 0.0],
-            ),
-            (
-                "outside vertex (0,0), bisector",
-                [0.0, 0.0],
-                [
-                    -std::f64::consts::FRAC_1_SQRT_2,
-                    -std::f64::consts::FRAC_1_SQRT_2,
-                ],
-                [0.0, 0.0],
-            ),
-            (
-                "beyond vertex (1,0) on edge 0's extension",
-                [1.0, 0.0],
-                [1.0, 0.0],
-                [0.0, -1.0],
-            ),
-        ];
-        for (fname, b, o, side) in feet {
-            for &d in ds {
-                for &z in zs {
-                    for np in [[0.0, 0.0, -1.0], unit([0.5, 0.2, -1.0])] {
-                        out.push(CollocCase {
-                            p: [
-                                b[0] + d * o[0] + 1e-3 * d * side[0],
-                                b[1] + d * o[1] + 1e-3 * d * side[1],
-                                z,
-                            ],
-                            np,
-                            tri: t,
-                            nq: [0.0, 0.0, 1.0],
-                            meta: Meta {
-                                family: "near-plane outside",
-                                position: format!(
-                                    "{tname}: {fname}, d = {d:e}, {}",
-                                    if np[0] == 0.0 { "facing" } else { "tilted" }
-                                ),
-                                z_over_size: z,
-                                aspect: width,
-                            },
-                        });
+    for (family, angle) in [
+        ("near-plane outside", 0.0),
+        ("rotated near-plane outside", 0.5),
+    ] {
+        for (ti, (tname, t0, width)) in tris.into_iter().enumerate() {
+            let th = if angle == 0.0 {
+                0.0
+            } else {
+                angle + 1.5 * ti as f64
+            };
+            let (c, s) = (th.cos(), th.sin());
+            let t = t0.map(|q| {
+                if th == 0.0 {
+                    q
+                } else {
+                    [c * q[0] - s * q[1], s * q[0] + c * q[1]]
+                }
+            });
+            let tri = t.map(|q| [q[0], q[1], 0.0]);
+            let tlabel = if th == 0.0 {
+                tname.to_string()
+            } else {
+                format!("{tname} turned {th} rad")
+            };
+            for (k, (fname, b, o, side)) in outside_feet(t).into_iter().enumerate() {
+                // --quick: every edge, and the feet at vertex 0 (the small angle of the thin
+                // triangle); the rotated family only the edges and vertex 0's bisector
+                if quick && !(k < 4 || (angle == 0.0 && k < 6)) {
+                    continue;
+                }
+                for &d in ds {
+                    for &z in zs {
+                        for np in [[0.0, 0.0, -1.0], unit([0.5, 0.2, -1.0])] {
+                            out.push(CollocCase {
+                                p: [
+                                    b[0] + d * o[0] + 1e-3 * d * side[0],
+                                    b[1] + d * o[1] + 1e-3 * d * side[1],
+                                    z,
+                                ],
+                                np,
+                                tri,
+                                nq: [0.0, 0.0, 1.0],
+                                meta: Meta {
+                                    family,
+                                    position: format!(
+                                        "{tlabel}: {fname}, d = {d:e}, {}",
+                                        if np[0] == 0.0 { "facing" } else { "tilted" }
+                                    ),
+                                    z_over_size: z,
+                                    aspect: width,
+                                },
+                            });
+                        }
                     }
                 }
             }

@@ -135,6 +135,31 @@ pub fn methods_for(k: Kernel) -> Vec<Method> {
     v
 }
 
+/// The grid families on which only the cheaper methods run: every f64 method (closed forms,
+/// 7-point rule) and the MPFR closed form at 64 bits, not the adaptive quadrature nor MPFR at
+/// 128 and 256 bits (10²–10⁵× the closed form per value there; their accuracy is swept on the
+/// rest of the grid). On the H functions' "near outside" family (1 218 points per kernel) MPFR
+/// at 64 bits does not run either: with its verifying second precision it cost 3/4 of the
+/// family's time; it runs on the needles, where MPFR used to go wrong.
+pub const LARGE_FAMILIES: [&str; 4] = [
+    "near outside",
+    "needle",
+    "near-plane outside",
+    "rotated near-plane outside",
+];
+
+/// Whether `method` runs on a case of this family (see [`LARGE_FAMILIES`]).
+pub fn runs_on(method: Method, meta: &Meta) -> bool {
+    if !LARGE_FAMILIES.contains(&meta.family) {
+        return true;
+    }
+    match method {
+        Method::Adaptive(_) | Method::Mp(128 | 256) => false,
+        Method::Mp(_) => meta.family != "near outside",
+        _ => true,
+    }
+}
+
 /// One input of any kernel.
 #[derive(Clone, Debug)]
 pub enum Case {

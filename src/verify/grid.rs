@@ -520,6 +520,7 @@ fn near_plane_outside(quick: bool, out: &mut Vec<CollocCase>) {
         ("unit right", [[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]], 1.0),
         ("thin 1e-4", [[0.0, 0.0], [1.0, 0.0], [0.5, 1e-4]], 1e-4),
     ];
+    tilted_plane_outside(quick, ds, zs, &tris, out);
     for (family, angle) in [
         ("near-plane outside", 0.0),
         ("rotated near-plane outside", 0.5),
@@ -573,6 +574,68 @@ fn near_plane_outside(quick: bool, out: &mut Vec<CollocCase>) {
                                 },
                             });
                         }
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// Family "tilted-plane outside": the feet of [`near_plane_outside`] (edges' midpoints and
+/// vertices' bisectors) with the whole configuration (triangle, p, n_p) turned in 3-D by 0.7
+/// rad about (1, 2, 3)/√14, so that Δ's plane is no coordinate plane: n_q is the rounded unit
+/// normal and every coordinate is rounded, so p's height is known only to ~ε·|p|, and at
+/// small heights the bound is the input sensitivity (which the sweep measures).
+fn tilted_plane_outside(
+    quick: bool,
+    ds: &[f64],
+    zs: &[f64],
+    tris: &[(&str, [[f64; 2]; 3], f64); 2],
+    out: &mut Vec<CollocCase>,
+) {
+    let (c, s) = (0.7f64.cos(), 0.7f64.sin());
+    let k = unit([1.0, 2.0, 3.0]);
+    // Rodrigues: R v = v cos + (k × v) sin + k (k·v)(1 − cos)
+    let rot = |v: V| -> V {
+        let kv = k[0] * v[0] + k[1] * v[1] + k[2] * v[2];
+        let kx = [
+            k[1] * v[2] - k[2] * v[1],
+            k[2] * v[0] - k[0] * v[2],
+            k[0] * v[1] - k[1] * v[0],
+        ];
+        [0, 1, 2].map(|i| v[i] * c + kx[i] * s + k[i] * kv * (1.0 - c))
+    };
+    for (tname, t, width) in tris {
+        let tri = t.map(|q| rot([q[0], q[1], 0.0]));
+        let nq = unit(rot([0.0, 0.0, 1.0]));
+        for (fi, (fname, b, o, _)) in outside_feet(*t).into_iter().enumerate() {
+            // edges' midpoints and vertices' bisectors (--quick: edge 0 and vertex 0)
+            let keep = if quick {
+                fi == 0 || fi == 3
+            } else {
+                fi < 3 || (fi - 3) % 3 == 0
+            };
+            if !keep {
+                continue;
+            }
+            for &d in ds {
+                for &z in zs {
+                    for np in [[0.0, 0.0, -1.0], unit([0.5, 0.2, -1.0])] {
+                        out.push(CollocCase {
+                            p: rot([b[0] + d * o[0], b[1] + d * o[1], z]),
+                            np: rot(np),
+                            tri,
+                            nq,
+                            meta: Meta {
+                                family: "tilted-plane outside",
+                                position: format!(
+                                    "{tname} in a tilted plane: {fname}, d = {d:e}, {}",
+                                    if np[0] == 0.0 { "facing" } else { "tilted" }
+                                ),
+                                z_over_size: z,
+                                aspect: *width,
+                            },
+                        });
                     }
                 }
             }

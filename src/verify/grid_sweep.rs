@@ -5,9 +5,10 @@
 //! The 1e-14 target applies to the f64 closed forms (`stable-f64`); where it is missed the
 //! summary lists every position that misses it, with the count and whether the inputs lie in
 //! the documented hard region ([`super::sweep::in_hard_region`]) — nothing is filtered out.
-//! Where `stable-f64` misses 1e-14 the input sensitivity of the reference is measured
-//! ([`super::hunt::sensitivity`]: one ulp on each input at 384 bits), and a value counts
-//! against the bound max(1e-14, 4 × sensitivity) (`over_bound`): above it, the error is the
+//! Where `stable-f64`'s relative error exceeds 1e-14 the input sensitivity of the reference is
+//! measured ([`super::hunt::sensitivity`]: one ulp on each input at 384 bits), and a value
+//! counts against the bound max(1e-14, 4 × sensitivity) (`over_bound`), on the relative error
+//! itself (no absolute floor, also for the collocation integral): above it, the error is the
 //! route's, not the binary inputs' own uncertainty. Every summary also breaks its numbers
 //! down by grid family (`families`), MPFR fallbacks included.
 //!
@@ -54,13 +55,17 @@ pub struct KernelRun {
     pub no_reference: usize,
 }
 
-/// Where the f64 closed form misses the target.
+/// Where the f64 closed form misses the target (`crit` > 1e-14) or the bound (relative error
+/// > max(1e-14, 4 × sensitivity)).
 #[derive(Clone, Debug, Serialize)]
 pub struct Miss {
     pub family: String,
     pub position: String,
     pub count: usize,
+    /// The worst `crit` (relative; for the collocation integral with the π/10 floor).
     pub worst: f64,
+    /// The worst relative error (no floor).
+    pub worst_rel: f64,
     /// The largest input sensitivity of the reference over these values.
     pub sensitivity: Option<f64>,
     /// Values above max(1e-14, 4 × their sensitivity).
@@ -103,8 +108,9 @@ pub struct Summary {
     /// ns_per_eval / the stable f64 closed form's, same kernel, same cases.
     pub cost_ratio: f64,
     pub over_target: usize,
-    /// `stable-f64` only: values above max(1e-14, 4 × their input sensitivity) (None for the
-    /// other methods, whose sensitivity is not measured).
+    /// `stable-f64` only: values whose relative error (no absolute floor) exceeds max(1e-14,
+    /// 4 × their input sensitivity) (None for the other methods, whose sensitivity is not
+    /// measured).
     pub over_bound: Option<usize>,
     /// Cases whose evaluation switched from f64 to MPFR at least once (0 for the MPFR
     /// methods, which are MPFR throughout).
@@ -200,7 +206,7 @@ pub fn run_filtered(
                             })
                             .collect();
                         // the stable f64 form is method 0; its misses get their sensitivity
-                        let missed = recs[0].score.is_none_or(|s| s.crit > TARGET);
+                        let missed = recs[0].score.is_none_or(|s| s.rel > TARGET);
                         let sens = if missed && kernel != Kernel::Li2 {
                             super::hunt::sensitivity(kernel, c)
                         } else {
@@ -312,6 +318,8 @@ impl KernelRun {
                     if s.crit > TARGET {
                         over += 1;
                         f.over_target += 1;
+                    }
+                    if s.crit > TARGET || ob {
                         let sens = self.sensitivity[ci];
                         let e = misses
                             .entry((meta.family.to_string(), meta.position.clone()))
@@ -320,12 +328,14 @@ impl KernelRun {
                                 position: meta.position.clone(),
                                 count: 0,
                                 worst: 0.0,
+                                worst_rel: 0.0,
                                 sensitivity: None,
                                 over_bound: 0,
                                 worst_case: Value::Null,
                                 hard_region: true,
                             });
                         e.count += 1;
+                        e.worst_rel = e.worst_rel.max(s.rel);
                         if s.crit > e.worst {
                             e.worst = s.crit;
                             e.worst_case = self.cases[ci].inputs();
@@ -433,17 +443,22 @@ pub fn to_table(s: &[Summary]) -> String {
         )
         .ok();
     } else {
-        writeln!(out, "\nWhere stable-f64 misses 1e-14:").ok();
+        writeln!(
+            out,
+            "\nWhere stable-f64 misses 1e-14 (or its relative error exceeds max(1e-14, 4×sensitivity)):"
+        )
+        .ok();
         for r in misses {
             for m in &r.misses {
                 writeln!(
                     out,
-                    "  {:<12} {:<12} {:<40} {:>4} × worst {:.2e}, sensitivity {}, {} above max(1e-14, 4×sens){}",
+                    "  {:<12} {:<12} {:<40} {:>4} × worst {:.2e} (relative {:.2e}), sensitivity {}, {} above max(1e-14, 4×sens){}",
                     r.kernel,
                     m.family,
                     m.position,
                     m.count,
                     m.worst,
+                    m.worst_rel,
                     m.sensitivity
                         .map_or("not measured".to_string(), |x| format!("{x:.1e}")),
                     m.over_bound,

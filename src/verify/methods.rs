@@ -141,11 +141,12 @@ pub fn methods_for(k: Kernel) -> Vec<Method> {
 /// rest of the grid). On the H functions' "near outside" family (1 218 points per kernel) MPFR
 /// at 64 bits does not run either: with its verifying second precision it cost 3/4 of the
 /// family's time; it runs on the needles, where MPFR used to go wrong.
-pub const LARGE_FAMILIES: [&str; 4] = [
+pub const LARGE_FAMILIES: [&str; 5] = [
     "near outside",
     "needle",
     "near-plane outside",
     "rotated near-plane outside",
+    "tilted-plane outside",
 ];
 
 /// Whether `method` runs on a case of this family (see [`LARGE_FAMILIES`]).

@@ -72,6 +72,9 @@ pub struct Miss {
     pub over_bound: usize,
     /// The inputs of the worst value.
     pub worst_case: Value,
+    /// The collocation integral's f64 route at the worst value
+    /// ([`crate::collocation::integral_route`]; None for the H functions).
+    pub route: Option<&'static str>,
     /// In the documented hard region (thin-ish triangle, P outside within two widths).
     pub hard_region: bool,
 }
@@ -129,6 +132,16 @@ fn cases_for(k: Kernel, quick: bool) -> Vec<Case> {
             .map(Case::Colloc)
             .collect(),
     }
+}
+
+/// The f64 route the collocation integral takes at `c` (None for the other kernels).
+fn route_of(c: &Case) -> Option<&'static str> {
+    let Case::Colloc(cc) = c else {
+        return None;
+    };
+    let t = crate::collocation::Triangle::with_normal(cc.tri, &cc.nq).ok()?;
+    let (_, r) = crate::collocation::integral_route(&cc.p, &cc.np, &t).ok()?;
+    Some(r.name())
 }
 
 fn hard(c: &Case) -> bool {
@@ -332,6 +345,7 @@ impl KernelRun {
                                 sensitivity: None,
                                 over_bound: 0,
                                 worst_case: Value::Null,
+                                route: None,
                                 hard_region: true,
                             });
                         e.count += 1;
@@ -339,6 +353,7 @@ impl KernelRun {
                         if s.crit > e.worst {
                             e.worst = s.crit;
                             e.worst_case = self.cases[ci].inputs();
+                            e.route = route_of(&self.cases[ci]);
                         }
                         if let Some(x) = sens {
                             e.sensitivity = Some(e.sensitivity.map_or(x, |y| y.max(x)));
@@ -452,7 +467,7 @@ pub fn to_table(s: &[Summary]) -> String {
             for m in &r.misses {
                 writeln!(
                     out,
-                    "  {:<12} {:<12} {:<40} {:>4} × worst {:.2e} (relative {:.2e}), sensitivity {}, {} above max(1e-14, 4×sens){}",
+                    "  {:<12} {:<12} {:<40} {:>4} × worst {:.2e} (relative {:.2e}), sensitivity {}, {} above max(1e-14, 4×sens){}{}",
                     r.kernel,
                     m.family,
                     m.position,
@@ -462,6 +477,7 @@ pub fn to_table(s: &[Summary]) -> String {
                     m.sensitivity
                         .map_or("not measured".to_string(), |x| format!("{x:.1e}")),
                     m.over_bound,
+                    m.route.map_or(String::new(), |r| format!(", route {r}")),
                     if m.hard_region {
                         "  (documented hard region)"
                     } else {

@@ -268,14 +268,13 @@ impl KernelRun {
             .collect()
     }
 
-    /// Whether case `ci`'s `stable-f64` value lies above max([`TARGET`], 4 × its input
-    /// sensitivity); a failed value counts as above.
+    /// Whether case `ci`'s `stable-f64` value has a relative error (no absolute floor) above
+    /// max([`TARGET`], 4 × its input sensitivity). A failed value (a typed error such as a
+    /// value beyond f64's range) is counted under `failures`, not here.
     pub fn over_bound(&self, ci: usize) -> bool {
         match self.recs[ci][0].score {
-            None => true,
-            Some(s) => {
-                s.crit > TARGET && self.sensitivity[ci].is_none_or(|sens| s.rel > 4.0 * sens)
-            }
+            None => false,
+            Some(s) => s.rel > TARGET && self.sensitivity[ci].is_none_or(|sens| s.rel > 4.0 * sens),
         }
     }
 

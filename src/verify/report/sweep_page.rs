@@ -83,13 +83,13 @@ pub fn write_page(
     )
     .ok();
     writeln!(md, "Reference: radcol's closed form at 384 bits, more than any method under test (errors of the MPFR methods are taken at 384 bits, never after rounding to f64). The 384-bit closed form is checked against 256-bit quadrature in tests/reference.rs, tests/recursion.rs, tests/h2.rs and in reference/extreme.tsv. Collocation cases whose 384-, 448- and 512-bit values disagree beyond 1e-40 are left out (column `no ref`): the multiple-precision collocation path is **not stable under a change of precision** for p over a vertex with a tilted normal (0.84 / 0.88 / 0.99 at 384 / 512 / 256 bits where f64 and the 7-point rule at μ = 7 agree on 0.958) — a bug this sweep found, not fixed here. Errors: relative (Li₂ normwise); for the collocation integral |error| / max(|I|, π/10), i.e. relative 1e-14 or absolute 1e-15·π near 0. ulps at the method's precision. ns/eval measured in this run on all cores (noisy; the ×stable column compares methods within one kernel).\n").ok();
-    writeln!(md, "Grid: z/size log-spaced 1e-14 … 1e4 at 20 positions (inside, centroid, near/on each edge, at/near vertices, edge extensions, outside, far, 1e6 away; z = 0 off the triangle), thin triangles b/a = 1e-8 … 1, scales 1e±150; Li₂ on rays, around |z| = 1, z = 1 and e^{{iπ/3}}; collocation on acute, right (type D), nearly right, obtuse and thin triangles, facing / tilted (clipped) / grazing normals, offsets 1e6 and scales 1e±150.\n").ok();
-    writeln!(md, "| kernel | method | cases | no ref | fail | worst err | worst ulps | median | ns/eval | ×stable | > 1e-14 |").ok();
-    writeln!(md, "|---|---|---|---|---|---|---|---|---|---|---|").ok();
+    writeln!(md, "Grid: z/size log-spaced 1e-14 … 1e4 at 20 positions (inside, centroid, near/on each edge, at/near vertices, edge extensions, outside, far, 1e6 away; z = 0 off the triangle), thin triangles b/a = 1e-8 … 1, scales 1e±150; Li₂ on rays, around |z| = 1, z = 1 and e^{{iπ/3}}; collocation on acute, right (type D), nearly right, obtuse and thin triangles, facing / tilted (clipped) / grazing normals, offsets 1e6 and scales 1e±150. Families added for issue 11: H with P's foot 1e-12 … 1e-3 outside every edge and vertex of a fat and two thin triangles, z = 0 and 1e-14 … 1e-4 (`near outside`), needles a = 1e4 … 1e14, b = 1 and 100, and tall needles, P by the tip, along and beyond the wide end, z = 1 and 1e-6 (`needle`); the collocation integral with p's foot outside every edge and vertex, axis-aligned, turned in the plane and in a tilted plane (`near-plane outside`, `rotated near-plane outside`, `tilted-plane outside`). On those families the adaptive quadrature and MPFR at 128 and 256 bits do not run (and MPFR at 64 bits not on `near outside`). `> bound`: stable-f64 values whose relative error exceeds max(1e-14, 4 × the input sensitivity); `MPFR`: values whose f64 evaluation switched to MPFR.\n").ok();
+    writeln!(md, "| kernel | method | cases | no ref | fail | worst err | worst ulps | median | ns/eval | ×stable | > 1e-14 | > bound | MPFR |").ok();
+    writeln!(md, "|---|---|---|---|---|---|---|---|---|---|---|---|---|").ok();
     for s in &sums {
         writeln!(
             md,
-            "| {} | {} | {} | {} | {} | {:.2e} | {:.1e} | {:.1e} | {:.0} | {:.2} | {} |",
+            "| {} | {} | {} | {} | {} | {:.2e} | {:.1e} | {:.1e} | {:.0} | {:.2} | {} | {} | {} |",
             s.kernel,
             s.method,
             s.cases,
@@ -100,7 +100,9 @@ pub fn write_page(
             s.median_rel_err,
             s.ns_per_eval,
             s.cost_ratio,
-            s.over_target
+            s.over_target,
+            s.over_bound.map_or("—".to_string(), |n| n.to_string()),
+            s.mpfr_fallbacks
         )
         .ok();
     }
@@ -122,29 +124,33 @@ pub fn write_page(
     .ok();
     writeln!(
         md,
-        "| kernel | family | position | values | worst | hard region |"
+        "| kernel | family | position | values | worst | sensitivity | > bound | route | hard region |"
     )
     .ok();
-    writeln!(md, "|---|---|---|---|---|---|").ok();
+    writeln!(md, "|---|---|---|---|---|---|---|---|---|").ok();
     let mut any = false;
     for s in &sums {
         for m in &s.misses {
             any = true;
             writeln!(
                 md,
-                "| {} | {} | {} | {} | {:.2e} | {} |",
+                "| {} | {} | {} | {} | {:.2e} | {} | {} | {} | {} |",
                 s.kernel,
                 m.family,
                 m.position,
                 m.count,
                 m.worst,
+                m.sensitivity
+                    .map_or("—".to_string(), |x| format!("{x:.1e}")),
+                m.over_bound,
+                m.route.unwrap_or("—"),
                 if m.hard_region { "yes" } else { "no" }
             )
             .ok();
         }
     }
     if !any {
-        writeln!(md, "| — | — | none | 0 | — | — |").ok();
+        writeln!(md, "| — | — | none | 0 | — | — | — | — | — |").ok();
     }
 
     progress("sweep plots");

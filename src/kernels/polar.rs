@@ -4,6 +4,7 @@
 //! vertex (0,0) at small z, where the recursion multiplies by x against moments of size a):
 //! the polar split of Δ about the foot F = (x, y) of P when F lies in the closed triangle and
 //! z > 0, and about the point F' of Δ nearest to F when F lies outside ([`outside`], z ≥ 0).
+//! (`polar::calls` counts the entries, for the cost bench's per-route statistics.)
 //! The dispatcher tries it before the Gauss panels and MPFR wherever the closed forms' error
 //! estimate exceeds 1e-14.
 //!
@@ -31,21 +32,48 @@
 //!   Each subtraction takes away at most a fraction α²·O(λ) ≤ 0.1 of the first term. The σ
 //!   expansion of ξ^m has mixed signs only where u < 0, and then |u| ≤ x (Q is in Δ, ξ_Q ≥ 0), so
 //!   its terms are at most 2^m times the value where the weight sits (σ ≲ 1/4 for r ≥ 4z).
-//! - r < 4z: Gauss–Legendre in σ (20 nodes on [0, ¼] and on [¼, 1]) with ξ = (1 − σ)x + σξ_Q
-//!   formed from non-negative terms. The integrand's poles are at σ = ±iz/r, |z/r| > ¼: each
-//!   panel's Bernstein ellipse parameter is ≥ 3.4, so the error is below 3⁻⁴⁰ times the
-//!   integrand's size on that ellipse.
+//! - r < 4z: Gauss–Legendre in σ with ξ = (1 − σ)x + σξ_Q formed from non-negative terms.
+//!   The integrand's poles are at σ = ±iz/r, |z/r| > ¼; the order comes from the Bernstein
+//!   ellipse through the pole ([`pole_order`]: ρ^(−2n) ≤ 1e-20, plus nodes for the
+//!   polynomial weight), on [0, 1], or on [0, ¼] and [¼, 1] where one panel would need more
+//!   than [`SPLIT_ORDER`] nodes ([`sigma_panels`]).
 //!
 //! # Along the edge
 //!
 //! I(t) is analytic in t except where σ²r² + z² = 0 for some σ ∈ [0, 1], i.e. on the cuts
 //! t = ±i·c, c ≥ s = √(h² + z²), and the polynomial factors are entire. With t = s sinh τ the
 //! cuts lie on Im τ = ±π/2 (r² + z² = s² cosh²τ), whatever h and z are; the τ range
-//! [asinh(t₁/s), asinh(t₂/s)] is cut into panels of half-length ≤ 1 with a 20-point Gauss rule
-//! each: Bernstein parameter 3.43 (ellipse through ±iπ/2), error ≲ 3⁻⁴⁰ times the
-//! integrand's size on the ρ = 3 ellipse, where h·I·dt/dτ is at most ~4 times its real-axis
-//! size (1/|cosh τ| at Im τ = 1.33). This is the geometric grading towards the foot of the
+//! [asinh(t₁/s), asinh(t₂/s)] is cut into panels of half-length ≤ 1.25 with a 20-point Gauss
+//! rule each: Bernstein parameter 2.86 (ellipse through ±iπ/2), error ≲ 2.7⁻⁴⁰ ≈ 6e-18 times
+//! the integrand's size on the ρ = 2.7 ellipse, where h·I·dt/dτ is at most ~9 times its
+//! real-axis size (1/|cosh τ| at Im τ = 1.46). This is the geometric grading towards the foot of the
 //! perpendicular from F that the edge terms need: the panel count grows like ln(len/s).
+//!
+//! # Foot outside Δ: the radial moments
+//!
+//! Outside ([`outside`]) a ray from F' to Q = F' + w, r = |w|, has D(σ) = r²σ² + 2gσ + c with
+//! d = F' − F, g = d·w ≥ 0 (F' is Δ's nearest point, so Q ∈ Δ lies on the far side of the
+//! supporting line through F'), c = d² + z², and r²c − g² = (d × w)² + z²r² ≥ 0 (Lagrange's
+//! identity, which gives it without cancellation). With s = σS, S = r/√c, γ = g/(r√c) = cos θ,
+//! ω = sin θ (θ ∈ [0, π/2]) and Q(s) = s² + 2γs + 1 (roots on |s| = 1, Re s ≤ 0), the moments
+//! are M_k = ∫₀¹ σ^{k+1}/D^{p/2} = c^{−p/2} S^{−(k+2)} K_{k+1}, K_j = ∫₀^S s^j/Q^{p/2} ds. For
+//! S ≥ 8 ([`S_CLOSED`]) they are taken in closed form ([`outside_moments`]):
+//! - p = 2: K₀ = A·atan(ωA)/(ωA), A = S/(1 + γS) (the difference of two arctangents as one,
+//!   smooth as ω → 0); K₁ = ½ ln Q(S) − γK₀; K_j = S^{j−1}/(j−1) − 2γK_{j−1} − K_{j−2}.
+//! - p = 4: K₁, K₂ are their values on [0, ∞), (sin θ − θ cos θ)/(2 sin³θ) and
+//!   (θ − sin θ cos θ)/(2 sin³θ) (numerators as power series in θ, no cancellation as θ → 0),
+//!   less the tails ∫_S^∞, which s = 1/t turns into ∫₀^{1/S} t/Q(t)² and ∫₀^{1/S} 1/Q(t)²
+//!   (6-point Gauss: Bernstein parameter ≥ 33 on [0, ⅛]); then
+//!   K_j = K^{(p=2)}_{j−2} − 2γK_{j−1} − K_{j−2} (from Q/Q² = 1/Q).
+//!
+//! Every subtraction here takes away a bounded fraction of the first term once S ≥ 8 (at
+//! S = 4 the z = 0, γ = 1 rays lost 1e-14 in tests/polar.rs). The check is the values they
+//! make: tests/polar.rs compares 224 outside tables with 512-bit MPFR closed forms. The expansion
+//! of ξ^m η^n in σ that multiplies the moments is accepted only where its condition number
+//! Σ|terms|/Σ terms is ≤ 8 ([`COND_MAX`]); rays below S = 8 or beyond that condition take the
+//! Gauss panels of [`outside_gauss`]. On the sliver of the edge through F' (F' off its line
+//! by rounding) g is slightly negative, −h·|d|: it is kept (clamping it to 0 cost 1e-15 near
+//! the hypotenuse), and rays with 1 + γS < ¾ go to the Gauss panels.
 
 use super::edges::Edges;
 use super::query::Query;
@@ -55,15 +83,29 @@ use crate::quadrature::gauss::gauss_legendre;
 /// Gauss order per τ panel along an edge.
 const N_T: usize = 20;
 /// Largest half-length of a τ panel.
-const TAU_HALF: f64 = 1.0;
-/// Gauss order per σ panel of the direct radial rule.
-const N_SIGMA: usize = 20;
+const TAU_HALF: f64 = 1.25;
 /// Least c = d² + z² (at scale ~1) the split outside Δ takes: its σ panels grow by 4× from
 /// √c, so their number grows like log₄(1/√c), and below ~1e-154 the powers of D underflow.
 /// A point closer than 10⁻³⁰ diameters to Δ without being over it goes to the next route.
 const MIN_OUTSIDE_C: f64 = 1e-60;
 /// r/z at and above which the radial moments are taken in closed form.
 const RHO_CLOSED: f64 = 4.0;
+
+thread_local! {
+    static CALLS: [std::cell::Cell<u64>; 2] =
+        const { [std::cell::Cell::new(0), std::cell::Cell::new(0)] };
+}
+
+/// How many times this thread has entered the split with the foot inside Δ and outside it
+/// (for per-route cost statistics, like `kernels::mpfr_fallbacks`: read before and after an
+/// evaluation; one `Cell` increment per entry, on a route that costs microseconds).
+pub fn calls() -> (u64, u64) {
+    CALLS.with(|c| (c[0].get(), c[1].get()))
+}
+
+fn count(i: usize) {
+    CALLS.with(|c| c[i].set(c[i].get() + 1));
+}
 
 /// True when the route applies: F in the closed triangle (every edge's h ≥ 0) and z > 0 finite.
 pub fn applies(q: &Query<f64>, e: &Edges<f64>) -> bool {
@@ -86,6 +128,7 @@ fn integrate_split(q: &Query<f64>, p: u32, deg: u32) -> Option<Vec<f64>> {
     if !applies(q, &e) {
         return outside(q, &e, p, deg);
     }
+    count(0);
     let (x, y, z) = (q.x, q.y, q.z);
     let z2 = z * z;
     let len = table_len(deg);
@@ -173,7 +216,8 @@ fn radial(
     }
 }
 
-/// [`radial`] by Gauss in σ on [0, ¼] and [¼, 1] (r < 4z).
+/// [`radial`] by Gauss in σ (r < 4z: the poles ±iz/r are beyond |σ| = ¼), on the panels of
+/// [`sigma_panels`].
 #[allow(clippy::too_many_arguments)]
 fn radial_gauss(
     x: f64,
@@ -189,10 +233,10 @@ fn radial_gauss(
     out.iter_mut().for_each(|o| *o = 0.0);
     let xq = (x + u).max(0.0);
     let yq = (y + v).max(0.0);
-    let rule = gauss_legendre::<f64>(N_SIGMA);
-    for (lo, hi) in [(0.0, 0.25), (0.25, 1.0)] {
+    let (pans, np) = sigma_panels(0.0, (z2 / r2).sqrt(), deg);
+    for &(lo, hi, n) in &pans[..np] {
         let (c, hl) = ((lo + hi) / 2.0, (hi - lo) / 2.0);
-        for &(node, w) in rule {
+        for &(node, w) in gauss_legendre::<f64>(n) {
             let sg = c + hl * node;
             let xi = (1.0 - sg) * x + sg * xq;
             let eta = (1.0 - sg) * y + sg * yq;
@@ -201,6 +245,43 @@ fn radial_gauss(
             add_monomials(out, k, xi, eta, deg);
         }
     }
+}
+
+/// Gauss order for [lo, hi] with the integrand's nearest pole at σ = pr + i·pi: the
+/// Bernstein ellipse through the pole has ρ = a + √(a² − 1), a = (|ζ − 1| + |ζ + 1|)/2 for
+/// the pole's image ζ on [−1, 1]; the order takes ρ^(−2n) ≤ e^(−46) ≈ 1e-20, plus nodes for
+/// the polynomial weight of degree `deg` (as in [`super::panels`]).
+fn pole_order(pr: f64, pi: f64, lo: f64, hi: f64, deg: u32) -> usize {
+    let (m, h) = ((lo + hi) / 2.0, (hi - lo) / 2.0);
+    let (zr, zi) = ((pr - m) / h, pi / h);
+    let a = ((zr - 1.0).hypot(zi) + (zr + 1.0).hypot(zi)) / 2.0;
+    let rho = a + (a * a - 1.0).max(0.0).sqrt();
+    let n = if rho > 1.0 {
+        (23.0 / rho.ln()).ceil()
+    } else {
+        64.0
+    };
+    (n.min(56.0) as usize).max(4) + deg.div_ceil(2) as usize + 1
+}
+
+/// Order above which the one σ panel [0, 1] is split into [0, ¼] and [¼, 1].
+const SPLIT_ORDER: usize = 28;
+
+/// The σ panels (lo, hi, order) of a ray whose radial integrand has its nearest poles at
+/// pr ± i·pi (|pr + i·pi| ≥ ⅛, pr ≤ 0 up to rounding): [0, 1] alone where its order
+/// ([`pole_order`]) is at most [`SPLIT_ORDER`], else [0, ¼] and [¼, 1] with theirs.
+fn sigma_panels(pr: f64, pi: f64, deg: u32) -> ([(f64, f64, usize); 2], usize) {
+    let n = pole_order(pr, pi, 0.0, 1.0, deg);
+    if n <= SPLIT_ORDER {
+        return ([(0.0, 1.0, n), (0.0, 0.0, 0)], 1);
+    }
+    (
+        [
+            (0.0, 0.25, pole_order(pr, pi, 0.0, 0.25, deg)),
+            (0.25, 1.0, pole_order(pr, pi, 0.25, 1.0, deg)),
+        ],
+        2,
+    )
 }
 
 /// out[idx(m, n)] += k·ξ^m·η^n for every m + n ≤ deg (≤ 4).
@@ -288,15 +369,12 @@ fn binom_pows(c: f64, d: f64, deg: u32) -> [[f64; 5]; 5] {
     p
 }
 
-/// Gauss order per σ panel of the outside route.
-const N_OUT: usize = 20;
-
 /// The foot F outside Δ (some h < 0): the split about the point F' of Δ nearest to F, where
 /// D = |F' − F + σ(Q − F')|² + z² ≥ d² + z², d = |F − F'| > 0. The sub-triangles (F', e) are
 /// signed (F' is on Δ's boundary up to rounding, so a sub-triangle of the edge through F' is
 /// a sliver of either sign, integrated like the others), and along each ray the roots of
-/// D(σ) lie in Re σ ≤ 0 at |σ| ≥ √c/r, c = d² + z²: Gauss panels in σ on [0, β], [β, 4β], …
-/// with β = √c/(2r) (Bernstein parameter ≥ 3 on each), and in t the sinh grading of
+/// D(σ) lie in Re σ ≤ 0 at |σ| = √c/r, c = d² + z²: the closed-form moments of the module
+/// comment where r ≥ 8√c, else Gauss panels ([`outside_gauss`]); in t the sinh grading of
 /// [`integrate`] with s = √(h'² + c) about the foot of F' on the edge line.
 pub fn outside(q: &Query<f64>, e: &Edges<f64>, p: u32, deg: u32) -> Option<Vec<f64>> {
     if !(q.z >= 0.0 && q.z.is_finite()) || e.edges.iter().all(|ed| ed.h >= 0.0) {
@@ -308,6 +386,7 @@ pub fn outside(q: &Query<f64>, e: &Edges<f64>, p: u32, deg: u32) -> Option<Vec<f
     if !(MIN_OUTSIDE_C..=f64::MAX).contains(&c) {
         return None;
     }
+    count(1);
     let qp = Query::new(q.a, q.b, fx, fy, 0.0);
     let ep = Edges::new(&qp);
     let len = table_len(deg);
@@ -315,7 +394,7 @@ pub fn outside(q: &Query<f64>, e: &Edges<f64>, p: u32, deg: u32) -> Option<Vec<f
     // sums per σ panel, per ray and per τ panel, then over panels: the terms span many
     // orders of magnitude, and one running sum of ~10⁴ of them lost 1e-13
     let (mut seg, mut loc, mut pan) = (vec![0.0; len], vec![0.0; len], vec![0.0; len]);
-    let srule = gauss_legendre::<f64>(N_OUT);
+    let z2 = q.z * q.z;
     for ed in &ep.edges {
         let h = ed.h;
         if h == 0.0 {
@@ -329,34 +408,36 @@ pub fn outside(q: &Query<f64>, e: &Edges<f64>, p: u32, deg: u32) -> Option<Vec<f
             &mut pan,
             |t, dt, pan| {
                 let f = h * dt;
-                loc.iter_mut().for_each(|o| *o = 0.0);
                 let u = h * ed.nu_u + t * ed.tau_u;
                 let v = h * ed.nu_v + t * ed.tau_v;
                 let r = (h * h + t * t).sqrt();
                 let xq = (fx + u).max(0.0);
                 let yq = (fy + v).max(0.0);
-                let mut lo = 0.0;
-                let mut hi = (c.sqrt() / (2.0 * r)).min(1.0);
-                loop {
-                    let (cm, hl) = ((lo + hi) / 2.0, (hi - lo) / 2.0);
-                    seg.iter_mut().for_each(|o| *o = 0.0);
-                    for &(sn, sw) in srule {
-                        let sg = cm + hl * sn;
-                        let xi = (1.0 - sg) * fx + sg * xq;
-                        let eta = (1.0 - sg) * fy + sg * yq;
-                        let (ex, ey) = (dx + sg * u, dy + sg * v);
-                        let d = ex * ex + ey * ey + q.z * q.z;
-                        let kk = if p == 2 { sg / d } else { sg / (d * d) };
-                        add_monomials(&mut seg, kk * sw, xi, eta, deg);
-                    }
-                    for (o, v) in loc.iter_mut().zip(&seg) {
-                        *o += hl * v;
-                    }
-                    if hi >= 1.0 {
-                        break;
-                    }
-                    lo = hi;
-                    hi = (4.0 * hi).min(1.0);
+                let (ux, vy) = (xq - fx, yq - fy);
+                // the ray's quadratic D(σ) = r²σ² + 2gσ + c: g ≥ 0 where Q is in Δ (F' is
+                // Δ's nearest point), slightly negative on the sliver of the edge through F'
+                // (where F' is off that edge's line by rounding); r²c − g² = (d × w)² + z²r²
+                // (Lagrange's identity)
+                let g = dx * u + dy * v;
+                let cross = dx * v - dy * u;
+                let nperp = (cross * cross + z2 * r * r).sqrt();
+                let closed = r >= S_CLOSED * c.sqrt() && g >= -0.25 * c && {
+                    let m = outside_moments(r, g, nperp, c, p, deg);
+                    expand(fx, fy, ux, vy, &m, deg, &mut loc) <= COND_MAX
+                };
+                if !closed {
+                    outside_gauss(
+                        (fx, fy),
+                        (xq, yq),
+                        (dx, dy),
+                        (u, v),
+                        (r, g, nperp),
+                        z2,
+                        p,
+                        deg,
+                        &mut seg,
+                        &mut loc,
+                    );
                 }
                 for (o, v) in pan.iter_mut().zip(&loc) {
                     *o += f * v;
@@ -387,4 +468,205 @@ fn nearest(q: &Query<f64>) -> (f64, f64) {
         }
     }
     cands[best]
+}
+
+/// One ray of [`outside`] by Gauss in σ, into `loc` (overwritten). The roots of D are at
+/// σ = (−g ± i·√(r²c − g²))/r² (`nperp` = √(r²c − g²)), |σ| = √c/r: beyond ⅛ (rays below
+/// [`S_CLOSED`]) the panels of [`sigma_panels`]; within it (a longer ray whose closed form
+/// was turned down) panels [0, β], [β, 4β], … with β = √c/(2r), Bernstein parameter ≥ 3 on
+/// each, of [`N_NEAR`] nodes.
+#[allow(clippy::too_many_arguments)]
+fn outside_gauss(
+    (fx, fy): (f64, f64),
+    (xq, yq): (f64, f64),
+    (dx, dy): (f64, f64),
+    (u, v): (f64, f64),
+    (r, g, nperp): (f64, f64, f64),
+    z2: f64,
+    p: u32,
+    deg: u32,
+    seg: &mut [f64],
+    loc: &mut [f64],
+) {
+    loc.iter_mut().for_each(|o| *o = 0.0);
+    let mut panel = |lo: f64, hi: f64, n: usize| {
+        let (cm, hl) = ((lo + hi) / 2.0, (hi - lo) / 2.0);
+        seg.iter_mut().for_each(|o| *o = 0.0);
+        for &(sn, sw) in gauss_legendre::<f64>(n) {
+            let sg = cm + hl * sn;
+            let xi = (1.0 - sg) * fx + sg * xq;
+            let eta = (1.0 - sg) * fy + sg * yq;
+            let (ex, ey) = (dx + sg * u, dy + sg * v);
+            let d = ex * ex + ey * ey + z2;
+            let kk = if p == 2 { sg / d } else { sg / (d * d) };
+            add_monomials(seg, kk * sw, xi, eta, deg);
+        }
+        for (o, v) in loc.iter_mut().zip(seg.iter()) {
+            *o += hl * v;
+        }
+    };
+    let r2 = r * r;
+    let (pr, pi) = (-g / r2, nperp / r2);
+    let dist = pr.hypot(pi);
+    if dist >= 0.125 {
+        let (pans, np) = sigma_panels(pr, pi, deg);
+        for &(lo, hi, n) in &pans[..np] {
+            panel(lo, hi, n);
+        }
+        return;
+    }
+    let mut lo = 0.0;
+    let mut hi = (0.5 * dist).min(1.0);
+    loop {
+        panel(lo, hi, N_NEAR);
+        if hi >= 1.0 {
+            break;
+        }
+        lo = hi;
+        hi = (4.0 * hi).min(1.0);
+    }
+}
+
+/// Gauss order per σ panel of [`outside_gauss`]'s geometric panels.
+const N_NEAR: usize = 20;
+
+/// Least S = r/√c at which a ray of [`outside`] takes the closed-form moments
+/// ([`outside_moments`]); below it the roots of D are at |σ| > 1/8 and the ray takes Gauss
+/// panels ([`outside_gauss`], at most four).
+const S_CLOSED: f64 = 8.0;
+/// Largest condition number Σ|terms| / Σ terms of a ray's σ-expansion
+/// ([`expand`]) that the closed-form ray accepts; beyond it the ray takes Gauss panels.
+const COND_MAX: f64 = 8.0;
+
+/// (sin θ − θ cos θ)/θ³ = Σ_{k≥1} (−1)^{k+1} 2k θ^{2k−2}/(2k+1)!, in powers of θ².
+const P1: [f64; 14] = [
+    0.3333333333333333,
+    -0.03333333333333333,
+    0.0011904761904761906,
+    -2.2045855379188714e-05,
+    2.505210838544172e-07,
+    -1.9270852604185937e-09,
+    1.0706029224547743e-11,
+    -4.498331606952833e-14,
+    1.4797143443923793e-16,
+    -3.9145882126782523e-19,
+    8.509974375387505e-22,
+    -1.5472680682522736e-24,
+    2.387759364586842e-27,
+    -3.166789608205361e-30,
+];
+/// (2θ − sin 2θ)/θ³ = Σ_{k≥1} (−1)^{k+1} 2^{2k+1} θ^{2k−2}/(2k+1)!, in powers of θ².
+const P0: [f64; 14] = [
+    1.3333333333333333,
+    -0.26666666666666666,
+    0.025396825396825397,
+    -0.0014109347442680777,
+    5.130671797338464e-05,
+    -1.3155568711124266e-06,
+    2.5058226116427174e-08,
+    -3.685033252415761e-10,
+    4.3099804121821765e-12,
+    -4.104743249697311e-14,
+    3.244856323871392e-16,
+    -2.163237549247595e-18,
+    1.2326139881752676e-20,
+    -6.071990089533338e-23,
+];
+
+fn horner(c: &[f64], x: f64) -> f64 {
+    c.iter().rev().fold(0.0, |acc, &k| acc * x + k)
+}
+
+/// The radial moments M_k = ∫₀¹ σ^{k+1} / D(σ)^{p/2} dσ (k ≤ deg) of one ray of
+/// [`outside`], D = r²σ² + 2gσ + c with 0 ≤ g ≤ r√c, r ≥ [`S_CLOSED`]·√c, and
+/// `nperp` = √(r²c − g²) formed without cancellation; see the module comment.
+fn outside_moments(r: f64, g: f64, nperp: f64, c: f64, p: u32, deg: u32) -> [f64; 5] {
+    let sc = c.sqrt();
+    let big_s = r / sc;
+    let rc = r * sc;
+    let gam = (g / rc).clamp(-1.0, 1.0);
+    let om = (nperp / rc).min(1.0);
+    let jmax = deg as usize + 1;
+    // n = 1: K_j = ∫₀^S s^j / Q, Q = s² + 2γs + 1
+    let a = big_s / (1.0 + gam * big_s);
+    let x = om * a;
+    let atc = if x > 0.0 { x.atan() / x } else { 1.0 };
+    let mut k1 = [0.0f64; 6];
+    k1[0] = a * atc;
+    let q_s = big_s * big_s + 2.0 * gam * big_s + 1.0;
+    k1[1] = 0.5 * q_s.ln() - gam * k1[0];
+    let mut sp = 1.0;
+    for j in 2..=jmax {
+        sp *= big_s;
+        k1[j] = sp / (j - 1) as f64 - 2.0 * gam * k1[j - 1] - k1[j - 2];
+    }
+    let (kk, cn) = if p == 2 {
+        (k1, 1.0 / c)
+    } else {
+        // n = 2: K_1, K_2 as their values on [0, ∞) less the tails ∫_S^∞, which are
+        // ∫₀^{1/S} t/Q(t)² and ∫₀^{1/S} 1/Q(t)² (s = 1/t), by 6-point Gauss
+        let th = nperp.atan2(g);
+        let sinc = if th > 0.0 { om / th } else { 1.0 };
+        let s3 = sinc * sinc * sinc;
+        let t2 = th * th;
+        let f1 = horner(&P1, t2) / (2.0 * s3);
+        let f0 = horner(&P0, t2) / (4.0 * s3);
+        let eps = 1.0 / big_s;
+        let (mut tail1, mut tail2) = (0.0, 0.0);
+        for &(xn, w) in gauss_legendre::<f64>(N_TAIL) {
+            let t = eps * (1.0 + xn) * 0.5;
+            let qt = t * t + 2.0 * gam * t + 1.0;
+            let k = w / (qt * qt);
+            tail1 += k * t;
+            tail2 += k;
+        }
+        let mut k2 = [0.0f64; 6];
+        k2[1] = f1 - tail1 * eps * 0.5;
+        k2[2] = f0 - tail2 * eps * 0.5;
+        for j in 3..=jmax {
+            k2[j] = k1[j - 2] - 2.0 * gam * k2[j - 1] - k2[j - 2];
+        }
+        (k2, 1.0 / (c * c))
+    };
+    // M_k = c^{−p/2} S^{−(k+2)} K_{k+1}
+    let mut m = [0.0f64; 5];
+    let is = 1.0 / big_s;
+    let mut f = cn * is * is;
+    for k in 0..=deg as usize {
+        m[k] = f * kk[k + 1];
+        f *= is;
+    }
+    m
+}
+
+/// Gauss order of the tails of [`outside_moments`] (on [0, 1/S], 1/S ≤ 1/8, with the roots
+/// of Q on |t| = 1: Bernstein parameter ≥ 33).
+const N_TAIL: usize = 6;
+
+/// out[idx(m, n)] = ∫₀¹ σ (x + σu)^m (y + σv)^n / D^{p/2} dσ from the moments `mk`, for every
+/// m + n ≤ deg; returns the largest condition number Σ|terms| / |Σ terms| over the outputs.
+fn expand(x: f64, y: f64, u: f64, v: f64, mk: &[f64; 5], deg: u32, out: &mut [f64]) -> f64 {
+    let px = binom_pows(x, u, deg);
+    let py = binom_pows(y, v, deg);
+    let mut cond = 1.0f64;
+    for dd in 0..=deg {
+        for n in 0..=dd {
+            let mm = dd - n;
+            let (a, b) = (&px[mm as usize], &py[n as usize]);
+            let (mut sum, mut abs) = (0.0, 0.0);
+            for i in 0..=mm as usize {
+                for j in 0..=n as usize {
+                    let t = a[i] * b[j] * mk[i + j];
+                    sum += t;
+                    abs += t.abs();
+                }
+            }
+            out[idx(mm, n)] = sum;
+            // every term 0 (η ≡ 0 along the ray, say): the output is exactly 0
+            if abs > 0.0 {
+                cond = cond.max(if sum > 0.0 { abs / sum } else { f64::INFINITY });
+            }
+        }
+    }
+    cond
 }

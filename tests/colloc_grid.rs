@@ -17,7 +17,14 @@ use rug::Float;
 fn sweep_grid_against_lambert() {
     let (mut worst_f64, mut worst_mp) = (0.0f64, 0.0f64);
     let mut n = 0;
-    for c in colloc_cases(false) {
+    // the turned families are bounded by 4× their input sensitivity, not 1e-14 (the sweep
+    // and tests/sweep_families.rs check them)
+    for c in colloc_cases(false).into_iter().filter(|c| {
+        !matches!(
+            c.meta.family,
+            "rotated near-plane outside" | "tilted-plane outside"
+        )
+    }) {
         let Ok(tri) = Triangle::with_normal(c.tri, &c.nq) else {
             continue;
         };

@@ -9,7 +9,15 @@
 //!   line's direction kept a normal component ε|⟨n_p, n̂⟩| against an in-plane part of 5e-8);
 //! - the kernel-based star beside and over needles, p low or high (8.2e-4, 1.8e-6, 1.2e-8,
 //!   1.4e-8), and beside a thin vertex at 3e-12 where the graded cells ran out of budget
-//!   (2.2e-7).
+//!   (2.2e-7);
+//! - from the hunter with rotated, scaled and shifted placements (its triangles had their base
+//!   on the x-axis and lay in z = 0 before): the graded cells beside and inside needles whose
+//!   edges are off the axes (3.1e-10, 1.4e-10: their cross-section coordinates were rounded
+//!   differences of coordinates ~|Δ| against widths of 5e-3 and 7e-6), the edge tails of a
+//!   tilted triangle with p 90 above a point 7e-7 from a vertex (3.2e-8: the edges' distances
+//!   and ends were measured from p, inconsistently by ε·z through n̂'s rounding) and the
+//!   far-field rule over a tilted needle 1.4e-9 wide (3.2e-9: its area was the cross product of
+//!   its two long, nearly antiparallel edges).
 //!
 //! The seeds name the hunts that found them. The expected values are
 //! Lambert's point-to-polygon formula at 512 bits (`verify::lambert`, which uses no H function
@@ -25,7 +33,7 @@ mod sensitivity;
 
 type Case = (&'static str, [f64; 3], [f64; 3], [[f64; 3]; 3]);
 
-const FINDS: [Case; 13] = [
+const FINDS: [Case; 17] = [
     (
         "tip of a 3.6e-8 needle, tilted normal (the note's find)",
         [
@@ -238,6 +246,78 @@ const FINDS: [Case; 13] = [
             [0.0, 0.0, 0.0],
             [1.0, 0.0, 0.0],
             [0.3401396933095603, 1e-08, 0.0],
+        ],
+    ),
+    (
+        "rotated hunter, budget 400, seed 6 (3-D placement): tails, P* 7e-7 from a vertex with p 90 above (3.2e-8 before)",
+        [76.90611754527649, 2790.0641972570447, 2048.7737460843596],
+        [
+            -0.47664877874230716,
+            0.5728493255078888,
+            -0.6668205095740711,
+        ],
+        [
+            [34.23933293932655, 2841.342220870228, 1989.0839586427078],
+            [-76590.86733360897, 574089.6525722161, 547506.7207905186],
+            [-165449.7214957338, 375745.13049735536, 440630.92241842486],
+        ],
+    ),
+    (
+        "rotated hunter, budget 400, seed 3 (3-D placement): far field over a 1.4e-9-wide needle (3.2e-9 before)",
+        [
+            -0.17173070137995594,
+            -0.2824412876870331,
+            -0.04101787995931555,
+        ],
+        [0.5340483654640266, 0.8437128930068161, 0.05423004258960555],
+        [
+            [
+                1.2600091863779616e-05,
+                0.00017022111155901026,
+                0.00011948077115723158,
+            ],
+            [
+                -0.04108433381365678,
+                0.02913548382831256,
+                -0.027326046007529935,
+            ],
+            [
+                1.2600742403904973e-05,
+                0.0001702208921031772,
+                0.00011947956543067872,
+            ],
+        ],
+    ),
+    (
+        "rotated hunter, budget 400, seed 6 (rotated in its plane): graded cells, P* 3e-4 inside a 5e-3-wide needle 1.3e4 long, z = 0.02 (3.1e-10 before)",
+        [-6212.433012917667, 3223.6331982463835, 0.020055514998861552],
+        [
+            6.1393755378396536e-09,
+            1.2686527457327603e-08,
+            -0.9999999999999998,
+        ],
+        [
+            [63.42527489377579, 44.83863325796088, 0.0],
+            [-11723.442224276097, 6015.027805122181, 0.0],
+            [-701.4216849170527, 432.2368199100223, 0.0],
+        ],
+    ),
+    (
+        "rotated hunter, budget 400, seed 7 (rotated in its plane): graded cells, clipped, 0.18 beside a 7e-6-wide needle (1.4e-10 before)",
+        [
+            2.1811061614625427,
+            -2.7709955404576854,
+            5.327053412892075e-06,
+        ],
+        [
+            0.00020876227814350078,
+            -0.00016953579437108205,
+            -0.9999999638379622,
+        ],
+        [
+            [-0.013550708513104663, 0.05077005862483571, 0.0],
+            [4.0371950696667325, -4.660693387079467, 0.0],
+            [0.02122051921515663, 0.010338453606730164, 0.0],
         ],
     ),
 ];

@@ -153,6 +153,9 @@ fn cell_rule(pc: &Piece, c: &Cell, mu: f64, mv: f64, zg: f64, z: f64, nu: usize,
 /// The visible polygon's cross-section pieces along its longest edge's direction, relative
 /// to P* (see the module docs).
 fn pieces(
+    global: (&V3<f64>, &[V3<f64>; 3]),
+    vl: &[V3<f64>; 3],
+    g: &[f64; 3],
     poly: &[V3<f64>],
     foot: &V3<f64>,
     nq: &V3<f64>,
@@ -168,7 +171,7 @@ fn pieces(
             dot(&e, &e)
         })
         .fold(0.0, f64::max);
-    let (mut best, mut tau) = (f64::INFINITY, [0.0; 3]);
+    let (mut best, mut axis) = (f64::INFINITY, 0);
     for i in 0..n {
         let a = sub(&poly[i], foot);
         let e = sub(&poly[(i + 1) % n], &poly[i]);
@@ -181,19 +184,66 @@ fn pieces(
         let dist = norm(&sub(&r, &scale(nq, &dot(&r, nq))));
         if dist < best {
             best = dist;
-            tau = scale(&e, &(1.0 / l2.sqrt()));
+            axis = i;
         }
     }
     if !best.is_finite() {
         return None;
     }
+    // the axis line: through the two vertices of Δ whose edge the axis edge lies on (the
+    // clip points are rounded off their edges by ε|V|, which rotates a line through them), or
+    // the clip edge's own ends; the polygon's barycentric coordinates, split as the vertices
+    // were, tell which
+    let bary = clip_like(
+        &[[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
+        g,
+        poly.len(),
+    )?;
+    let (ba, bb) = (&bary[axis], &bary[(axis + 1) % n]);
+    let on_edge_of = (0..3).find(|&m| ba[m] == 0.0 && bb[m] == 0.0);
+    // (the axis line's ends, the point whose projection along n_q is P*, Δ's vertices) in
+    // the coordinates the determinants take: the input coordinates for an edge of Δ (the
+    // local ones, differences from a vertex, are rounded by ε|Δ| across a needle far from
+    // that vertex; the determinant takes differences exactly, and that of p along n̂ is P*'s
+    // own), the local ones for the clip edge
+    let (pg, vg) = global;
+    let (va, vb, pc, vc) = match on_edge_of {
+        Some(m) => {
+            // Δ's edge opposite vertex m, oriented like the polygon's axis edge
+            let (i, j) = ((m + 1) % 3, (m + 2) % 3);
+            let (i, j) = if dot(
+                &sub(&vl[j], &vl[i]),
+                &sub(&poly[(axis + 1) % n], &poly[axis]),
+            ) >= 0.0
+            {
+                (i, j)
+            } else {
+                (j, i)
+            };
+            (vg[i], vg[j], *pg, *vg)
+        }
+        None => (poly[axis], poly[(axis + 1) % n], *foot, *vl),
+    };
+    let e = sub(&vb, &va);
+    let len = norm(&e);
+    let tau = scale(&e, &(1.0 / len));
     let nu = cross(nq, &tau);
-    let (fu, fv) = (dot(foot, &tau), dot(foot, &nu));
-    // vertex coordinates relative to the local origin, then to P*
-    // u relative to P*, v in the local frame (P*_v subtracted from lo only)
-    let uv: Vec<(f64, f64)> = poly
+    // u along τ from P* (a rounding of ε|V| at most, against distances along the axis); v,
+    // across, the signed distance from the axis line by the double-double determinant of the
+    // coordinates (exactly 0 at the axis edge's ends, and P*'s own v its distance from that
+    // line to a few ε): ⟨q, ν⟩ − ⟨P*, ν⟩ along an axis that is not a coordinate axis carried
+    // an error ε|V| against P*'s distance d from the edge, and a clip point's coordinates one
+    // of ε|V| across a needle of width w ≪ |V| (the hunter found 1.4e-10 beside a 7e-6 needle
+    // rotated in the plane). The clipped polygon's (u, v) are those of Δ's vertices, clipped
+    // in the (u, v) plane as the vertices were in space: a clip point's v is then interpolated
+    // between two accurate v's
+    let across = |q: &V3<f64>| super::dd::det_relative(q, &va, &vb, nq) / len;
+    let fu = dot(foot, &tau);
+    let fv = across(&pc);
+    let tri_uv = [0, 1, 2].map(|k| [dot(&vl[k], &tau) - fu, across(&vc[k]), 0.0]);
+    let uv: Vec<(f64, f64)> = clip_like(&tri_uv, g, n)?
         .iter()
-        .map(|q| (dot(q, &tau) - fu, dot(q, &nu)))
+        .map(|q| (q[0], q[1]))
         .collect();
     let mut us: Vec<f64> = uv.iter().map(|x| x.0).collect();
     us.sort_by(f64::total_cmp);
@@ -249,6 +299,19 @@ fn pieces(
     Some((out, tau, nu))
 }
 
+/// The polygon that [`super::clip_front`] makes of Δ's vertices with the values `g` of
+/// ⟨q − p, n_p⟩ at them, made of the points `pts` instead (the same interpolation weights:
+/// Δ's vertices in other coordinates, or barycentric unit vectors); None when it does not have
+/// `n` vertices (cannot happen for the same `g`).
+fn clip_like(pts: &[V3<f64>; 3], g: &[f64; 3], n: usize) -> Option<Vec<V3<f64>>> {
+    let out = if g.iter().all(|gi| *gi >= 0.0) {
+        pts.to_vec()
+    } else {
+        crate::geometry::polygon::split(pts, g, &0.0).1
+    };
+    (out.len() == n).then_some(out)
+}
+
 /// I(p, n_p, Δ) by graded cells (module docs): `np` unit, `z` > 0 the height of p above Δ
 /// (double-double accurate). None when the cells would exceed [`MAX_CELLS`] (P* inside or
 /// too close to the visible polygon for this route) or the value is not finite.
@@ -290,8 +353,9 @@ fn integral_opts(
     if poly.len() < 3 {
         return Some((0.0, 0, 0));
     }
+    let g = vl.map(|q| dot(&sub(&q, &pl), np));
     let foot = sub(&pl, &scale(nq, &z));
-    let (pcs, tau, nu) = pieces(&poly, &foot, nq)?;
+    let (pcs, tau, nu) = pieces((p, v), &vl, &g, &poly, &foot, nq)?;
     let gamma = dot(nq, np);
     let (mu, mv) = (dot(np, &tau), dot(np, &nu));
     let zg = z * gamma;

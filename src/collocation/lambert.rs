@@ -215,7 +215,7 @@ impl Prepared {
             .map(|q| norm(&sub(q, &centroid)))
             .fold(0.0, f64::max);
         let diam = e.iter().map(norm).fold(0.0, f64::max);
-        let area2 = norm(&cross(&e[0], &e[1]));
+        let area2 = norm(&super::area_vector_stable(&v));
         let flat: Vec<f64> = v.iter().flatten().copied().collect();
         Prepared {
             tri: tri.clone(),

@@ -136,13 +136,36 @@ fn ldexp_v<R: Real>(v: &V3<R>, k: i32) -> V3<R> {
     [v[0].ldexp(k), v[1].ldexp(k), v[2].ldexp(k)]
 }
 
+/// Twice the area vector of a triangle, (v₁−v₀)×(v₂−v₀) in exact arithmetic, computed as the
+/// cross product of the two edges at the vertex opposite the longest edge: its rounding
+/// error is ε times the product of those edges' lengths, the least of the three choices. At
+/// v₀ of a needle whose short edge is v₁v₂, the two long edges are nearly parallel and their
+/// cross product loses ε·|Δ|/width relative (the hunter found the far-field rule off by 3e-9
+/// that way).
+pub(crate) fn area_vector_stable<R: Real>(v: &[V3<R>; 3]) -> V3<R> {
+    let l2 = |i: usize, j: usize| {
+        let e = sub(&v[j], &v[i]);
+        dot(&e, &e)
+    };
+    // k: the apex, opposite the edge (k+1, k+2)
+    let opp = [l2(1, 2), l2(2, 0), l2(0, 1)];
+    let mut k = 0;
+    for i in 1..3 {
+        if opp[i] > opp[k] {
+            k = i;
+        }
+    }
+    let (a, b, c) = (&v[k], &v[(k + 1) % 3], &v[(k + 2) % 3]);
+    cross(&sub(b, a), &sub(c, a))
+}
+
 /// The unit normal of a triangle (right-hand rule), computed at scale ~1.
 fn unit_normal<R: Real>(v: &[V3<R>; 3]) -> Option<V3<R>> {
     let k = rescale_exponent(v.iter());
     if k == 0 {
-        return unit(&geometry::area_vector(v));
+        return unit(&area_vector_stable(v));
     }
-    unit(&geometry::area_vector(&[
+    unit(&area_vector_stable(&[
         ldexp_v(&v[0], k),
         ldexp_v(&v[1], k),
         ldexp_v(&v[2], k),
@@ -280,7 +303,7 @@ mod far {
         let d0 = sub(&v[0], p);
         let e1 = sub(&v[1], &v[0]);
         let e2 = sub(&v[2], &v[1]);
-        let area2 = norm(&crate::geometry::cross(&e1, &e2));
+        let area2 = norm(&super::area_vector_stable(v));
         let (g0, g1, g2) = (dot(&d0, np), dot(&e1, np), dot(&e2, np));
         let e22 = dot(&e2, &e2);
         let rule = gauss_legendre::<f64>(order(ratio));
@@ -641,7 +664,7 @@ fn near_plane<R: Real>(p: &V3<R>, np: &V3<R>, tri: &Triangle<R>, z: &R) -> Optio
 
 /// Twice the area of a triangle (f64).
 fn area2(v: &[V3<f64>; 3]) -> f64 {
-    geometry::norm(&geometry::area_vector(v))
+    geometry::norm(&area_vector_stable(v))
 }
 
 /// Whether the f64 [`integral`] of an unclipped triangle takes the far-field Gauss rule

@@ -31,7 +31,7 @@
 //! and `linear::lambda_moments` (degree ≤ 2, `linear::second::about_p2`).
 
 use super::{CollocationError, Triangle};
-use crate::geometry::{V3, area_vector, cross, dot, norm, scale, sub, unit};
+use crate::geometry::{V3, cross, dot, norm, scale, sub, unit};
 use crate::kernels::Query;
 use crate::precision::Real;
 
@@ -115,10 +115,16 @@ pub(super) enum Edges<R> {
 /// The visible polygon's edges relative to P*, unmoved (see the module docs); `np` unit,
 /// `z` > 0 the height of p above Δ.
 pub(super) fn edges<R: Real>(p: &V3<R>, np: &V3<R>, tri: &Triangle<R>, z: &R) -> Edges<R> {
-    let Some(nhat) = unit(&area_vector(&tri.v)) else {
+    let Some(nhat) = unit(&super::area_vector_stable(&tri.v)) else {
         return Edges::Empty;
     };
     let v = &tri.v;
+    // the edges are measured from P* = p − z n̂, not from p: the signed distances
+    // det(v_i − c, v_j − c, n̂)/|v_j − v_i| and the ends ⟨v_i − c, τ⟩ carry an error
+    // |c − P*|·ε from n̂'s and τ's rounding off the plane, and with c = p those were
+    // inconsistent by ε·z across the edges: P* 7e-7 from a vertex of a tilted triangle with p
+    // 90 above it (z ≫ the distances, every tail O(1)) lost 3e-8 that way
+    let foot = sub(p, &scale(&nhat, z));
     let mut lines: Vec<(R, V3<R>, V3<R>)> = Vec::with_capacity(4);
     let mut ends: Vec<(R, R)> = Vec::with_capacity(4);
     let mut diam = R::zero();
@@ -129,8 +135,8 @@ pub(super) fn edges<R: Real>(p: &V3<R>, np: &V3<R>, tri: &Triangle<R>, z: &R) ->
         diam = diam.max(len.clone());
         let tau = scale(&e, &(R::one() / &len));
         let n = cross(&nhat, &tau);
-        let a = line_distance(p, &v[i], &v[j], &nhat, &len);
-        ends.push((dot(&sub(&v[i], p), &tau), dot(&sub(&v[j], p), &tau)));
+        let a = line_distance(&foot, &v[i], &v[j], &nhat, &len);
+        ends.push((dot(&sub(&v[i], &foot), &tau), dot(&sub(&v[j], &foot), &tau)));
         lines.push((a, n, tau));
     }
     let g: Vec<R> = v.iter().map(|q| dot(&sub(q, p), np)).collect();

@@ -8,7 +8,13 @@
 //! an edge's midpoint or the centroid in a direction θ, height log₁₀(z/size) ∈ [−15, 1] (or
 //! z = 0); for the collocation integral (84): the triangle (0,0,0), (1,0,0), (s, w, 0) with
 //! log₁₀ w ∈ [−8, 0], the point's foot at a distance from a vertex or an edge's midpoint,
-//! height, and the normal −e_z tilted by log₁₀ angle ∈ [−8, 0.2] in an azimuth. Search:
+//! height, and the normal −e_z tilted by log₁₀ angle ∈ [−8, 0.2] in an azimuth; then the
+//! whole (triangle, point, normal) placed in f64 as it is (a third of the starts), rotated
+//! about e_z (a third: Δ in the plane z = 0 with no edge on an axis), or rotated about any
+//! axis (a third: a general plane), each rotated placement also scaled by 10^[−6, 6] and
+//! shifted by up to 100 diameters. The placed, rounded coordinates are the inputs, and the
+//! reference and the sensitivity are those of these binary inputs (n_q the normal of the
+//! placed vertices' own plane). Search:
 //! random starts (a fifth of the budget), then a local search from the worst starts (steps on
 //! one coordinate at a time, widened on success and halved on failure), keeping the overall
 //! worst. Everything is deterministic given the seed.
@@ -59,9 +65,9 @@ pub const SCORE_FLOOR: f64 = 1e-14;
 /// Σ over the f64 inputs of |ref(x + ulp) − ref(x)| / |ref(x)| (one input moved up by one ulp
 /// at a time; 0 moves to the least subnormal), the reference at [`methods::REF_BITS`]: for H,
 /// the five inputs a, b, x, y, z; for the collocation integral the fifteen coordinates of p,
-/// n_p and the vertices (n_q, the plane's normal, fixed). None where a moved reference has no value.
+/// n_p and the vertices (n_q the normal of the moved vertices' plane). None where a moved reference has no value.
 pub fn sensitivity(k: Kernel, c: &Case) -> Option<f64> {
-    let base = match methods::reference(k, c)? {
+    let base = match reference(k, c)? {
         Val::M(w) => w,
         _ => return None,
     };
@@ -108,7 +114,7 @@ pub fn sensitivity(k: Kernel, c: &Case) -> Option<f64> {
     let _p = Precision::set(methods::REF_BITS);
     let mut sum = 0.0;
     for m in &moved {
-        let Val::M(v) = methods::reference(k, m)? else {
+        let Val::M(v) = reference(k, m)? else {
             return None;
         };
         sum += ((v - &base).abs() / base.clone().abs()).to_f64();
@@ -126,8 +132,12 @@ pub struct Hunt {
 
 const H_LO: [f64; 6] = [-3.0, -12.0, 0.0, -14.0, 0.0, -16.0];
 const H_HI: [f64; 6] = [14.0, 1.0, 7.0, 1.0, 1.0, 1.0];
-const C_LO: [f64; 8] = [0.0, -8.0, 0.0, -12.0, 0.0, -14.0, -8.0, 0.0];
-const C_HI: [f64; 8] = [1.0, 0.0, 6.0, 0.0, 1.0, 1.0, 0.2, 1.0];
+const C_LO: [f64; 16] = [
+    0.0, -8.0, 0.0, -12.0, 0.0, -14.0, -8.0, 0.0, 0.0, 0.0, -1.0, 0.0, 0.0, -6.0, -4.0, 0.0,
+];
+const C_HI: [f64; 16] = [
+    1.0, 0.0, 6.0, 0.0, 1.0, 1.0, 0.2, 1.0, 3.0, 1.0, 1.0, 1.0, 1.0, 6.0, 2.0, 1.0,
+];
 
 fn bounds(k: Kernel) -> (&'static [f64], &'static [f64]) {
     match k {
@@ -178,7 +188,9 @@ fn meta(family: &'static str) -> Meta {
 }
 
 /// The case of collocation parameters: [s, log w, feature, log d, θ/2π, log z, log tilt,
-/// azimuth/2π].
+/// azimuth/2π] in the local frame (triangle (0,0,0), (1,0,0), (s, w, 0), normal +e_z), then
+/// the placement [mode, φ/2π, cos ϑ, ψ/2π, ω/2π, log scale, log shift, χ/2π] of
+/// [`place`].
 fn colloc_case(x: &[f64]) -> CollocCase {
     let w = 10f64.powf(x[1]);
     let t = [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [x[0], w, 0.0]];
@@ -195,13 +207,92 @@ fn colloc_case(x: &[f64]) -> CollocCase {
     let th = std::f64::consts::TAU * x[4];
     let tilt = 10f64.powf(x[6]);
     let az = std::f64::consts::TAU * x[7];
+    let p = [fx + d * th.cos(), fy + d * th.sin(), 10f64.powf(x[5])];
+    let np = [tilt.sin() * az.cos(), tilt.sin() * az.sin(), -tilt.cos()];
+    let pl = place(&x[8..16]);
+    let tri = t.map(|v| pl.point(&v));
     CollocCase {
-        p: [fx + d * th.cos(), fy + d * th.sin(), 10f64.powf(x[5])],
-        np: [tilt.sin() * az.cos(), tilt.sin() * az.sin(), -tilt.cos()],
-        tri: t,
-        nq: [0.0, 0.0, 1.0],
+        p: pl.point(&p),
+        np: pl.dir(&np),
+        nq: pl.dir(&[0.0, 0.0, 1.0]),
+        tri,
         meta: meta("hunt"),
     }
+}
+
+/// A rigid motion with a scale, applied in f64 to the local frame's triangle, point and
+/// normal (the rounded results are the case's binary inputs: the reference and the
+/// sensitivity are those of the placed inputs).
+struct Placement {
+    rot: [[f64; 3]; 3],
+    scale: f64,
+    shift: [f64; 3],
+}
+
+impl Placement {
+    fn dir(&self, v: &[f64; 3]) -> [f64; 3] {
+        let r = &self.rot;
+        [0, 1, 2].map(|i| r[i][0] * v[0] + r[i][1] * v[1] + r[i][2] * v[2])
+    }
+    fn point(&self, v: &[f64; 3]) -> [f64; 3] {
+        let d = self.dir(v);
+        [0, 1, 2].map(|i| self.scale * d[i] + self.shift[i])
+    }
+}
+
+/// The placement of parameters [mode, φ/2π, cos ϑ, ψ/2π, ω/2π, log₁₀ scale, log₁₀ shift,
+/// χ/2π]: mode 0 leaves the local frame as it is (the base on the x-axis, the plane z = 0),
+/// mode 1 rotates it by φ about e_z (Δ stays in z = 0, its edges off the axes), mode 2 by ω
+/// about the axis (sin ϑ cos ψ, sin ϑ sin ψ, cos ϑ) (a general plane); modes 1 and 2 also
+/// scale by 10^scale and shift by 10^shift·scale along (cos χ, sin χ, 0) (mode 1, Δ stays in
+/// z = 0) or (cos χ, sin χ, 0.7) (mode 2); no shift below 10⁻³.
+fn place(x: &[f64]) -> Placement {
+    let mode = x[0].floor() as usize;
+    if mode == 0 {
+        return Placement {
+            rot: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
+            scale: 1.0,
+            shift: [0.0; 3],
+        };
+    }
+    let tau = std::f64::consts::TAU;
+    let (axis, ang) = if mode == 1 {
+        ([0.0, 0.0, 1.0], tau * x[1])
+    } else {
+        let c = x[2].clamp(-1.0, 1.0);
+        let s = (1.0 - c * c).sqrt();
+        let psi = tau * x[3];
+        ([s * psi.cos(), s * psi.sin(), c], tau * x[4])
+    };
+    // Rodrigues' rotation matrix
+    let (s, c) = ang.sin_cos();
+    let k = axis;
+    let mut rot = [[0.0; 3]; 3];
+    for (i, row) in rot.iter_mut().enumerate() {
+        for (j, r) in row.iter_mut().enumerate() {
+            let cross = match (i, j) {
+                (0, 1) => -k[2],
+                (0, 2) => k[1],
+                (1, 0) => k[2],
+                (1, 2) => -k[0],
+                (2, 0) => -k[1],
+                (2, 1) => k[0],
+                _ => 0.0,
+            };
+            let id = if i == j { 1.0 } else { 0.0 };
+            *r = c * id + s * cross + (1.0 - c) * k[i] * k[j];
+        }
+    }
+    let scale = 10f64.powf(x[5]);
+    let chi = tau * x[7];
+    let shift = if x[6] < -3.0 {
+        [0.0; 3]
+    } else {
+        let m = scale * 10f64.powf(x[6]);
+        let up = if mode == 2 { 0.7 } else { 0.0 };
+        [m * chi.cos(), m * chi.sin(), m * up]
+    };
+    Placement { rot, scale, shift }
 }
 
 fn case_of(k: Kernel, x: &[f64]) -> Case {
@@ -211,13 +302,32 @@ fn case_of(k: Kernel, x: &[f64]) -> Case {
     }
 }
 
+/// The reference at [`methods::REF_BITS`]: for the collocation integral the multiple-precision
+/// route on the placed vertices with the normal of their own plane (a placed triangle's f64
+/// normal is perpendicular to it only to rounding), as the f64 route under test takes it
+/// ([`crate::collocation::Triangle::from_vertices`]); for H, [`methods::reference`].
+pub fn reference(k: Kernel, c: &Case) -> Option<Val> {
+    match c {
+        Case::Colloc(cc) => {
+            let _p = Precision::set(methods::REF_BITS);
+            let tri =
+                crate::collocation::Triangle::<Float>::from_vertices(cc.tri.map(|v| lift(&v)))
+                    .ok()?;
+            crate::collocation::integral(&lift(&cc.p), &lift(&cc.np), &tri)
+                .ok()
+                .map(Val::M)
+        }
+        _ => methods::reference(k, c),
+    }
+}
+
 /// The f64 route's relative error at x (None where the integral has no value).
 fn evaluate(k: Kernel, x: &[f64]) -> Option<Find> {
     let c = case_of(k, x);
-    let want = methods::reference(k, &c)?;
+    let want = reference(k, &c)?;
     let (got, route) = match &c {
         Case::Colloc(cc) => {
-            let t = crate::collocation::Triangle::with_normal(cc.tri, &cc.nq).ok()?;
+            let t = crate::collocation::Triangle::from_vertices(cc.tri).ok()?;
             let (v, r) = crate::collocation::integral_route(&cc.p, &cc.np, &t).ok()?;
             (Val::F(v), r.name())
         }
@@ -304,7 +414,13 @@ fn lambert(c: &CollocCase) -> Float {
     let v: Vec<V3<Float>> = c.tri.iter().map(lift).collect();
     let p = lift::<Float>(&c.p);
     let np = unit(&lift::<Float>(&c.np)).expect("unit normal");
-    let nq = lift::<Float>(&c.nq);
+    let nq = crate::collocation::Triangle::<Float>::from_vertices([
+        v[0].clone(),
+        v[1].clone(),
+        v[2].clone(),
+    ])
+    .expect("a triangle")
+    .n;
     super::lambert::lambert(&p, &np, &nq, &[v[0].clone(), v[1].clone(), v[2].clone()])
 }
 

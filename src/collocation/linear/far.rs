@@ -5,7 +5,7 @@
 //! coordinates q = v₀ + s(v₁ − v₀) + st(v₂ − v₁) the barycentric weights are exactly
 //! λ₀ = 1 − s, λ₁ = s(1 − t), λ₂ = st.
 
-use crate::geometry::{cross, dot, norm, sub};
+use crate::geometry::{dot, norm, sub};
 use crate::quadrature::gauss::gauss_legendre;
 
 /// Gauss order for distance ratio r: `collocation::far`'s, one node more for the linear weight.
@@ -26,7 +26,7 @@ pub fn moments(
     let d0 = sub(&v[0], p);
     let e1 = sub(&v[1], &v[0]);
     let e2 = sub(&v[2], &v[1]);
-    let area2 = norm(&cross(&e1, &e2));
+    let area2 = norm(&crate::collocation::area_vector_stable(v));
     let (g0, g1, g2) = (dot(&d0, np), dot(&e1, np), dot(&e2, np));
     let e22 = dot(&e2, &e2);
     let rule = gauss_legendre::<f64>(order(ratio));

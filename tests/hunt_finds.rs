@@ -17,7 +17,9 @@
 //!   tilted triangle with p 90 above a point 7e-7 from a vertex (3.2e-8: the edges' distances
 //!   and ends were measured from p, inconsistently by ε·z through n̂'s rounding) and the
 //!   far-field rule over a tilted needle 1.4e-9 wide (3.2e-9: its area was the cross product of
-//!   its two long, nearly antiparallel edges).
+//!   its two long, nearly antiparallel edges), and the altitude split 0.25 beside a fat
+//!   triangle that a tilted n_p clipped to a corner 0.015 across (1.06e-14 against a bound
+//!   of 1.0e-14: the graded cells now take P* outside at d ≥ diam/4 with z ≤ d/8).
 //!
 //! The seeds name the hunts that found them. The expected values are
 //! Lambert's point-to-polygon formula at 512 bits (`verify::lambert`, which uses no H function
@@ -33,7 +35,7 @@ mod sensitivity;
 
 type Case = (&'static str, [f64; 3], [f64; 3], [[f64; 3]; 3]);
 
-const FINDS: [Case; 17] = [
+const FINDS: [Case; 18] = [
     (
         "tip of a 3.6e-8 needle, tilted normal (the note's find)",
         [
@@ -318,6 +320,24 @@ const FINDS: [Case; 17] = [
             [-0.013550708513104663, 0.05077005862483571, 0.0],
             [4.0371950696667325, -4.660693387079467, 0.0],
             [0.02122051921515663, 0.010338453606730164, 0.0],
+        ],
+    ),
+    (
+        "budget 400, seed 4: the altitude split, P* 0.25 beside a fat triangle, z = 1.4e-8, n_p tilted 0.32 clipping it to a 0.015-wide corner (1.06e-14 before, bound 1.0e-14)",
+        [
+            -0.009899614019547451,
+            -0.2528401721405215,
+            1.4208803828443124e-08,
+        ],
+        [
+            -0.3080578490927374,
+            0.02986151726909534,
+            -0.9508988649686905,
+        ],
+        [
+            [0.0, 0.0, 0.0],
+            [1.0, 0.0, 0.0],
+            [0.6617959411075827, 0.17295306858897933, 0.0],
         ],
     ),
 ];

@@ -30,6 +30,9 @@
 //!   the graded cells are preferred to the tails unless these do not cancel, and take P*
 //!   outside at any distance short of the far field: the star's signed parts are needles
 //!   there, and the worst-case hunter found it off by up to 10⁻³ (tests/hunt_finds.rs).
+//!   P* outside at a quarter diameter or more with p low (z ≤ d/8) goes to the graded cells
+//!   too, whatever Δ's shape (a tilted n_p can clip Δ to a corner far smaller than d, where
+//!   the altitude split lost ε|Δ|/d and more).
 //!   [`integral_route`] says which route a value took.
 //!
 //! Everything is generic over [`Real`], so the f64 path can be rerun at 256 bits.
@@ -613,7 +616,14 @@ fn near_plane<R: Real>(p: &V3<R>, np: &V3<R>, tri: &Triangle<R>, z: &R) -> Optio
     // with p high above, the star is accurate and cheaper
     let thin = 16.0 * area2(&t.v) < diam * diam;
     if 4.0 * d >= diam {
-        return if thin && !inside {
+        if thin && !inside {
+            return graded::integral(&pf, &npf, &t.v, &t.n, zf).map(|v| (v, Route::Graded));
+        }
+        // P* beside a fat Δ at a quarter diameter or more, p low (z ≤ d/8): the graded cells
+        // too (a Gauss rule on the visible polygon, which a tilted n_p may clip to a sliver far
+        // smaller than d); the altitude split there lost ε|Δ|/d and more (1.06e-14 at d = 0.25,
+        // z = 1.4e-8, the visible part 0.015 across), the tails cancelled by 400
+        return if !inside && 8.0 * zf <= d {
             graded::integral(&pf, &npf, &t.v, &t.n, zf).map(|v| (v, Route::Graded))
         } else {
             None

@@ -1,7 +1,8 @@
 //! `radcol hunt [--kernel K] [--budget N] [--seed S] [--bound B] [--json] [--catalogue FILE]`:
 //! search each kernel's input space for the worst f64 error against the 384-bit closed form
 //! (see `radcol::verify::hunt`), check the worst find's reference by an independent route, and
-//! print one line per kernel (or JSON). With `--catalogue FILE`, finds above the bound are
+//! print one line per kernel (or JSON), and for the collocation integral the worst point of
+//! each f64 route met on the way. With `--catalogue FILE`, finds above the bound are
 //! appended to that catalogue (reference/extreme.tsv) with their check. Exit code 1 when a
 //! find exceeds the bound: relative error above max(B, 4× its input sensitivity), B = 1e-14
 //! by default (the sensitivity is measured for each point above 1e-14).
@@ -81,11 +82,24 @@ pub fn run(
                 if exceeds { " > bound" } else { "" },
                 w.inputs
             );
+            if !h.by_route.iter().all(|f| f.route.is_empty()) {
+                for f in &h.by_route {
+                    println!(
+                        "  route {:<7} worst rel {:.2e} (sensitivity {:.1e}, bound {:.1e})  at {}",
+                        f.route,
+                        f.rel,
+                        f.sensitivity,
+                        bound.max(4.0 * f.sensitivity),
+                        f.inputs
+                    );
+                }
+            }
         }
         let mut j = w.to_json();
         j["evaluations"] = h.evaluations.into();
         j["check"] = serde_json::json!({"how": how, "digits": digits});
         j["exceeds"] = exceeds.into();
+        j["routes"] = h.by_route.iter().map(hunt::Find::to_json).collect();
         out.push(j);
     }
     if json {

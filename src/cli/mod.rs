@@ -135,7 +135,8 @@ pub enum Command {
         #[arg(long)]
         quick: bool,
         /// Write only this page: `performance` (docs/performance.md: cost per pair and the
-        /// solve at scale, about 1–3 minutes).
+        /// solve at scale, about 1–3 minutes) or `hunt` (docs/hunt.md: the worst-case hunter's
+        /// worst finds per kernel and route, about a minute).
         #[arg(long)]
         page: Option<String>,
         #[command(flatten)]

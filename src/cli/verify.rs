@@ -219,8 +219,10 @@ pub fn run(points: usize, tolerance: f64, json: bool) -> i32 {
 
 /// `radcol report --page NAME`: one page alone (`performance`).
 pub fn write_page(out: &Path, page: &str, quick: bool) -> i32 {
-    if page != "performance" {
-        eprintln!("radcol report: unknown page '{page}' (the page that runs alone: performance)");
+    if page != "performance" && page != "hunt" {
+        eprintln!(
+            "radcol report: unknown page '{page}' (the pages that run alone: performance, hunt)"
+        );
         return 2;
     }
     if let Err(e) = std::fs::create_dir_all(out) {
@@ -228,11 +230,16 @@ pub fn write_page(out: &Path, page: &str, quick: bool) -> i32 {
         return 1;
     }
     let pb = ProgressBar::new_spinner();
-    let exe = crate::verify::report::perf_page::radcol_exe();
-    let r = crate::verify::report::perf_page::write_page(out, exe.as_deref(), quick, &mut |m| {
+    let mut tick = |m: &str| {
         pb.set_message(m.to_string());
         pb.tick();
-    });
+    };
+    let r = if page == "hunt" {
+        crate::verify::report::hunt_page::write_page(out, quick, &mut tick)
+    } else {
+        let exe = crate::verify::report::perf_page::radcol_exe();
+        crate::verify::report::perf_page::write_page(out, exe.as_deref(), quick, &mut tick)
+    };
     pb.finish_and_clear();
     match r {
         Ok(p) => {

@@ -128,6 +128,18 @@ pub struct Hunt {
     pub kernel: String,
     pub evaluations: usize,
     pub worst: Option<Find>,
+    /// The worst point of each route among all evaluated (by score; one entry for H, whose
+    /// route is ""), in the order of the route names.
+    pub by_route: Vec<Find>,
+}
+
+/// Keep `f` in `by_route` if it is its route's worst so far.
+fn note_route(by_route: &mut Vec<Find>, f: &Find) {
+    match by_route.iter_mut().find(|w| w.route == f.route) {
+        Some(w) if f.score > w.score => *w = f.clone(),
+        Some(_) => {}
+        None => by_route.push(f.clone()),
+    }
 }
 
 const H_LO: [f64; 6] = [-3.0, -12.0, 0.0, -14.0, 0.0, -16.0];
@@ -368,11 +380,13 @@ pub fn hunt(k: Kernel, budget: usize, seed: u64) -> Hunt {
     let mut rng = SplitMix64::new(seed ^ 0x005e_ed0f_4a11);
     let mut evals = 0;
     let mut starts: Vec<Find> = Vec::new();
+    let mut by_route: Vec<Find> = Vec::new();
     let n_random = (budget / 5).max(1);
     while evals < n_random {
         let x: Vec<f64> = (0..dim).map(|i| rng.range(lo[i], hi[i])).collect();
         evals += 1;
         if let Some(f) = evaluate(k, &x) {
+            note_route(&mut by_route, &f);
             starts.push(f);
         }
     }
@@ -389,7 +403,11 @@ pub fn hunt(k: Kernel, budget: usize, seed: u64) -> Hunt {
             let mut x = cur.params.clone();
             x[i] = (x[i] + dir * step[i] * (0.5 + rng.uniform())).clamp(lo[i], hi[i]);
             evals += 1;
-            match evaluate(k, &x) {
+            let f = evaluate(k, &x);
+            if let Some(f) = &f {
+                note_route(&mut by_route, f);
+            }
+            match f {
                 Some(f) if f.score > cur.score => {
                     cur = f;
                     step[i] *= 1.5;
@@ -401,10 +419,12 @@ pub fn hunt(k: Kernel, budget: usize, seed: u64) -> Hunt {
             worst = Some(cur);
         }
     }
+    by_route.sort_by(|a, b| a.route.cmp(b.route));
     Hunt {
         kernel: k.name(),
         evaluations: evals,
         worst,
+        by_route,
     }
 }
 

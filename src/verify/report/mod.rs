@@ -8,8 +8,10 @@
 //! error against z, against aspect ratio and against run time), and whatever
 //! [`extra_pages`] adds (Tables 3–6, built elsewhere), and `docs/performance.md`
 //! ([`perf_page`]: cost per pair and the solve at scale; it alone: `radcol report --page
-//! performance`).
+//! performance`), and `docs/hunt.md` ([`hunt_page`]: the worst-case hunter's worst finds; it
+//! alone: `radcol report --page hunt`).
 
+pub mod hunt_page;
 pub mod perf_page;
 pub mod solve_page;
 pub mod sweep_page;
@@ -210,7 +212,7 @@ fn ns_per_eval(mut f: impl FnMut(usize)) -> f64 {
 }
 
 /// The steps of [`write()`], in order: each is announced to its `progress` callback.
-pub const STEPS: [&str; 21] = [
+pub const STEPS: [&str; 22] = [
     "reference table",
     "random sweep",
     "higher moments",
@@ -232,6 +234,7 @@ pub const STEPS: [&str; 21] = [
     "degree 1, table 5",
     "degree 1, table 6",
     "performance",
+    "hunt",
 ];
 
 /// Write docs/accuracy.md and its plots under `dir`; `progress` gets a message per step.
@@ -614,6 +617,7 @@ pub fn write(
         quick,
         &mut |_| {},
     )?);
+    pages.push(hunt_page::write_page(dir, quick, &mut progress)?);
     Ok(pages)
 }
 

@@ -57,7 +57,21 @@ pub fn write_page(
     quick: bool,
     progress: &mut dyn FnMut(&str),
 ) -> Result<String, String> {
-    let (bc, bh) = budgets(quick);
+    let kernels: Vec<Kernel> = methods::all_kernels()
+        .into_iter()
+        .filter(|k| *k != Kernel::Li2)
+        .collect();
+    write_page_with(dir, &kernels, budgets(quick), quick, progress)
+}
+
+/// [`write_page`] for the given kernels and budgets (collocation, each H kernel).
+pub fn write_page_with(
+    dir: &Path,
+    kernels: &[Kernel],
+    (bc, bh): (usize, usize),
+    quick: bool,
+    progress: &mut dyn FnMut(&str),
+) -> Result<String, String> {
     let t0 = Instant::now();
     let mut md = String::new();
     writeln!(md, "# The worst-case hunter\n").ok();
@@ -94,10 +108,7 @@ pub fn write_page(
     let mut checks = String::new();
     let mut above = 0;
     let mut evals = 0;
-    for k in methods::all_kernels() {
-        if k == Kernel::Li2 {
-            continue;
-        }
+    for &k in kernels {
         let name = k.name();
         progress(&format!("hunt {name}"));
         let budget = if k == Kernel::Colloc { bc } else { bh };

@@ -19,7 +19,10 @@
 //!   far-field rule over a tilted needle 1.4e-9 wide (3.2e-9: its area was the cross product of
 //!   its two long, nearly antiparallel edges), and the altitude split 0.25 beside a fat
 //!   triangle that a tilted n_p clipped to a corner 0.015 across (1.06e-14 against a bound
-//!   of 1.0e-14: the graded cells now take P* outside at d ≥ diam/4 with z ≤ d/8).
+//!   of 1.0e-14: the graded cells now take P* outside at d ≥ diam/4 with z ≤ d/8);
+//! - the edge tails 2e-6 beside a corner 1e-7 across that the tangent plane left of a fat
+//!   triangle (budget 5000, seed 204 of the hunter before rotations: 4.5e-12 against a bound of
+//!   4.7e-13; the graded cells now come first beside any triangle with p low).
 //!
 //! The seeds name the hunts that found them. The expected values are
 //! Lambert's point-to-polygon formula at 512 bits (`verify::lambert`, which uses no H function
@@ -35,7 +38,7 @@ mod sensitivity;
 
 type Case = (&'static str, [f64; 3], [f64; 3], [[f64; 3]; 3]);
 
-const FINDS: [Case; 18] = [
+const FINDS: [Case; 19] = [
     (
         "tip of a 3.6e-8 needle, tilted normal (the note's find)",
         [
@@ -338,6 +341,24 @@ const FINDS: [Case; 18] = [
             [0.0, 0.0, 0.0],
             [1.0, 0.0, 0.0],
             [0.6617959411075827, 0.17295306858897933, 0.0],
+        ],
+    ),
+    (
+        "budget 5000, seed 204 (the hunter before rotations): tails, P* 2e-6 beside a corner 1e-7 across that the tangent plane left of a fat triangle, z = 2.2e-13 (4.5e-12 before, bound 4.7e-13)",
+        [
+            7.194193304988231e-06,
+            1.5056149784903242e-05,
+            2.171411815137345e-13,
+        ],
+        [
+            -0.0002778114704090186,
+            0.0001305933976122632,
+            -0.9999999528830746,
+        ],
+        [
+            [0.0, 0.0, 0.0],
+            [1.0, 0.0, 0.0],
+            [0.35426305020693377, 0.5578983583895013, 0.0],
         ],
     ),
 ];

@@ -652,13 +652,13 @@ fn near_plane<R: Real>(p: &V3<R>, np: &V3<R>, tri: &Triangle<R>, z: &R) -> Optio
     } else {
         tail::MAX_CANCELLATION_HIGH
     };
-    // beside a thin Δ (or over it, p high) the graded cells come first unless the tails do not
-    // cancel: there the
-    // tails of its two long edges cancel by ~100 (P* some widths beside a needle) and lost up
-    // to 1.6e-13. Elsewhere the tails come first: the graded cells' cross-sections are
-    // differences of coordinates along a rotated axis, which lose ε|Δ|/d for P* at distance d
-    // from an edge that is not axis-aligned (1e-5 at d = 1e-12 beside a hypotenuse)
-    let first = if thin && use_graded {
+    // beside a thin Δ (or over it, p high), and beside any Δ with p low (P* outside, z ≤ d/8),
+    // the graded cells come first unless the tails do not cancel (by at most 4): beside a
+    // needle the tails of its two long edges cancel by ~100 and lost up to 1.6e-13, and beside
+    // a corner that the tangent plane left of a fat Δ they lost 4.5e-12 (the hunter's seed 204
+    // at budget 5000). The cells' cross-sections are distances from the axis edge's line in
+    // double-double, so a rotated edge costs them no ε|Δ|/d
+    let first = if use_graded && (thin || !inside) {
         tail::MAX_CANCELLATION_FIRST
     } else {
         limit

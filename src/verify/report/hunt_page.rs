@@ -101,10 +101,10 @@ pub fn write_page_with(
     .ok();
     writeln!(
         md,
-        "| kernel | route | worst rel. error | sensitivity | bound | verdict | reproduce | inputs |"
+        "| kernel | route | worst rel. error | sensitivity | bound | verdict | reproduce | time (s) | inputs |"
     )
     .ok();
-    writeln!(md, "|---|---|---|---|---|---|---|---|").ok();
+    writeln!(md, "|---|---|---|---|---|---|---|---|---|").ok();
     let mut checks = String::new();
     let mut above = 0;
     let mut evals = 0;

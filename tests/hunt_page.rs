@@ -7,6 +7,8 @@ use radcol::verify::methods::Kernel;
 use radcol::verify::report::hunt_page;
 use std::process::Command;
 
+mod common;
+
 #[test]
 fn hunt_page_rows_reproduce_with_their_command() {
     let dir = std::env::temp_dir().join(format!("radcol-hunt-page-{}", std::process::id()));
@@ -14,6 +16,7 @@ fn hunt_page_rows_reproduce_with_their_command() {
     let kernels = [Kernel::Colloc, Kernel::H { m: 0, n: 0, p: 4 }];
     let page = hunt_page::write_page_with(&dir, &kernels, (60, 8), true, &mut |_| {}).unwrap();
     let md = std::fs::read_to_string(dir.join(&page)).unwrap();
+    common::assert_tables_not_ragged(&md);
     let cmd = "radcol hunt --kernel collocation --budget 60 --seed 1";
     assert!(md.contains(cmd), "{md}");
     assert!(

@@ -30,6 +30,9 @@
 //!   the graded cells are preferred to the tails unless these do not cancel, and take P*
 //!   outside at any distance short of the far field: the star's signed parts are needles
 //!   there, and the worst-case hunter found it off by up to 10⁻³ (tests/hunt_finds.rs).
+//!   P* outside at a quarter diameter or more with p low (z ≤ d/8) goes to the graded cells
+//!   too, whatever Δ's shape (a tilted n_p can clip Δ to a corner far smaller than d, where
+//!   the altitude split lost ε|Δ|/d and more).
 //!   [`integral_route`] says which route a value took.
 //!
 //! Everything is generic over [`Real`], so the f64 path can be rerun at 256 bits.
@@ -136,13 +139,36 @@ fn ldexp_v<R: Real>(v: &V3<R>, k: i32) -> V3<R> {
     [v[0].ldexp(k), v[1].ldexp(k), v[2].ldexp(k)]
 }
 
+/// Twice the area vector of a triangle, (v₁−v₀)×(v₂−v₀) in exact arithmetic, computed as the
+/// cross product of the two edges at the vertex opposite the longest edge: its rounding
+/// error is ε times the product of those edges' lengths, the least of the three choices. At
+/// v₀ of a needle whose short edge is v₁v₂, the two long edges are nearly parallel and their
+/// cross product loses ε·|Δ|/width relative (the hunter found the far-field rule off by 3e-9
+/// that way).
+pub(crate) fn area_vector_stable<R: Real>(v: &[V3<R>; 3]) -> V3<R> {
+    let l2 = |i: usize, j: usize| {
+        let e = sub(&v[j], &v[i]);
+        dot(&e, &e)
+    };
+    // k: the apex, opposite the edge (k+1, k+2)
+    let opp = [l2(1, 2), l2(2, 0), l2(0, 1)];
+    let mut k = 0;
+    for i in 1..3 {
+        if opp[i] > opp[k] {
+            k = i;
+        }
+    }
+    let (a, b, c) = (&v[k], &v[(k + 1) % 3], &v[(k + 2) % 3]);
+    cross(&sub(b, a), &sub(c, a))
+}
+
 /// The unit normal of a triangle (right-hand rule), computed at scale ~1.
 fn unit_normal<R: Real>(v: &[V3<R>; 3]) -> Option<V3<R>> {
     let k = rescale_exponent(v.iter());
     if k == 0 {
-        return unit(&geometry::area_vector(v));
+        return unit(&area_vector_stable(v));
     }
-    unit(&geometry::area_vector(&[
+    unit(&area_vector_stable(&[
         ldexp_v(&v[0], k),
         ldexp_v(&v[1], k),
         ldexp_v(&v[2], k),
@@ -280,7 +306,7 @@ mod far {
         let d0 = sub(&v[0], p);
         let e1 = sub(&v[1], &v[0]);
         let e2 = sub(&v[2], &v[1]);
-        let area2 = norm(&crate::geometry::cross(&e1, &e2));
+        let area2 = norm(&super::area_vector_stable(v));
         let (g0, g1, g2) = (dot(&d0, np), dot(&e1, np), dot(&e2, np));
         let e22 = dot(&e2, &e2);
         let rule = gauss_legendre::<f64>(order(ratio));
@@ -590,7 +616,14 @@ fn near_plane<R: Real>(p: &V3<R>, np: &V3<R>, tri: &Triangle<R>, z: &R) -> Optio
     // with p high above, the star is accurate and cheaper
     let thin = 16.0 * area2(&t.v) < diam * diam;
     if 4.0 * d >= diam {
-        return if thin && !inside {
+        if thin && !inside {
+            return graded::integral(&pf, &npf, &t.v, &t.n, zf).map(|v| (v, Route::Graded));
+        }
+        // P* beside a fat Δ at a quarter diameter or more, p low (z ≤ d/8): the graded cells
+        // too (a Gauss rule on the visible polygon, which a tilted n_p may clip to a sliver far
+        // smaller than d); the altitude split there lost ε|Δ|/d and more (1.06e-14 at d = 0.25,
+        // z = 1.4e-8, the visible part 0.015 across), the tails cancelled by 400
+        return if !inside && 8.0 * zf <= d {
             graded::integral(&pf, &npf, &t.v, &t.n, zf).map(|v| (v, Route::Graded))
         } else {
             None
@@ -619,13 +652,13 @@ fn near_plane<R: Real>(p: &V3<R>, np: &V3<R>, tri: &Triangle<R>, z: &R) -> Optio
     } else {
         tail::MAX_CANCELLATION_HIGH
     };
-    // beside a thin Δ (or over it, p high) the graded cells come first unless the tails do not
-    // cancel: there the
-    // tails of its two long edges cancel by ~100 (P* some widths beside a needle) and lost up
-    // to 1.6e-13. Elsewhere the tails come first: the graded cells' cross-sections are
-    // differences of coordinates along a rotated axis, which lose ε|Δ|/d for P* at distance d
-    // from an edge that is not axis-aligned (1e-5 at d = 1e-12 beside a hypotenuse)
-    let first = if thin && use_graded {
+    // beside a thin Δ (or over it, p high), and beside any Δ with p low (P* outside, z ≤ d/8),
+    // the graded cells come first unless the tails do not cancel (by at most 4): beside a
+    // needle the tails of its two long edges cancel by ~100 and lost up to 1.6e-13, and beside
+    // a corner that the tangent plane left of a fat Δ they lost 4.5e-12 (the hunter's seed 204
+    // at budget 5000). The cells' cross-sections are distances from the axis edge's line in
+    // double-double, so a rotated edge costs them no ε|Δ|/d
+    let first = if use_graded && (thin || !inside) {
         tail::MAX_CANCELLATION_FIRST
     } else {
         limit
@@ -641,7 +674,7 @@ fn near_plane<R: Real>(p: &V3<R>, np: &V3<R>, tri: &Triangle<R>, z: &R) -> Optio
 
 /// Twice the area of a triangle (f64).
 fn area2(v: &[V3<f64>; 3]) -> f64 {
-    geometry::norm(&geometry::area_vector(v))
+    geometry::norm(&area_vector_stable(v))
 }
 
 /// Whether the f64 [`integral`] of an unclipped triangle takes the far-field Gauss rule

@@ -18,8 +18,8 @@ use super::panels::Weights;
 use super::query::{Form, HError, Moments, Query};
 use super::recursion::{
     F64_TOL, NEAR_BUDGET, Need, Order, edge_moments_from, estimated_loss_bits,
-    f64_error_estimates_from, fallback_bits, h4_table_closed, h4_table_from, via_mp,
-    worst_relative,
+    f64_error_estimates_from, fallback_bits, h4_table_closed, h4_table_from, relative_estimate,
+    via_mp, worst_relative,
 };
 use super::table::{idx, table_outs};
 use super::{needle, paper, polar, scale, stable};
@@ -217,11 +217,6 @@ fn moment2_one<R: Real>(q: &Query<R>, m: u32, n: u32) -> R {
 /// the whole table passes the table's test (as it did before the per-value test).
 const ONE_TOL: f64 = F64_TOL / 2.0;
 
-/// Relative error estimate of one value (infinite at a zero value: no relative accuracy).
-fn relative(v: f64, e: f64) -> f64 {
-    if v == 0.0 { f64::INFINITY } else { e / v.abs() }
-}
-
 /// [`moments2_checked`] for one entry: the same closed forms and estimate, but only that
 /// entry's estimate decides whether the value is recomputed (another entry's cancellation
 /// does not make this one inaccurate).
@@ -244,7 +239,11 @@ fn moment2_checked_one<R: Real>(q: &Query<R>, m: u32, n: u32) -> R {
         Some(&logs),
     );
     let i = idx(m, n);
-    let rel = relative(h2[i], e2[i]);
+    let rel = relative_estimate(h2[i], e2[i]);
+    if rel.is_nan() {
+        // f64 overflowed in this entry: the table's route, which handles it
+        return moments2_checked(q).swap_remove(i);
+    }
     if rel > ONE_TOL && worst_relative(&h2, &e2) > F64_TOL {
         if let Some(mut v) = polar::integrate(&qf, 2, 2) {
             return R::from_f64(v.swap_remove(i));
@@ -284,7 +283,11 @@ fn h4_one<R: Real>(q: &Query<R>, m: u32, n: u32) -> R {
     };
     let (h4, e4) = estimate(Need::Chain(m, n));
     let i = idx(m, n);
-    let rel = relative(h4[i], e4[i]);
+    let rel = relative_estimate(h4[i], e4[i]);
+    if rel.is_nan() {
+        // f64 overflowed in this entry: the table's route, which handles it
+        return h4_table_at(q, deg).swap_remove(i);
+    }
     let table_fails = || {
         let (h4, e4) = estimate(Need::All);
         worst_relative(&h4, &e4) > F64_TOL

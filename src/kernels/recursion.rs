@@ -462,6 +462,19 @@ pub fn worst_relative(values: &[f64], errors: &[f64]) -> f64 {
         .fold(0.0, f64::max)
 }
 
+/// The relative error estimate e/|v| of one value: infinite at a zero value, NaN where the
+/// value or its estimate is not finite (the per-value entry points then take the table's
+/// route).
+pub fn relative_estimate(v: f64, e: f64) -> f64 {
+    if v == 0.0 {
+        f64::INFINITY
+    } else if !v.is_finite() || !e.is_finite() {
+        f64::NAN
+    } else {
+        e / v.abs()
+    }
+}
+
 /// Bits of MPFR precision that bring a relative error estimate `rel` (at f64) below 2⁻⁶⁰.
 pub fn fallback_bits(rel: f64) -> u32 {
     let lost = (rel / U).max(1.0).log2().ceil().min(4000.0) as u32;

@@ -18,7 +18,9 @@ use radcol::paper::models::PAPER_PATTERN;
 use radcol::precision::Precision;
 use radcol::radiosity::{self, Element};
 use radcol::verify::grid::colloc_cases;
+use radcol::verify::hunt::sensitivity;
 use radcol::verify::lambert::lambert as lambert_mp;
+use radcol::verify::methods::{Case, Kernel};
 use rug::Float;
 
 /// Lambert's formula at 256 bits on Δ clipped by p's tangent plane (the route of
@@ -169,30 +171,15 @@ fn every_pair_of_models_1_to_3_to_1e_14() {
 }
 
 #[test]
-fn sweep_grid_to_1e_14() {
-    // the grid's criterion (tests/colloc_grid.rs): relative to max(|I|, π/10)
-    let mut worst = 0.0f64;
-    let mut n = 0;
+fn sweep_grid_to_1e_14_or_4x_sensitivity() {
+    // the grid's criterion (tests/colloc_grid.rs): relative to max(|I|, π/10); where a value
+    // misses 1e-14, the bound is 4× the integral's input sensitivity (verify::hunt::sensitivity:
+    // one ulp on each of the fifteen input coordinates, 384 bits). Beside a vertex at d = z =
+    // 1e-12 of the unit right triangle, one ulp of p_y (2.2e-16) moves the exact value by
+    // 2.7e-4 relative, so such a point has no more digits than that to give.
+    let (mut worst, mut worst_ratio, mut n, mut by_sens) = (0.0f64, 0.0f64, 0, 0);
     let mut routes = [0usize; 4];
-    // the turned families are bounded by 4× their input sensitivity, not 1e-14 (the sweep
-    // and tests/sweep_families.rs check them); of the near-plane feet, the four this test has
-    // always covered: at the feet the sweep's grid added since (e.g. outside vertex (0,1) of the
-    // unit right triangle along its bisector, d = z = 1e-12, facing) the assembly's Lambert
-    // branch is off by up to 3e-4 — an open find, recorded, not yet fixed
-    let old_feet = [
-        "outside edge 0's midpoint",
-        "outside edge 1's midpoint",
-        "outside vertex 0, bisector",
-        "beyond vertex 1 on edge 0's extension",
-    ];
-    for c in colloc_cases(false)
-        .into_iter()
-        .filter(|c| match c.meta.family {
-            "rotated near-plane outside" | "tilted-plane outside" => false,
-            "near-plane outside" => old_feet.iter().any(|f| c.meta.position.contains(f)),
-            _ => true,
-        })
-    {
+    for c in colloc_cases(false) {
         let Ok(tri) = Triangle::with_normal(c.tri, &c.nq) else {
             continue;
         };
@@ -207,17 +194,27 @@ fn sweep_grid_to_1e_14() {
         routes[route as usize] += 1;
         let want = reference(&c.p, &c.np, &tri);
         let e = rel(got, &want, std::f64::consts::PI / 10.0);
+        n += 1;
+        if e <= 1e-14 {
+            worst = worst.max(e);
+            continue;
+        }
+        let case = Case::Colloc(c.clone());
+        let sens = sensitivity(Kernel::Colloc, &case).expect("the moved inputs have values");
         assert!(
-            e <= 1e-14,
-            "{} {} ({route:?}): {got} vs {want:.20}: {e:.2e}",
+            e <= 4.0 * sens,
+            "{} {} ({route:?}): {got} vs {want:.20}: {e:.2e}, input sensitivity {sens:.2e}",
             c.meta.position,
             c.meta.z_over_size
         );
-        worst = worst.max(e);
-        n += 1;
+        by_sens += 1;
+        worst_ratio = worst_ratio.max(e / sens);
     }
-    eprintln!("{n} grid cases (zero/far/lambert/closed {routes:?}): worst {worst:.2e}");
-    assert!(n > 690);
+    eprintln!(
+        "{n} grid cases (zero/far/lambert/closed {routes:?}): worst {worst:.2e} where within 1e-14; \
+         {by_sens} within 4× their input sensitivity (worst ratio {worst_ratio:.2})"
+    );
+    assert!(n > 4000);
 }
 
 /// The rounding floor of the far-field sum (its error at orders well above the one taken

@@ -22,8 +22,9 @@
 //!     not tried first there: its a-posteriori bound declines almost every such pair (about
 //!     95 % between two and four diameters on model 1, n = 1024), and its three atan2 cost
 //!     more than the Gauss rule's nodes;
-//!   * near, unclipped: Lambert's formula in the stable arrangement c_i = R_i × e_i (e_i the
-//!     element's own edge vector, so a small triangle's c_i keeps its relative accuracy), with
+//!   * near, unclipped: Lambert's formula in the stable arrangement c_i = R × e_i (e_i the
+//!     element's own edge vector, so a small triangle's c_i keeps its relative accuracy, and R
+//!     the shorter of the edge's two offsets R_i, R_{i+1}, so p beside a vertex does too), with
 //!     an a-posteriori bound of its cancellation, 8ε Σ γ_i against |I|; accepted when that bound
 //!     is at most [`LAMBERT_TOL`]·|I| and p is not close to Δ's plane (z ≥ [`Z_MIN`]·|R|min);
 //!   * declined by Lambert but at least [`NEAR_FAR_RATIO`] diameters away: the Gauss rule
@@ -569,14 +570,21 @@ fn lambert_checked(p: &V3<f64>, np: &V3<f64>, el: &Prepared, z: f64) -> Option<f
     None
 }
 
-/// Lambert's sum in the stable arrangement (c_i = R_i × e_i) and Σ γ_i, the scale of its
-/// rounding error; None when p is on an edge's line.
+/// Lambert's sum in the stable arrangement (c_i = R × e_i with R the shorter of R_i, R_{i+1}:
+/// both give R_i × R_{i+1} exactly, and the shorter one keeps c_i's relative accuracy when p is
+/// close to a vertex: with the far end's R, c_i is the cross product of two nearly antiparallel
+/// unit-size vectors, off by ε·|e_i|²/|c_i|, 8e-7 relative beside a vertex at 1e-12 of a
+/// triangle in a tilted plane) and Σ γ_i, the scale of its rounding error; None when p is on
+/// an edge's line.
 #[inline(always)]
 fn lambert_terms(r: &[V3<f64>; 3], e: &[V3<f64>; 3], np: &V3<f64>) -> Option<(f64, f64)> {
     let mut sum = 0.0;
     let mut gsum = 0.0;
+    let len2 = [dot(&r[0], &r[0]), dot(&r[1], &r[1]), dot(&r[2], &r[2])];
     for i in 0..3 {
-        let c = cross(&r[i], &e[i]);
+        let j = (i + 1) % 3;
+        let near = if len2[j] < len2[i] { &r[j] } else { &r[i] };
+        let c = cross(near, &e[i]);
         let cn = norm(&c);
         if cn == 0.0 {
             return None;

@@ -167,7 +167,7 @@ pub fn moments2_closed_mag<R: Real>(e: &Edges<R>, q: &Query<R>) -> (Vec<R>, R) {
     (v, mag)
 }
 
-/// Each edge's λ(t₁), λ(t₂) of [`log_moments`] (λ = ln(D/ℓ²), ℓ² = a² + b²; 0 where D = 0).
+/// Each edge's λ(t₁), λ(t₂) of `log_moments` (λ = ln(D/ℓ²), ℓ² = a² + b²; 0 where D = 0).
 pub type EdgeLogs<R> = [[R; 2]; 3];
 
 /// [`moments2_closed_mag`] given each edge's [`line_a`] at s = √(h² + z²) (the recursion's

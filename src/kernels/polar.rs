@@ -34,9 +34,9 @@
 //!   its terms are at most 2^m times the value where the weight sits (σ ≲ 1/4 for r ≥ 4z).
 //! - r < 4z: Gauss–Legendre in σ with ξ = (1 − σ)x + σξ_Q formed from non-negative terms.
 //!   The integrand's poles are at σ = ±iz/r, |z/r| > ¼; the order comes from the Bernstein
-//!   ellipse through the pole ([`pole_order`]: ρ^(−2n) ≤ 1e-20, plus nodes for the
+//!   ellipse through the pole (`pole_order`: ρ^(−2n) ≤ 1e-20, plus nodes for the
 //!   polynomial weight), on [0, 1], or on [0, ¼] and [¼, 1] where one panel would need more
-//!   than [`SPLIT_ORDER`] nodes ([`sigma_panels`]).
+//!   than `SPLIT_ORDER` nodes (`sigma_panels`).
 //!
 //! # Along the edge
 //!
@@ -57,7 +57,7 @@
 //! identity, which gives it without cancellation). With s = σS, S = r/√c, γ = g/(r√c) = cos θ,
 //! ω = sin θ (θ ∈ [0, π/2]) and Q(s) = s² + 2γs + 1 (roots on |s| = 1, Re s ≤ 0), the moments
 //! are M_k = ∫₀¹ σ^{k+1}/D^{p/2} = c^{−p/2} S^{−(k+2)} K_{k+1}, K_j = ∫₀^S s^j/Q^{p/2} ds. For
-//! S ≥ 8 ([`S_CLOSED`]) they are taken in closed form ([`outside_moments`]):
+//! S ≥ 8 (`S_CLOSED`) they are taken in closed form (`outside_moments`):
 //! - p = 2: K₀ = A·atan(ωA)/(ωA), A = S/(1 + γS) (the difference of two arctangents as one,
 //!   smooth as ω → 0); K₁ = ½ ln Q(S) − γK₀; K_j = S^{j−1}/(j−1) − 2γK_{j−1} − K_{j−2}.
 //! - p = 4: K₁, K₂ are their values on [0, ∞), (sin θ − θ cos θ)/(2 sin³θ) and
@@ -70,8 +70,8 @@
 //! S = 4 the z = 0, γ = 1 rays lost 1e-14 in tests/polar.rs). The check is the values they
 //! make: tests/polar.rs compares 224 outside tables with 512-bit MPFR closed forms. The expansion
 //! of ξ^m η^n in σ that multiplies the moments is accepted only where its condition number
-//! Σ|terms|/Σ terms is ≤ 8 ([`COND_MAX`]); rays below S = 8 or beyond that condition take the
-//! Gauss panels of [`outside_gauss`]. On the sliver of the edge through F' (F' off its line
+//! Σ|terms|/Σ terms is ≤ 8 (`COND_MAX`); rays below S = 8 or beyond that condition take the
+//! Gauss panels of `outside_gauss`. On the sliver of the edge through F' (F' off its line
 //! by rounding) g is slightly negative, −h·|d|: it is kept (clamping it to 0 cost 1e-15 near
 //! the hypotenuse), and rays with 1 + γS < ¾ go to the Gauss panels.
 
@@ -217,7 +217,7 @@ fn radial(
 }
 
 /// [`radial`] by Gauss in σ (r < 4z: the poles ±iz/r are beyond |σ| = ¼), on the panels of
-/// [`sigma_panels`].
+/// `sigma_panels`.
 #[allow(clippy::too_many_arguments)]
 fn radial_gauss(
     x: f64,
@@ -269,7 +269,7 @@ const SPLIT_ORDER: usize = 28;
 
 /// The σ panels (lo, hi, order) of a ray whose radial integrand has its nearest poles at
 /// pr ± i·pi (|pr + i·pi| ≥ ⅛, pr ≤ 0 up to rounding): [0, 1] alone where its order
-/// ([`pole_order`]) is at most [`SPLIT_ORDER`], else [0, ¼] and [¼, 1] with theirs.
+/// (`pole_order`) is at most `SPLIT_ORDER`, else [0, ¼] and [¼, 1] with theirs.
 fn sigma_panels(pr: f64, pi: f64, deg: u32) -> ([(f64, f64, usize); 2], usize) {
     let n = pole_order(pr, pi, 0.0, 1.0, deg);
     if n <= SPLIT_ORDER {
@@ -374,7 +374,7 @@ fn binom_pows(c: f64, d: f64, deg: u32) -> [[f64; 5]; 5] {
 /// signed (F' is on Δ's boundary up to rounding, so a sub-triangle of the edge through F' is
 /// a sliver of either sign, integrated like the others), and along each ray the roots of
 /// D(σ) lie in Re σ ≤ 0 at |σ| = √c/r, c = d² + z²: the closed-form moments of the module
-/// comment where r ≥ 8√c, else Gauss panels ([`outside_gauss`]); in t the sinh grading of
+/// comment where r ≥ 8√c, else Gauss panels (`outside_gauss`); in t the sinh grading of
 /// [`integrate`] with s = √(h'² + c) about the foot of F' on the edge line.
 pub fn outside(q: &Query<f64>, e: &Edges<f64>, p: u32, deg: u32) -> Option<Vec<f64>> {
     if !(q.z >= 0.0 && q.z.is_finite()) || e.edges.iter().all(|ed| ed.h >= 0.0) {
@@ -472,7 +472,7 @@ fn nearest(q: &Query<f64>) -> (f64, f64) {
 
 /// One ray of [`outside`] by Gauss in σ, into `loc` (overwritten). The roots of D are at
 /// σ = (−g ± i·√(r²c − g²))/r² (`nperp` = √(r²c − g²)), |σ| = √c/r: beyond ⅛ (rays below
-/// [`S_CLOSED`]) the panels of [`sigma_panels`]; within it (a longer ray whose closed form
+/// `S_CLOSED`) the panels of `sigma_panels`; within it (a longer ray whose closed form
 /// was turned down) panels [0, β], [β, 4β], … with β = √c/(2r), Bernstein parameter ≥ 3 on
 /// each, of [`N_NEAR`] nodes.
 #[allow(clippy::too_many_arguments)]
@@ -527,12 +527,12 @@ fn outside_gauss(
     }
 }
 
-/// Gauss order per σ panel of [`outside_gauss`]'s geometric panels.
+/// Gauss order per σ panel of `outside_gauss`'s geometric panels.
 const N_NEAR: usize = 20;
 
 /// Least S = r/√c at which a ray of [`outside`] takes the closed-form moments
-/// ([`outside_moments`]); below it the roots of D are at |σ| > 1/8 and the ray takes Gauss
-/// panels ([`outside_gauss`], at most four).
+/// (`outside_moments`); below it the roots of D are at |σ| > 1/8 and the ray takes Gauss
+/// panels (`outside_gauss`, at most four).
 const S_CLOSED: f64 = 8.0;
 /// Largest condition number Σ|terms| / Σ terms of a ray's σ-expansion
 /// ([`expand`]) that the closed-form ray accepts; beyond it the ray takes Gauss panels.
@@ -578,7 +578,7 @@ fn horner(c: &[f64], x: f64) -> f64 {
 }
 
 /// The radial moments M_k = ∫₀¹ σ^{k+1} / D(σ)^{p/2} dσ (k ≤ deg) of one ray of
-/// [`outside`], D = r²σ² + 2gσ + c with 0 ≤ g ≤ r√c, r ≥ [`S_CLOSED`]·√c, and
+/// [`outside`], D = r²σ² + 2gσ + c with 0 ≤ g ≤ r√c, r ≥ `S_CLOSED`·√c, and
 /// `nperp` = √(r²c − g²) formed without cancellation; see the module comment.
 fn outside_moments(r: f64, g: f64, nperp: f64, c: f64, p: u32, deg: u32) -> [f64; 5] {
     let sc = c.sqrt();
@@ -639,7 +639,7 @@ fn outside_moments(r: f64, g: f64, nperp: f64, c: f64, p: u32, deg: u32) -> [f64
     m
 }
 
-/// Gauss order of the tails of [`outside_moments`] (on [0, 1/S], 1/S ≤ 1/8, with the roots
+/// Gauss order of the tails of `outside_moments` (on [0, 1/S], 1/S ≤ 1/8, with the roots
 /// of Q on |t| = 1: Bernstein parameter ≥ 33).
 const N_TAIL: usize = 6;
 

@@ -24,11 +24,13 @@ use criterion::{Criterion, criterion_group, criterion_main};
 use radcol::kernels::table::idx;
 use radcol::kernels::{self, Form, Query, needle, panels, polar};
 use radcol::precision::{Precision, Real};
-use radcol::verify::rng::SplitMix64;
-use radcol::verify::sweep::{REGIONS, sample};
 use rug::Float;
 use std::hint::black_box;
 use std::time::Instant;
+
+#[path = "common/h_queries.rs"]
+mod h_queries;
+use h_queries::queries;
 
 fn kernels_list() -> Vec<(u32, u32, u32)> {
     let mut v = Vec::new();
@@ -43,33 +45,6 @@ fn kernels_list() -> Vec<(u32, u32, u32)> {
         }
     }
     v
-}
-
-fn queries() -> Vec<Query<f64>> {
-    let per: usize = std::env::var("H_COST_N")
-        .ok()
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(64);
-    let mut out = Vec::new();
-    for (ri, &region) in REGIONS.iter().enumerate() {
-        let mut rng = SplitMix64::new(0xc057 + ri as u64);
-        for _ in 0..per {
-            let c = sample(region, &mut rng);
-            out.push(Query::new(c.a, c.b, c.x, c.y, c.z));
-        }
-    }
-    // needles seen from by the tip
-    let mut rng = SplitMix64::new(0xc057 + 99);
-    for _ in 0..per {
-        let a = rng.log_range(1e4, 1e14);
-        let b = rng.log_range(1.0, 100.0);
-        let x = rng.range(-4.0, 4.0);
-        let y = rng.range(-4.0, 4.0);
-        let z = rng.log_range(1e-6, 1.0);
-        out.push(Query::new(a, b, x, y, z));
-    }
-    out.retain(|q| q.validate().is_ok());
-    out
 }
 
 /// The 256-bit reference of every kernel at `q`: (H_{m,n,4} for m + n ≤ 4, H_{m,n,2} for

@@ -15,10 +15,12 @@
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use radcol::kernels::{self, Form, Query};
-use radcol::verify::rng::SplitMix64;
-use radcol::verify::sweep::{REGIONS, sample};
 use std::hint::black_box;
 use std::time::Instant;
+
+#[path = "common/h_queries.rs"]
+mod h_queries;
+use h_queries::queries;
 
 fn kernels_list() -> Vec<(u32, u32, u32)> {
     let mut v = Vec::new();
@@ -40,30 +42,6 @@ fn env<T: std::str::FromStr>(name: &str, default: T) -> T {
         .ok()
         .and_then(|s| s.parse().ok())
         .unwrap_or(default)
-}
-
-/// The query set of benches/h_cost.rs (same seeds, same draws).
-fn queries() -> Vec<Query<f64>> {
-    let per: usize = env("H_COST_N", 64);
-    let mut out = Vec::new();
-    for (ri, &region) in REGIONS.iter().enumerate() {
-        let mut rng = SplitMix64::new(0xc057 + ri as u64);
-        for _ in 0..per {
-            let c = sample(region, &mut rng);
-            out.push(Query::new(c.a, c.b, c.x, c.y, c.z));
-        }
-    }
-    let mut rng = SplitMix64::new(0xc057 + 99);
-    for _ in 0..per {
-        let a = rng.log_range(1e4, 1e14);
-        let b = rng.log_range(1.0, 100.0);
-        let x = rng.range(-4.0, 4.0);
-        let y = rng.range(-4.0, 4.0);
-        let z = rng.log_range(1e-6, 1.0);
-        out.push(Query::new(a, b, x, y, z));
-    }
-    out.retain(|q| q.validate().is_ok());
-    out
 }
 
 fn profile_loop(spec: &str, qs: &[Query<f64>]) {

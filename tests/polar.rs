@@ -87,18 +87,19 @@ fn points() -> Vec<[f64; 5]> {
     pts
 }
 
-#[test]
-fn polar_within_1e_14_of_512_bits() {
+/// The polar route's tables (p = 4 to degree 4, p = 2 to degree 2) at `pts` against the
+/// 512-bit closed forms: (tables the route gave, worst relative error and where).
+fn against_512_bits(pts: &[[f64; 5]]) -> (usize, (f64, String)) {
     let mut worst = (0.0f64, String::new());
     let mut count = 0;
-    for q in points() {
+    for q in pts {
         let qq = Query::new(q[0], q[1], q[2], q[3], q[4]);
         for (p, deg) in [(4u32, 4u32), (2, 2)] {
             let Some(got) = polar::integrate(&qq, p, deg) else {
                 continue;
             };
             count += 1;
-            let want = mp(q, p);
+            let want = mp(*q, p);
             for (i, (g, w)) in got.iter().zip(&want).enumerate() {
                 let e = (Float::with_val(512, *g - w) / w).to_f64().abs();
                 if e > worst.0 || e.is_nan() {
@@ -107,6 +108,12 @@ fn polar_within_1e_14_of_512_bits() {
             }
         }
     }
+    (count, worst)
+}
+
+#[test]
+fn polar_within_1e_14_of_512_bits() {
+    let (count, worst) = against_512_bits(&points());
     assert!(count >= 300, "the route applied to only {count} tables");
     assert!(worst.0 <= 1e-14, "worst {:.2e}: {}", worst.0, worst.1);
     eprintln!("polar: {count} tables, worst {:.2e}: {}", worst.0, worst.1);
@@ -119,8 +126,7 @@ fn polar_within_1e_14_of_512_bits() {
 #[test]
 fn outside_split_within_1e_14_of_512_bits() {
     let mut rng = SplitMix64::new(0x0d7);
-    let mut worst = (0.0f64, String::new());
-    let mut count = 0;
+    let mut pts = Vec::new();
     for &(a, b) in &[(1.0, 1.0), (1.0, 0.3), (0.13, 1.0), (1.0, 1e-3)] {
         let l = f64::hypot(a, b);
         for k in 0..28 {
@@ -140,23 +146,10 @@ fn outside_split_within_1e_14_of_512_bits() {
             } else {
                 10f64.powf(-14.0 + 14.0 * rng.uniform()) * l
             };
-            let q = [a, b, x, y, z];
-            let qq = Query::new(a, b, x, y, z);
-            for (p, deg) in [(4u32, 4u32), (2, 2)] {
-                let Some(got) = polar::integrate(&qq, p, deg) else {
-                    continue;
-                };
-                count += 1;
-                let want = mp(q, p);
-                for (i, (g, w)) in got.iter().zip(&want).enumerate() {
-                    let e = (Float::with_val(512, *g - w) / w).to_f64().abs();
-                    if e > worst.0 || e.is_nan() {
-                        worst = (e, format!("p {p} slot {i} at {q:?}"));
-                    }
-                }
-            }
+            pts.push([a, b, x, y, z]);
         }
     }
+    let (count, worst) = against_512_bits(&pts);
     assert!(count >= 200, "the route applied to only {count} tables");
     assert!(worst.0 <= 1e-14, "worst {:.2e}: {}", worst.0, worst.1);
     eprintln!(

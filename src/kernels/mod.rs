@@ -24,6 +24,7 @@
 //! of 1e±300 are as accurate as lengths of 1; a value beyond f64's range is
 //! [`HError::OutOfRange`].
 
+pub mod counters;
 pub mod dispatch;
 pub mod edges;
 pub mod farfield;

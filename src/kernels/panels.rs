@@ -169,19 +169,19 @@ fn polygon_distance<R: Real>(c: &[(R, R)]) -> R {
 }
 
 thread_local! {
-    static CALLS: [std::cell::Cell<u64>; 2] =
-        const { [std::cell::Cell::new(0), std::cell::Cell::new(0)] };
+    static CALLS: super::counters::RouteCounter =
+        const { super::counters::RouteCounter::new() };
 }
 
 /// How many times this thread has integrated by subdivided panels ([`integrate`]) and by the
 /// one far panel ([`integrate_far`]) (for per-route cost statistics, like
 /// `kernels::mpfr_fallbacks`: read before and after an evaluation).
 pub fn calls() -> (u64, u64) {
-    CALLS.with(|c| (c[0].get(), c[1].get()))
+    CALLS.with(|c| c.get())
 }
 
 fn count(i: usize) {
-    CALLS.with(|c| c[i].set(c[i].get() + 1));
+    CALLS.with(|c| c.bump(i));
 }
 
 /// Integrate the weights `w` against D^{−p/2} over Δ by panels at least `min_ratio` diameters

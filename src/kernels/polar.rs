@@ -92,19 +92,19 @@ const MIN_OUTSIDE_C: f64 = 1e-60;
 const RHO_CLOSED: f64 = 4.0;
 
 thread_local! {
-    static CALLS: [std::cell::Cell<u64>; 2] =
-        const { [std::cell::Cell::new(0), std::cell::Cell::new(0)] };
+    static CALLS: super::counters::RouteCounter =
+        const { super::counters::RouteCounter::new() };
 }
 
 /// How many times this thread has entered the split with the foot inside Δ and outside it
 /// (for per-route cost statistics, like `kernels::mpfr_fallbacks`: read before and after an
 /// evaluation; one `Cell` increment per entry, on a route that costs microseconds).
 pub fn calls() -> (u64, u64) {
-    CALLS.with(|c| (c[0].get(), c[1].get()))
+    CALLS.with(|c| c.get())
 }
 
 fn count(i: usize) {
-    CALLS.with(|c| c[i].set(c[i].get() + 1));
+    CALLS.with(|c| c.bump(i));
 }
 
 /// True when the route applies: F in the closed triangle (every edge's h ≥ 0) and z > 0 finite.

@@ -30,22 +30,7 @@ use std::time::Instant;
 
 #[path = "common/h_queries.rs"]
 mod h_queries;
-use h_queries::queries;
-
-fn kernels_list() -> Vec<(u32, u32, u32)> {
-    let mut v = Vec::new();
-    for d in 0..=4u32 {
-        for n in 0..=d {
-            v.push((d - n, n, 4));
-        }
-    }
-    for d in 0..=2u32 {
-        for n in 0..=d {
-            v.push((d - n, n, 2));
-        }
-    }
-    v
-}
+use h_queries::{kernels_list, queries};
 
 /// The 256-bit reference of every kernel at `q`: (H_{m,n,4} for m + n ≤ 4, H_{m,n,2} for
 /// m + n ≤ 2), in the order of `kernels::table::idx`.

@@ -20,22 +20,7 @@ use std::time::Instant;
 
 #[path = "common/h_queries.rs"]
 mod h_queries;
-use h_queries::queries;
-
-fn kernels_list() -> Vec<(u32, u32, u32)> {
-    let mut v = Vec::new();
-    for d in 0..=4u32 {
-        for n in 0..=d {
-            v.push((d - n, n, 4));
-        }
-    }
-    for d in 0..=2u32 {
-        for n in 0..=d {
-            v.push((d - n, n, 2));
-        }
-    }
-    v
-}
+use h_queries::{kernels_list, queries};
 
 fn env<T: std::str::FromStr>(name: &str, default: T) -> T {
     std::env::var(name)

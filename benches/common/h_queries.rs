@@ -1,5 +1,5 @@
-//! The random H queries the cost benches share (`h_cost`, `h_median`), so that their timings
-//! are of the same inputs: `H_COST_N` per sweep region (`verify::sweep::sample`, seed
+//! The kernels and random H queries the cost benches share (`h_cost`, `h_median`), so that
+//! their timings are of the same inputs: `H_COST_N` per sweep region (`verify::sweep::sample`, seed
 //! 0xc057 + region) and as many needles seen from by the tip (a = 10^4…10^14, b = 1…100).
 
 use radcol::kernels::Query;
@@ -32,4 +32,20 @@ pub fn queries() -> Vec<Query<f64>> {
     }
     out.retain(|q| q.validate().is_ok());
     out
+}
+
+/// The kernels timed: H_{m,n,4} for m + n ≤ 4 and H_{m,n,2} for m + n ≤ 2, by degree.
+pub fn kernels_list() -> Vec<(u32, u32, u32)> {
+    let mut v = Vec::new();
+    for d in 0..=4u32 {
+        for n in 0..=d {
+            v.push((d - n, n, 4));
+        }
+    }
+    for d in 0..=2u32 {
+        for n in 0..=d {
+            v.push((d - n, n, 2));
+        }
+    }
+    v
 }

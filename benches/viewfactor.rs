@@ -1,7 +1,7 @@
 //! Exact polygon-to-polygon view factors per pair (`viewfactor::view_factors`, f64, with the
 //! MPFR fallback it would take) against a baseline in the same run: the semi-analytic
 //! contour rule of pyviewfactor 1.1 (30-point Gauss–Legendre over one edge, the inner edge
-//! integral of ln r² in closed form), written here from its description, which is what
+//! integral of ln r² in closed form; `radcol::verify::sa30`, written from its description), which is what
 //! pyviewfactor's numba kernel computes. The speed target is stated against that kernel.
 //!
 //! Pairs: a triangle pair and a quadrilateral pair, unit size at unit distance, in general
@@ -9,7 +9,14 @@
 //! triangle pairs (seeded): A inscribed in the unit circle in z = 0, B likewise, scaled 0.5–2,
 //! turned to a random orientation and moved off by (±1, ±1, d), d log-uniform in 0.5–5, kept
 //! when each is wholly in front of the other. The set's time is the mean per pair, MPFR
-//! fallbacks included (the bench says how many pairs took one).
+//! fallbacks included (the bench says how many pairs took one, and how many pairs each route
+//! took at how many µs: the contour sum; Lambert's formula over one polygon (`far`: the plain
+//! kernel, its edge-on kernel for pairs seen nearly edge-on, rules split near the other
+//! polygon), tried first where the geometry predicts that the contour sum would fail its
+//! gate; MPFR). Most of these pairs fail the contour sum's gate through the cancellation of
+//! the contour form on thin polygons and polygons seen obliquely (`src/viewfactor/contour.rs`;
+//! `examples/viewfactor_contour_error.rs` measures it per pair). No pair of this set takes
+//! MPFR since the edge-on kernel.
 //!
 //! With `RADCOL_PYTHON` pointing at a Python that has pyviewfactor and numba, the bench first
 //! times pyviewfactor's own kernel on the same pairs (`scripts/time_pyviewfactor.py`: the numba
@@ -19,7 +26,7 @@
 //!     RADCOL_PYTHON=python3 cargo bench --bench viewfactor
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use radcol::quadrature::gauss::gauss_legendre;
+use radcol::verify::sa30;
 use radcol::viewfactor::{Route, view_factors};
 use std::hint::black_box;
 use std::time::Instant;
@@ -43,29 +50,11 @@ type Tri = Vec<[f64; 3]>;
 
 /// The seeded set of random triangle pairs (module docs).
 fn random_triangle_pairs(n: usize) -> Vec<(Tri, Tri)> {
-    use radcol::verify::rng::{SplitMix64, place_facing};
+    use radcol::verify::rng::{SplitMix64, facing_pair};
     let mut rng = SplitMix64::new(0x07e5_75e7);
-    let mut out = Vec::new();
-    while out.len() < n {
-        let a: Tri = rng
-            .convex_polygon(3)
-            .iter()
-            .map(|p| [p[0], p[1], 0.0])
-            .collect();
-        let Some(frame) = rng.plane_frame() else {
-            continue;
-        };
-        let s = rng.log_range(0.5, 2.0);
-        let off = [
-            rng.range(-1.0, 1.0),
-            rng.range(-1.0, 1.0),
-            rng.log_range(0.5, 5.0),
-        ];
-        if let Some(b) = place_facing(&a, &rng.convex_polygon(3), frame, s, off) {
-            out.push((a, b));
-        }
-    }
-    out
+    (0..n)
+        .map(|_| facing_pair(&mut rng, (3, 3), (0.5, 2.0), (0.5, 5.0)))
+        .collect()
 }
 
 /// pyviewfactor's kernel per pair in µs (`scripts/time_pyviewfactor.py`), by pair name; the
@@ -95,48 +84,8 @@ fn pyviewfactor_us(set: &std::path::Path) -> Option<Vec<(String, f64)>> {
     )
 }
 
-/// ∫₀¹ ln(A y² + B y + C) dy for A > 0 and a positive quadratic (4AC > B²).
-fn inner(a: f64, b: f64, c: f64) -> f64 {
-    let disc = 4.0 * a * c - b * b;
-    let sq = disc.max(0.0).sqrt();
-    let f = |y: f64| {
-        let p = a * y * y + b * y + c;
-        (y + b / (2.0 * a)) * p.ln() - 2.0 * y + sq / a * ((2.0 * a * y + b) / sq).atan()
-    };
-    f(1.0) - f(0.0)
-}
-
-/// pyviewfactor's SA-30 rule: A_A F_AB·4π = Σ_ij (e_i·e_j) Σ_k w_k ∫₀¹ ln|p_i + x_k e_i − q_j − y e_j|² dy.
-fn sa30(p: &[[f64; 3]], q: &[[f64; 3]], nodes: &[(f64, f64)]) -> f64 {
-    let mut total = 0.0;
-    for i in 0..p.len() {
-        let e1: [f64; 3] = std::array::from_fn(|k| p[(i + 1) % p.len()][k] - p[i][k]);
-        let nq: f64 = e1.iter().map(|x| x * x).sum();
-        for j in 0..q.len() {
-            let e2: [f64; 3] = std::array::from_fn(|k| q[(j + 1) % q.len()][k] - q[j][k]);
-            let np: f64 = e2.iter().map(|x| x * x).sum();
-            let spq: f64 = (0..3).map(|k| e1[k] * e2[k]).sum();
-            let d: [f64; 3] = std::array::from_fn(|k| q[j][k] - p[i][k]);
-            let sqpq: f64 = (0..3).map(|k| d[k] * e1[k]).sum();
-            let sqpp: f64 = (0..3).map(|k| d[k] * e2[k]).sum();
-            let nqp: f64 = d.iter().map(|x| x * x).sum();
-            let mut s = 0.0;
-            for (x, w) in nodes {
-                let b = -2.0 * sqpq - 2.0 * x * spq;
-                let c = x * x * np + 2.0 * x * sqpp + nqp;
-                s += w * inner(nq, b, c);
-            }
-            total += s * spq;
-        }
-    }
-    total / (4.0 * std::f64::consts::PI)
-}
-
 fn bench(c: &mut Criterion) {
-    let nodes: Vec<(f64, f64)> = gauss_legendre::<f64>(30)
-        .iter()
-        .map(|(x, w)| (0.5 * (x + 1.0), 0.5 * w))
-        .collect();
+    let nodes = sa30::nodes();
     let tri_a = vec![[0.0, 0.0, 0.0], [1.0, 0.1, 0.0], [0.2, 0.9, 0.0]];
     let tri_b = vec![[0.1, 0.2, 1.0], [0.3, 1.1, 1.2], [1.2, 0.1, 0.9]];
     // quadrilaterals: a unit square and a planar tilted one (o, o + e2, o + e1 + e2, o + e1)
@@ -222,7 +171,7 @@ fn bench(c: &mut Criterion) {
     }
     for (name, a, b) in pairs {
         let f = view_factors(a, b).expect("valid pair");
-        let s = sa30(a, b, &nodes);
+        let s = sa30::exchange(a, b, &nodes);
         eprintln!(
             "{name}: A_A F_AB = {:.16e} (bits {}), SA-30 {:.16e}, relative difference {:.1e}",
             f.exchange,
@@ -235,7 +184,7 @@ fn bench(c: &mut Criterion) {
             bch.iter(|| view_factors(black_box(a), black_box(b)).map(|f| f.f_ab))
         });
         g.bench_function("sa30_baseline", |bch| {
-            bch.iter(|| sa30(black_box(a), black_box(b), &nodes))
+            bch.iter(|| sa30::exchange(black_box(a), black_box(b), &nodes))
         });
         g.finish();
     }

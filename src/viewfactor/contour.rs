@@ -41,6 +41,49 @@
 //!
 //! The outer polygon is the one with the shorter longest edge (larger h). The sum is
 //! symmetric in A and B, so the choice changes only the rounding.
+//!
+//! **Where the sum fails its gate, and why** (measured against the closed form at 300 bits,
+//! `examples/viewfactor_contour_error.rs`). On the bench's 64 random triangle pairs
+//! (`benches/viewfactor.rs`) the estimate ε·scale exceeds 1e-13 of the value on 51, while the
+//! actual error exceeds it on only 8 (on 4000 pairs of that distribution: 25% pass the gate,
+//! 83% have an error ≤ 1e-13). Two things, both measured:
+//!
+//! - *The loss is a cancellation of the contour form itself, not of the logarithms.* Per
+//!   Gauss node the inner sum Σ_j (e·e_j) ∫ ln r² adds terms 2–4000 times its value (a thin
+//!   inner polygon, or e nearly orthogonal to ∮ ln r² db), and the sum over the nodes adds
+//!   node values 1–6000 times the result (a thin outer polygon, one seen nearly edge-on);
+//!   each inner edge's value carries only 1.0–1.7 times its size in terms (the P_ref shift
+//!   already keeps the logarithms at the size of their variation; distance over size is only
+//!   0.25–2.4 on this set, so the (r/L)² loss of far pairs that ln(r/r₀) would address is not
+//!   what fails). Taking the other polygon as the outer one would lower the estimate by at most
+//!   1.5× on this set (and raise it up to 14× elsewhere), passing no more pairs.
+//!   Every rounding step contributes about equally: with the kernel at 200 bits and only one
+//!   step rounded to f64 (node positions, |w|², ln, the angle terms, h, the combination, the
+//!   coefficients, or the accumulation), the error is of the same size as with all of them
+//!   rounded; the Gauss rule's truncation (order + 8 changes the value by under 6e-15
+//!   relative) and the f64 nodes and weights do not matter. So no one compensated step helps;
+//!   an error ≤ 1e-13 on such pairs needs the whole kernel more accurate: with every term
+//!   4, 8 or 12 bits more accurate (the same scale at ε·2⁻ᵏ) the gate would pass 76%, 95%
+//!   and 99% of those 4000 pairs instead of 25%. A double-double kernel would, at roughly
+//!   4–5× the operations; not built.
+//! - *The estimate sums magnitudes, the errors add like a random walk.* The error is 0.03 of
+//!   ε·scale at the median, 0.15 at the 99th percentile and up to 0.32 (4000 pairs; 0.29 on
+//!   3000 of `tests/viewfactor_routes.rs`'s distribution); the largest ratio grows with the
+//!   sample, so no factor below 1 is safe; a root-sum-square estimate ε·(Σ s_k²)^½ (s_k the
+//!   terms' magnitudes, [`ContourSum::sum_sq`]) spreads as much (median 0.22 of it, up to 1.8).
+//!   The estimate stays ε·scale.
+//!
+//! **The prediction** ([`predicted_estimate`]). Since the loss follows the geometry, the
+//! estimate can be foretold from it: ε·[`PREDICT_K`]·Σ_ij |e_i·e_j| / (4π x₀), x₀ the
+//! one-point value A_A A_B cos θ_a cos θ_b/(π d²) at the centroids. On 3000 random pairs of
+//! the bench's distribution the ratio of the estimate to ε·Σ|e_i·e_j|/(4π x₀) had median
+//! 10^0.70 (so K = 5), 1st percentile 10^0.49, 90th 10^0.85, least 10^0.19 (the largest,
+//! 10^4.6, are pairs predicted to pass that fail: they cost what they cost before). The
+//! driver ([`super::view_factors`]) skips the contour sum where the prediction is at least
+//! [`SKIP_FACTOR`] times the gate and tries the far route first (back to the contour sum if
+//! that fails): of those 3000 pairs it skipped 1941 of the 2232 the gate fails and 3 of the
+//! 768 it passes (of 3000 of the routes test's pairs: 2213 skipped, 6 of them passing). A
+//! wrong prediction costs time, never accuracy.
 
 use super::edges;
 use super::lanes::{Lanes, S1, atan2_pos, ln};
@@ -189,14 +232,14 @@ fn edge_term<L: Lanes>(v0: &Vtx<L>, v1: &Vtx<L>, ej: &V3<f64>, two_ia: f64) -> (
 /// logarithms are of P/P_ref (module docs): the coefficients of a constant add up to
 /// w e·Σ_j e_j = 0 over the closed inner contour.
 #[inline(always)]
-fn packed_sum<P: Lanes>(outer: &Outer, inner: &Inner) -> (f64, f64) {
+fn packed_sum<P: Lanes>(outer: &Outer, inner: &Inner) -> (f64, f64, f64) {
     const MAXN: usize = 8;
     assert!(P::N <= MAXN);
     let m = inner.v.len();
     let zero = P::splat(0.0);
     let c = P::splat(inner.inv_pref);
     let rules = rules();
-    let (mut acc, mut sc) = (zero, zero);
+    let (mut acc, mut sc, mut sq) = (zero, zero, zero);
     // the next node: outer edge i, node k of its rule
     let (mut i, mut k) = (0, 0);
     let next_packed = |mut i: usize| {
@@ -253,11 +296,13 @@ fn packed_sum<P: Lanes>(outer: &Outer, inner: &Inner) -> (f64, f64) {
                 we[1].fma(P::splat(ej[1]), we[2].mul(P::splat(ej[2]))),
             );
             acc = cj.fma(v, acc);
-            sc = cj.abs().fma(s, sc);
+            let t = cj.abs().mul(s);
+            sc = sc.add(t);
+            sq = t.fma(t, sq);
             v0 = v1;
         }
     }
-    (acc.sum(), sc.sum())
+    (acc.sum(), sc.sum(), sq.sum())
 }
 
 /// Σ_{j ∈ mask} (e·e_j) ∫₀¹∫₀¹ ln|p0 + x e − q_j − y e_j|² dy dx with the rule's first
@@ -270,12 +315,12 @@ fn edge_sum<L: Lanes>(
     mask: u64,
     r: &Rule,
     len: usize,
-) -> (f64, f64) {
+) -> (f64, f64, f64) {
     let m = inner.v.len();
     let two = L::splat(2.0);
     let zero = L::splat(0.0);
     let one = L::splat(1.0);
-    let (mut tot, mut sct) = (zero, zero);
+    let (mut tot, mut sct, mut sqt) = (zero, zero, zero);
     let mut k = 0;
     while k < len {
         let x = L::load(&r.x[k..]);
@@ -287,7 +332,7 @@ fn edge_sum<L: Lanes>(
         ];
         let first = vertex(&a, &inner.v[0], one);
         let mut v0 = first;
-        let (mut acc, mut sc) = (zero, zero);
+        let (mut acc, mut sc, mut sq) = (zero, zero, zero);
         for j in 0..m {
             let v1 = if j + 1 < m {
                 vertex(&a, &inner.v[j + 1], one)
@@ -299,22 +344,25 @@ fn edge_sum<L: Lanes>(
                 let (v, s) = edge_term(&v0, &v1, ej, inner.two_inv_a[j]);
                 let cj = L::splat(dot(e, ej));
                 acc = cj.fma(v.sub(two), acc);
-                sc = cj.abs().fma(s.add(two), sc);
+                let t = cj.abs().mul(s.add(two));
+                sc = sc.add(t);
+                sq = t.fma(t, sq);
             }
             v0 = v1;
         }
         tot = w.fma(acc, tot);
         sct = w.fma(sc, sct);
+        sqt = w.mul(w).fma(sq, sqt);
         k += L::N;
     }
-    (tot.sum(), sct.sum())
+    (tot.sum(), sct.sum(), sqt.sum())
 }
 
 /// The Gauss part of the sum: the packed nodes (lanes P), then the outer edges whose plan
 /// leaves out some inner edges (lanes L).
 #[inline(always)]
-fn gauss_all<L: Lanes, P: Lanes>(outer: &Outer, inner: &Inner) -> (f64, f64) {
-    let (mut v, mut s) = packed_sum::<P>(outer, inner);
+fn gauss_all<L: Lanes, P: Lanes>(outer: &Outer, inner: &Inner) -> (f64, f64, f64) {
+    let (mut v, mut s, mut q) = packed_sum::<P>(outer, inner);
     let rules = rules();
     for (i, p) in outer.plans.iter().enumerate() {
         if p.mask == 0 || p.packed {
@@ -322,21 +370,22 @@ fn gauss_all<L: Lanes, P: Lanes>(outer: &Outer, inner: &Inner) -> (f64, f64) {
         }
         let r = &rules[p.n];
         let len = if L::N == 1 { p.n } else { r.x.len() };
-        let (vi, si) = edge_sum::<L>(&outer.v[i], &outer.e[i], inner, p.mask, r, len);
+        let (vi, si, qi) = edge_sum::<L>(&outer.v[i], &outer.e[i], inner, p.mask, r, len);
         v += vi;
         s += si;
+        q += qi;
     }
-    (v, s)
+    (v, s, q)
 }
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
-fn gauss_avx2(outer: &Outer, inner: &Inner) -> (f64, f64) {
+fn gauss_avx2(outer: &Outer, inner: &Inner) -> (f64, f64, f64) {
     use super::lanes::{S4, Two};
     gauss_all::<S4, Two<S4>>(outer, inner)
 }
 
-fn gauss(outer: &Outer, inner: &Inner, simd: bool) -> (f64, f64) {
+fn gauss(outer: &Outer, inner: &Inner, simd: bool) -> (f64, f64, f64) {
     #[cfg(target_arch = "x86_64")]
     if simd {
         // SAFETY: `simd` is true only when the CPU has AVX2 and FMA (see `simd()`)
@@ -384,6 +433,54 @@ pub fn segment_distance(p0: &V3<f64>, p1: &V3<f64>, q0: &V3<f64>, q1: &V3<f64>) 
     dot(&w, &w).sqrt()
 }
 
+/// The driver skips the contour sum where [`predicted_estimate`] is at least this many times
+/// the gate (module docs: on 3000 random pairs, 0.4% of the pairs it skipped would have passed).
+pub const SKIP_FACTOR: f64 = 1.5;
+
+/// The median of the contour estimate over [`predicted_estimate`]'s formula (module docs).
+pub const PREDICT_K: f64 = 5.0;
+
+/// A prediction of the contour sum's relative error estimate ε·scale/|x| from the geometry
+/// alone, at a few dozen operations (module docs): ε·[`PREDICT_K`]·Σ_ij |e_i·e_j| / (4π x₀),
+/// x₀ = A_a A_b cos θ_a cos θ_b/(π d²) the one-point value at the vertex centroids (d apart).
+/// Infinite where x₀ is not positive. The driver uses it only to skip the contour sum on
+/// pairs it would fail (a wrong prediction costs time, never accuracy).
+pub fn predicted_estimate(a: &[V3<f64>], na: &V3<f64>, b: &[V3<f64>], nb: &V3<f64>) -> f64 {
+    let centroid = |p: &[V3<f64>]| -> V3<f64> {
+        let k = p.len() as f64;
+        std::array::from_fn(|c| p.iter().map(|q| q[c]).sum::<f64>() / k)
+    };
+    // twice the area: the area vector along the unit normal
+    let twice_area = |p: &[V3<f64>], n: &V3<f64>| -> f64 {
+        let mut t = 0.0;
+        for k in 1..p.len().saturating_sub(1) {
+            t += dot(
+                &crate::geometry::cross(&sub(&p[k], &p[0]), &sub(&p[k + 1], &p[0])),
+                n,
+            );
+        }
+        t
+    };
+    let d = sub(&centroid(b), &centroid(a));
+    let d2 = dot(&d, &d);
+    let (ca, cb) = (dot(na, &d), -dot(nb, &d));
+    let x0 =
+        0.25 * twice_area(a, na) * twice_area(b, nb) * ca * cb / (std::f64::consts::PI * d2 * d2);
+    let mut s = 0.0;
+    for i in 0..a.len() {
+        let ei = sub(&a[(i + 1) % a.len()], &a[i]);
+        for j in 0..b.len() {
+            s += dot(&ei, &sub(&b[(j + 1) % b.len()], &b[j])).abs();
+        }
+    }
+    let p = f64::EPSILON * PREDICT_K * s / (4.0 * std::f64::consts::PI * x0);
+    if x0 > 0.0 && p.is_finite() {
+        p
+    } else {
+        f64::INFINITY
+    }
+}
+
 /// Edge vectors of a polygon into `out`, and the largest |e|².
 fn edge_vectors(p: &[V3<f64>], out: &mut [V3<f64>]) -> f64 {
     let k = p.len();
@@ -395,9 +492,26 @@ fn edge_vectors(p: &[V3<f64>], out: &mut [V3<f64>]) -> f64 {
     longest
 }
 
+/// The contour sum 4π A_A F_AB and the magnitudes of its terms.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ContourSum {
+    /// 4π A_A F_AB.
+    pub value: f64,
+    /// Σ_k s_k, s_k the magnitude of term k's parts (the rounding scale).
+    pub scale: f64,
+    /// Σ_k s_k².
+    pub sum_sq: f64,
+}
+
 /// 4π A_A F_AB for clipped polygons a, b (unit normals na, nb facing each other), and the
 /// sum of the magnitudes of its terms (the rounding scale: ε · scale bounds the error).
 pub fn exchange4pi(a: &[V3<f64>], na: &V3<f64>, b: &[V3<f64>], nb: &V3<f64>) -> (f64, f64) {
+    let c = contour_sum(a, na, b, nb);
+    (c.value, c.scale)
+}
+
+/// [`exchange4pi`] with the sum of the squared term magnitudes too.
+pub fn contour_sum(a: &[V3<f64>], na: &V3<f64>, b: &[V3<f64>], nb: &V3<f64>) -> ContourSum {
     let (ka, kb) = (a.len(), b.len());
     if ka.max(kb) > 64 {
         // the edge mask is one u64: such polygons take the closed form throughout
@@ -457,7 +571,7 @@ pub fn exchange4pi(a: &[V3<f64>], na: &V3<f64>, b: &[V3<f64>], nb: &V3<f64>) -> 
     };
     let simd = simd();
     let plans = &mut plans_all[..ko];
-    let (mut sum, mut scale) = (0.0, 0.0);
+    let (mut sum, mut scale, mut sum_sq) = (0.0, 0.0, 0.0);
     for i in 0..ko {
         let (p0, p1) = (&outer[i], &outer[(i + 1) % ko]);
         let l2 = dot(&oe[i], &oe[i]);
@@ -484,13 +598,14 @@ pub fn exchange4pi(a: &[V3<f64>], na: &V3<f64>, b: &[V3<f64>], nb: &V3<f64>) -> 
                         let c = edges::edge_pair(p0, p1, q0, q1);
                         sum += c.value;
                         scale += c.scale;
+                        sum_sq += c.scale * c.scale;
                     }
                 }
             }
             p
         };
     }
-    let (g, gs) = gauss(
+    let (g, gs, gq) = gauss(
         &Outer {
             v: outer,
             e: oe,
@@ -504,18 +619,27 @@ pub fn exchange4pi(a: &[V3<f64>], na: &V3<f64>, b: &[V3<f64>], nb: &V3<f64>) -> 
         },
         simd,
     );
-    (sum + g, scale + gs)
+    ContourSum {
+        value: sum + g,
+        scale: scale + gs,
+        sum_sq: sum_sq + gq,
+    }
 }
 
 /// Every edge pair by the closed form.
-fn closed_only(a: &[V3<f64>], b: &[V3<f64>]) -> (f64, f64) {
-    let (mut s, mut sc) = (0.0, 0.0);
+fn closed_only(a: &[V3<f64>], b: &[V3<f64>]) -> ContourSum {
+    let (mut s, mut sc, mut sq) = (0.0, 0.0, 0.0);
     for i in 0..a.len() {
         for j in 0..b.len() {
             let c = edges::edge_pair(&a[i], &a[(i + 1) % a.len()], &b[j], &b[(j + 1) % b.len()]);
             s += c.value;
             sc += c.scale;
+            sq += c.scale * c.scale;
         }
     }
-    (s, sc)
+    ContourSum {
+        value: s,
+        scale: sc,
+        sum_sq: sq,
+    }
 }

@@ -29,6 +29,19 @@
 //!   when the first one's estimate is too large. δ is the distance of
 //!   the two convex polygons: the least of the edge-to-edge distances and the distances of
 //!   each one's vertices to the other where they project inside it.
+//! - **Pieces** ([`plans`]). Where R is close to E (δ below a quarter of a fan triangle's
+//!   diameter D), the order n ~ ORDER_K·D/(2δ) is needed only near the closest point: the
+//!   triangle is split into four at its edges' midpoints (exact in the fan triangle's (s, u),
+//!   which the rule's points are mapped back to, so the double-double coefficients stay one
+//!   set per fan triangle) when the four, each at the order from its own distance to R, have
+//!   fewer points, recursively to [`MAX_DEPTH`] levels; a piece's truncation is bounded by
+//!   the same argument on the piece. This also integrates pairs too close for one rule of
+//!   order ≤ [`MAX_ORDER`]: in `tests/viewfactor_routes.rs`'s 400 random pairs, 2 that took
+//!   MPFR now stay in f64. Measured: splitting below half the diameter cut the closest bench
+//!   pairs' points by 30–45 % (1528 → 1096, 2032 → 1208), but the four distances of every
+//!   split looked at (about 0.4 µs each) cost as much as that saved, hence the quarter: no
+//!   triangle of the bench's random set is split at it, and the planning costs those pairs
+//!   2.6 % more instructions than the one-rule route did (callgrind).
 //! - **The cosine factor in double-double.** ⟨n, c_k⟩ is what cancels where R is seen nearly
 //!   edge-on from E (or lies near E's plane): it is the triple product det(n, R_k, E_k), and
 //!   rounding R_k, E_k or n to f64 changes it by about ε|R_k||E_k|, far more than its value.
@@ -49,6 +62,29 @@
 //!   integrand's size on the Bernstein ellipse); the 300-bit comparisons measure both: with
 //!   ORDER_K = 15.5 the 400-pair test fails (truncation shows above the estimate), with 17 it
 //!   passes; 19 leaves a margin of e⁻⁴ on the truncation.
+//! - **The edge-on kernel** ([`exchange_edge_on`], tried by [`route`] when the plain kernel's
+//!   estimate fails on both sides). Where p lies near R's plane (relative to its distance
+//!   from R), or R near E's plane, every unit normal c_k/|c_k| is nearly ±n_R and the terms
+//!   are ±θ_k of size 1 adding up to almost 0 (the planar angles of R's projection seen from
+//!   p's foot add up to 0 outside it); f64 θ_k then costs ε·Σθ_k. The edge-on kernel splits
+//!   each term along R's normal: with h = ⟨n_R, p − r₀⟩ and 2a_k = ⟨n_R, c_k⟩ (both affine in
+//!   (s, u), in double-double as above), c_k = 2a_k n_R − h n_R × E_k, so
+//!   Σ θ_k⟨n_E, c_k⟩/|c_k| = ⟨n_E, n_R⟩ G − h Σ θ_k m_k/|c_k|, m_k = ⟨n_E, n_R × E_k⟩, with
+//!   |c_k| = (4a_k² + h²|E_k|²)^½ and G = Σ θ_k 2a_k/|c_k| (2π times the view factor of an
+//!   element parallel to R). G is taken either so (the direct form) or, with the planar
+//!   angle Δψ_k of edge k seen from p's foot, d = 2|a_k|/|E_k|, σ = |c_k|/|E_k| and t₁, t₂
+//!   the edge's ends along it from the foot, as G = W − Σ sgn(a_k) ΔR_k (the winding form:
+//!   W = 2π inside R's projection, else 0, exactly), where ΔR_k = Δψ_k − θ_k d/σ =
+//!   X_k + θ_k h²/(σ(σ + d)) and X_k = Δψ_k − θ_k =
+//!   atan2(|E_k| h²(dσ − t₁t₂)/(σ + d), (d² + t₁t₂)(σ² + t₁t₂) + dσ|E_k|²), every piece of
+//!   the size of its value; each lane takes the form whose terms are smaller. The estimate is
+//!   the same [`ERROR_FACTOR`]·ε·Σ|term|/(2π) with the winding terms' magnitudes including
+//!   what the rounding of X_k's arguments moves it by (|∂X/∂y| ≤ 1/ρ, |∂X/∂x| = |y|/ρ²,
+//!   ρ² = x² + y²). Measured: `tests/viewfactor_routes.rs` checks it on both sides of 240
+//!   pairs seen nearly edge-on against 300 bits (error ≤ 0.64 of the estimate, the largest
+//!   ratios only where the estimate is a few ulps); on 400 random pairs it was ≤ 0.27. It
+//!   does not help where R is far and small (the sum over R's edges then cancels to first
+//!   order in |R|/distance in either form): such pairs still go to MPFR.
 
 use super::dd::{self, Dd};
 use super::lanes::{Lanes, S1, atan2_pos};
@@ -169,28 +205,205 @@ pub fn order(delta: f64, diam: f64) -> Option<usize> {
     }
 }
 
-/// Which side to integrate over, and at which order.
+/// Deepest split of an emitter triangle into four ([`plans`]).
+pub const MAX_DEPTH: u32 = 6;
+
+/// One triangle of the emitter's rule: a triangle in the (s, u) coordinates of the emitter's
+/// fan triangle `root` (p = v₀ + s e₁ + u e₂, the fan triangle being (0, 0), (1, 0), (1, 1)),
+/// and its order. The vertices are dyadic (midpoints of midpoints), exact in f64.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Plan {
-    /// integrate over A (else over B)
-    pub over_a: bool,
+pub struct Piece {
+    pub root: usize,
+    pub s: [f64; 3],
+    pub u: [f64; 3],
     pub n: usize,
 }
 
-/// The two sides for clipped polygons a, b, the cheaper first; None for a side too close
-/// for [`MAX_ORDER`].
-pub fn plans(a: &[V3<f64>], na: &V3<f64>, b: &[V3<f64>], nb: &V3<f64>) -> [Option<Plan>; 2] {
-    let delta = distance(a, na, b, nb);
-    let side = |v: &[V3<f64>], over_a: bool| {
-        order(delta, diameter(v)).map(|n| ((v.len() - 2) * n * n, Plan { over_a, n }))
+/// Which side to integrate over, and the pieces of its rule.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Plan {
+    /// integrate over A (else over B)
+    pub over_a: bool,
+    /// ordered by `root`
+    pub pieces: Vec<Piece>,
+}
+
+impl Plan {
+    /// The rule's points (padded to lane groups).
+    pub fn points(&self) -> usize {
+        self.pieces.iter().map(|p| cost(p.n)).sum()
+    }
+}
+
+/// Points of the order-n rule, padded to a multiple of 8.
+fn cost(n: usize) -> usize {
+    (n * n).div_ceil(8).max(1) * 8
+}
+
+/// The pieces of fan triangle `root` (v₀, e₁, e₂) of an emitter (unit normal ne) against the
+/// receiver r (unit normal nr), for the triangle (s, u) at distance `delta` from r: the
+/// triangle at its order, or its four halves when their points together are fewer (or it is
+/// too close for [`MAX_ORDER`]), recursively to [`MAX_DEPTH`]; false when a piece stays too
+/// close. Halves are looked at only when the triangle is closer than a quarter of its
+/// diameter (their distances cost about as much as the points they save further off) and
+/// even halves δ + D away would save points.
+#[allow(clippy::too_many_arguments)]
+fn refine(
+    tri: (&V3<f64>, &V3<f64>, &V3<f64>),
+    root: usize,
+    (s, u): ([f64; 3], [f64; 3]),
+    delta: f64,
+    r: &[V3<f64>],
+    (ne, nr): (&V3<f64>, &V3<f64>),
+    depth: u32,
+    out: &mut Vec<Piece>,
+) -> bool {
+    let at = |s: f64, u: f64| -> V3<f64> {
+        std::array::from_fn(|c| tri.0[c] + s * tri.1[c] + u * tri.2[c])
     };
-    match (side(a, true), side(b, false)) {
-        (Some((ca, pa)), Some((cb, pb))) if cb < ca => [Some(pb), Some(pa)],
-        (pa, pb) => {
-            let (pa, pb) = (pa.map(|p| p.1), pb.map(|p| p.1));
-            if pa.is_some() { [pa, pb] } else { [pb, pa] }
+    let v = [at(s[0], u[0]), at(s[1], u[1]), at(s[2], u[2])];
+    let diam = diameter(&v);
+    let n0 = order(delta, diam);
+    let lower = || order(delta + diam, 0.5 * diam).map_or(usize::MAX, |n| 4 * cost(n));
+    if depth < MAX_DEPTH && 4.0 * delta < diam && n0.is_none_or(|n| lower() < cost(n)) {
+        let mid = |a: usize, b: usize| (0.5 * (s[a] + s[b]), 0.5 * (u[a] + u[b]));
+        let (m01, m12, m20) = (mid(0, 1), mid(1, 2), mid(2, 0));
+        let kids = [
+            [(s[0], u[0]), m01, m20],
+            [m01, (s[1], u[1]), m12],
+            [m20, m12, (s[2], u[2])],
+            [m01, m12, m20],
+        ];
+        let kd = kids.map(|k| {
+            let kv = k.map(|(s, u)| at(s, u));
+            let d = distance(&kv, ne, r, nr);
+            (d, order(d, diameter(&kv)))
+        });
+        let kid_cost: Option<usize> = kd.iter().map(|k| k.1.map(cost)).sum();
+        if n0.is_none() || kid_cost.is_none_or(|c| c < cost(n0.unwrap_or(0))) {
+            let start = out.len();
+            for (k, (d, _)) in kids.iter().zip(kd) {
+                let st = (k.map(|x| x.0), k.map(|x| x.1));
+                if !refine(tri, root, st, d, r, (ne, nr), depth + 1, out) {
+                    out.truncate(start);
+                    return n0.is_some_and(|n| {
+                        out.push(Piece { root, s, u, n });
+                        true
+                    });
+                }
+            }
+            return true;
         }
     }
+    n0.is_some_and(|n| {
+        out.push(Piece { root, s, u, n });
+        true
+    })
+}
+
+/// The two sides for clipped polygons a, b, the one with fewer points first; None for a side
+/// that some piece leaves too close for [`MAX_ORDER`]. Each fan triangle of the side is one
+/// piece at the order from its distance to the other polygon, or split into four while that
+/// saves points (module docs).
+pub fn plans(a: &[V3<f64>], na: &V3<f64>, b: &[V3<f64>], nb: &V3<f64>) -> [Option<Plan>; 2] {
+    let delta = distance(a, na, b, nb);
+    let side = |em: &[V3<f64>], r: &[V3<f64>], over_a: bool| {
+        let normals = if over_a { (na, nb) } else { (nb, na) };
+        let mut pieces = Vec::new();
+        for k in 1..em.len() - 1 {
+            let e1 = sub(&em[k], &em[0]);
+            let e2 = sub(&em[k + 1], &em[k]);
+            // a triangle is its own fan: its distance is the polygons'
+            let d = if em.len() == 3 {
+                delta
+            } else {
+                distance(&[em[0], em[k], em[k + 1]], normals.0, r, normals.1)
+            };
+            let st = ([0.0, 1.0, 1.0], [0.0, 0.0, 1.0]);
+            if !refine((&em[0], &e1, &e2), k, st, d, r, normals, 0, &mut pieces) {
+                return None;
+            }
+        }
+        Some(Plan { over_a, pieces })
+    };
+    match (side(a, b, true), side(b, a, false)) {
+        (Some(pa), Some(pb)) if pb.points() < pa.points() => [Some(pb), Some(pa)],
+        (pa, pb) => {
+            if pa.is_some() {
+                [pa, pb]
+            } else {
+                [pb, pa]
+            }
+        }
+    }
+}
+
+/// A kernel over one lane group of a piece's points (s, u): the value and its terms'
+/// magnitudes. A trait with an always-inlined method, not only a closure: a closure the
+/// compiler does not inline is compiled on its own, outside the AVX2 caller's
+/// `target_feature` context, and every lane operation in it becomes a call (the edge-on
+/// kernel, whose closure was too large to inline, ran about 55× slower per point that way).
+trait PointKernel<L> {
+    fn at(&mut self, s: L, u: L) -> (L, L);
+}
+
+impl<L, F: FnMut(L, L) -> (L, L)> PointKernel<L> for F {
+    #[inline(always)]
+    fn at(&mut self, s: L, u: L) -> (L, L) {
+        self(s, u)
+    }
+}
+
+/// The edge-on kernel's points: p = v₀ + s e₁ + u e₂ on one fan triangle of the emitter.
+struct EdgeOnPoints<'a> {
+    e1: V3<f64>,
+    e2: V3<f64>,
+    v0: &'a V3<f64>,
+    r: &'a [V3<f64>],
+    e: &'a [V3<f64>],
+    co: &'a [EdgeOn],
+    hco: &'a Coef,
+    ne_nr: f64,
+}
+
+impl<L: Lanes> PointKernel<L> for EdgeOnPoints<'_> {
+    #[inline(always)]
+    fn at(&mut self, s: L, u: L) -> (L, L) {
+        let p: [L; 3] = std::array::from_fn(|c| {
+            s.fma(
+                L::splat(self.e1[c]),
+                u.fma(L::splat(self.e2[c]), L::splat(self.v0[c])),
+            )
+        });
+        group_edge_on(&p, (s, u), self.r, self.e, self.co, self.hco, self.ne_nr)
+    }
+}
+
+/// Σ over a piece's rule of w·f(s, u) and w·g(s, u), (f, g) = `kernel` at the root
+/// coordinates, times the piece's Jacobian in them.
+#[inline(always)]
+fn piece_sum<L: Lanes>(pc: &Piece, mut kernel: impl PointKernel<L>) -> (f64, f64) {
+    let rule = &rules()[pc.n];
+    let (ds1, ds2) = (L::splat(pc.s[1] - pc.s[0]), L::splat(pc.s[2] - pc.s[1]));
+    let (du1, du2) = (L::splat(pc.u[1] - pc.u[0]), L::splat(pc.u[2] - pc.u[1]));
+    let det = ((pc.s[1] - pc.s[0]) * (pc.u[2] - pc.u[1])
+        - (pc.s[2] - pc.s[1]) * (pc.u[1] - pc.u[0]))
+        .abs();
+    let (s0, u0) = (L::splat(pc.s[0]), L::splat(pc.u[0]));
+    let (mut acc, mut sc) = (L::splat(0.0), L::splat(0.0));
+    let mut i = 0;
+    while i < rule.s.len() {
+        let s = L::load(&rule.s[i..]);
+        let u = L::load(&rule.u[i..]);
+        let w = L::load(&rule.w[i..]);
+        let sr = s.fma(ds1, u.fma(ds2, s0));
+        let ur = s.fma(du1, u.fma(du2, u0));
+        let (v, sv) = kernel.at(sr, ur);
+        acc = w.fma(v, acc);
+        sc = w.fma(sv, sc);
+        i += L::N;
+    }
+    (det * acc.sum(), det * sc.sum())
 }
 
 /// Point-to-polygon view factor (Lambert), p with unit normal np, B wholly in front (one
@@ -278,10 +491,9 @@ fn group<L: Lanes>(p: &[L; 3], s: L, u: L, r: &[V3<f64>], e: &[V3<f64>], co: &[C
     (v, sc)
 }
 
-/// ∫_E Σ_k θ_k⟨n, c_k⟩/|c_k| dE by the order-n rule, and the same of the terms' magnitudes.
+/// ∫_E Σ_k θ_k⟨n, c_k⟩/|c_k| dE by the pieces' rules, and the same of the terms' magnitudes.
 #[inline(always)]
-fn integrate<L: Lanes>(em: &[V3<f64>], r: &[V3<f64>], order: usize) -> (f64, f64) {
-    let rule = &rules()[order];
+fn integrate<L: Lanes>(em: &[V3<f64>], r: &[V3<f64>], pieces: &[Piece]) -> (f64, f64) {
     let m = r.len();
     let mut ebuf = [[0.0; 3]; 16];
     let mut cbuf = [Coef::default(); 16];
@@ -306,17 +518,24 @@ fn integrate<L: Lanes>(em: &[V3<f64>], r: &[V3<f64>], order: usize) -> (f64, f64
     let inv_n = 1.0 / norm(&area.map(|x| x.hi));
     let (mut tot, mut sct) = (0.0, 0.0);
     for k in 1..em.len() - 1 {
+        let mine = pieces.iter().filter(|p| p.root == k);
+        if mine.clone().next().is_none() {
+            continue;
+        }
         let e1 = sub(&em[k], v0);
         let e2 = sub(&em[k + 1], &em[k]);
         let (e1d, e2d) = (dd::vdiff(&em[k], v0), dd::vdiff(&em[k + 1], &em[k]));
+        let (ne1, ne2) = (dd::cross(&area, &e1d), dd::cross(&area, &e2d));
         for j in 0..m {
             let ej = dd::vdiff(&r[(j + 1) % m], &r[j]);
             let tp = |x: &dd::V3dd| {
                 let t = dd::dot(&area, &dd::cross(x, &ej)).scale(inv_n);
                 (t.hi, t.lo)
             };
-            let nb = tp(&e1d);
-            let ng = tp(&e2d);
+            // ⟨N, e × E_j⟩ = ⟨E_j, N × e⟩: N × e₁, N × e₂ once per fan triangle
+            let nb = dd::dot(&ej, &ne1).scale(inv_n);
+            let ng = dd::dot(&ej, &ne2).scale(inv_n);
+            let (nb, ng) = ((nb.hi, nb.lo), (ng.hi, ng.lo));
             co[j] = Coef {
                 a: tp(&dd::vdiff(&r[j], v0)),
                 nb: (-nb.0, -nb.1),
@@ -324,54 +543,325 @@ fn integrate<L: Lanes>(em: &[V3<f64>], r: &[V3<f64>], order: usize) -> (f64, f64
             };
         }
         let jac = norm(&cross(&e1, &e2));
-        let (mut acc, mut sc) = (L::splat(0.0), L::splat(0.0));
-        let mut i = 0;
-        while i < rule.s.len() {
-            let s = L::load(&rule.s[i..]);
-            let u = L::load(&rule.u[i..]);
-            let w = L::load(&rule.w[i..]);
-            let p: [L; 3] = std::array::from_fn(|c| {
-                s.fma(L::splat(e1[c]), u.fma(L::splat(e2[c]), L::splat(v0[c])))
+        for pc in mine {
+            let (v, sv) = piece_sum::<L>(pc, |s: L, u: L| {
+                let p: [L; 3] = std::array::from_fn(|c| {
+                    s.fma(L::splat(e1[c]), u.fma(L::splat(e2[c]), L::splat(v0[c])))
+                });
+                group(&p, s, u, r, e, co)
             });
-            let (v, sv) = group(&p, s, u, r, e, co);
-            acc = w.fma(v, acc);
-            sc = w.fma(sv, sc);
-            i += L::N;
+            tot += jac * v;
+            sct += jac * sv;
         }
-        tot += jac * acc.sum();
-        sct += jac * sc.sum();
     }
     (tot, sct)
 }
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
-fn integrate_avx2(em: &[V3<f64>], r: &[V3<f64>], order: usize) -> (f64, f64) {
+fn integrate_avx2(em: &[V3<f64>], r: &[V3<f64>], pieces: &[Piece]) -> (f64, f64) {
     use super::lanes::{S4, Two};
-    integrate::<Two<S4>>(em, r, order)
+    integrate::<Two<S4>>(em, r, pieces)
 }
 
 /// A_A F_AB for clipped polygons a, b (normals facing each other) by the plan's side and
 /// order, and its error estimate (module docs; the emitter's normal is its vertices' own).
-pub fn exchange(a: &[V3<f64>], b: &[V3<f64>], p: Plan) -> (f64, f64) {
+pub fn exchange(a: &[V3<f64>], b: &[V3<f64>], p: &Plan) -> (f64, f64) {
+    #[cfg(target_arch = "x86_64")]
+    let avx2: Option<Avx2Integrator> = Some(integrate_avx2);
+    #[cfg(not(target_arch = "x86_64"))]
+    let avx2: Option<Avx2Integrator> = None;
+    run_plan(a, b, p, integrate::<S1>, avx2)
+}
+
+/// An integrator over a plan's pieces (emitter, receiver, pieces) → (value, magnitudes).
+type Integrator = fn(&[V3<f64>], &[V3<f64>], &[Piece]) -> (f64, f64);
+/// The same, compiled for AVX2 and FMA (callable only where the CPU has them).
+type Avx2Integrator = unsafe fn(&[V3<f64>], &[V3<f64>], &[Piece]) -> (f64, f64);
+
+/// A_A F_AB and its error estimate by one kernel on the plan's side: the AVX2 build where
+/// the CPU has AVX2 and FMA, else the one-lane build.
+fn run_plan(
+    a: &[V3<f64>],
+    b: &[V3<f64>],
+    p: &Plan,
+    portable: Integrator,
+    avx2: Option<Avx2Integrator>,
+) -> (f64, f64) {
     let (em, r) = if p.over_a { (a, b) } else { (b, a) };
-    let (v, s) = {
+    let fast = avx2.filter(|_| {
         #[cfg(target_arch = "x86_64")]
         {
-            if std::arch::is_x86_feature_detected!("avx2")
+            std::arch::is_x86_feature_detected!("avx2")
                 && std::arch::is_x86_feature_detected!("fma")
-            {
-                // SAFETY: the CPU has AVX2 and FMA (checked just above)
-                unsafe { integrate_avx2(em, r, p.n) }
-            } else {
-                integrate::<S1>(em, r, p.n)
-            }
         }
         #[cfg(not(target_arch = "x86_64"))]
-        integrate::<S1>(em, r, p.n)
+        {
+            false
+        }
+    });
+    let (v, s) = match fast {
+        // SAFETY: the CPU has AVX2 and FMA (checked just above)
+        Some(f) => unsafe { f(em, r, &p.pieces) },
+        None => portable(em, r, &p.pieces),
     };
     (
         -v / (2.0 * PI),
         ERROR_FACTOR * f64::EPSILON * s / (2.0 * PI),
     )
+}
+
+/// Per receiver edge k over one fan triangle, for the edge-on kernel: 2a_k = ⟨n_R, c_k⟩
+/// (affine in the rule's (s, u), as [`Coef`]), |E_k|, 1/|E_k| and m_k = ⟨n_E, n_R × E_k⟩.
+#[derive(Clone, Copy, Default)]
+struct EdgeOn {
+    a2: Coef,
+    len: f64,
+    inv_len: f64,
+    m: f64,
+}
+
+/// q − p on lanes.
+#[inline(always)]
+fn rel_lanes<L: Lanes>(q: &V3<f64>, p: &[L; 3]) -> [L; 3] {
+    [
+        L::splat(q[0]).sub(p[0]),
+        L::splat(q[1]).sub(p[1]),
+        L::splat(q[2]).sub(p[2]),
+    ]
+}
+
+/// The edge-on form of Σ_k θ_k⟨n_E, c_k⟩/|c_k| over one lane group (module docs, "edge-on
+/// kernel"): the value and the sum of its terms' magnitudes.
+#[inline(always)]
+fn group_edge_on<L: Lanes>(
+    p: &[L; 3],
+    (s, u): (L, L),
+    r: &[V3<f64>],
+    e: &[V3<f64>],
+    ed: &[EdgeOn],
+    hco: &Coef,
+    ne_nr: f64,
+) -> (L, L) {
+    let m = r.len();
+    let zero = L::splat(0.0);
+    let one = L::splat(1.0);
+    // h: the height of p over R's plane (≥ 0 for p in front of R), h² and 2π
+    let h = affine_dd(hco, s, u);
+    let h2 = h.mul(h);
+    // a function, not a closure: a closure that is not inlined is compiled outside the
+    // caller's AVX2 context, and the lane operations in it stay calls
+    let first = rel_lanes(&r[0], p);
+    let mut r0 = first;
+    // G by the direct form, by the winding form (W − Σ sgn ΔR, W added below), their terms'
+    // magnitudes, the least 2a_k (≥ 0: p projects inside R), the in-plane part and its
+    // magnitudes
+    let (mut gd, mut gw, mut sd, mut sw) = (zero, zero, zero, zero);
+    let mut amin = L::splat(f64::INFINITY);
+    let (mut pp, mut sp) = (zero, zero);
+    for k in 0..m {
+        let r1 = if k + 1 < m {
+            rel_lanes(&r[k + 1], p)
+        } else {
+            first
+        };
+        let c = &ed[k];
+        let (len, inv_len) = (L::splat(c.len), L::splat(c.inv_len));
+        let a2 = affine_dd(&c.a2, s, u);
+        let hl = h.mul(len);
+        // |c_k| = (4a_k² + h²|E_k|²)^½, σ = |c_k|/|E_k| (distance of p from the edge's
+        // line), d = 2|a_k|/|E_k| (that of p's foot on R's plane)
+        let cn = a2.fma(a2, hl.mul(hl)).sqrt();
+        let sig = cn.mul(inv_len);
+        let d = a2.abs().mul(inv_len);
+        let ek = &e[k];
+        let dot_e = r0[0].fma(
+            L::splat(ek[0]),
+            r0[1].fma(L::splat(ek[1]), r0[2].mul(L::splat(ek[2]))),
+        );
+        let t1 = dot_e.mul(inv_len);
+        let t2 = t1.add(len);
+        let pt = t1.mul(t2);
+        let dd = r0[0].fma(r1[0], r0[1].fma(r1[1], r0[2].mul(r1[2])));
+        let th = atan2_pos(cn, dd);
+        let inv_sd = one.div(sig.add(d));
+        // X = Δψ − θ = atan2(|E| h²(dσ − t₁t₂)/(σ + d), (d² + t₁t₂)(σ² + t₁t₂) + dσ|E|²)
+        let y = len.mul(h2).mul(d.fma(sig, zero.sub(pt))).mul(inv_sd);
+        let x = d
+            .fma(d, pt)
+            .mul(sig.fma(sig, pt))
+            .add(d.mul(sig).mul(len.mul(len)));
+        let ax = atan2_pos(y.abs(), x);
+        let xk = y.gt_select(zero, ax, zero.sub(ax));
+        // ΔR = X + θ h²/(σ(σ + d)); θ/|c_k| (0 where c_k = 0)
+        let q = cn.gt_select(zero, th.div(cn), zero);
+        let second = th
+            .mul(h2)
+            .mul(inv_sd)
+            .mul(cn.gt_select(zero, len.div(cn), zero));
+        let dr = xk.add(second);
+        let sg = a2.gt_select(zero, one, zero.gt_select(a2, L::splat(-1.0), zero));
+        let direct = q.mul(a2);
+        let wind = zero.sub(sg.mul(dr));
+        // the winding term's magnitude: |X|, |θ h²/(σ(σ + d))|, and what the rounding of
+        // X's arguments moves X by (dσ − t₁t₂ and d² + t₁t₂ may cancel): with
+        // ρ = (x² + y²)^½, |∂X/∂y| ≤ 1/ρ and |∂X/∂x| = |y|/ρ²
+        let rho2 = x.fma(x, y.mul(y));
+        let ys = len.mul(h2).mul(d.fma(sig, pt.abs())).mul(inv_sd);
+        let xs = d
+            .fma(d, pt.abs())
+            .mul(sig.fma(sig, pt.abs()))
+            .add(d.mul(sig).mul(len.mul(len)));
+        let ex = rho2.gt_select(
+            zero,
+            ys.div(rho2.sqrt()).add(xs.mul(y.abs()).div(rho2)),
+            zero,
+        );
+        let wind_mag = sg.abs().mul(ax.add(ex).add(second));
+        gd = gd.add(direct);
+        sd = sd.add(direct.abs());
+        gw = gw.add(wind);
+        sw = sw.add(wind_mag);
+        amin = amin.min(a2);
+        let perp = zero.sub(h.mul(q).mul(L::splat(c.m)));
+        pp = pp.add(perp);
+        sp = sp.add(perp.abs());
+        r0 = r1;
+    }
+    // W = 2π where p's foot lies inside R (every 2a_k ≥ 0), else 0
+    let w = zero.gt_select(amin, zero, L::splat(2.0 * PI));
+    let gw = gw.add(w);
+    let sw = sw.add(w);
+    // the form whose terms are smaller
+    let g = sd.gt_select(sw, gw, gd);
+    let sg = sd.gt_select(sw, sw, sd);
+    let ne = L::splat(ne_nr);
+    (ne.mul(g).add(pp), ne.abs().mul(sg).add(sp))
+}
+
+/// The edge-on kernel's ∫_E Σ_k θ_k⟨n_E, c_k⟩/|c_k| dE by the pieces' rules, and the same of
+/// its terms' magnitudes.
+#[inline(always)]
+fn integrate_edge_on<L: Lanes>(em: &[V3<f64>], r: &[V3<f64>], pieces: &[Piece]) -> (f64, f64) {
+    let m = r.len();
+    let mut ebuf = [[0.0; 3]; 16];
+    let mut cbuf = [EdgeOn::default(); 16];
+    let mut heap = (Vec::new(), Vec::new());
+    let (e, co): (&mut [V3<f64>], &mut [EdgeOn]) = if m <= 16 {
+        (&mut ebuf[..m], &mut cbuf[..m])
+    } else {
+        heap.0.resize(m, [0.0; 3]);
+        heap.1.resize(m, EdgeOn::default());
+        (&mut heap.0, &mut heap.1)
+    };
+    for k in 0..m {
+        e[k] = sub(&r[(k + 1) % m], &r[k]);
+    }
+    let area_dd = |v: &[V3<f64>]| {
+        let mut area = [Dd::default(); 3];
+        for k in 1..v.len() - 1 {
+            let c = dd::cross(&dd::vdiff(&v[k], &v[0]), &dd::vdiff(&v[k + 1], &v[0]));
+            area = std::array::from_fn(|i| area[i] + c[i]);
+        }
+        area
+    };
+    // both unit normals: n_E for ⟨n_E, n_R⟩ and m_k, n_R (from R's exact vertex
+    // differences, in double-double) for 2a_k and h
+    let area_e = area_dd(em);
+    let inv_e = 1.0 / norm(&area_e.map(|x| x.hi));
+    let n_e = area_e.map(|x| x.hi * inv_e);
+    let area_r = area_dd(r);
+    let inv_r = 1.0 / norm(&area_r.map(|x| x.hi));
+    let n_r = area_r.map(|x| x.hi * inv_r);
+    let ne_nr = dot(&n_e, &n_r);
+    let v0 = &em[0];
+    let tp = |x: &dd::V3dd, y: &dd::V3dd| {
+        let t = dd::dot(&area_r, &dd::cross(x, y)).scale(inv_r);
+        (t.hi, t.lo)
+    };
+    let along = |x: &dd::V3dd| {
+        let t = dd::dot(&area_r, x).scale(inv_r);
+        (t.hi, t.lo)
+    };
+    let (mut tot, mut sct) = (0.0, 0.0);
+    for k in 1..em.len() - 1 {
+        let mine = pieces.iter().filter(|p| p.root == k);
+        if mine.clone().next().is_none() {
+            continue;
+        }
+        let e1 = sub(&em[k], v0);
+        let e2 = sub(&em[k + 1], &em[k]);
+        let (e1d, e2d) = (dd::vdiff(&em[k], v0), dd::vdiff(&em[k + 1], &em[k]));
+        // h = ⟨n_R, p − r₀⟩ = ⟨n_R, v₀ − r₀⟩ + s⟨n_R, e₁⟩ + u⟨n_R, e₂⟩
+        let hco = Coef {
+            a: along(&dd::vdiff(v0, &r[0])),
+            nb: along(&e1d),
+            ng: along(&e2d),
+        };
+        let (re1, re2) = (dd::cross(&area_r, &e1d), dd::cross(&area_r, &e2d));
+        for j in 0..m {
+            let ej = dd::vdiff(&r[(j + 1) % m], &r[j]);
+            let nb = dd::dot(&ej, &re1).scale(inv_r);
+            let ng = dd::dot(&ej, &re2).scale(inv_r);
+            let (nb, ng) = ((nb.hi, nb.lo), (ng.hi, ng.lo));
+            let len = norm(&e[j]);
+            co[j] = EdgeOn {
+                a2: Coef {
+                    a: tp(&dd::vdiff(&r[j], v0), &ej),
+                    nb: (-nb.0, -nb.1),
+                    ng: (-ng.0, -ng.1),
+                },
+                len,
+                inv_len: 1.0 / len,
+                m: dot(&n_e, &cross(&n_r, &e[j])),
+            };
+        }
+        let jac = norm(&cross(&e1, &e2));
+        for pc in mine {
+            let kernel = EdgeOnPoints {
+                e1,
+                e2,
+                v0,
+                r,
+                e,
+                co,
+                hco: &hco,
+                ne_nr,
+            };
+            let (v, sv) = piece_sum::<L>(pc, kernel);
+            tot += jac * v;
+            sct += jac * sv;
+        }
+    }
+    (tot, sct)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn integrate_edge_on_avx2(em: &[V3<f64>], r: &[V3<f64>], pieces: &[Piece]) -> (f64, f64) {
+    use super::lanes::{S4, Two};
+    integrate_edge_on::<Two<S4>>(em, r, pieces)
+}
+
+/// [`exchange`] by the edge-on kernel (module docs): A_A F_AB and its error estimate.
+pub fn exchange_edge_on(a: &[V3<f64>], b: &[V3<f64>], p: &Plan) -> (f64, f64) {
+    #[cfg(target_arch = "x86_64")]
+    let avx2: Option<Avx2Integrator> = Some(integrate_edge_on_avx2);
+    #[cfg(not(target_arch = "x86_64"))]
+    let avx2: Option<Avx2Integrator> = None;
+    run_plan(a, b, p, integrate_edge_on::<S1>, avx2)
+}
+
+/// The far route of [`super::view_factors`] for clipped polygons a, b (normals na, nb facing
+/// each other): A_A F_AB and its error estimate from the first attempt whose estimate is at
+/// most [`super::F64_TOLERANCE`] of its value, None when none is. The attempts, in order:
+/// the plain kernel ([`exchange`]) on each side of [`plans`] (the cheaper first), then the
+/// edge-on kernel ([`exchange_edge_on`]) on each side.
+pub fn route(a: &[V3<f64>], na: &V3<f64>, b: &[V3<f64>], nb: &V3<f64>) -> Option<(f64, f64)> {
+    let plans = plans(a, na, b, nb);
+    let ok = |(x, e): (f64, f64)| (e <= super::F64_TOLERANCE * x.abs()).then_some((x, e));
+    let sides = || plans.iter().flatten();
+    sides()
+        .find_map(|p| ok(exchange(a, b, p)))
+        .or_else(|| sides().find_map(|p| ok(exchange_edge_on(a, b, p))))
 }

@@ -29,9 +29,15 @@
 //!   relative to their size: the contour sum adds terms of size L² ln r to get
 //!   A_A F_AB ~ L⁴/r², so it loses about (r/L)² ε; or seen nearly edge-on), the pair is
 //!   integrated by [`far`] (Lambert's point-to-polygon formula over a Gauss rule on one
-//!   polygon, its order from the true distance between the two) when they are far enough
+//!   polygon, its order from the true distance between the two; [`far::route`]: the plain
+//!   kernel on either side, then a kernel that splits each term along the other polygon's
+//!   normal, for polygons seen nearly edge-on) when they are far enough
 //!   apart for it and its own error estimate is below [`F64_TOLERANCE`], else recomputed by
-//!   the closed form in MPFR at as many bits as the error scale asks for. [`ViewFactors::route`]
+//!   the closed form in MPFR at as many bits as the error scale asks for.
+//!   Where [`contour::predicted_estimate`] (the contour sum's estimate foretold from the
+//!   geometry) is already [`contour::SKIP_FACTOR`] times the tolerance, the far route is
+//!   tried first and the contour sum only if it fails (the contour sum's cancellation follows
+//!   the polygons' shape and orientation, see [`contour`]). [`ViewFactors::route`]
 //!   says which route gave the value, [`ViewFactors::bits`]
 //!   whether MPFR ran, [`ViewFactors::estimate`] the route's own error estimate.
 //!   `tests/viewfactor.rs` and `tests/viewfactor_routes.rs` measure the result against the
@@ -56,8 +62,9 @@ use std::borrow::Cow;
 use std::fmt;
 
 /// Bound on the relative error of an f64 result (ε·Σ|term| / |result|) above which the pair is
-/// recomputed with MPFR. The bound is pessimistic: on random triangle pairs the measured f64
-/// error was 0.004–0.2 of it.
+/// recomputed with MPFR. The bound is pessimistic: on 4000 random triangle pairs the measured
+/// f64 error of the contour sum was 0.03 of it at the median and at most 0.32 (see
+/// [`contour`]).
 pub const F64_TOLERANCE: f64 = 1e-13;
 
 /// Why a pair of polygons has no view factor.
@@ -364,25 +371,28 @@ pub fn view_factors(a: &[[f64; 3]], b: &[[f64; 3]]) -> Result<ViewFactors, ViewF
     let ca = clip_front(a, &b[0], &nb);
     let cb = clip_front(b, &a[0], &na);
     let empty = ca.is_empty() || cb.is_empty();
-    let (x, scale) = if empty {
+    // where the contour sum would fail its gate by the geometry's prediction, the far route
+    // is tried first (a wrong prediction costs time, never accuracy)
+    let skip_contour = !empty
+        && contour::predicted_estimate(&ca, &na, &cb, &nb) >= contour::SKIP_FACTOR * F64_TOLERANCE;
+    let far_route = || {
+        if empty {
+            return None;
+        }
+        far::route(&ca, &na, &cb, &nb)
+    };
+    let early_far = if skip_contour { far_route() } else { None };
+    let (x, scale) = if empty || early_far.is_some() {
         (0.0, 0.0)
     } else {
         exchange_clipped_f64(&ca, &na, &cb, &nb)
     };
     let est = f64::EPSILON * scale;
-    let far_route = || {
-        if empty {
-            return None;
-        }
-        far::plans(&ca, &na, &cb, &nb)
-            .into_iter()
-            .flatten()
-            .map(|plan| far::exchange(&ca, &cb, plan))
-            .find(|(xf, ef)| *ef <= F64_TOLERANCE * xf.abs())
-    };
-    let (x, bits, route, err) = if est <= F64_TOLERANCE * x.abs() || (x == 0.0 && scale == 0.0) {
+    let (x, bits, route, err) = if let Some((xf, ef)) = early_far {
+        (xf, 53, Route::Far, ef)
+    } else if est <= F64_TOLERANCE * x.abs() || (x == 0.0 && scale == 0.0) {
         (x, 53, Route::Contour, est)
-    } else if let Some((xf, ef)) = far_route() {
+    } else if let Some((xf, ef)) = (!skip_contour).then(far_route).flatten() {
         (xf, 53, Route::Far, ef)
     } else {
         // bits so that 2^(1−bits)·scale ≤ 1e-17·|x| (|x| from f64, or a tiny fraction of

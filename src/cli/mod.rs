@@ -138,8 +138,10 @@ pub enum Command {
         #[arg(long)]
         quick: bool,
         /// Write only this page: `performance` (docs/performance.md: cost per pair and the
-        /// solve at scale, about 1–3 minutes) or `hunt` (docs/hunt.md: the worst-case hunter's
-        /// worst finds per kernel and route, about a minute).
+        /// solve at scale, about 1–3 minutes), `hunt` (docs/hunt.md: the worst-case hunter's
+        /// worst finds per kernel and route, about a minute) or `viewfactors`
+        /// (docs/viewfactors.md: exact view factors against the classical closed forms, 300
+        /// bits and pyviewfactor's rule, with their cost; under a minute).
         #[arg(long)]
         page: Option<String>,
         #[command(flatten)]

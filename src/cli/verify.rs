@@ -217,11 +217,11 @@ pub fn run(points: usize, tolerance: f64, json: bool) -> i32 {
     code
 }
 
-/// `radcol report --page NAME`: one page alone (`performance`).
+/// `radcol report --page NAME`: one page alone (`performance`, `hunt`, `viewfactors`).
 pub fn write_page(out: &Path, page: &str, quick: bool) -> i32 {
-    if page != "performance" && page != "hunt" {
+    if !["performance", "hunt", "viewfactors"].contains(&page) {
         eprintln!(
-            "radcol report: unknown page '{page}' (the pages that run alone: performance, hunt)"
+            "radcol report: unknown page '{page}' (the pages that run alone: performance, hunt, viewfactors)"
         );
         return 2;
     }
@@ -236,6 +236,8 @@ pub fn write_page(out: &Path, page: &str, quick: bool) -> i32 {
     };
     let r = if page == "hunt" {
         crate::verify::report::hunt_page::write_page(out, quick, &mut tick)
+    } else if page == "viewfactors" {
+        crate::verify::report::vf_page::write_page(out, quick, &mut tick)
     } else {
         let exe = crate::verify::report::perf_page::radcol_exe();
         crate::verify::report::perf_page::write_page(out, exe.as_deref(), quick, &mut tick)

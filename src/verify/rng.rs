@@ -100,3 +100,45 @@ pub fn place_facing(
     }
     Some(b)
 }
+
+/// A random pair of convex polygons wholly in front of each other: A (`sides.0` vertices) in
+/// z = 0 inscribed in the unit circle, B (`sides.1`) scaled log-uniformly in `scale`, turned to
+/// a random orientation and moved off by (±1, ±1, d), d log-uniform in `dist` (the pairs of
+/// `docs/viewfactors.md` and of the view-factor benches and tests).
+pub fn facing_pair(
+    rng: &mut SplitMix64,
+    sides: (usize, usize),
+    scale: (f64, f64),
+    dist: (f64, f64),
+) -> (Vec<[f64; 3]>, Vec<[f64; 3]>) {
+    facing_pair_with(rng, |_| sides, scale, dist)
+}
+
+/// [`facing_pair`] with the numbers of vertices drawn by `sides` at each try.
+pub fn facing_pair_with(
+    rng: &mut SplitMix64,
+    sides: impl Fn(&mut SplitMix64) -> (usize, usize),
+    scale: (f64, f64),
+    dist: (f64, f64),
+) -> (Vec<[f64; 3]>, Vec<[f64; 3]>) {
+    loop {
+        let (ka, kb) = sides(rng);
+        let a: Vec<[f64; 3]> = rng
+            .convex_polygon(ka)
+            .iter()
+            .map(|p| [p[0], p[1], 0.0])
+            .collect();
+        let Some(frame) = rng.plane_frame() else {
+            continue;
+        };
+        let s = rng.log_range(scale.0, scale.1);
+        let off = [
+            rng.range(-1.0, 1.0),
+            rng.range(-1.0, 1.0),
+            rng.log_range(dist.0, dist.1),
+        ];
+        if let Some(b) = place_facing(&a, &rng.convex_polygon(kb), frame, s, off) {
+            return (a, b);
+        }
+    }
+}

@@ -9,13 +9,16 @@
 //! [`extra_pages`] adds (Tables 3–6, built elsewhere), and `docs/performance.md`
 //! ([`perf_page`]: cost per pair and the solve at scale; it alone: `radcol report --page
 //! performance`), and `docs/hunt.md` ([`hunt_page`]: the worst-case hunter's worst finds; it
-//! alone: `radcol report --page hunt`).
+//! alone: `radcol report --page hunt`), and `docs/viewfactors.md` ([`vf_page`]: the exact view
+//! factors against the classical closed forms, 300 bits and pyviewfactor's rule; it alone:
+//! `radcol report --page viewfactors`).
 
 pub mod hunt_page;
 pub mod perf_page;
 pub mod solve_page;
 pub mod sweep_page;
 pub mod tables;
+pub mod vf_page;
 
 use super::reference;
 use super::sweep::{self, REGIONS};
@@ -212,7 +215,7 @@ fn ns_per_eval(mut f: impl FnMut(usize)) -> f64 {
 }
 
 /// The steps of [`write()`], in order: each is announced to its `progress` callback.
-pub const STEPS: [&str; 22] = [
+pub const STEPS: [&str; 23] = [
     "reference table",
     "random sweep",
     "higher moments",
@@ -235,6 +238,7 @@ pub const STEPS: [&str; 22] = [
     "degree 1, table 6",
     "performance",
     "hunt",
+    "view factors",
 ];
 
 /// Write docs/accuracy.md and its plots under `dir`; `progress` gets a message per step.
@@ -618,6 +622,8 @@ pub fn write(
         &mut |_| {},
     )?);
     pages.push(hunt_page::write_page(dir, quick, &mut progress)?);
+    progress("view factors");
+    pages.push(vf_page::write_page(dir, quick, &mut |_| {})?);
     Ok(pages)
 }
 

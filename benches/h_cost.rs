@@ -18,7 +18,12 @@
 //!   closed, far (one panel), needle, polar-in, polar-out, panels, mpfr that it entered.
 //!
 //! `cargo bench --bench h_cost`; `H_COST_N` sets the queries per region (default 64),
-//! `H_COST_CRITERION=0` skips criterion's measurement (the per-value tables only).
+//! `H_COST_CRITERION=0` skips criterion's measurement (the per-value tables only),
+//! `H_COST_WORST=k` lists the k slowest values of each route. `H_COST_ONE="m,n,p,a,b,x,y,z"`
+//! times that one value instead (a loop of ~2 s, for `perf record`) and then the polar split
+//! (`polar::cost`, one value and table), the needle route and the panels alone at that query;
+//! with `H_COST_ONE_CALLS=N` it makes exactly N calls and stops (for `valgrind
+//! --tool=callgrind`, whose instruction counts do not depend on the machine's load).
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use radcol::kernels::table::idx;
@@ -87,7 +92,90 @@ fn quantile(sorted: &[f64], q: f64) -> f64 {
     sorted[((sorted.len() - 1) as f64 * q).round() as usize]
 }
 
+/// `H_COST_ONE="m,n,p,a,b,x,y,z"`: evaluate that one value in a loop for about two seconds
+/// and print its mean time (for a profiler, `perf record`), instead of the tables.
+fn one_value(spec: &str) {
+    let v: Vec<f64> = spec
+        .split(',')
+        .map(|t| t.trim().parse().expect("H_COST_ONE: m,n,p,a,b,x,y,z"))
+        .collect();
+    assert_eq!(v.len(), 8, "H_COST_ONE: m,n,p,a,b,x,y,z");
+    let (m, n, p) = (v[0] as u32, v[1] as u32, v[2] as u32);
+    let q = Query::new(v[3], v[4], v[5], v[6], v[7]);
+    let c0 = counters();
+    let _ = kernels::h(m, n, p, &q, Form::Stable).expect("an f64 value");
+    let route = ROUTES[route_of(c0, counters())];
+    // `H_COST_ONE_CALLS=N`: exactly N calls (for an instruction count under callgrind)
+    if let Some(k) = std::env::var("H_COST_ONE_CALLS")
+        .ok()
+        .and_then(|s| s.parse::<u64>().ok())
+    {
+        for _ in 0..k {
+            let _ = black_box(kernels::h(m, n, p, black_box(&q), Form::Stable));
+        }
+        eprintln!("H_{m}_{n}_{p} ({route}): {k} calls");
+        return;
+    }
+    let t = Instant::now();
+    let mut calls = 0u64;
+    while t.elapsed().as_secs_f64() < 2.0 {
+        for _ in 0..100 {
+            let _ = black_box(kernels::h(m, n, p, black_box(&q), Form::Stable));
+        }
+        calls += 100;
+    }
+    eprintln!(
+        "H_{m}_{n}_{p} ({route}): {:.2} µs per value over {calls} calls",
+        t.elapsed().as_secs_f64() / calls as f64 * 1e6
+    );
+    // the routes alone, where they apply (the query taken as it is, at its own scale)
+    let time = |name: &str, f: &dyn Fn() -> Option<f64>| {
+        let Some(v) = f() else {
+            eprintln!("  {name}: does not apply");
+            return;
+        };
+        let t = Instant::now();
+        let mut k = 0u64;
+        while t.elapsed().as_secs_f64() < 0.5 {
+            black_box(f());
+            k += 1;
+        }
+        eprintln!(
+            "  {name}: {:.2} µs, value {v:e}",
+            t.elapsed().as_secs_f64() / k as f64 * 1e6
+        );
+    };
+    let deg = m + n;
+    let i = idx(m, n);
+    eprintln!("  polar::cost {:?}", polar::cost(&q));
+    time("polar (one)", &|| {
+        polar::integrate_one(black_box(&q), p, m, n)
+    });
+    time("polar (table)", &|| {
+        polar::integrate(black_box(&q), p, deg).map(|v| v[i])
+    });
+    time("needle (table)", &|| {
+        needle::integrate(black_box(&q), p, panels::Weights::Table(deg)).map(|v| v[i])
+    });
+    time("panels (monomial)", &|| {
+        let mut acc = [0.0];
+        panels::integrate(
+            black_box(&q),
+            p,
+            panels::Weights::Monomial(m, n),
+            panels::PIECE_RATIO,
+            usize::MAX,
+            &mut acc,
+        )
+        .then_some(acc[0])
+    });
+}
+
 fn per_value(c: &mut Criterion) {
+    if let Ok(spec) = std::env::var("H_COST_ONE") {
+        one_value(&spec);
+        return;
+    }
     let qs = queries();
     let refs: Vec<_> = qs.iter().map(reference).collect();
     eprintln!(
@@ -183,6 +271,29 @@ fn per_value(c: &mut Criterion) {
             t[t.len() - 1],
             w.q
         );
+    }
+    // `H_COST_WORST=k`: the k slowest values of each route, to see which queries they are
+    let k_worst: usize = std::env::var("H_COST_WORST")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(0);
+    if k_worst > 0 {
+        for (ri, name) in ROUTES.iter().enumerate() {
+            let mut v: Vec<&Sample> = all.iter().filter(|s| s.route == ri).collect();
+            v.sort_by(|a, b| b.secs.total_cmp(&a.secs));
+            for s in v.iter().take(k_worst) {
+                let (m, n, p) = s.kernel;
+                eprintln!(
+                    "{name:>10} {:8.1} µs H_{m}_{n}_{p} a={:e} b={:e} x={:e} y={:e} z={:e}",
+                    s.secs * 1e6,
+                    s.q[0],
+                    s.q[1],
+                    s.q[2],
+                    s.q[3],
+                    s.q[4]
+                );
+            }
+        }
     }
     if std::env::var("H_COST_CRITERION").is_ok_and(|v| v == "0") {
         return;

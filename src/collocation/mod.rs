@@ -588,8 +588,9 @@ fn integral_impl<R: Real>(
 
 /// The near-plane routes of f64, for P* within diam/4 of the visible polygon: the edge-tail
 /// form of [`tail`] when its measured cancellation is at most [`tail::MAX_CANCELLATION`] (p
-/// low over Δ: z ≤ diam/16, or z ≤ d/8 for P* at distance d outside the polygon) or
-/// [`tail::MAX_CANCELLATION_HIGH`] (elsewhere, where the kernel-based routes are accurate);
+/// low over Δ: z ≤ diam/16, or z ≤ d/8 for P* at distance d outside the polygon, but not P*
+/// outside with d < z) or [`tail::MAX_CANCELLATION_HIGH`] (elsewhere, where the kernel-based
+/// routes are accurate);
 /// where it cancels more and p is low beside the polygon (P* outside at distance d ≥ 8z:
 /// beside a needle's tip, or a sliver left by the clip), the graded cells of [`graded`], a
 /// sum of positive terms, within their budget; else None (the star or the altitude split).
@@ -647,7 +648,14 @@ fn near_plane<R: Real>(p: &V3<R>, np: &V3<R>, tri: &Triangle<R>, z: &R) -> Optio
     if v < 0.0 {
         return graded();
     }
-    let limit = if 8.0 * zf <= d || 16.0 * zf <= diam {
+    // P* outside with p above it by more than its distance (d < z): at the scale of z, P* sits
+    // on the polygon's boundary, the tails of the edges it is next to are O(1) each and
+    // cancel, while the star loses only (d/z)² < 1 there. The tails then only where they do
+    // not cancel: beside a 5.7° vertex at d = 3.6e-10, z = 7.8e-5, they cancelled by 88 and
+    // lost 2.2e-14 (the hunter's seed 402 at budget 5000), the star 3.7e-16
+    let limit = if !inside && d < zf {
+        tail::MAX_CANCELLATION_HIGH
+    } else if 8.0 * zf <= d || 16.0 * zf <= diam {
         tail::MAX_CANCELLATION
     } else {
         tail::MAX_CANCELLATION_HIGH

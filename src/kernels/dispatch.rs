@@ -2,7 +2,7 @@
 //! [`moments`], [`about_p`], [`moments2`], [`h002`], [`h4_table`], [`h4`]) validates its
 //! query, normalises the scale ([`super::scale`]) and chooses the route — the far-field Gauss
 //! rule ([`super::farfield`]), the needle route ([`super::needle`], f64, tried first on thin
-//! triangles when P is not far), the stable closed forms ([`super::stable`], [`super::h2`]), the
+//! triangles when P is not far, or there the polar split where that is cheap), the stable closed forms ([`super::stable`], [`super::h2`]), the
 //! recursion of Lemma 4.2 ([`super::recursion`]), the polar split ([`super::polar`], f64,
 //! where the closed forms' error estimate is above 1e-14), the Gauss panels ([`super::panels`]) or the
 //! paper's textbook form ([`super::paper`]) — at the working precision, with guard bits where
@@ -23,16 +23,65 @@ use super::recursion::{
 };
 use super::table::{idx, table_outs};
 use super::{needle, paper, polar, scale, stable};
-use crate::precision::{Real, with_guard_bits};
+use crate::precision::{Real, Rounded, with_guard_bits};
 
 /// The needle route of [`needle`] in f64 (`None` at multiple precision, far from Δ — where
 /// the one-panel Gauss rule is cheaper — or where the route does not apply).
+///
+/// On a needle whose polar split ([`polar`]) takes at most [`polar::CHEAP_COST`] in its [`polar::cost`] —
+/// P's foot on or by a vertex, or at a distance from every edge line that is not small
+/// against the edges' lengths — the split is taken instead: a few µs where the needle's
+/// τ panels from P's foot out to the tip can number a dozen (P over the apex at z = 1e-13
+/// took ~14 panels of ~13 × 18 nodes, 55–100 µs; the split about the apex has one edge
+/// of one panel, ~3 µs). Both sum positive terms only.
 fn needle_route<R: Real>(q: &Query<R>, p: u32, w: Weights) -> Option<Vec<R>> {
     if !R::FIXED || farfield::far_ratio(q).is_some() {
         return None;
     }
-    let v = needle::integrate(&q.to_f64(), p, w)?;
+    let qf = q.to_f64();
+    // the split only where the needle route would take the point (else the closed forms
+    // serve it, cheaper than either)
+    if !needle::first_panels_fit(&qf, p) {
+        return None;
+    }
+    if let Some(v) = polar_if_cheap(&qf, p, w) {
+        return Some(v.into_iter().map(R::from_f64).collect());
+    }
+    let v = needle::integrate(&qf, p, w)?;
     Some(v.into_iter().map(R::from_f64).collect())
+}
+
+/// [`with_guard_bits`] with the widened precision rounded up to a multiple of
+/// [`crate::special::li2::coeffs::BUCKET_BITS`]: the guard bits depend on the point, and on
+/// that grid the series tables of Li₂ and Cl₂ (at the widened precision plus their own 32
+/// guard bits) come from the per-thread cache, where at any other precision they are rounded
+/// from the next one on the grid first.
+fn guarded<R: Real, I: Rounded, O: Rounded>(extra: u32, input: &I, f: impl FnOnce(&I) -> O) -> O {
+    if R::FIXED || extra == 0 {
+        return f(input);
+    }
+    let step = crate::special::li2::coeffs::BUCKET_BITS;
+    let p = R::precision_bits();
+    let extra = (p + extra).div_ceil(step) * step - p;
+    with_guard_bits::<R, I, O>(extra, input, f)
+}
+
+/// The integrals of `w` (slots of [`Weights::slots`]) by the polar split where it applies
+/// and takes at most [`polar::CHEAP_COST`] in its [`polar::cost`] (not for the moments about P).
+fn polar_if_cheap(q: &Query<f64>, p: u32, w: Weights) -> Option<Vec<f64>> {
+    if polar::cost(q)? > polar::CHEAP_COST {
+        return None;
+    }
+    match w {
+        Weights::H00 => polar::integrate(q, p, 0),
+        Weights::Bilinear => {
+            let t = polar::integrate(q, p, 2)?;
+            Some(vec![t[idx(0, 0)], t[idx(1, 0)], t[idx(0, 1)], t[idx(1, 1)]])
+        }
+        Weights::Table(d) => polar::integrate(q, p, d),
+        Weights::Monomial(m, n) => polar::integrate_one(q, p, m, n).map(|v| vec![v]),
+        Weights::AboutP => None,
+    }
 }
 
 /// Guard bits for a multiple-precision closed-form evaluation at `q` (0 in f64).
@@ -67,7 +116,7 @@ fn moments_at<R: Real>(q: &Query<R>, form: Form) -> Result<Moments<R>, HError> {
                 let (h, j, mag) = stable::moments_about_p_and_magnitude(q);
                 return Ok(farfield::refine(q, h, &j, Some(&mag)));
             }
-            Ok(with_guard_bits::<R, _, _>(guard_bits4(q), q, |q| {
+            Ok(guarded::<R, _, _>(guard_bits4(q), q, |q| {
                 stable::moments(q)
             }))
         }
@@ -101,7 +150,7 @@ fn about_p_at<R: Real>(q: &Query<R>) -> Moments<R> {
         return m;
     }
     let extra = guard_bits4(q);
-    with_guard_bits::<R, _, _>(extra, q, |q| {
+    guarded::<R, _, _>(extra, q, |q| {
         let e = edges::Edges::new(q);
         let (h00, mag) = stable::h00_and_magnitude(&e, q);
         let h00 = farfield::refine_h00(q, h00, &mag);
@@ -132,7 +181,7 @@ fn h00_at<R: Real>(q: &Query<R>, form: Form) -> Result<R, HError> {
                 return Ok(m);
             }
             let extra = guard_bits4(q);
-            Ok(with_guard_bits::<R, _, _>(extra, q, |q| {
+            Ok(guarded::<R, _, _>(extra, q, |q| {
                 let (v, mag) = stable::h00_and_magnitude(&edges::Edges::new(q), q);
                 farfield::refine_h00(q, v, &mag)
             }))
@@ -170,24 +219,40 @@ pub fn h<R: Real>(m: u32, n: u32, p: u32, q: &Query<R>, form: Form) -> Result<R,
 }
 
 /// [`h`] at the caller's scale (supported and validated).
+///
+/// At multiple precision this calls the routes' own `_at` functions, not their public entry
+/// points: [`h`] verifies its one value at two precisions already (`scale::run1`), and an
+/// entry point inside would verify again, at two precisions of its own for each of the
+/// outer two — four closed-form evaluations where two do (they were half a hunt
+/// reference's time).
 fn h_at<R: Real>(m: u32, n: u32, p: u32, q: &Query<R>, form: Form) -> Result<R, HError> {
     match p {
         2 => {
             if (m, n) == (0, 0) {
-                return h002(q);
+                if R::FIXED {
+                    return h002(q);
+                }
+                return Ok(h002_at(q).swap_remove(0));
             }
             if R::FIXED {
                 return Ok(moment2_one(q, m, n));
             }
-            return Ok(moments2(q)?.swap_remove(idx(m, n)));
+            return Ok(moments2_at(q).swap_remove(idx(m, n)));
         }
         _ if m > 1 || n > 1 => {
             if R::FIXED {
                 return Ok(h4_one(q, m, n));
             }
-            return h4(m, n, q);
+            return Ok(h4_table_at(q, m + n).swap_remove(idx(m, n)));
         }
         _ => {}
+    }
+    if !R::FIXED {
+        if (m, n) == (0, 0) {
+            return h00_at(q, form);
+        }
+        let all = moments_at(q, form)?;
+        return Ok(all.get(m, n).cloned().expect("m, n checked above"));
     }
     if (m, n) == (0, 0) {
         return h00(q, form);
@@ -199,8 +264,8 @@ fn h_at<R: Real>(m: u32, n: u32, p: u32, q: &Query<R>, form: Form) -> Result<R, 
 /// One H_{m,n,2} (m + n ≤ 2, not H_{0,0,2}) in f64 at scale ~1: [`moments2_at`]'s entry,
 /// with the Gauss routes integrating that one weight only.
 fn moment2_one<R: Real>(q: &Query<R>, m: u32, n: u32) -> R {
-    if let Some(mut v) = needle_route(q, 2, Weights::Table(2)) {
-        return v.swap_remove(idx(m, n));
+    if let Some(mut v) = needle_route(q, 2, Weights::Monomial(m, n)) {
+        return v.swap_remove(0);
     }
     if use_gauss(q) {
         return gauss_one(q, 2, m, n);
@@ -245,14 +310,14 @@ fn moment2_checked_one<R: Real>(q: &Query<R>, m: u32, n: u32) -> R {
         return moments2_checked(q).swap_remove(i);
     }
     if rel > ONE_TOL && worst_relative(&h2, &e2) > F64_TOL {
-        if let Some(mut v) = polar::integrate(&qf, 2, 2) {
-            return R::from_f64(v.swap_remove(i));
+        if let Some(v) = polar::integrate_one(&qf, 2, m, n) {
+            return R::from_f64(v);
         }
         if let Some(mut v) = gauss_moments_near(q, 2, 2, NEAR_BUDGET) {
             return v.swap_remove(i);
         }
         return via_mp(q, fallback_bits(rel), |q| {
-            with_guard_bits::<rug::Float, _, _>(guard_bits(q, 2), q, moments2_closed)
+            guarded::<rug::Float, _, _>(guard_bits(q, 2), q, moments2_closed)
         })
         .swap_remove(i);
     }
@@ -263,8 +328,8 @@ fn moment2_checked_one<R: Real>(q: &Query<R>, m: u32, n: u32) -> R {
 /// with the Gauss routes integrating that one weight only.
 fn h4_one<R: Real>(q: &Query<R>, m: u32, n: u32) -> R {
     let deg = m + n;
-    if let Some(mut v) = needle_route(q, 4, Weights::Table(deg)) {
-        return v.swap_remove(idx(m, n));
+    if let Some(mut v) = needle_route(q, 4, Weights::Monomial(m, n)) {
+        return v.swap_remove(0);
     }
     if use_gauss(q) {
         return gauss_one(q, 4, m, n);
@@ -293,14 +358,14 @@ fn h4_one<R: Real>(q: &Query<R>, m: u32, n: u32) -> R {
         worst_relative(&h4, &e4) > F64_TOL
     };
     if rel > ONE_TOL && table_fails() {
-        if let Some(mut v) = polar::integrate(&qf, 4, deg) {
-            return R::from_f64(v.swap_remove(i));
+        if let Some(v) = polar::integrate_one(&qf, 4, m, n) {
+            return R::from_f64(v);
         }
         if let Some(mut v) = gauss_moments_near(q, 4, deg, NEAR_BUDGET) {
             return v.swap_remove(i);
         }
         return via_mp(q, fallback_bits(rel), |q| {
-            with_guard_bits::<rug::Float, _, _>(guard_bits(q, deg + 2), q, |q| {
+            guarded::<rug::Float, _, _>(guard_bits(q, deg + 2), q, |q| {
                 h4_table_closed(q, deg, Order::XiFirst)
             })
         })
@@ -353,27 +418,29 @@ fn moments2_at<R: Real>(q: &Query<R>) -> Vec<R> {
         return moments2_checked(q);
     }
     let extra = guard_bits(q, 2).max(estimated_loss_bits(q, 0));
-    with_guard_bits::<R, _, _>(extra, q, moments2_closed)
+    guarded::<R, _, _>(extra, q, moments2_closed)
 }
 
 /// H_{0,0,2} alone.
 pub fn h002<R: Real>(q: &Query<R>) -> Result<R, HError> {
     q.validate()?;
-    scale::run(q, &table_outs(2, 0), |q| {
-        if let Some(v) = needle_route(q, 2, Weights::Table(0)) {
-            return Ok(v);
-        }
-        if use_gauss(q) {
-            return Ok(gauss_moments(q, 2, 0));
-        }
-        if R::FIXED {
-            return Ok(vec![h002_closed(&Edges::new(q), q)]);
-        }
-        Ok(with_guard_bits::<R, _, _>(guard_bits(q, 0), q, |q| {
-            vec![h002_closed(&Edges::new(q), q)]
-        }))
+    scale::run(q, &table_outs(2, 0), |q| Ok(h002_at(q))).map(|mut v| v.swap_remove(0))
+}
+
+/// [`h002`] at the caller's scale (input validated), as a one-entry table.
+fn h002_at<R: Real>(q: &Query<R>) -> Vec<R> {
+    if let Some(v) = needle_route(q, 2, Weights::Table(0)) {
+        return v;
+    }
+    if use_gauss(q) {
+        return gauss_moments(q, 2, 0);
+    }
+    if R::FIXED {
+        return vec![h002_closed(&Edges::new(q), q)];
+    }
+    guarded::<R, _, _>(guard_bits(q, 0), q, |q| {
+        vec![h002_closed(&Edges::new(q), q)]
     })
-    .map(|mut v| v.swap_remove(0))
 }
 
 /// All H_{m,n,4} with m + n ≤ deg ≤ 4: the recursion (with guard bits at multiple precision),
@@ -395,7 +462,7 @@ fn h4_table_at<R: Real>(q: &Query<R>, deg: u32) -> Vec<R> {
         return gauss_moments(q, 4, deg);
     }
     let mp = |q: &Query<rug::Float>| {
-        with_guard_bits::<rug::Float, _, _>(guard_bits(q, deg + 2), q, |q| {
+        guarded::<rug::Float, _, _>(guard_bits(q, deg + 2), q, |q| {
             h4_table_closed(q, deg, Order::XiFirst)
         })
     };
@@ -429,7 +496,7 @@ fn h4_table_at<R: Real>(q: &Query<R>, deg: u32) -> Vec<R> {
     // multiple precision: the geometric guard bits, or what the f64 error estimate says the
     // closed forms lose here, whichever is more
     let extra = guard_bits(q, deg + 2).max(estimated_loss_bits(q, deg));
-    with_guard_bits::<R, _, _>(extra, q, |q| h4_table_closed(q, deg, Order::XiFirst))
+    guarded::<R, _, _>(extra, q, |q| h4_table_closed(q, deg, Order::XiFirst))
 }
 
 /// H_{m,n,2} for m + n ≤ 2 in f64 precision: the closed forms with the error estimate of
@@ -452,7 +519,7 @@ pub fn moments2_checked<R: Real>(q: &Query<R>) -> Vec<R> {
             return v;
         }
         return via_mp(q, fallback_bits(rel), |q| {
-            with_guard_bits::<rug::Float, _, _>(guard_bits(q, 2), q, moments2_closed)
+            guarded::<rug::Float, _, _>(guard_bits(q, 2), q, moments2_closed)
         });
     }
     h2.into_iter().map(R::from_f64).collect()

@@ -8,12 +8,18 @@
 //! every panel is twice its size from P (a logarithmic number of panels); the panel rules for
 //! every weight and p are those of [`super::panels`].
 //!
+//! Where the closed form's shifted moments or its H_{0,0} edge sum are ill-conditioned (P by
+//! Δ: beside a small-angle vertex, just outside an edge at small z), [`refine`] and
+//! [`refine_h00`] recompute them, by the polar split of [`super::polar`] where its a-priori
+//! cost is small (`REFINE_POLAR_COST`), else by Gauss panels halved towards P.
+//!
 //! The switch is made only at f64-like precision: at ≥ 128 bits the closed form keeps far more
 //! digits than any Gauss order radcol would use, so multiple precision always takes the closed
 //! form (which is what makes f64-vs-256-bit comparisons independent here).
 
 use super::panels::{self, PIECE_RATIO, Weights};
 use super::query::{Moments, Query};
+use super::table::idx;
 use crate::precision::Real;
 
 /// Distance ratio δ/diam at and above which a piece is integrated by the Gauss rule.
@@ -186,6 +192,15 @@ pub fn refine<R: Real>(
     if let Some(mag) = h00_mag
         && mag.to_f64() > EDGE_KAPPA * h.h00.to_f64().abs()
     {
+        if let Some(t) = polar_if_cheap(q, 2) {
+            let g = |m, n| R::from_f64(t[idx(m, n)]);
+            return Moments {
+                h00: g(0, 0),
+                h10: g(1, 0),
+                h01: g(0, 1),
+                h11: g(1, 1),
+            };
+        }
         let mut acc = [R::zero(), R::zero(), R::zero(), R::zero()];
         if panels::integrate(q, 4, Weights::Bilinear, PIECE_RATIO, SHIFT_BUDGET, &mut acc) {
             let [h00, h10, h01, h11] = acc;
@@ -201,6 +216,15 @@ pub fn refine<R: Real>(
     if !(k10 > SHIFT_KAPPA || k01 > SHIFT_KAPPA || k11 > SHIFT_KAPPA) {
         return h;
     }
+    if let Some(t) = polar_if_cheap(q, 2) {
+        let g = |m, n| R::from_f64(t[idx(m, n)]);
+        return Moments {
+            h00: h.h00,
+            h10: g(1, 0),
+            h01: g(0, 1),
+            h11: g(1, 1),
+        };
+    }
     let mut acc = [R::zero(), R::zero(), R::zero(), R::zero()];
     if !panels::integrate(q, 4, Weights::Bilinear, PIECE_RATIO, SHIFT_BUDGET, &mut acc) {
         return h;
@@ -213,6 +237,27 @@ pub fn refine<R: Real>(
         h01,
         h11,
     }
+}
+
+/// [`super::polar::cost`] at or below which [`refine`] and [`refine_h00`] take the polar split
+/// instead of their panels: the split's cost grows about linearly with it (≈ 250 instructions
+/// per unit), and at 480 it took 43 µs where the panels took 117 µs (H_{1,0,4} beside a vertex,
+/// the same loaded machine); at 600 it is about the panels' 64-panel budget at its cheapest.
+const REFINE_POLAR_COST: usize = 600;
+
+/// The table of degree `deg` (p = 4) by the polar split of [`super::polar`], in f64, where it
+/// applies and takes at most `REFINE_POLAR_COST` in its [`super::polar::cost`]: [`refine`] and
+/// [`refine_h00`] try it before their panels. The points they recompute lie by Δ (beside a
+/// small-angle vertex, within a width of a thin triangle, just outside an edge at small z),
+/// where the panels, halved towards P, took up to `SHIFT_BUDGET` = 64 panels (~60 µs); the
+/// split about P's foot (or Δ's point nearest to it) has no edge through that point and
+/// short τ ranges on the others, typically one or two τ panels per edge (~3 µs).
+fn polar_if_cheap<R: Real>(q: &Query<R>, deg: u32) -> Option<Vec<f64>> {
+    let qf = q.to_f64();
+    if super::polar::cost(&qf)? > REFINE_POLAR_COST {
+        return None;
+    }
+    super::polar::integrate(&qf, 4, deg)
 }
 
 /// The Gauss panel route on the whole triangle: one panel when P is far by the bounding-box
@@ -271,6 +316,9 @@ pub fn moments_gauss<R: Real>(q: &Query<R>) -> Option<Moments<R>> {
 pub fn refine_h00<R: Real>(q: &Query<R>, v: R, mag: &R) -> R {
     if !R::FIXED || mag.to_f64() <= EDGE_KAPPA * v.to_f64().abs() {
         return v;
+    }
+    if let Some(t) = polar_if_cheap(q, 0) {
+        return R::from_f64(t[0]);
     }
     let mut acc = [R::zero()];
     if panels::integrate(q, 4, Weights::H00, PIECE_RATIO, SHIFT_BUDGET, &mut acc) {

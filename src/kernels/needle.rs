@@ -55,7 +55,14 @@
 //! against mpmath (reference/needle.tsv). Cost: the τ panels number ~ln(L/ρ)/2 (≈ 14 at
 //! L/ρ = 10¹²) with 10–23 nodes each, times 2–5 inner nodes: a degree-4 table there takes
 //! ~1 000 integrand evaluations, 60–100 µs on a loaded machine — more than the closed
-//! forms' few µs, which is why the route is tried on needles only.
+//! forms' few µs, which is why the route is tried on needles only. The per-value entry
+//! points ask for one weight ([`Weights::Monomial`]): each evaluation then forms one product
+//! ξ^m η^n instead of a degree-4 table's 15 (worst value over `benches/h_cost.rs`'s needles
+//! 62 → 12 µs on the same loaded machine). Where the polar split of [`super::polar`] is
+//! cheap by its own estimate (P's foot on or by a vertex, say over the apex at small z,
+//! where this route needs a dozen τ panels from z out to the tip) the dispatcher takes that
+//! instead (`needle_route` in [`super::dispatch`]), where this route would take the point
+//! ([`first_panels_fit`], asked first: elsewhere the closed forms are cheaper than both).
 
 use super::panels::{Weights, order_for_ratio};
 
@@ -123,6 +130,28 @@ impl Frame {
         ((ds * ds + dw * dw + self.z2).sqrt(), wmax)
     }
 
+    /// ξ, η of the node (s, w) of the needle frame (ds = s − s_P, dw = w − w_P).
+    #[inline]
+    fn xi_eta(&self, s: f64, w: f64, ds: f64, dw: f64) -> (f64, f64) {
+        if self.tall {
+            // whichever of the two forms has the smaller rounding bound: b − s is
+            // off by eps·b (s's rounding), y − (s − s_P) by eps·(|y| + |s − s_P|)
+            let xi = if self.x.abs() + dw.abs() < self.a {
+                self.x - dw
+            } else {
+                self.a - w
+            };
+            let eta = if self.y.abs() + ds.abs() < self.b {
+                self.y - ds
+            } else {
+                self.b - s
+            };
+            (xi, eta)
+        } else {
+            (s, w)
+        }
+    }
+
     /// The inner order for a panel at box distance `d` of width `wmax`.
     fn inner_order(&self, d: f64, wmax: f64) -> usize {
         let r = d / wmax;
@@ -155,6 +184,20 @@ impl Frame {
                 let dw = (w - self.pw.0) - self.pw.1;
                 let d = ds2z2 + dw * dw;
                 let k = jac * wt / if self.p == 2 { d } else { d * d };
+                if let Some(Weights::Monomial(m, n)) = w_kind {
+                    // one weight ξ^m η^n in slot 0 (the per-value entry points), with the
+                    // products of the table's entry
+                    let (xi, eta) = self.xi_eta(s, w, ds, dw);
+                    let (mut a, mut b) = (1.0, 1.0);
+                    for _ in 0..m {
+                        a *= xi;
+                    }
+                    for _ in 0..n {
+                        b *= eta;
+                    }
+                    acc[0] += k * a * b;
+                    continue;
+                }
                 acc[0] += k;
                 let Some(wk) = w_kind else {
                     let (u, v) = if self.tall { (-dw, -ds) } else { (ds, dw) };
@@ -176,23 +219,7 @@ impl Frame {
                     acc[3] += k * u * v;
                     continue;
                 }
-                let (xi, eta) = if self.tall {
-                    // whichever of the two forms has the smaller rounding bound: b − s is
-                    // off by eps·b (s's rounding), y − (s − s_P) by eps·(|y| + |s − s_P|)
-                    let xi = if self.x.abs() + dw.abs() < self.a {
-                        self.x - dw
-                    } else {
-                        self.a - w
-                    };
-                    let eta = if self.y.abs() + ds.abs() < self.b {
-                        self.y - ds
-                    } else {
-                        self.b - s
-                    };
-                    (xi, eta)
-                } else {
-                    (s, w)
-                };
+                let (xi, eta) = self.xi_eta(s, w, ds, dw);
                 if wk == Weights::Bilinear {
                     acc[1] += k * xi;
                     acc[2] += k * eta;
@@ -219,7 +246,6 @@ fn degree(w: Weights) -> u32 {
         Weights::H00 => 0,
         Weights::Bilinear | Weights::AboutP => 2,
         Weights::Table(d) => d,
-        // (not passed here: the dispatcher takes one entry of Table(m + n) instead)
         Weights::Monomial(m, n) => m + n,
     }
 }
@@ -263,6 +289,18 @@ pub fn integrate(q: &Query<f64>, p: u32, w: Weights) -> Option<Vec<f64>> {
 
 /// [`integrate`] for any [`Kind`].
 pub fn integrate_kind(q: &Query<f64>, p: u32, w: Kind) -> Option<Vec<f64>> {
+    integrate_impl(q, p, w, false)
+}
+
+/// True when the route passes its shape test and its first panel on each side of P's foot
+/// (P at least a local width from the panel by it): the tests that decline most of the
+/// points it declines, without integrating (the later τ panels can still decline one).
+pub fn first_panels_fit(q: &Query<f64>, p: u32) -> bool {
+    integrate_impl(q, p, Kind::Panel(Weights::H00), true).is_some()
+}
+
+/// [`integrate_kind`], or with `dry` only its tests up to the first panels.
+fn integrate_impl(q: &Query<f64>, p: u32, w: Kind, dry: bool) -> Option<Vec<f64>> {
     let (a, b, x, y, z) = (q.a, q.b, q.x, q.y, q.z);
     let tall = a < b;
     let (l, short) = if tall { (b, a) } else { (a, b) };
@@ -326,6 +364,9 @@ pub fn integrate_kind(q: &Query<f64>, p: u32, w: Kind) -> Option<Vec<f64>> {
         }
         if !ok {
             return None;
+        }
+        if dry {
+            continue;
         }
         {
             let (sa, sb) = range(0.0, l0);
@@ -392,6 +433,8 @@ pub fn integrate_kind(q: &Query<f64>, p: u32, w: Kind) -> Option<Vec<f64>> {
             }
         }
     }
-    CALLS.with(|c| c.set(c.get() + 1));
+    if !dry {
+        CALLS.with(|c| c.set(c.get() + 1));
+    }
     Some(acc)
 }

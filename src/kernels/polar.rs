@@ -74,6 +74,33 @@
 //! Gauss panels of `outside_gauss`. On the sliver of the edge through F' (F' off its line
 //! by rounding) g is slightly negative, −h·|d|: it is kept (clamping it to 0 cost 1e-15 near
 //! the hypotenuse), and rays with 1 + γS < ¾ go to the Gauss panels.
+//!
+//! # Cost
+//!
+//! The work is per τ node: one radial integral (closed-form moments: two or three elementary
+//! functions; or a Gauss rule of 20–50 σ nodes on the short rays), times the weights'
+//! products. Three things keep it down:
+//! - [`integrate_one`] accumulates one weight ξ^m η^n (the per-value entry points' value),
+//!   not the 15 of a degree-4 table: on the radial Gauss nodes one product instead of 15, on
+//!   the closed-form rays one expansion of ≤ 9 terms instead of 15 of up to 25 (2–3× on the
+//!   worst tables of `benches/h_cost.rs`). The nodes are the table's, and so are the
+//!   products, term for term, except that a ray outside Δ takes its closed-form moments
+//!   where this one output's σ-expansion is within `COND_MAX` (the table asks it of all).
+//! - sinh τ and cosh τ come from one expm1(|τ|) (e^|τ| ≥ 1 keeps its digits in
+//!   expm1 + 1; from expm1(τ) at τ < 0 the reciprocal lost them: 1.8e-13 in tests/polar.rs).
+//! - [`cost`] estimates the work before it is done (τ nodes, with short rays weighted as
+//!   [`GAUSS_RAY_COST`] closed-form ones), so that the callers that have another route take
+//!   this one only where it is the cheaper: the needle route (P over a needle's apex at
+//!   z = 1e-13: 14 τ panels of the needle route, ~100 µs, against one edge of one τ panel
+//!   here, ~3 µs) and the shifted-moment panels of [`super::farfield`] (P just outside an
+//!   edge at small z: up to 64 panels, ~60 µs, against two short edges here).
+//!
+//! What stays expensive: a thin triangle with F inside it, near both long edges (h and z
+//! ~1e-6 of a length 0.1): each long edge's τ range is ~2 ln(len/s) ≈ 20, ~400 τ nodes, and
+//! its rays within 4z of F take σ rules (~40 µs on a loaded machine). The τ rule itself is
+//! at its bound (the cuts lie on Im τ = ±π/2 at every Re τ, so longer panels gain ≤ 16 %);
+//! what would cut it is a different split of such a needle: the polar split on the part
+//! within a few local widths of F only, and the needle route's graded panels beyond.
 
 use super::edges::Edges;
 use super::query::Query;
@@ -118,20 +145,111 @@ pub fn applies(q: &Query<f64>, e: &Edges<f64>) -> bool {
 pub fn integrate(q: &Query<f64>, p: u32, deg: u32) -> Option<Vec<f64>> {
     // every output is an H_{m,n,p} > 0: a non-finite or non-positive sum (an underflowed
     // distance, say) is no value, and the caller's next route takes the point
-    integrate_split(q, p, deg).filter(|v| v.iter().all(|h| h.is_finite() && *h > 0.0))
+    integrate_split(q, p, Sel::Table(deg)).filter(|v| v.iter().all(|h| h.is_finite() && *h > 0.0))
+}
+
+/// H_{m,n,p} alone (m + n ≤ 4 for p = 4, ≤ 2 for p = 2) by the split of [`integrate`]: the
+/// same nodes as the table of degree m + n, with only this weight's products (the per-value
+/// entry points' route; a ray outside Δ takes its closed-form moments where this one
+/// output's condition number allows, see `COND_MAX`).
+pub fn integrate_one(q: &Query<f64>, p: u32, m: u32, n: u32) -> Option<f64> {
+    integrate_split(q, p, Sel::One(m, n))
+        .map(|v| v[0])
+        .filter(|h| h.is_finite() && *h > 0.0)
+}
+
+/// An a-priori cost of [`integrate`] at `q` in closed-form rays, or `None` where the split
+/// does not apply: cheap (three asinh pairs per call), for the callers that choose between
+/// this route and another. It counts the τ nodes along the edges (`tau_panels`), and each
+/// node whose ray is short (r < 4z with the foot inside, r < 8√c outside: the rays that take
+/// Gauss panels in σ, 20–50 nodes) as [`GAUSS_RAY_COST`] closed-form rays: the share of such
+/// nodes on an edge is estimated as the share of its τ range within that radius of the
+/// foot of the perpendicular (the nodes are spread about evenly in τ).
+pub fn cost(q: &Query<f64>) -> Option<usize> {
+    let e = Edges::new(q);
+    // per edge: τ nodes, and the τ range where rays are shorter than `rmax`
+    let count_edges = |edges: &Edges<f64>, c: f64, rmax: f64| {
+        let mut total = 0.0;
+        for ed in edges.edges.iter().filter(|ed| ed.h != 0.0) {
+            let s = (ed.h * ed.h + c).sqrt();
+            let (ta, tb) = ((ed.t1 / s).asinh(), (ed.t2 / s).asinh());
+            if tb.is_nan() || ta.is_nan() || tb <= ta {
+                continue;
+            }
+            let nodes = ((tb - ta) / (2.0 * TAU_HALF)).ceil().max(1.0) * N_T as f64;
+            let tmax2 = rmax * rmax - ed.h * ed.h;
+            let short = if tmax2 > 0.0 {
+                let tg = (tmax2.sqrt() / s).asinh();
+                (tb.min(tg) - ta.max(-tg)).max(0.0) / (tb - ta)
+            } else {
+                0.0
+            };
+            total += nodes * (1.0 + short * (GAUSS_RAY_COST - 1.0));
+        }
+        total.ceil() as usize
+    };
+    if applies(q, &e) {
+        return Some(count_edges(&e, q.z * q.z, RHO_CLOSED * q.z));
+    }
+    if !(q.z >= 0.0 && q.z.is_finite()) {
+        return None;
+    }
+    let (fx, fy) = nearest(q);
+    let (dx, dy) = (fx - q.x, fy - q.y);
+    let c = dx * dx + dy * dy + q.z * q.z;
+    if !(MIN_OUTSIDE_C..=f64::MAX).contains(&c) {
+        return None;
+    }
+    let ep = Edges::new(&Query::new(q.a, q.b, fx, fy, 0.0));
+    Some(count_edges(&ep, c, S_CLOSED * c.sqrt()))
+}
+
+/// What one ray by Gauss in σ costs in closed-form rays, for [`cost`] (measured roughly: a
+/// closed-form ray evaluates two or three elementary functions, a Gauss ray 20–50 σ nodes of
+/// a division and a few products each).
+pub const GAUSS_RAY_COST: f64 = 8.0;
+
+/// [`cost`] at or below which the callers that have another route (the needle route, the far
+/// field's shifted-moment panels) take the split instead: four τ panels of closed-form rays,
+/// or fewer with short rays, a few µs at degree 4 where the alternatives' worst took
+/// 60–100 µs.
+pub const CHEAP_COST: usize = 100;
+
+/// Which outputs a split accumulates: the table ξ^m η^n of every m + n ≤ deg (order of
+/// [`idx`]), or one of them (one slot).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Sel {
+    Table(u32),
+    One(u32, u32),
+}
+
+impl Sel {
+    fn len(self) -> usize {
+        match self {
+            Sel::Table(d) => table_len(d),
+            Sel::One(..) => 1,
+        }
+    }
+    fn degree(self) -> u32 {
+        match self {
+            Sel::Table(d) => d,
+            Sel::One(m, n) => m + n,
+        }
+    }
 }
 
 /// [`integrate`] without the check of its outputs.
-fn integrate_split(q: &Query<f64>, p: u32, deg: u32) -> Option<Vec<f64>> {
+fn integrate_split(q: &Query<f64>, p: u32, sel: Sel) -> Option<Vec<f64>> {
+    let deg = sel.degree();
     debug_assert!((p == 2 && deg <= 2) || (p == 4 && deg <= 4));
     let e = Edges::new(q);
     if !applies(q, &e) {
-        return outside(q, &e, p, deg);
+        return outside_sel(q, &e, p, sel);
     }
     count(0);
     let (x, y, z) = (q.x, q.y, q.z);
     let z2 = z * z;
-    let len = table_len(deg);
+    let len = sel.len();
     let mut acc = vec![0.0; len];
     let mut tmp = vec![0.0; len];
     // summed per τ panel, then over panels
@@ -152,7 +270,7 @@ fn integrate_split(q: &Query<f64>, p: u32, deg: u32) -> Option<Vec<f64>> {
                 let u = h * ed.nu_u + t * ed.tau_u;
                 let v = h * ed.nu_v + t * ed.tau_v;
                 let r2 = h * h + t * t;
-                radial(x, y, u, v, r2, z, z2, p, deg, &mut tmp);
+                radial(x, y, u, v, r2, z, z2, p, sel, &mut tmp);
                 let f = h * dt;
                 for (a, b) in pan.iter_mut().zip(&tmp) {
                     *a += f * b;
@@ -187,7 +305,13 @@ fn tau_panels(
         pan.iter_mut().for_each(|o| *o = 0.0);
         for &(x, w) in gauss_legendre::<f64>(N_T) {
             let tau = mid + half * x;
-            node(s * tau.sinh(), s * tau.cosh() * w * half, pan);
+            // sinh and cosh from one expm1 of |τ| (e = e^|τ| ≥ 1, so that e = em + 1 keeps
+            // its digits; at τ < 0 it would lose them): sinh|τ| = em(em + 2)/(2e), no
+            // cancellation at small τ, cosh τ = sinh|τ| + 1/e
+            let em = tau.abs().exp_m1();
+            let ie = 1.0 / (em + 1.0);
+            let sh = 0.5 * em * (em + 2.0) * ie;
+            node(s * sh.copysign(tau), s * (sh + ie) * w * half, pan);
         }
         for (a, b) in acc.iter_mut().zip(pan.iter()) {
             *a += b;
@@ -206,13 +330,13 @@ fn radial(
     z: f64,
     z2: f64,
     p: u32,
-    deg: u32,
+    sel: Sel,
     out: &mut [f64],
 ) {
     if r2 >= RHO_CLOSED * RHO_CLOSED * z2 {
-        radial_closed(x, y, u, v, r2, z, p, deg, out);
+        radial_closed(x, y, u, v, r2, z, p, sel, out);
     } else {
-        radial_gauss(x, y, u, v, r2, z2, p, deg, out);
+        radial_gauss(x, y, u, v, r2, z2, p, sel, out);
     }
 }
 
@@ -227,13 +351,13 @@ fn radial_gauss(
     r2: f64,
     z2: f64,
     p: u32,
-    deg: u32,
+    sel: Sel,
     out: &mut [f64],
 ) {
     out.iter_mut().for_each(|o| *o = 0.0);
     let xq = (x + u).max(0.0);
     let yq = (y + v).max(0.0);
-    let (pans, np) = sigma_panels(0.0, (z2 / r2).sqrt(), deg);
+    let (pans, np) = sigma_panels(0.0, (z2 / r2).sqrt(), sel.degree());
     for &(lo, hi, n) in &pans[..np] {
         let (c, hl) = ((lo + hi) / 2.0, (hi - lo) / 2.0);
         for &(node, w) in gauss_legendre::<f64>(n) {
@@ -242,7 +366,7 @@ fn radial_gauss(
             let eta = (1.0 - sg) * y + sg * yq;
             let d = sg * sg * r2 + z2;
             let k = if p == 2 { sg / d } else { sg / (d * d) } * w * hl;
-            add_monomials(out, k, xi, eta, deg);
+            add_monomials(out, k, xi, eta, sel);
         }
     }
 }
@@ -284,8 +408,25 @@ fn sigma_panels(pr: f64, pi: f64, deg: u32) -> ([(f64, f64, usize); 2], usize) {
     )
 }
 
-/// out[idx(m, n)] += k·ξ^m·η^n for every m + n ≤ deg (≤ 4).
-fn add_monomials(out: &mut [f64], k: f64, xi: f64, eta: f64, deg: u32) {
+/// out[idx(m, n)] += k·ξ^m·η^n for every m + n ≤ deg (≤ 4), or out[0] += k·ξ^m·η^n for
+/// the one (m, n) of `Sel::One` (the same products as the table's entry).
+#[inline]
+fn add_monomials(out: &mut [f64], k: f64, xi: f64, eta: f64, sel: Sel) {
+    let deg = match sel {
+        Sel::Table(d) => d,
+        Sel::One(m, n) => {
+            let mut a = k;
+            for _ in 0..m {
+                a *= xi;
+            }
+            let mut b = 1.0;
+            for _ in 0..n {
+                b *= eta;
+            }
+            out[0] += a * b;
+            return;
+        }
+    };
     let (mut pw, mut qw) = ([0.0f64; 5], [0.0f64; 5]);
     pw[0] = k;
     qw[0] = 1.0;
@@ -310,7 +451,7 @@ fn radial_closed(
     r2: f64,
     z: f64,
     p: u32,
-    deg: u32,
+    sel: Sel,
     out: &mut [f64],
 ) {
     let r = r2.sqrt();
@@ -337,6 +478,11 @@ fn radial_closed(
         }
         m4
     };
+    if let Sel::One(mm, n) = sel {
+        out[0] = one_moment(x, u, mm, y, v, n, &m);
+        return;
+    }
+    let deg = sel.degree();
     // coefficients of (x + σu)^i and (y + σv)^j in σ
     let px = binom_pows(x, u, deg);
     let py = binom_pows(y, v, deg);
@@ -353,6 +499,53 @@ fn radial_closed(
             out[idx(mm, n)] = sum;
         }
     }
+}
+
+/// Σ_{i ≤ m, j ≤ n} [σ^i](x + σu)^m · [σ^j](y + σv)^n · mk[i + j] (the sum of
+/// `radial_closed`'s table entry (m, n), in its order), with Σ|terms| beside it.
+#[inline]
+fn one_moment_abs(x: f64, u: f64, m: u32, y: f64, v: f64, n: u32, mk: &[f64; 5]) -> (f64, f64) {
+    let a = binom_row(x, u, m);
+    let b = binom_row(y, v, n);
+    let (mut sum, mut abs) = (0.0, 0.0);
+    for i in 0..=m as usize {
+        for j in 0..=n as usize {
+            let t = a[i] * b[j] * mk[i + j];
+            sum += t;
+            abs += t.abs();
+        }
+    }
+    (sum, abs)
+}
+
+/// [`one_moment_abs`]'s sum alone.
+#[inline]
+fn one_moment(x: f64, u: f64, m: u32, y: f64, v: f64, n: u32, mk: &[f64; 5]) -> f64 {
+    let a = binom_row(x, u, m);
+    let b = binom_row(y, v, n);
+    let mut sum = 0.0;
+    for i in 0..=m as usize {
+        for j in 0..=n as usize {
+            sum += a[i] * b[j] * mk[i + j];
+        }
+    }
+    sum
+}
+
+/// Row `i` of [`binom_pows`] (coefficients of (c + dσ)^i in σ), by the same recurrence.
+#[inline]
+fn binom_row(c: f64, d: f64, i: u32) -> [f64; 5] {
+    let mut p = [0.0f64; 5];
+    p[0] = 1.0;
+    for k in 1..=i as usize {
+        // row k from row k − 1, top down so that p[j − 1] is still row k − 1's
+        p[k] = p[k - 1] * d;
+        for j in (1..k).rev() {
+            p[j] = p[j] * c + p[j - 1] * d;
+        }
+        p[0] *= c;
+    }
+    p
 }
 
 /// Coefficients of (c + dσ)^i in σ for i ≤ deg ≤ 4.
@@ -377,6 +570,11 @@ fn binom_pows(c: f64, d: f64, deg: u32) -> [[f64; 5]; 5] {
 /// comment where r ≥ 8√c, else Gauss panels (`outside_gauss`); in t the sinh grading of
 /// [`integrate`] with s = √(h'² + c) about the foot of F' on the edge line.
 pub fn outside(q: &Query<f64>, e: &Edges<f64>, p: u32, deg: u32) -> Option<Vec<f64>> {
+    outside_sel(q, e, p, Sel::Table(deg))
+}
+
+/// [`outside`] for the outputs of `sel`.
+fn outside_sel(q: &Query<f64>, e: &Edges<f64>, p: u32, sel: Sel) -> Option<Vec<f64>> {
     if !(q.z >= 0.0 && q.z.is_finite()) || e.edges.iter().all(|ed| ed.h >= 0.0) {
         return None;
     }
@@ -389,7 +587,8 @@ pub fn outside(q: &Query<f64>, e: &Edges<f64>, p: u32, deg: u32) -> Option<Vec<f
     count(1);
     let qp = Query::new(q.a, q.b, fx, fy, 0.0);
     let ep = Edges::new(&qp);
-    let len = table_len(deg);
+    let deg = sel.degree();
+    let len = sel.len();
     let mut acc = vec![0.0; len];
     // sums per σ panel, per ray and per τ panel, then over panels: the terms span many
     // orders of magnitude, and one running sum of ~10⁴ of them lost 1e-13
@@ -423,7 +622,7 @@ pub fn outside(q: &Query<f64>, e: &Edges<f64>, p: u32, deg: u32) -> Option<Vec<f
                 let nperp = (cross * cross + z2 * r * r).sqrt();
                 let closed = r >= S_CLOSED * c.sqrt() && g >= -0.25 * c && {
                     let m = outside_moments(r, g, nperp, c, p, deg);
-                    expand(fx, fy, ux, vy, &m, deg, &mut loc) <= COND_MAX
+                    expand(fx, fy, ux, vy, &m, sel, &mut loc) <= COND_MAX
                 };
                 if !closed {
                     outside_gauss(
@@ -434,7 +633,7 @@ pub fn outside(q: &Query<f64>, e: &Edges<f64>, p: u32, deg: u32) -> Option<Vec<f
                         (r, g, nperp),
                         z2,
                         p,
-                        deg,
+                        sel,
                         &mut seg,
                         &mut loc,
                     );
@@ -484,10 +683,11 @@ fn outside_gauss(
     (r, g, nperp): (f64, f64, f64),
     z2: f64,
     p: u32,
-    deg: u32,
+    sel: Sel,
     seg: &mut [f64],
     loc: &mut [f64],
 ) {
+    let deg = sel.degree();
     loc.iter_mut().for_each(|o| *o = 0.0);
     let mut panel = |lo: f64, hi: f64, n: usize| {
         let (cm, hl) = ((lo + hi) / 2.0, (hi - lo) / 2.0);
@@ -499,7 +699,7 @@ fn outside_gauss(
             let (ex, ey) = (dx + sg * u, dy + sg * v);
             let d = ex * ex + ey * ey + z2;
             let kk = if p == 2 { sg / d } else { sg / (d * d) };
-            add_monomials(seg, kk * sw, xi, eta, deg);
+            add_monomials(seg, kk * sw, xi, eta, sel);
         }
         for (o, v) in loc.iter_mut().zip(seg.iter()) {
             *o += hl * v;
@@ -644,8 +844,23 @@ fn outside_moments(r: f64, g: f64, nperp: f64, c: f64, p: u32, deg: u32) -> [f64
 const N_TAIL: usize = 6;
 
 /// out[idx(m, n)] = ∫₀¹ σ (x + σu)^m (y + σv)^n / D^{p/2} dσ from the moments `mk`, for every
-/// m + n ≤ deg; returns the largest condition number Σ|terms| / |Σ terms| over the outputs.
-fn expand(x: f64, y: f64, u: f64, v: f64, mk: &[f64; 5], deg: u32, out: &mut [f64]) -> f64 {
+/// m + n ≤ deg (or the one of `Sel::One`, into out[0]); returns the largest condition number
+/// Σ|terms| / |Σ terms| over the outputs.
+fn expand(x: f64, y: f64, u: f64, v: f64, mk: &[f64; 5], sel: Sel, out: &mut [f64]) -> f64 {
+    let deg = match sel {
+        Sel::Table(d) => d,
+        Sel::One(m, n) => {
+            let (sum, abs) = one_moment_abs(x, u, m, y, v, n, mk);
+            out[0] = sum;
+            return if abs == 0.0 {
+                1.0
+            } else if sum > 0.0 {
+                abs / sum
+            } else {
+                f64::INFINITY
+            };
+        }
+    };
     let px = binom_pows(x, u, deg);
     let py = binom_pows(y, v, deg);
     let mut cond = 1.0f64;

@@ -1,12 +1,14 @@
 //! A bounded worst-case hunt (radcol::verify::hunt) in CI: random starts plus local search over
 //! the collocation integral's input space (log-scales of the triangle's width, the foot's
-//! distance from a vertex or an edge, the height, the normal's tilt), f64 against the 384-bit
+//! distance from a vertex or an edge, the height, the normal's tilt), f64 against the verified multiple-precision
 //! closed form; the worst find's reference is checked against Lambert's formula at 512 bits.
 //! The strict test fails on any find above its bound, 1e-14 relative or 4× the find's input
 //! sensitivity where that is larger (`verify::hunt::sensitivity`), on the seeds whose earlier
 //! finds are fixed and kept in tests/hunt_finds.rs (seed 4 found 0.84, seed 7 4.6e-8, seed 3
-//! 9.6e-7 at budget 400). The other test checks the hunter itself: its worst find's 384-bit
-//! reference agrees with Lambert's formula at 512 bits.
+//! 9.6e-7 at budget 400). The other tests check the hunter itself: its worst find's
+//! reference agrees with Lambert's formula at 512 bits, and the independent check of H (the
+//! semi-analytic quadrature, at `hunt::quadrature_bits`) agrees with mpmath beside a needle
+//! where at 128 bits it did not.
 
 use radcol::verify::hunt;
 use radcol::verify::methods::Kernel;
@@ -45,4 +47,53 @@ fn bounded_collocation_hunt_finds_nothing_above_the_bound() {
             w.inputs
         );
     }
+}
+
+/// The hunt page's H_1_3_4 find (docs/hunt.md before: the quadrature agreed with the closed
+/// form to 2 digits there): a = 1.7e6, b = 7.3e-4, P 6.0e5 beside the needle. The independent
+/// value is mpmath's nested `quad` of (49) at 50 and at 70 digits (agreeing to 27 digits):
+/// 2.383887141728743165481263165e-28. The closed form (the hunt's reference) agrees with it,
+/// and so does the semi-analytic quadrature at `hunt::quadrature_bits`; at 128 bits the
+/// quadrature's integrand, a binomial expansion of η³ about y = 6.0e5 whose differences of
+/// antiderivatives span an η-range of 7.3e-4, loses about 120 bits, which is why it
+/// disagreed (it agrees with mpmath to 7.5e-3 there, after two minutes of adaptive
+/// subdivision of a noisy integrand: not run here).
+#[test]
+fn h134_quadrature_agrees_beside_a_needle_with_its_guard_bits() {
+    use radcol::kernels::Query;
+    use radcol::precision::{Precision, Real};
+    use radcol::verify::hquad::h_semi_analytic;
+    use rug::Float;
+    let (a, b, x, y, z) = (
+        1730676.2278461577,
+        0.0007328337161507884,
+        -1810616.6871929169,
+        604451.1894454969,
+        1138112.3399794374,
+    );
+    let mpmath = Float::with_val(
+        256,
+        Float::parse("2.383887141728743165481263165e-28").unwrap(),
+    );
+    let rel = |v: &Float| {
+        let _g = Precision::set(256);
+        ((v.clone() - &mpmath).abs() / &mpmath).to_f64()
+    };
+    let quad = |bits: u32| {
+        let _g = Precision::set(bits);
+        let f = |v: f64| <Float as Real>::from_f64(v);
+        let q = Query::new(f(a), f(b), f(x), f(y), f(z));
+        h_semi_analytic(1, 3, &q, &f(1e-24)).unwrap().value
+    };
+    let closed = {
+        let _g = Precision::set(hunt::HUNT_BITS);
+        let f = |v: f64| <Float as Real>::from_f64(v);
+        let q = Query::new(f(a), f(b), f(x), f(y), f(z));
+        radcol::kernels::h(1, 3, 4, &q, radcol::kernels::Form::Stable).unwrap()
+    };
+    let bits = hunt::quadrature_bits(3, y, b);
+    let (e_closed, e_quad) = (rel(&closed), rel(&quad(bits)));
+    eprintln!("closed {e_closed:.1e}, quadrature at {bits} bits {e_quad:.1e}");
+    assert!(e_closed < 1e-26, "closed form {e_closed:e}");
+    assert!(e_quad < 1e-26, "quadrature at {bits} bits: {e_quad:e}");
 }

@@ -22,7 +22,11 @@
 //!   of 1.0e-14: the graded cells now take P* outside at d ≥ diam/4 with z ≤ d/8);
 //! - the edge tails 2e-6 beside a corner 1e-7 across that the tangent plane left of a fat
 //!   triangle (budget 5000, seed 204 of the hunter before rotations: 4.5e-12 against a bound of
-//!   4.7e-13; the graded cells now come first beside any triangle with p low).
+//!   4.7e-13; the graded cells now come first beside any triangle with p low);
+//! - the edge tails with P* 3.6e-10 outside a 5.7° vertex and p 7.8e-5 above it (budget 5000,
+//!   seed 402 of the rotating hunter: 2.18e-14 against a bound of 1.0e-14; the tails of the
+//!   vertex's two edges are O(1) there and cancelled by 88; the star, which loses (d/z)² < 1,
+//!   is now taken where P* is outside with d < z unless the tails cancel by at most 8).
 //!
 //! The seeds name the hunts that found them. The expected values are
 //! Lambert's point-to-polygon formula at 512 bits (`verify::lambert`, which uses no H function
@@ -38,7 +42,7 @@ mod sensitivity;
 
 type Case = (&'static str, [f64; 3], [f64; 3], [[f64; 3]; 3]);
 
-const FINDS: [Case; 19] = [
+const FINDS: [Case; 20] = [
     (
         "tip of a 3.6e-8 needle, tilted normal (the note's find)",
         [
@@ -359,6 +363,20 @@ const FINDS: [Case; 19] = [
             [0.0, 0.0, 0.0],
             [1.0, 0.0, 0.0],
             [0.35426305020693377, 0.5578983583895013, 0.0],
+        ],
+    ),
+    (
+        "budget 5000, seed 402: tails, P* 5e-10 outside a 5.7° vertex with p 7.8e-5 above it, n_p tilted 60° (2.18e-14 before, bound 1.0e-14)",
+        [
+            3.4717356462570327e-10,
+            3.942028036924383e-10,
+            7.78738366753148e-05,
+        ],
+        [0.2507377584543548, -0.8273175733775825, -0.5026690852498431],
+        [
+            [0.0, 0.0, 0.0],
+            [1.0, 0.0, 0.0],
+            [0.6368001408576083, 0.0640013394363927, 0.0],
         ],
     ),
 ];

@@ -1,7 +1,8 @@
 //! `radcol hunt [--kernel K] [--budget N] [--seed S] [--bound B] [--json] [--catalogue FILE]`:
-//! search each kernel's input space for the worst f64 error against the 384-bit closed form
-//! (see `radcol::verify::hunt`), check the worst find's reference by an independent route, and
-//! print one line per kernel (or JSON), and for the collocation integral the worst point of
+//! search each kernel's input space for the worst f64 error against the closed form in
+//! multiple precision (128 bits, verified at a second precision; see `radcol::verify::hunt`),
+//! check the worst find's reference by an independent route, and print one line per kernel
+//! (or JSON, with the hunt's wall-clock seconds and evaluations per second), and for the collocation integral the worst point of
 //! each f64 route met on the way. With `--catalogue FILE`, finds above the bound are
 //! appended to that catalogue (reference/extreme.tsv) with their check. Exit code 1 when a
 //! find exceeds the bound: relative error above max(B, 4× its input sensitivity), B = 1e-14
@@ -44,7 +45,9 @@ pub fn run(
     let mut above = 0;
     let mut rows = String::new();
     for k in kernels {
+        let t0 = std::time::Instant::now();
         let h = hunt::hunt(k, budget, seed);
+        let secs = t0.elapsed().as_secs_f64();
         let Some(w) = h.worst else {
             out.push(serde_json::json!({"kernel": h.kernel, "evaluations": h.evaluations, "worst": null}));
             continue;
@@ -55,7 +58,7 @@ pub fn run(
         if exceeds {
             above += 1;
             rows.push_str(&format!(
-                "hunt-{}-{}\t{}\t{}\tfound by `radcol hunt --seed {seed}` ({} evaluations)\tvalue\t{}\tclosed form at 384 bits; {how} agrees to {digits:.0} digits; route {}; input sensitivity {:.1e}\t{allowed:e}\t{:e}\texceeds\n",
+                "hunt-{}-{}\t{}\t{}\tfound by `radcol hunt --seed {seed}` ({} evaluations)\tvalue\t{}\tclosed form at 128 bits, verified at a second precision; {how} agrees to {digits:.0} digits; route {}; input sensitivity {:.1e}\t{allowed:e}\t{:e}\texceeds\n",
                 h.kernel,
                 seed,
                 h.kernel,
@@ -74,9 +77,10 @@ pub fn run(
                 format!("  route {}", w.route)
             };
             println!(
-                "{:<12} {:>8} evals  worst rel {:.2e} (sensitivity {:.1e}){}{route}  at {}  (reference checked: {how}, {digits:.0} digits)",
+                "{:<12} {:>8} evals ({:.0}/s)  worst rel {:.2e} (sensitivity {:.1e}){}{route}  at {}  (reference checked: {how}, {digits:.0} digits)",
                 h.kernel,
                 h.evaluations,
+                h.evaluations as f64 / secs,
                 w.rel,
                 w.sensitivity,
                 if exceeds { " > bound" } else { "" },
@@ -97,6 +101,7 @@ pub fn run(
         }
         let mut j = w.to_json();
         j["evaluations"] = h.evaluations.into();
+        j["seconds"] = secs.into();
         j["check"] = serde_json::json!({"how": how, "digits": digits});
         j["exceeds"] = exceeds.into();
         j["routes"] = h.by_route.iter().map(hunt::Find::to_json).collect();

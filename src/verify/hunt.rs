@@ -1,5 +1,6 @@
 //! The worst-case hunter behind `radcol hunt`: a search of the whole input space of a kernel
-//! for the inputs that maximise the error of its f64 route against the 384-bit closed form,
+//! for the inputs that maximise the error of its f64 route against the closed form in multiple
+//! precision (128 bits, verified at a second precision: [`reference()`]),
 //! because every grid (the sweep's included) has blind spots between its points.
 //!
 //! Parameters are searched on log scales, relative to the features where the formulas are
@@ -22,7 +23,7 @@
 //! The search maximises the error against the bound, not the bare error: where the integral is
 //! ill-conditioned in its inputs, a relative error within 4× its input sensitivity (the sum
 //! over the inputs of the relative change of the reference under one ulp of that input, at
-//! 384 bits; [`sensitivity`]) is the binary inputs' own uncertainty, not a defect. The score of a
+//! the reference's precision; [`sensitivity`]) is the binary inputs' own uncertainty, not a defect. The score of a
 //! point is rel / max(1e-14, 4·sensitivity) (the sensitivity is measured only where rel >
 //! 1e-14, and counts as 0 below), so a score above 1 is a find above the bound
 //! ([`SCORE_FLOOR`]). For the collocation integral each find also names the f64 route that
@@ -63,7 +64,7 @@ pub struct Find {
 pub const SCORE_FLOOR: f64 = 1e-14;
 
 /// Σ over the f64 inputs of |ref(x + ulp) − ref(x)| / |ref(x)| (one input moved up by one ulp
-/// at a time; 0 moves to the least subnormal), the reference at [`methods::REF_BITS`]: for H,
+/// at a time; 0 moves to the least subnormal), the reference that of [`reference()`]: for H,
 /// the five inputs a, b, x, y, z; for the collocation integral the fifteen coordinates of p,
 /// n_p and the vertices (n_q the normal of the moved vertices' plane). None where a moved reference has no value.
 pub fn sensitivity(k: Kernel, c: &Case) -> Option<f64> {
@@ -111,7 +112,7 @@ pub fn sensitivity(k: Kernel, c: &Case) -> Option<f64> {
             .collect(),
         Case::Li2(_) => return None,
     };
-    let _p = Precision::set(methods::REF_BITS);
+    let _p = Precision::set(HUNT_BITS + 64);
     let mut sum = 0.0;
     for m in &moved {
         let Val::M(v) = reference(k, m)? else {
@@ -314,22 +315,77 @@ fn case_of(k: Kernel, x: &[f64]) -> Case {
     }
 }
 
-/// The reference at [`methods::REF_BITS`]: for the collocation integral the multiple-precision
-/// route on the placed vertices with the normal of their own plane (a placed triangle's f64
-/// normal is perpendicular to it only to rounding), as the f64 route under test takes it
-/// ([`crate::collocation::Triangle::from_vertices`]); for H, [`methods::reference`].
-pub fn reference(k: Kernel, c: &Case) -> Option<Val> {
-    match c {
-        Case::Colloc(cc) => {
-            let _p = Precision::set(methods::REF_BITS);
+/// The precision of the hunt's references (bits): each is verified at a second, wider
+/// precision (see [`reference()`]), so that it is correct to far below the 1e-16 the f64 routes
+/// are measured at, at a fraction of the cost of 384 bits.
+pub const HUNT_BITS: u32 = 128;
+
+/// The closed form at `bits` (no verification of its own beyond the H entry points'): for the
+/// collocation integral the multiple-precision route on the placed vertices with the normal
+/// of their own plane (a placed triangle's f64 normal is perpendicular to it only to
+/// rounding), as the f64 route under test takes it
+/// ([`crate::collocation::Triangle::from_vertices`]); for H, [`crate::kernels::h`].
+pub fn reference_at(k: Kernel, c: &Case, bits: u32) -> Option<Float> {
+    let _p = Precision::set(bits);
+    match (k, c) {
+        (Kernel::Colloc, Case::Colloc(cc)) => {
             let tri =
                 crate::collocation::Triangle::<Float>::from_vertices(cc.tri.map(|v| lift(&v)))
                     .ok()?;
-            crate::collocation::integral(&lift(&cc.p), &lift(&cc.np), &tri)
-                .ok()
-                .map(Val::M)
+            crate::collocation::integral(&lift(&cc.p), &lift(&cc.np), &tri).ok()
         }
-        _ => methods::reference(k, c),
+        (Kernel::H { m, n, p }, Case::H(h)) => {
+            let f = |v: f64| <Float as Real>::from_f64(v);
+            let q = crate::kernels::Query::new(f(h.a), f(h.b), f(h.x), f(h.y), f(h.z));
+            crate::kernels::h(m, n, p, &q, crate::kernels::Form::Stable).ok()
+        }
+        _ => None,
+    }
+}
+
+/// Most bits a collocation reference escalates to before it gives up (None).
+pub const MAX_HUNT_BITS: u32 = 2048;
+
+/// The first precision of a collocation reference.
+pub const COLLOC_START_BITS: u32 = HUNT_BITS;
+
+/// The relative agreement of two precisions at which a collocation reference is accepted:
+/// 2⁻⁹⁰ ≈ 8·10⁻²⁸, far below the 1e-16 the f64 routes are measured at, and loose enough that
+/// a point losing up to ~40 of 128 bits passes at the first two precisions (at 2⁻¹²⁰, half
+/// of the hunt's random starts needed a third evaluation).
+pub const COLLOC_AGREE_LOG2: i32 = -90;
+
+/// The hunt's reference, verified the mpmath way (Ziv's strategy): for H,
+/// [`crate::kernels::h`] at [`HUNT_BITS`], which evaluates at P and P + 32, P + 64, … bits
+/// until two agree to 4 ulps of P (see `kernels::scale`); for the collocation integral, whose
+/// multiple-precision route picks no guard bits of its own where the geometry cancels (the
+/// height of p over a plane 10⁸ diameters away, the clip), the same here: the closed form at
+/// b = [`COLLOC_START_BITS`] and at b + 32, accepted when they agree to
+/// 2^[`COLLOC_AGREE_LOG2`] relative, else again at b + 64, b + 128, … up to
+/// [`MAX_HUNT_BITS`]; the wider value is returned. (Before, every reference was the closed form at 384 bits,
+/// verified for H at 416 — and inside that again by each table's own entry point: 0.01–0.1 s
+/// each for the recursion kernels, most of it in building the Li₂/Cl₂ series tables anew
+/// at each point's precision.)
+pub fn reference(k: Kernel, c: &Case) -> Option<Val> {
+    if k != Kernel::Colloc {
+        return reference_at(k, c, HUNT_BITS).map(Val::M);
+    }
+    let tol = Float::with_val(HUNT_BITS, 2f64.powi(COLLOC_AGREE_LOG2));
+    let mut bits = COLLOC_START_BITS;
+    let mut lo = reference_at(k, c, bits)?;
+    let mut extra = 32;
+    loop {
+        let hi = reference_at(k, c, bits + extra)?;
+        let d = Float::with_val(bits + extra, &hi - &lo).abs();
+        if d <= tol.clone() * hi.clone().abs() {
+            return Some(Val::M(hi));
+        }
+        if bits + extra >= MAX_HUNT_BITS {
+            return None;
+        }
+        bits += extra;
+        lo = hi;
+        extra *= 2;
     }
 }
 
@@ -352,8 +408,8 @@ fn evaluate(k: Kernel, x: &[f64]) -> Option<Find> {
         return None;
     }
     let rel = {
-        let _p = Precision::set(methods::REF_BITS);
-        ((Float::with_val(methods::REF_BITS, *g) - w).abs() / w.clone().abs()).to_f64()
+        let _p = Precision::set(w.prec());
+        ((Float::with_val(w.prec(), *g) - w).abs() / w.clone().abs()).to_f64()
     };
     let sens = if rel > SCORE_FLOOR {
         sensitivity(k, &c).unwrap_or(0.0)
@@ -371,6 +427,20 @@ fn evaluate(k: Kernel, x: &[f64]) -> Option<Find> {
         score: rel / SCORE_FLOOR.max(4.0 * sens),
         route,
     })
+}
+
+/// The first `n` random starts a hunt on `k` from `seed` draws (its parameters and their
+/// cases), for measuring the cost of the reference and of the f64 route on them.
+pub fn random_starts(k: Kernel, n: usize, seed: u64) -> Vec<(Vec<f64>, Case)> {
+    let (lo, hi) = bounds(k);
+    let mut rng = SplitMix64::new(seed ^ 0x005e_ed0f_4a11);
+    (0..n)
+        .map(|_| {
+            let x: Vec<f64> = (0..lo.len()).map(|i| rng.range(lo[i], hi[i])).collect();
+            let c = case_of(k, &x);
+            (x, c)
+        })
+        .collect()
 }
 
 /// Hunt on `k` with `budget` evaluations from `seed`.
@@ -444,6 +514,23 @@ fn lambert(c: &CollocCase) -> Float {
     super::lambert::lambert(&p, &np, &nq, &[v[0].clone(), v[1].clone(), v[2].clone()])
 }
 
+/// The precision of the semi-analytic quadrature of H_{m,n,p} at `h`: 128 bits plus what its
+/// integrand loses. The inner η-integral is expanded in v = η − y,
+/// η^n = Σ_k C(n,k) y^{n−k} v^k, and each ∫ v^k/(w² + v²)^{p/2} dv over the range
+/// [−y, bξ/a − y] is a difference of antiderivatives at its two ends: beside a thin triangle
+/// with |y| ≫ b each of the n + 1 factors |y|/b costs its bits (H_{1,3,4} at b = 7.3e-4,
+/// y = 6.0e5: 30 bits each, 120 of 128 — the quadrature agreed with the closed form and with
+/// mpmath to 2 digits there; with these guard bits, to 30).
+pub fn quadrature_bits(n: u32, y: f64, b: f64) -> u32 {
+    let ratio = (2.0 + y.abs() / b).log2().ceil();
+    let lost = if ratio.is_finite() {
+        ((n + 1) as f64 * ratio).min(4096.0) as u32
+    } else {
+        4096
+    };
+    128 + lost + 16
+}
+
 /// The independent check of a find's reference: (how, digits agreeing with the reference).
 pub fn independent_check(k: Kernel, f: &Find) -> (String, f64) {
     let c = case_of(k, &f.params);
@@ -467,7 +554,8 @@ pub fn independent_check(k: Kernel, f: &Find) -> (String, f64) {
             ("Lambert's formula at 512 bits".into(), digits(&l))
         }
         (Kernel::H { m, n, p }, Case::H(h)) => {
-            let _q = Precision::set(128);
+            let bits = quadrature_bits(n, h.y, h.b);
+            let _q = Precision::set(bits);
             let f = |v: f64| <Float as Real>::from_f64(v);
             let q = crate::kernels::Query::new(f(h.a), f(h.b), f(h.x), f(h.y), f(h.z));
             let tol = f(1e-24);
@@ -478,7 +566,7 @@ pub fn independent_check(k: Kernel, f: &Find) -> (String, f64) {
             };
             match e {
                 Ok(v) => (
-                    "semi-analytic adaptive quadrature (128 bits, tol 1e-24)".into(),
+                    format!("semi-analytic adaptive quadrature ({bits} bits, tol 1e-24)"),
                     digits(&Float::with_val(methods::REF_BITS, &v)),
                 ),
                 Err(e) => (format!("quadrature failed: {e}"), 0.0),

@@ -23,7 +23,8 @@
 //!
 //! f64 uses one process-wide table computed once with MPFR at 85 bits and rounded to f64
 //! (so each coefficient and constant is correctly rounded up to a double rounding); other
-//! types use a thread-local cache keyed by (TypeId, precision in bits).
+//! types use a thread-local cache keyed by (TypeId, precision in bits), built at multiples of
+//! 32 bits and rounded down from the next multiple for the precisions between.
 
 use crate::precision::{Precision, Real};
 use std::any::{Any, TypeId};
@@ -262,26 +263,104 @@ fn f64_tables() -> &'static Tables<f64> {
     })
 }
 
+/// Precisions are built in steps of this many bits: a precision that is not a multiple of it
+/// takes the tables of the next multiple, rounded down to it (`derive`). The guard bits of
+/// the multiple-precision H routes depend on the point, so a hunt over 10⁵ points asks for
+/// hundreds of distinct precisions; building each (the O(n²) tangent-number recurrence,
+/// n ≈ 0.3·bits terms) cost 0.05–3 s at 400–2400 bits and was most of the reference's time.
+pub const BUCKET_BITS: u32 = 32;
+
+/// How many derived tables (precisions off the [`BUCKET_BITS`] grid) a thread keeps.
+const DERIVED_KEPT: usize = 8;
+
+type Key = (TypeId, u32);
+
 thread_local! {
-    static CACHE: RefCell<HashMap<(TypeId, u32), Rc<dyn Any>>> = RefCell::new(HashMap::new());
+    /// Tables built at precisions on the grid (and at any precision below 64 bits).
+    static CACHE: RefCell<HashMap<Key, Rc<dyn Any>>> = RefCell::new(HashMap::new());
+    /// The most recently used derived tables, newest first.
+    static DERIVED: RefCell<Vec<(Key, Rc<dyn Any>)>> = const { RefCell::new(Vec::new()) };
 }
 
-/// The tables of `R` at the current precision (f64: the static table; others: cached per
-/// thread and precision, built on first use).
+/// The tables at `bits` (thread precision `bits`) from tables `t` built at a higher
+/// precision: every value rounded to `bits` (a double rounding: within one ulp of the value
+/// built at `bits` directly, which the 32 guard bits of the series absorb), π and 2π split
+/// again as hi + lo at `bits`, and `t`'s term-count thresholds, which ask for at least as
+/// many terms as `bits` needs (they put the truncation below 2^−t.bits).
+fn derive<R: Real>(t: &Tables<R>, bits: u32) -> Tables<R> {
+    let resplit = |hi: &R, lo: &R| {
+        let h = round(hi);
+        // hi − h is exact at t's precision (h is hi rounded), then + lo once rounded
+        let rest = (hi.clone() - &h) + lo;
+        (h, round(&rest))
+    };
+    let (pi, pi_lo) = resplit(&t.pi, &t.pi_lo);
+    let (two_pi, two_pi_lo) = resplit(&t.two_pi, &t.two_pi_lo);
+    Tables {
+        bits,
+        c: t.c.iter().map(round).collect(),
+        d: t.d.iter().map(round).collect(),
+        e: t.e.iter().map(round).collect(),
+        thr_li2: t.thr_li2.clone(),
+        thr_cl2: t.thr_cl2.clone(),
+        zeta2: round(&t.zeta2),
+        pi2_3: round(&t.pi2_3),
+        pi,
+        pi_lo,
+        two_pi,
+        two_pi_lo,
+        two_pi_3: round(&t.two_pi_3),
+        ln2: round(&t.ln2),
+    }
+}
+
+/// The tables built at `bits` exactly (cached per thread for good).
+fn built<R: Real>(bits: u32) -> Rc<dyn Any> {
+    let key = (TypeId::of::<R>(), bits);
+    if let Some(a) = CACHE.with(|c| c.borrow().get(&key).cloned()) {
+        return a;
+    }
+    let a: Rc<dyn Any> = {
+        let _g = Precision::set(bits);
+        Rc::new(build::<R>(bits))
+    };
+    CACHE.with(|c| c.borrow_mut().insert(key, a.clone()));
+    a
+}
+
+/// The tables of `R` at the current precision (f64: the static table; others: per thread,
+/// built on first use at each multiple of [`BUCKET_BITS`] and derived from the next one up
+/// for the precisions between, see `derive`).
 pub fn with_tables<R: Real, T>(f: impl FnOnce(&Tables<R>) -> T) -> T {
     if TypeId::of::<R>() == TypeId::of::<f64>() {
         let t: &dyn Any = f64_tables();
         return f(t.downcast_ref::<Tables<R>>().expect("R is f64"));
     }
     let bits = R::precision_bits();
-    let key = (TypeId::of::<R>(), bits);
-    let found = CACHE.with(|c| c.borrow().get(&key).cloned());
-    let any = match found {
-        Some(a) => a,
-        None => {
-            let a: Rc<dyn Any> = Rc::new(build::<R>(bits));
-            CACHE.with(|c| c.borrow_mut().insert(key, a.clone()));
-            a
+    let any = if bits < 64 || bits % BUCKET_BITS == 0 {
+        built::<R>(bits)
+    } else {
+        let key = (TypeId::of::<R>(), bits);
+        let found = DERIVED.with(|d| {
+            let mut d = d.borrow_mut();
+            let i = d.iter().position(|(k, _)| *k == key)?;
+            let e = d.remove(i);
+            d.insert(0, e.clone());
+            Some(e.1)
+        });
+        match found {
+            Some(a) => a,
+            None => {
+                let base = built::<R>(bits.div_ceil(BUCKET_BITS) * BUCKET_BITS);
+                let base = base.downcast::<Tables<R>>().expect("cache keyed by TypeId");
+                let a: Rc<dyn Any> = Rc::new(derive(&base, bits));
+                DERIVED.with(|d| {
+                    let mut d = d.borrow_mut();
+                    d.insert(0, (key, a.clone()));
+                    d.truncate(DERIVED_KEPT);
+                });
+                a
+            }
         }
     };
     let t = any.downcast::<Tables<R>>().expect("cache keyed by TypeId");

@@ -3,12 +3,12 @@
 //! f64 route; each row gives the command that reproduces it (`radcol hunt --kernel K --budget N
 //! --seed S` prints the same worst and its route's worst), the input sensitivity and the
 //! bound max(1e-14, 4× sensitivity), and whether the find is within it. The budgets are fixed
-//! (so the page is reproducible, not cut short by the machine's load), chosen for about a
-//! minute of one core: the collocation integral costs ~4 ms per evaluation (its 384-bit
-//! reference, and 15 more where the sensitivity is measured), most H kernels under 30 ms,
-//! but H_1_3_4, H_0_1_2, H_0_2_4 and H_1_2_4 0.8–1.8 s (their 384-bit references), so the H
-//! kernels get only a few evaluations here; their longer hunts are `radcol hunt --kernel K`.
-
+//! (so the page is reproducible, not cut short by the machine's load), chosen for a few
+//! minutes of one core: the collocation integral costs ~3 ms per evaluation (its reference at
+//! 128 and 160 bits, and 15 more where the sensitivity is measured), the H kernels 0.1–4 ms
+//! (their references at 128 bits plus guard bits, verified at a second precision), and the
+//! independent check of an H kernel's worst find, the semi-analytic quadrature, up to a
+//! minute; the longer hunts are `radcol hunt --kernel K`.
 use crate::verify::hunt::{self, Find};
 use crate::verify::methods::{self, Kernel};
 use std::fmt::Write as _;
@@ -18,9 +18,11 @@ use std::time::Instant;
 /// The seed of the page's hunts.
 pub const SEED: u64 = 1;
 
-/// Evaluations per kernel: (collocation, each H kernel), full and `--quick`.
+/// Evaluations per kernel: (collocation, each H kernel), full and `--quick`. The quick page
+/// (which `radcol report --quick` and tests/report.rs write) keeps 4 per H kernel: at 20, the
+/// independent quadrature checks of the finds' references took minutes of the test suite.
 pub fn budgets(quick: bool) -> (usize, usize) {
-    if quick { (200, 4) } else { (1500, 10) }
+    if quick { (200, 4) } else { (1500, 100) }
 }
 
 fn row(md: &mut String, k: &str, route: &str, f: &Find, budget: usize, secs: Option<f64>) {
@@ -89,13 +91,14 @@ pub fn write_page_with(
          and heights, positions relative to edges, vertices and tips, the point's normal; for the \
          collocation integral the triangle, point and normal also rotated in Δ's plane or in 3-D, \
          scaled and shifted) for the inputs that maximise the f64 route's relative error against \
-         the 384-bit closed form of the same binary inputs: random starts (a fifth of the budget), \
+         the closed form in multiple precision of the same binary inputs (128 bits plus guard bits, \
+         verified at a second precision): random starts (a fifth of the budget), \
          then a local search from the worst eight. A find counts only above the bound \
          max(1e-14, 4× its input sensitivity), the sensitivity being the summed relative change of \
-         the 384-bit value under one ulp of each input, measured where the error exceeds 1e-14 \
+         that value under one ulp of each input, measured where the error exceeds 1e-14 \
          (0 below). The strict hunt of CI (tests/hunt.rs) runs the collocation integral at budget \
          400 on three seeds; this page runs {bc} evaluations for the collocation integral and {bh} \
-         for each H kernel (some of whose 384-bit references take up to 2 s), seed {SEED}. Each worst find's reference is checked by an independent \
+         for each H kernel, seed {SEED}. Each worst find's reference is checked by an independent \
          route (Lambert's formula at 512 bits; the semi-analytic quadrature for H).\n"
     )
     .ok();
@@ -145,7 +148,7 @@ pub fn write_page_with(
     writeln!(md, "## Independent checks of the worst finds' references\n").ok();
     writeln!(
         md,
-        "| kernel | check | digits agreeing with the 384-bit reference |"
+        "| kernel | check | digits agreeing with the reference |"
     )
     .ok();
     writeln!(md, "|---|---|---|").ok();

@@ -26,7 +26,12 @@
 //! - the edge tails with P* 3.6e-10 outside a 5.7° vertex and p 7.8e-5 above it (budget 5000,
 //!   seed 402 of the rotating hunter: 2.18e-14 against a bound of 1.0e-14; the tails of the
 //!   vertex's two edges are O(1) there and cancelled by 88; the star, which loses (d/z)² < 1,
-//!   is now taken where P* is outside with d < z unless the tails cancel by at most 8).
+//!   is now taken where P* is outside with d < z unless the tails cancel by at most 8);
+//! - the graded cells 6e-11 beside the vertex of a rotated needle 3e-2 × 3e-6 that the tangent
+//!   plane clipped to a sliver 2e-17 wide (budget 3000, seed 11: 1.04e-8 against a bound of
+//!   3.1e-10): Δ's normal, the cross product of the needle's edges in f64, was off by 2.4e-13,
+//!   and P*'s height (from the exact plane) and the cells' frame (from that normal) described
+//!   two planes; the normal is now the double-double area vector rounded once.
 //!
 //! The seeds name the hunts that found them. The expected values are
 //! Lambert's point-to-polygon formula at 512 bits (`verify::lambert`, which uses no H function
@@ -42,7 +47,7 @@ mod sensitivity;
 
 type Case = (&'static str, [f64; 3], [f64; 3], [[f64; 3]; 3]);
 
-const FINDS: [Case; 20] = [
+const FINDS: [Case; 21] = [
     (
         "tip of a 3.6e-8 needle, tilted normal (the note's find)",
         [
@@ -377,6 +382,28 @@ const FINDS: [Case; 20] = [
             [0.0, 0.0, 0.0],
             [1.0, 0.0, 0.0],
             [0.6368001408576083, 0.0640013394363927, 0.0],
+        ],
+    ),
+    (
+        "budget 3000, seed 11: graded, p 6e-11 beside the vertex of a rotated needle 3e-2 long and 3e-6 wide, which the tangent plane leaves as a sliver 2e-17 wide (1.04e-8 before, bound 3.1e-10)",
+        [
+            -1.989051315058513e-11,
+            5.826817956579052e-11,
+            1.7055171721540877e-11,
+        ],
+        [-0.070103124624515, 0.25809652930173616, -0.9635723810281602],
+        [
+            [0.0, 0.0, 0.0],
+            [
+                0.02523703920436653,
+                -0.022021180566072135,
+                -0.007288737840986639,
+            ],
+            [
+                0.005766710526605865,
+                -0.005028320086687682,
+                -0.0016645458951989101,
+            ],
         ],
     ),
 ];

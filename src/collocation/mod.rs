@@ -163,16 +163,30 @@ pub(crate) fn area_vector_stable<R: Real>(v: &[V3<R>; 3]) -> V3<R> {
 }
 
 /// The unit normal of a triangle (right-hand rule), computed at scale ~1.
+///
+/// In f64 the area vector is taken in double-double ([`dd::area_vector`]) and rounded once,
+/// so the normal is right to a few ε whatever the triangle's shape: the cross product of a
+/// needle's edges in f64 loses ε·(product of the edges)/(twice the area), 2.4·10⁻¹³ on a
+/// needle 3·10⁻² long and 3·10⁻⁶ wide, and the graded cells, which take P*, its height and
+/// the in-plane frame from this normal, then mixed two planes: beside such a needle's vertex,
+/// 6·10⁻¹¹ from p, the value of ⟨q − p, n_p⟩ on a visible sliver 2·10⁻¹⁷ wide was off by
+/// 2.4·10⁻²⁴ (3.5·10⁻⁹ of it) and the integral by 1.04·10⁻⁸ (the hunter's find,
+/// tests/hunt_finds.rs).
 fn unit_normal<R: Real>(v: &[V3<R>; 3]) -> Option<V3<R>> {
     let k = rescale_exponent(v.iter());
-    if k == 0 {
-        return unit(&area_vector_stable(v));
+    let scaled;
+    let v = if k == 0 {
+        v
+    } else {
+        scaled = [ldexp_v(&v[0], k), ldexp_v(&v[1], k), ldexp_v(&v[2], k)];
+        &scaled
+    };
+    if R::FIXED {
+        let f = |v: &V3<R>| [v[0].to_f64(), v[1].to_f64(), v[2].to_f64()];
+        let c = dd::area_vector(&f(&v[0]), &f(&v[1]), &f(&v[2]));
+        return unit(&lift(&c));
     }
-    unit(&area_vector_stable(&[
-        ldexp_v(&v[0], k),
-        ldexp_v(&v[1], k),
-        ldexp_v(&v[2], k),
-    ]))
+    unit(&area_vector_stable(v))
 }
 
 impl<R: Real> Triangle<R> {
@@ -369,6 +383,17 @@ mod dd {
         ];
         let m = |x: D, y: f64| mul(x, D(y, 0.0));
         add(add(m(c[0], n[0]), m(c[1], n[1])), m(c[2], n[2])).0
+    }
+    /// (v₁ − v₀) × (v₂ − v₀) in double-double from the input coordinates, rounded once to
+    /// f64 (each component to within a few ε of its exact value).
+    pub fn area_vector(v0: &[f64; 3], v1: &[f64; 3], v2: &[f64; 3]) -> [f64; 3] {
+        let a = diff(v1, v0);
+        let b = diff(v2, v0);
+        [
+            add(mul(a[1], b[2]), neg(mul(a[2], b[1]))).0,
+            add(mul(a[2], b[0]), neg(mul(a[0], b[2]))).0,
+            add(mul(a[0], b[1]), neg(mul(a[1], b[0]))).0,
+        ]
     }
     /// ⟨p − v₀, n̂⟩ with n̂ the unit normal of (v₀, v₁, v₂) oriented like `n`.
     pub fn height(p: &[f64; 3], v: &[[f64; 3]; 3], n: &[f64; 3]) -> f64 {

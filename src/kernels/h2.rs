@@ -27,9 +27,29 @@
 //! the logarithms O(1) near Δ). The Li₂ argument q e^{iψ} has modulus q < 1 and is formed
 //! without trigonometry: cos ψ = (t² − h²)/(h²+t²), sin ψ = −2|h|t/(h²+t²).
 //!
-//! Stability: the only singular term as z → 0 is −Ω ln z, with Ω exact; outside (Ω = 0) there is
-//! no ln z at all and z = 0 gives the finite value (q = 0, F = Cl₂). Every other term is
-//! bounded by O(1)·Δφ, so near Δ there is no cancellation beyond O(1). Far from Δ
+//! With P's foot in the closed triangle (Ω ≠ 0, every h ≥ 0) and z > 0, f64 and multiple
+//! precision alike take ℓ = z in the edge terms instead (Σ Δφ = Ω takes −Ω ln(z/ℓ) into them):
+//!
+//! ```text
+//! H_{0,0,2} = Σ_e ½ [ 2 ln((s+h)/z) Δφ + F(ψ₂) − F(ψ₁) ]   (foot in Δ, z > 0)
+//! ```
+//!
+//! every logarithm ≥ 0 (taken as ln1p((s + h − z)/z), s − z = h²/(s + z)); with the foot
+//! outside (Ω = 0, Σ sgn(h)Δφ = 0) ℓ is the s + |h| of the edge of largest Δφ, so that the
+//! logarithms are of ratios of the edges' own s + |h| (beside a needle of b/a = 1.6e-11, the
+//! foot 0.7 local widths below its middle at z = 0, the bottom edge's and the hypotenuse's
+//! ln((s+|h|)/ℓ)Δφ were each ~π ln(ℓ/h) ≈ 80 against a value of 2.7: f64 off by 1.6e-14,
+//! now 5e-17). With ℓ the
+//! triangle's size, −Ω ln(z/ℓ) and the edges' ln((s+h)/ℓ)Δφ are each ~2π ln(ℓ/z) and cancel
+//! wherever every h is small against ℓ too: over a needle, within its local width, at a
+//! height of the order of that width (the hunter's find H_{0,0,2} on a needle of aspect
+//! 10¹¹, P over its middle 0.05 widths above the bottom edge at z = 0.7 widths: terms of 164
+//! for a value of 3.6, f64 off by 2.3e-14; now 3.5e-17).
+//!
+//! Stability: the only singular term as z → 0 is ln((s+h)/z) ~ −ln z, multiplied by Δφ ≥ 0 (their sum is
+//! Ω); outside (Ω = 0) there is no ln z at all and z = 0 gives the finite value (q = 0,
+//! F = Cl₂). Every other term is bounded by O(1)·Δφ, so near Δ there is no cancellation
+//! beyond O(1). Far from Δ
 //! (distance δ ≥ diam) the signed edge terms cancel like δ/diam: f64 then takes the Gauss
 //! route (the same geometric test [`farfield::geometric_route`] as p = 4), multiple precision
 //! adds guard bits ([`farfield::cancellation_bits`]).
@@ -93,6 +113,30 @@ pub fn h002_closed<R: Real>(e: &Edges<R>, q: &Query<R>) -> R {
     h002_closed_mag(e, q).0
 }
 
+/// ln((s + h)/z) for h ≥ 0, z > 0, s = √(h² + z²), as ln1p of (s + h − z)/z with
+/// s − z = h²/(s + z) (no cancellation as h/z → 0); where that quotient overflows (z at the
+/// bottom of f64's range), ln(s + h) − ln z, whose terms then differ by hundreds.
+fn ln_sp_over_z<R: Real>(ha: &R, s: &R, z: &R) -> R {
+    let sz = s.clone() + z;
+    let w = (ha.clone() / z) * ((sz.clone() + ha) / &sz);
+    if w.is_finite() {
+        w.ln_1p()
+    } else {
+        (s.clone() + ha).ln() - z.ln()
+    }
+}
+
+/// ln(u/v) for u, v > 0: of the quotient where it is a normal f64-range number, else
+/// ln u − ln v.
+fn ln_ratio<R: Real>(u: &R, v: &R) -> R {
+    let r = u.clone() / v;
+    if r.is_finite() && r > R::from_f64(1e-300) {
+        r.ln()
+    } else {
+        u.ln() - v.ln()
+    }
+}
+
 /// [`h002_closed`] and the sum of the magnitudes of its terms (for error estimates).
 pub fn h002_closed_mag<R: Real>(e: &Edges<R>, q: &Query<R>) -> (R, R) {
     let z2 = q.z.sqr();
@@ -100,23 +144,57 @@ pub fn h002_closed_mag<R: Real>(e: &Edges<R>, q: &Query<R>) -> (R, R) {
     let omega = e.subtended_angle(q);
     let mut sum = R::zero();
     let mut mag = R::zero();
-    if !omega.is_zero() {
-        sum -= omega * (q.z.clone() / &ell).ln();
+    // foot in the closed triangle (Ω ≠ 0, every h ≥ 0) and z > 0: −Ω ln(z/ℓ) is folded into
+    // the edges' logarithms (Σ Δφ = Ω), ln((s+h)/ℓ) − ln(z/ℓ) = ln((s+h)/z) ≥ 0, so that
+    // every edge's term is a sum of positive logarithms and the ln z singularity is in them
+    let by_z = !omega.is_zero() && !q.z.is_zero();
+    if !omega.is_zero() && !by_z {
+        sum -= omega.clone() * (q.z.clone() / &ell).ln();
         mag = sum.abs();
     }
-    for ed in &e.edges {
+    // per edge with h ≠ 0: |h|, s, s + |h|, Δφ
+    let parts: [Option<(R, R, R, R)>; 3] = std::array::from_fn(|i| {
+        let ed = &e.edges[i];
         if ed.h.is_zero() {
-            continue;
+            return None;
         }
         let ha = ed.h.abs();
         let s = (ha.sqr() + &z2).sqrt();
-        let sp = s + &ha;
-        let qq = (q.z.clone() / &sp).sqr();
+        let sp = s.clone() + &ha;
         let dphi = (ha.clone() * &ed.len).atan2(&(ha.sqr() + ed.t1.clone() * &ed.t2));
+        Some((ha, s, sp, dphi))
+    });
+    // foot outside (Ω = 0, Σ sgn(h) Δφ = 0): the logarithms' length is the s + |h| of the edge
+    // of largest Δφ rather than ℓ, so that two edges the foot is close to against ℓ (beside a
+    // needle, or by a vertex) do not each carry ln((s+|h|)/ℓ)Δφ ~ π ln(ℓ/h) to cancel
+    let lref = if omega.is_zero() {
+        parts
+            .iter()
+            .flatten()
+            .fold(None::<(&R, &R)>, |best, (_, _, sp, dphi)| match best {
+                Some((_, d)) if *d >= *dphi => best,
+                _ => Some((sp, dphi)),
+            })
+            .map(|(sp, _)| sp.clone())
+    } else {
+        None
+    };
+    for (ed, part) in e.edges.iter().zip(&parts) {
+        let Some((ha, s, sp, dphi)) = part else {
+            continue;
+        };
+        let lnr = if by_z {
+            ln_sp_over_z(ha, s, &q.z)
+        } else if let Some(r) = &lref {
+            ln_ratio(sp, r)
+        } else {
+            (sp.clone() / &ell).ln()
+        };
+        let qq = (q.z.clone() / sp).sqr();
         let (lg, f2, f1) = (
-            (sp / &ell).ln().ldexp(1) * dphi,
-            f_edge(&ed.t2, &ha, &qq),
-            f_edge(&ed.t1, &ha, &qq),
+            lnr.ldexp(1) * dphi,
+            f_edge(&ed.t2, ha, &qq),
+            f_edge(&ed.t1, ha, &qq),
         );
         mag += (lg.abs() + f2.abs() + f1.abs()).ldexp(-1);
         let term = lg + f2 - f1;

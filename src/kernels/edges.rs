@@ -35,7 +35,13 @@ impl<R: Real> Edges<R> {
     pub fn new(q: &Query<R>) -> Self {
         let (a, b, x, y) = (&q.a, &q.b, &q.x, &q.y);
         let l = a.hypot(b);
-        let il = R::one() / &l;
+        // 1/ℓ as a double-double in f64: the hypotenuse's ν, τ, h and t are each rounded
+        // once from it (with 1/ℓ rounded first they carried up to 2 ulps, and a degree-3
+        // coefficient τ_η³ of the recursion's boundary integrals 6: beside the right angle of
+        // a tall triangle, where the hypotenuse's ∮ η³ν_ξ/D cancels the vertical edge's by
+        // 36, H_{1,3,4} was off by 1.5e-14; see `hyp_h`)
+        let il = R::recip_hypot(a, b);
+        let m = |v: R| R::mul_hi_lo(&v, &il);
         let bottom = Edge {
             nu_u: R::zero(),
             nu_v: -R::one(),
@@ -57,13 +63,13 @@ impl<R: Real> Edges<R> {
             len: b.clone(),
         };
         let hyp = Edge {
-            nu_u: -(b.clone() * &il),
-            nu_v: a.clone() * &il,
-            tau_u: -(a.clone() * &il),
-            tau_v: -(b.clone() * &il),
-            h: R::mul_sub(b, x, a, y) * &il,
-            t1: -((a.clone() * (a.clone() - x) + b.clone() * (b.clone() - y)) * &il),
-            t2: (a.clone() * x + b.clone() * y) * il,
+            nu_u: -m(b.clone()),
+            nu_v: m(a.clone()),
+            tau_u: -m(a.clone()),
+            tau_v: -m(b.clone()),
+            h: hyp_h_with(q, &il),
+            t1: -m(a.clone() * (a.clone() - x) + b.clone() * (b.clone() - y)),
+            t2: m(a.clone() * x + b.clone() * y),
             len: l,
         };
         Edges {
@@ -90,6 +96,18 @@ impl<R: Real> Edges<R> {
             [true, true, true] => zero,             // impossible for a > 0, b > 0
         }
     }
+}
+
+/// The signed distance h = (b x − a y)/√(a² + b²) from P to the hypotenuse's line (> 0 on
+/// the triangle's side), as [`Edges::new`] computes it: [`Real::mul_sub`] (one rounding
+/// where the products cancel) times 1/ℓ as [`Real::recip_hypot`]. The inside test
+/// [`Query::in_closed_triangle`] uses this too, so that the two agree in sign.
+pub fn hyp_h<R: Real>(q: &Query<R>) -> R {
+    hyp_h_with(q, &R::recip_hypot(&q.a, &q.b))
+}
+
+fn hyp_h_with<R: Real>(q: &Query<R>, il: &(R, R)) -> R {
+    R::mul_hi_lo(&R::mul_sub(&q.b, &q.x, &q.a, &q.y), il)
 }
 
 /// atan(w)/w without 0/0: atan is accurate to a few ulps *relative* for every w, so the

@@ -143,12 +143,11 @@ impl<R: Real> Query<R> {
     }
 
     /// (x, y) ∈ closed Δ, decided from the signs of the three signed edge distances h, each
-    /// computed as [`super::edges::Edges::new`] computes it (y, a − x and (bx − ay)/√(a²+b²)),
+    /// computed as [`super::edges::Edges::new`] computes it (y, a − x and [`super::edges::hyp_h`]),
     /// so that the two always agree.
     pub fn in_closed_triangle(&self) -> bool {
-        let (a, b, x, y) = (&self.a, &self.b, &self.x, &self.y);
-        let il = R::one() / &a.hypot(b);
-        let h_hyp = R::mul_sub(b, x, a, y) * &il;
+        let (a, x, y) = (&self.a, &self.x, &self.y);
+        let h_hyp = super::edges::hyp_h(self);
         *y >= R::zero() && a.clone() - x >= R::zero() && h_hyp >= R::zero()
     }
 }

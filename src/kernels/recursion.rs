@@ -111,9 +111,10 @@ fn edge_moment<R: Real>(e: &Edges<R>, q: &Query<R>, z2: &R, i: usize) -> EdgeMom
         let foot = match i {
             0 => (q.x.clone(), R::zero()),   // bottom: η = 0
             1 => (q.a.clone(), q.y.clone()), // vertical: ξ = a
+            // one rounding each (fused): the foot's η is a degree-3 coefficient's base
             _ => (
-                q.x.clone() + ed.h.clone() * &ed.nu_u,
-                q.y.clone() + ed.h.clone() * &ed.nu_v,
+                R::mul_add(&ed.h, &ed.nu_u, &q.x),
+                R::mul_add(&ed.h, &ed.nu_v, &q.y),
             ),
         };
         let pu = std::array::from_fn(|k| lin_pow(&foot.0, &ed.tau_u, k as u32));

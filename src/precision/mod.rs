@@ -141,6 +141,23 @@ pub trait Real:
     fn hypot(&self, other: &Self) -> Self {
         (self.sqr() + other.sqr()).sqrt()
     }
+    /// 1/√(a² + b²) as an unevaluated sum hi + lo: in f64 a double-double (relative error
+    /// ~2⁻¹⁰⁴ where a², b² are normal: 1/hypot rounds twice, up to 2 ulps, and the
+    /// hypotenuse's direction, normal and distances of [`crate::kernels::edges`], each a
+    /// product with it, inherited that: [`Real::mul_hi_lo`] rounds each once); this
+    /// default (multiple precision, at its working precision) is (1/hypot, 0).
+    fn recip_hypot(a: &Self, b: &Self) -> (Self, Self) {
+        (Self::one() / &a.hypot(b), Self::zero())
+    }
+    /// v·(hi + lo) for a pair of [`Real::recip_hypot`], rounded about once (v·hi + v·lo
+    /// with one fused multiply-add; v·hi, correctly rounded, where lo = 0).
+    fn mul_hi_lo(v: &Self, (hi, lo): &(Self, Self)) -> Self {
+        if lo.is_zero() {
+            v.clone() * hi
+        } else {
+            Self::mul_add(v, hi, &(v.clone() * lo))
+        }
+    }
     /// 1, 0 or −1.
     fn signum0(&self) -> Self {
         if *self > Self::zero() {
@@ -252,6 +269,28 @@ impl Real for f64 {
     #[inline]
     fn mul_add(a: &Self, b: &Self, c: &Self) -> Self {
         f64::mul_add(*a, *b, *c)
+    }
+    fn recip_hypot(a: &Self, b: &Self) -> (Self, Self) {
+        // ℓ² = a² + b² in double-double (products exact by FMA), ℓ = r + r_lo by one Newton
+        // step on its square root, 1/ℓ = i + i·(1 − i·r − i·r_lo) (1 − i·r exact by FMA)
+        let (a, b) = (*a, *b);
+        let (p1, p2) = (a * a, b * b);
+        let (e1, e2) = (a.mul_add(a, -p1), b.mul_add(b, -p2));
+        let (s, t) = eft::two_sum(p1, p2);
+        // outside this range the error terms are subnormal or the squares overflow
+        if !(1e-280..=1e280).contains(&s) {
+            return (1.0 / a.hypot(b), 0.0);
+        }
+        let t = t + e1 + e2;
+        let r = s.sqrt();
+        let r_lo = ((-r).mul_add(r, s) + t) / (2.0 * r);
+        let i = 1.0 / r;
+        let lo = i * ((-i).mul_add(r, 1.0) - i * r_lo);
+        (i, lo)
+    }
+    #[inline]
+    fn mul_hi_lo(v: &Self, (hi, lo): &(Self, Self)) -> Self {
+        v.mul_add(*hi, v * lo)
     }
     #[inline]
     fn mul_sub(a: &Self, b: &Self, c: &Self, d: &Self) -> Self {
@@ -409,5 +448,41 @@ mod tests {
             let next = f64::from_bits(w.to_bits() + 1);
             assert_eq!(ulp_of(w), next - w, "{w:e}");
         }
+    }
+
+    /// f64's double-double 1/√(a² + b²) against MPFR at 256 bits (an independent route: one
+    /// correctly rounded square root and division), on legs of ratio up to 10¹²: within
+    /// 2⁻¹⁰⁰ relative; and the products of [`super::Real::mul_hi_lo`] within one rounding.
+    #[test]
+    fn recip_hypot_is_double_double_accurate() {
+        use super::Real;
+        use rug::Float;
+        let mut st = 0x9e3779b97f4a7c15u64;
+        let mut rnd = move || {
+            st ^= st << 13;
+            st ^= st >> 7;
+            st ^= st << 17;
+            (st >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let (mut worst, mut worst_mul) = (0.0f64, 0.0f64);
+        for _ in 0..2000 {
+            let a = 10f64.powf(-6.0 + 12.0 * rnd());
+            let b = 10f64.powf(-6.0 + 12.0 * rnd());
+            let (hi, lo) = <f64 as Real>::recip_hypot(&a, &b);
+            let exact = Float::with_val(256, a)
+                .hypot(&Float::with_val(256, b))
+                .recip();
+            let got = Float::with_val(256, hi) + lo;
+            worst = worst.max(((got - &exact).abs() / &exact).to_f64());
+            let v = -3.0 + 6.0 * rnd();
+            let p = <f64 as Real>::mul_hi_lo(&v, &(hi, lo));
+            let pe = exact * v;
+            worst_mul = worst_mul.max(((Float::with_val(256, p) - &pe).abs() / pe.abs()).to_f64());
+        }
+        assert!(worst < 2f64.powi(-100), "recip_hypot {worst:e}");
+        assert!(
+            worst_mul <= 1.01 * f64::EPSILON / 2.0,
+            "mul_hi_lo {worst_mul:e}"
+        );
     }
 }

@@ -33,7 +33,24 @@
 //!   and P*'s height (from the exact plane) and the cells' frame (from that normal) described
 //!   two planes; the normal is now the double-double area vector rounded once.
 //!
-//! The seeds name the hunts that found them. The expected values are
+//!
+//! And the H kernels' finds (`radcol hunt --kernel H_m_n_p`, `H_FINDS`), against mpmath
+//! (reference/gen_hunt_h.py: the inner integral in closed form, the outer by mpmath.quad, at
+//! 70 and 100 digits), with the same bound (the input sensitivity of `verify::hunt`, five
+//! inputs):
+//! - H_{0,0,2} on a needle of b/a = 1.1e-11, P over its middle 0.05 widths above the bottom
+//!   edge at z = 0.7 widths (budget 3000, seed 11: 2.29e-14): −Ω ln(z/ℓ) and the long edges'
+//!   ln((s+h)/ℓ)Δφ, ~164 each, cancelled to 3.6; the logarithms are now ln((s+h)/z) ≥ 0
+//!   (`kernels::h2`);
+//! - H_{0,0,2} 0.7 widths below the middle of a needle of b/a = 1.6e-11 at z = 0 (the same
+//!   hunt after that fix: 1.60e-14): the two long edges' ln((s+|h|)/ℓ)Δφ, ~80 each, of
+//!   opposite signs; outside, the logarithms are now of ratios of the edges' s + |h|;
+//! - H_{1,3,4} just outside the right angle of a tall triangle (b/a = 8.9; budget 3000, seed
+//!   11: 1.53e-14): the hypotenuse's ∮ η³ν_ξ/D, cancelling the vertical edge's by 36, carried
+//!   the 2-ulp rounding of 1/ℓ in its ν and τ³; they are now rounded once from a
+//!   double-double 1/ℓ (`kernels::edges`).
+//!
+//! The seeds name the hunts that found them. The collocation finds' expected values are
 //! Lambert's point-to-polygon formula at 512 bits (`verify::lambert`, which uses no H function
 //! and none of the f64 routes); the bound is 1e-14 relative, or 4× the input sensitivity (one
 //! ulp of each of the 15 inputs, at 256 bits) where that is larger, as in tests/colloc_mpmath.
@@ -437,5 +454,96 @@ fn hunter_finds_beside_needle_tips_within_bound() {
         let bound = 1e-14f64.max(4.0 * sensitivity(c));
         eprintln!("{}: {e:.2e} (bound {bound:.1e})", c.0);
         assert!(e <= bound, "{}: {e:.2e} > {bound:.1e}", c.0);
+    }
+}
+
+/// (what, (m, n, p), [a, b, x, y, z], mpmath's value from reference/gen_hunt_h.py)
+type HFind = (&'static str, (u32, u32, u32), [f64; 5], &'static str);
+
+const H_FINDS: [HFind; 3] = [
+    (
+        "budget 3000, seed 11: needle of aspect 1e11, P over its middle",
+        (0, 0, 2),
+        [
+            227730.34897950463,
+            2.6088631981984694e-6,
+            113865.17448988016,
+            6.269247391724127e-8,
+            9.491668500159099e-7,
+        ],
+        "3.6111597788757709008703168464957199",
+    ),
+    (
+        "budget 3000, seed 11: just outside the right angle of a tall triangle",
+        (1, 3, 4),
+        [
+            20009.401157148855,
+            177499.96339392927,
+            20009.413717676503,
+            -0.03607444694086752,
+            3.575163177008469,
+        ],
+        "543375400.20975946117463655429165487",
+    ),
+    (
+        "budget 3000, seed 11 (after the first fix): 0.7 widths below a needle's middle, z = 0",
+        (0, 0, 2),
+        [
+            13.917267032808398,
+            2.241434424125176e-10,
+            6.958633516322586,
+            -8.217207573066839e-11,
+            0.0,
+        ],
+        "2.702707517485179644766585272051083",
+    ),
+];
+
+#[test]
+fn hunter_h_finds_within_bound_against_mpmath() {
+    use radcol::kernels::{self, Form, Query};
+    use radcol::precision::Real;
+    use radcol::verify::grid::{HCase, Meta};
+    use radcol::verify::hunt;
+    use radcol::verify::methods::{Case, Kernel};
+    for (what, (m, n, p), v, want) in &H_FINDS {
+        let q = Query::new(v[0], v[1], v[2], v[3], v[4]);
+        let got = kernels::h(*m, *n, *p, &q, Form::Stable).unwrap();
+        let _g = Precision::set(256);
+        let want = Float::with_val(256, Float::parse(want).unwrap());
+        let e = ((Float::with_val(256, got) - &want).abs() / &want).to_f64();
+        let case = Case::H(HCase {
+            a: v[0],
+            b: v[1],
+            x: v[2],
+            y: v[3],
+            z: v[4],
+            meta: Meta {
+                family: "hunt",
+                position: String::new(),
+                z_over_size: 0.0,
+                aspect: 0.0,
+            },
+        });
+        let k = Kernel::H {
+            m: *m,
+            n: *n,
+            p: *p,
+        };
+        let sens = hunt::sensitivity(k, &case).expect("a value");
+        let bound = 1e-14f64.max(4.0 * sens);
+        // the multiple-precision closed form agrees with mpmath's quadrature (35 digits)
+        let mp = {
+            let f = |x: f64| <Float as Real>::from_f64(x);
+            let q = Query::new(f(v[0]), f(v[1]), f(v[2]), f(v[3]), f(v[4]));
+            kernels::h(*m, *n, *p, &q, Form::Stable).unwrap()
+        };
+        let e_mp = ((mp - &want).abs() / &want).to_f64();
+        eprintln!("H_{m}_{n}_{p} {what}: f64 {e:.2e} (bound {bound:.1e}), 256 bits {e_mp:.1e}");
+        assert!(
+            e_mp < 1e-33,
+            "{what}: 256-bit closed form {e_mp:.1e} from mpmath"
+        );
+        assert!(e <= bound, "{what}: {e:.2e} > {bound:.1e}");
     }
 }

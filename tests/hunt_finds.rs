@@ -48,7 +48,11 @@
 //! - H_{1,3,4} just outside the right angle of a tall triangle (b/a = 8.9; budget 3000, seed
 //!   11: 1.53e-14): the hypotenuse's ∮ η³ν_ξ/D, cancelling the vertical edge's by 36, carried
 //!   the 2-ulp rounding of 1/ℓ in its ν and τ³; they are now rounded once from a
-//!   double-double 1/ℓ (`kernels::edges`).
+//!   double-double 1/ℓ (`kernels::edges`);
+//! - H_{0,1,4} beside the 10° vertex (0,0), P 4e-9 diameters from it at z = 3e-14 diameters
+//!   (budget 20000, seed 202: 2.62e-14): the closed form's shift H_{0,1} = yH_{0,0} + J_{0,1}
+//!   (κ = 14) was kept where the polar split cost more than the far field's cap and the panels
+//!   more than their budget; the split is now taken there at any cost (`kernels::farfield`).
 //!
 //! The seeds name the hunts that found them. The collocation finds' expected values are
 //! Lambert's point-to-polygon formula at 512 bits (`verify::lambert`, which uses no H function
@@ -460,7 +464,7 @@ fn hunter_finds_beside_needle_tips_within_bound() {
 /// (what, (m, n, p), [a, b, x, y, z], mpmath's value from reference/gen_hunt_h.py)
 type HFind = (&'static str, (u32, u32, u32), [f64; 5], &'static str);
 
-const H_FINDS: [HFind; 3] = [
+const H_FINDS: [HFind; 4] = [
     (
         "budget 3000, seed 11: needle of aspect 1e11, P over its middle",
         (0, 0, 2),
@@ -496,6 +500,18 @@ const H_FINDS: [HFind; 3] = [
             0.0,
         ],
         "2.702707517485179644766585272051083",
+    ),
+    (
+        "budget 20000, seed 202: beside the 10 degree vertex (0,0), z small",
+        (0, 1, 4),
+        [
+            23848804436.617714,
+            4235397537.6012244,
+            38.086652114627135,
+            86.97925859731184,
+            0.000779844206915064,
+        ],
+        "0.0003225859649949645883086390544149935",
     ),
 ];
 

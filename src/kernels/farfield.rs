@@ -206,6 +206,15 @@ pub fn refine<R: Real>(
             let [h00, h10, h01, h11] = acc;
             return Moments { h00, h10, h01, h11 };
         }
+        if let Some(t) = polar_beyond_budget(q, 2) {
+            let g = |m, n| R::from_f64(t[idx(m, n)]);
+            return Moments {
+                h00: g(0, 0),
+                h10: g(1, 0),
+                h01: g(0, 1),
+                h11: g(1, 1),
+            };
+        }
     }
     let f = |v: &R| v.to_f64().abs();
     let (x, y, h0) = (f(&q.x), f(&q.y), f(&h.h00));
@@ -227,7 +236,16 @@ pub fn refine<R: Real>(
     }
     let mut acc = [R::zero(), R::zero(), R::zero(), R::zero()];
     if !panels::integrate(q, 4, Weights::Bilinear, PIECE_RATIO, SHIFT_BUDGET, &mut acc) {
-        return h;
+        let Some(t) = polar_beyond_budget(q, 2) else {
+            return h;
+        };
+        let g = |m, n| R::from_f64(t[idx(m, n)]);
+        return Moments {
+            h00: h.h00,
+            h10: g(1, 0),
+            h01: g(0, 1),
+            h11: g(1, 1),
+        };
     }
     let [_, h10, h01, h11] = acc;
     // H_{0,0} needs no shift: the closed form's value stays
@@ -258,6 +276,16 @@ fn polar_if_cheap<R: Real>(q: &Query<R>, deg: u32) -> Option<Vec<f64>> {
         return None;
     }
     super::polar::integrate(&qf, 4, deg)
+}
+
+/// The polar split at any cost, for [`refine`] and [`refine_h00`] where it was above
+/// `REFINE_POLAR_COST` and the panels would take more than `SHIFT_BUDGET`: the closed form
+/// they would keep is ill-conditioned there (its κ above `SHIFT_KAPPA` or [`EDGE_KAPPA`]).
+/// Beside the 10° vertex (0,0) of a triangle 1.4 across, P 5.5e-9 from it at z = 4.5e-14,
+/// the hunter (H_{0,1,4}, budget 20000, seed 202) found the kept closed form off by 2.6e-14
+/// (κ₀₁ = 14; the split's cost there is 791, ~1.3× `REFINE_POLAR_COST`): now 4.9e-16.
+fn polar_beyond_budget(q: &Query<impl Real>, deg: u32) -> Option<Vec<f64>> {
+    super::polar::integrate(&q.to_f64(), 4, deg)
 }
 
 /// The Gauss panel route on the whole triangle: one panel when P is far by the bounding-box
@@ -325,5 +353,5 @@ pub fn refine_h00<R: Real>(q: &Query<R>, v: R, mag: &R) -> R {
         let [h] = acc;
         return h;
     }
-    v
+    polar_beyond_budget(q, 0).map_or(v, |t| R::from_f64(t[0]))
 }

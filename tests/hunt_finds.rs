@@ -52,7 +52,13 @@
 //! - H_{0,1,4} beside the 10° vertex (0,0), P 4e-9 diameters from it at z = 3e-14 diameters
 //!   (budget 20000, seed 202: 2.62e-14): the closed form's shift H_{0,1} = yH_{0,0} + J_{0,1}
 //!   (κ = 14) was kept where the polar split cost more than the far field's cap and the panels
-//!   more than their budget; the split is now taken there at any cost (`kernels::farfield`).
+//!   more than their budget; the split is now taken there at any cost (`kernels::farfield`);
+//! - H_{0,0,4} and H_{0,1,4} by the apex (0,0) of triangles just thin enough for the needle
+//!   route (b/a = 0.113, P 2.9e-4 from the apex at z = 1e-10; b/a = 0.121, P 1.9e-7 from it
+//!   at z = 8.3e-7; issue 11: 1.21e-14 and 1.05e-14): the τ panels' Gauss orders took the
+//!   outer poles at s_P ± iρ, but on the ray w = θts they lie at
+//!   (s_P + θt·w_P ± i·…)/(1 + θ²t²), up to ~θρ towards the panel, and D⁻²'s poles are
+//!   double; the orders now see the rays' poles and add 2 nodes for p = 4 (`kernels::needle`).
 //!
 //! The seeds name the hunts that found them. The collocation finds' expected values are
 //! Lambert's point-to-polygon formula at 512 bits (`verify::lambert`, which uses no H function
@@ -464,7 +470,7 @@ fn hunter_finds_beside_needle_tips_within_bound() {
 /// (what, (m, n, p), [a, b, x, y, z], mpmath's value from reference/gen_hunt_h.py)
 type HFind = (&'static str, (u32, u32, u32), [f64; 5], &'static str);
 
-const H_FINDS: [HFind; 4] = [
+const H_FINDS: [HFind; 6] = [
     (
         "budget 3000, seed 11: needle of aspect 1e11, P over its middle",
         (0, 0, 2),
@@ -513,6 +519,30 @@ const H_FINDS: [HFind; 4] = [
         ],
         "0.0003225859649949645883086390544149935",
     ),
+    (
+        "issue 11: b/a = 0.113 by the apex (0,0), needle route",
+        (0, 0, 4),
+        [
+            1.9066200737367451,
+            0.216065389768474,
+            4.737051794395766e-5,
+            2.844857957595547e-4,
+            1.073665340627434e-10,
+        ],
+        "1003312.5891982608716587077903461345",
+    ),
+    (
+        "issue 11: b/a = 0.121 by the apex (0,0), needle route",
+        (0, 1, 4),
+        [
+            2590.5675238314448,
+            314.2141220924937,
+            1.1384323207497168e-7,
+            1.4670646349337584e-7,
+            8.290899299822775e-7,
+        ],
+        "8250.7257090984829920993836486943424",
+    ),
 ];
 
 #[test]
@@ -522,6 +552,7 @@ fn hunter_h_finds_within_bound_against_mpmath() {
     use radcol::verify::grid::{HCase, Meta};
     use radcol::verify::hunt;
     use radcol::verify::methods::{Case, Kernel};
+    let mut bad = Vec::new();
     for (what, (m, n, p), v, want) in &H_FINDS {
         let q = Query::new(v[0], v[1], v[2], v[3], v[4]);
         let got = kernels::h(*m, *n, *p, &q, Form::Stable).unwrap();
@@ -560,6 +591,9 @@ fn hunter_h_finds_within_bound_against_mpmath() {
             e_mp < 1e-33,
             "{what}: 256-bit closed form {e_mp:.1e} from mpmath"
         );
-        assert!(e <= bound, "{what}: {e:.2e} > {bound:.1e}");
+        if e > bound {
+            bad.push(format!("{what}: {e:.2e} > {bound:.1e}"));
+        }
     }
+    assert!(bad.is_empty(), "{bad:#?}");
 }

@@ -36,6 +36,20 @@
 //! Each panel's Gauss orders come from the Bernstein-ellipse bound
 //! ([`super::panels::order_for_ratio`]) for its pole distance.
 //!
+//! The poles are those of D on the inner nodes' rays w = θts (k = θt ∈ `[0, θ]`):
+//! s = (s_P + k w_P ± i√((k s_P − w_P)² + (1 + k²)z²))/(1 + k²). Their real part is s_P
+//! moved by k(w_P − k s_P)/(1 + k²), up to ~θ·ρ towards the panel on one side, which turns
+//! the pole's argument in τ from π/2 by up to ~θ; the τ panels' orders take the nearer of
+//! the strip estimate (at s_P, ρ from the strip's nearest w) and these poles at
+//! t = 0, ¼, …, 1 (`ray_poles`), and for p = 4 (D⁻², double poles, whose Gauss error
+//! carries a factor ~n over the ρ^{−2n} that the bound is set for) two nodes more. With the
+//! strip estimate alone and no extra nodes, by the apex of triangles just under
+//! [`NEEDLE_THETA`] the hunter found H_{0,0,4} off by 1.21e-14 (b/a = 0.113, P 2.9e-4 from
+//! the apex at z = 1e-10) and H_{0,1,4} by 1.05e-14 (b/a = 0.121, P 1.9e-7 from it at
+//! z = 8.3e-7): now 3.9e-16 and 1.2e-15 (tests/hunt_finds.rs, mpmath). The shift alone
+//! brought the first to 2.1e-15 and left the second; the two extra nodes alone (with the
+//! shift) brought the second to 1.2e-15.
+//!
 //! Every weight ξ^m η^n (and D^{−p/2}, θs) is ≥ 0, so the panel sums do not cancel; what is
 //! left is the accuracy of the node coordinates. s − s_P and w − w_P are formed from the
 //! exact split of s_P, w_P into two f64 (TwoSum of b − y, a − x in the tall frame), so that
@@ -265,6 +279,22 @@ fn tau_pole(o: f64, rho: f64, upper: bool) -> (f64, f64) {
     (mag.ln(), arg.abs())
 }
 
+/// The outer integrand's poles in τ (as [`tau_pole`]) for the inner nodes' rays w = θts, at
+/// t = 0, ¼, …, 1: on the ray of slope k = θt, D = 0 at
+/// s = (s_P + k w_P ± i √((k s_P − w_P)² + (1 + k²) z²)) / (1 + k²), whose real part is s_P
+/// shifted by k (w_P − k s_P)/(1 + k²), towards the panel on one side. `o` = f − s_P.
+fn ray_poles(fr: &Frame, o: f64, upper: bool) -> [(f64, f64); 5] {
+    let ps = fr.ps.0 + fr.ps.1;
+    let pw = fr.pw.0 + fr.pw.1;
+    core::array::from_fn(|i| {
+        let k = fr.theta * i as f64 / 4.0;
+        let k2 = 1.0 + k * k;
+        let shift = k * (pw - k * ps) / k2;
+        let im = ((k * ps - pw).powi(2) + k2 * fr.z2).sqrt() / k2;
+        tau_pole(o - shift, im, upper)
+    })
+}
+
 /// Distance from the point (re, im) to the real segment [ta, tb].
 fn seg_distance((re, im): (f64, f64), ta: f64, tb: f64) -> f64 {
     let dx = (ta - re).max(re - tb).max(0.0);
@@ -406,16 +436,25 @@ fn integrate_impl(q: &Query<f64>, p: u32, w: Kind, dry: bool) -> Option<Vec<f64>
                     tlen *= 0.5;
                     continue;
                 }
-                // the pole: ρ from the strip's nearest w (conservative)
+                // the pole: ρ from the strip's nearest w (conservative in ρ), and the
+                // poles of the rays w = θts themselves, whose real parts lie off s_P
+                // towards the panel by up to ~θ·ρ (`ray_poles`)
                 let dw = (-pw_sum).max(pw_sum - wmax).max(0.0);
                 let rho = (dw * dw + fr.z2).sqrt();
                 let pole = tau_pole(o, rho, upper);
-                let r = seg_distance(pole, ta, tb) / (tb - ta);
+                let dist = ray_poles(&fr, o, upper)
+                    .into_iter()
+                    .map(|p| seg_distance(p, ta, tb))
+                    .fold(seg_distance(pole, ta, tb), f64::min);
+                let r = dist / (tb - ta);
                 if r < 0.6 {
                     tlen *= 0.5;
                     continue;
                 }
-                let nr = order_for_ratio(r).max(10) + extra(w.degree());
+                // (+2 for p = 4: D⁻² has double poles, whose Gauss error carries a factor ~n
+                // over the simple pole's ρ^{−2n} that `order_for_ratio` is set for)
+                let nr =
+                    order_for_ratio(r).max(10) + extra(w.degree()) + if p == 4 { 2 } else { 0 };
                 let nt = fr.inner_order(d, wmax);
                 let (lt, ht) = (ta, tb - ta);
                 outer.clear();

@@ -31,7 +31,14 @@
 //!   plane clipped to a sliver 2e-17 wide (budget 3000, seed 11: 1.04e-8 against a bound of
 //!   3.1e-10): Δ's normal, the cross product of the needle's edges in f64, was off by 2.4e-13,
 //!   and P*'s height (from the exact plane) and the cells' frame (from that normal) described
-//!   two planes; the normal is now the double-double area vector rounded once.
+//!   two planes; the normal is now the double-double area vector rounded once;
+//! - the graded cells by a needle 2.4e-7 wide that p's tangent plane clips 1.6e-10 from P*
+//!   (budget 10000, seed 7, once the hunt's reference was Lambert's formula and budgets of
+//!   10⁴ cost seconds: 1.27e-12 against a bound of 1.0e-14): the clip point, interpolated
+//!   between vertices 0.5 away, was off the integrand's line g = 0 by ε·0.5, a constant offset
+//!   of g on the cells; clip points are now recomputed from P*'s foot on their edge's line,
+//!   moving only along the edge (a first version that moved them across too put a sliver
+//!   7e-13 wide off by 2.5e-7: the last case).
 //!
 //! The seeds name the hunts that found them. The expected values are
 //! Lambert's point-to-polygon formula at 512 bits (`verify::lambert`, which uses no H function
@@ -47,7 +54,7 @@ mod sensitivity;
 
 type Case = (&'static str, [f64; 3], [f64; 3], [[f64; 3]; 3]);
 
-const FINDS: [Case; 21] = [
+const FINDS: [Case; 23] = [
     (
         "tip of a 3.6e-8 needle, tilted normal (the note's find)",
         [
@@ -404,6 +411,42 @@ const FINDS: [Case; 21] = [
                 -0.005028320086687682,
                 -0.0016645458951989101,
             ],
+        ],
+    ),
+    (
+        "budget 10000, seed 7 (Lambert's formula as the hunt's reference): graded, a needle 2.4e-7 wide that the tangent plane clips 1.6e-10 from P*, z = 1.7e-13 (1.27e-12 before, bound 1.0e-14)",
+        [
+            0.49999999978207393,
+            -1.569478653949857e-10,
+            1.7022453908771205e-13,
+        ],
+        [
+            0.0005167247549084255,
+            -0.0012713807561662545,
+            -0.9999990582928069,
+        ],
+        [
+            [0.0, 0.0, 0.0],
+            [1.0, 0.0, 0.0],
+            [0.8504377154363821, 2.4031624574398256e-07, 0.0],
+        ],
+    ),
+    (
+        "graded, P* 2.9e-4 beside a needle 1.2e-8 wide clipped to a sliver 7e-13 wide (a clip point moved across the sliver by 1e-19 put the integral off by 2.5e-7: the clip points move only along their edge)",
+        [
+            5.201232982195023e-05,
+            0.00028396906449533704,
+            5.821784828443243e-09,
+        ],
+        [
+            -0.00649481516285076,
+            0.00047101069797806484,
+            -0.9999787975376891,
+        ],
+        [
+            [0.0, 0.0, 0.0],
+            [1.0, 0.0, 0.0],
+            [0.5425434409466229, 1.194920923177523e-08, 0.0],
         ],
     ),
 ];

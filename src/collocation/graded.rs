@@ -159,6 +159,7 @@ fn pieces(
     poly: &[V3<f64>],
     foot: &V3<f64>,
     nq: &V3<f64>,
+    (np, z): (&V3<f64>, f64),
 ) -> Option<(Vec<Piece>, V3<f64>, V3<f64>)> {
     let n = poly.len();
     // the axis: along the edge nearest P* (its cross-coordinate then carries the rounding of
@@ -241,9 +242,42 @@ fn pieces(
     let fu = dot(foot, &tau);
     let fv = across(&pc);
     let tri_uv = [0, 1, 2].map(|k| [dot(&vl[k], &tau) - fu, across(&vc[k]), 0.0]);
+    // a clip point interpolated between two of Δ's vertices is off the line ⟨q − p, n_p⟩ = 0
+    // by ε times their distance from P*, and the integrand's g, from coordinates relative to
+    // P*, vanishes on that line, not at the point: where the clip passes close by P* (a
+    // needle clipped 1e-10 from P*, its vertices 0.5 away), g on the cells then carried a
+    // constant offset ε|Δ||m| (1e-19 against a clip 1e-10 away: the integral off by 1.3e-12,
+    // the hunter's seed 7 at budget 10000). So each clip point is recomputed as the crossing
+    // of its edge's line, parametrised from P*'s foot on that line (its signed distance by the
+    // double-double determinant), with the line g = 0 of the integrand's own coefficients:
+    // then its error is ε times its own distance from P*. Only the position along the edge
+    // moves: across the edge, the point stays on the segment between the vertices' (u, v).
+    let m = (dot(np, &tau), dot(np, &nu));
+    let zg = z * dot(nq, np);
     let uv: Vec<(f64, f64)> = clip_like(&tri_uv, g, n)?
         .iter()
-        .map(|q| (q[0], q[1]))
+        .zip(&bary)
+        .map(|(q, b)| {
+            let q = (q[0], q[1]);
+            let zeros: Vec<usize> = (0..3).filter(|&i| b[i] == 0.0).collect();
+            if zeros.len() != 1 {
+                return q;
+            }
+            let (i, j) = ((zeros[0] + 1) % 3, (zeros[0] + 2) % 3);
+            let (a, b) = (&tri_uv[i], &tri_uv[j]);
+            let x = clip_point(pg, vg, vl, (i, j), (&tau, &nu), nq, m, zg, fv, q);
+            x.map_or(q, |x| {
+                // the crossing's position along the segment, the segment's own line across it
+                // (a clip point across a sliver must stay on the sliver's edge as its
+                // vertices give it: off it by ε|X − P*|, it moved the integral by 2.5e-7 of
+                // a sliver 7e-13 wide)
+                let (du, dv) = (b[0] - a[0], b[1] - a[1]);
+                let l = du.hypot(dv);
+                let (eu, ev) = (du / l, dv / l);
+                let along = (x.0 - q.0) * eu + (x.1 - q.1) * ev;
+                (q.0 + along * eu, q.1 + along * ev)
+            })
+        })
         .collect();
     let mut us: Vec<f64> = uv.iter().map(|x| x.0).collect();
     us.sort_by(f64::total_cmp);
@@ -297,6 +331,38 @@ fn pieces(
         });
     }
     Some((out, tau, nu))
+}
+
+/// The crossing of Δ's edge (i, j) with the line g = ⟨w, m⟩ − zγ = 0 (w = q − P*, m the
+/// in-plane part of n_p in the (τ, ν) frame, `zg` = zγ) in the pieces' coordinates (u from
+/// P*, v from the axis line, P* at v = `fv`): X = F + s e, F the foot of P* on the edge's line
+/// (its signed distance from the double-double determinant), e the edge's direction, so that
+/// X is within ε of its own distance from P*. None where the edge is nearly parallel to the
+/// clip line or the crossing is not near the interpolated point `q` (then `q` stands).
+#[allow(clippy::too_many_arguments)]
+fn clip_point(
+    pg: &V3<f64>,
+    vg: &[V3<f64>; 3],
+    vl: &[V3<f64>; 3],
+    (i, j): (usize, usize),
+    (tau, nu): (&V3<f64>, &V3<f64>),
+    nq: &V3<f64>,
+    m: (f64, f64),
+    zg: f64,
+    fv: f64,
+    q: (f64, f64),
+) -> Option<(f64, f64)> {
+    let e3 = sub(&vl[j], &vl[i]);
+    let len = norm(&e3);
+    let e = (dot(&e3, tau) / len, dot(&e3, nu) / len);
+    let en = (-e.1, e.0);
+    let em = e.0 * m.0 + e.1 * m.1;
+    // P*'s signed distance from the edge's line, along en (= n_q × e)
+    let dp = super::dd::det_relative(pg, &vg[i], &vg[j], nq) / len;
+    let s = (zg + dp * (en.0 * m.0 + en.1 * m.1)) / em;
+    let x = (s * e.0 - dp * en.0, fv + (s * e.1 - dp * en.1));
+    let off = (x.0 - q.0).hypot(x.1 - q.1);
+    (x.0.is_finite() && x.1.is_finite() && off <= 1e-10 * len).then_some(x)
 }
 
 /// The polygon that [`super::clip_front`] makes of Δ's vertices with the values `g` of
@@ -355,7 +421,7 @@ fn integral_opts(
     }
     let g = vl.map(|q| dot(&sub(&q, &pl), np));
     let foot = sub(&pl, &scale(nq, &z));
-    let (pcs, tau, nu) = pieces((p, v), &vl, &g, &poly, &foot, nq)?;
+    let (pcs, tau, nu) = pieces((p, v), &vl, &g, &poly, &foot, nq, (np, z))?;
     let gamma = dot(nq, np);
     let (mu, mv) = (dot(np, &tau), dot(np, &nu));
     let zg = z * gamma;

@@ -1,12 +1,14 @@
 //! A bounded worst-case hunt (radcol::verify::hunt) in CI: random starts plus local search over
 //! the collocation integral's input space (log-scales of the triangle's width, the foot's
-//! distance from a vertex or an edge, the height, the normal's tilt), f64 against the verified multiple-precision
-//! closed form; the worst find's reference is checked against Lambert's formula at 512 bits.
+//! distance from a vertex or an edge, the height, the normal's tilt), f64 against Lambert's
+//! point-to-polygon formula in verified multiple precision; the worst find's reference is
+//! checked against the closed form (84) through the H kernels at 512 bits.
 //! The strict test fails on any find above its bound, 1e-14 relative or 4× the find's input
 //! sensitivity where that is larger (`verify::hunt::sensitivity`), on the seeds whose earlier
 //! finds are fixed and kept in tests/hunt_finds.rs (seed 4 found 0.84, seed 7 4.6e-8, seed 3
-//! 9.6e-7 at budget 400). The other tests check the hunter itself: its worst find's
-//! reference agrees with Lambert's formula at 512 bits, and the independent check of H (the
+//! 9.6e-7 at budget 400; seed 11 1.04e-8 at budget 3000, seed 7 1.27e-12 at budget 10000), at
+//! budget 10000 each (seconds each, since the reference is Lambert's formula). The other tests check the hunter itself: its worst find's
+//! reference agrees with the closed form at 512 bits, and the independent check of H (the
 //! semi-analytic quadrature, at `hunt::quadrature_bits`) agrees with mpmath beside a needle
 //! where at 128 bits it did not.
 
@@ -14,7 +16,7 @@ use radcol::verify::hunt;
 use radcol::verify::methods::Kernel;
 
 #[test]
-fn hunt_reference_agrees_with_lambert() {
+fn hunt_reference_agrees_with_the_closed_form() {
     let h = hunt::hunt(Kernel::Colloc, 200, 3);
     let w = h.worst.expect("some point has a value");
     let (how, digits) = hunt::independent_check(Kernel::Colloc, &w);
@@ -27,8 +29,8 @@ fn hunt_reference_agrees_with_lambert() {
 
 #[test]
 fn bounded_collocation_hunt_finds_nothing_above_the_bound() {
-    for seed in [3, 4, 7] {
-        let h = hunt::hunt(Kernel::Colloc, 400, seed);
+    for seed in [3, 4, 7, 11] {
+        let h = hunt::hunt(Kernel::Colloc, 10_000, seed);
         let w = h.worst.expect("some point has a value");
         let (how, digits) = hunt::independent_check(Kernel::Colloc, &w);
         let bound = 1e-14f64.max(4.0 * w.sensitivity);

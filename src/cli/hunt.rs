@@ -1,6 +1,7 @@
 //! `radcol hunt [--kernel K] [--budget N] [--seed S] [--bound B] [--json] [--catalogue FILE]`:
-//! search each kernel's input space for the worst f64 error against the closed form in
-//! multiple precision (128 bits, verified at a second precision; see `radcol::verify::hunt`),
+//! search each kernel's input space for the worst f64 error against a multiple-precision
+//! value (128 bits, verified at a second precision: the closed form for H, Lambert's formula
+//! for the collocation integral; see `radcol::verify::hunt`),
 //! check the worst find's reference by an independent route, and print one line per kernel
 //! (or JSON, with the hunt's wall-clock seconds and evaluations per second), and for the collocation integral the worst point of
 //! each f64 route met on the way. With `--catalogue FILE`, finds above the bound are
@@ -58,13 +59,18 @@ pub fn run(
         if exceeds {
             above += 1;
             rows.push_str(&format!(
-                "hunt-{}-{}\t{}\t{}\tfound by `radcol hunt --seed {seed}` ({} evaluations)\tvalue\t{}\tclosed form at 128 bits, verified at a second precision; {how} agrees to {digits:.0} digits; route {}; input sensitivity {:.1e}\t{allowed:e}\t{:e}\texceeds\n",
+                "hunt-{}-{}\t{}\t{}\tfound by `radcol hunt --seed {seed}` ({} evaluations)\tvalue\t{}\t{} at 128 bits, verified at a second precision; {how} agrees to {digits:.0} digits; route {}; input sensitivity {:.1e}\t{allowed:e}\t{:e}\texceeds\n",
                 h.kernel,
                 seed,
                 h.kernel,
                 w.inputs,
                 h.evaluations,
                 w.reference,
+                if k == Kernel::Colloc {
+                    "Lambert's formula"
+                } else {
+                    "closed form"
+                },
                 if w.route.is_empty() { "-" } else { w.route },
                 w.sensitivity,
                 w.rel

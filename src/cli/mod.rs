@@ -99,8 +99,9 @@ pub enum Command {
         threads: flags::Threads,
     },
     /// Search each kernel's input space (log-scales of sizes, distances and heights, positions
-    /// relative to vertices, edges and tips, the normal) for the worst f64 error against the
-    /// 384-bit closed form: random starts plus local search; the worst find's reference is
+    /// relative to vertices, edges and tips, the normal) for the worst f64 error against a
+    /// verified 128-bit value (the closed form for H, Lambert's formula for the collocation
+    /// integral): random starts plus local search; the worst find's reference is
     /// checked by an independent route. Exit code 1 if a find exceeds --bound. Runs on one
     /// thread (the search is sequential).
     #[command(after_help = exit_help::HUNT)]

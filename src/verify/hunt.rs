@@ -1,6 +1,7 @@
 //! The worst-case hunter behind `radcol hunt`: a search of the whole input space of a kernel
-//! for the inputs that maximise the error of its f64 route against the closed form in multiple
-//! precision (128 bits, verified at a second precision: [`reference()`]),
+//! for the inputs that maximise the error of its f64 route against a multiple-precision value
+//! (128 bits, verified at a second precision: [`reference()`]; the closed form for H,
+//! Lambert's point-to-polygon formula for the collocation integral),
 //! because every grid (the sweep's included) has blind spots between its points.
 //!
 //! Parameters are searched on log scales, relative to the features where the formulas are
@@ -29,8 +30,8 @@
 //! ([`SCORE_FLOOR`]). For the collocation integral each find also names the f64 route that
 //! produced it ([`crate::collocation::Route`]).
 //!
-//! Each find carries an independent check of its reference: Lambert's point-to-polygon
-//! formula at 512 bits for the collocation integral, the semi-analytic adaptive quadrature of
+//! Each find carries an independent check of its reference: the closed form (84) through the
+//! H kernels at 512 bits for the collocation integral, the semi-analytic adaptive quadrature of
 //! `verify::hquad` (p = 4 and p = 2) at 128 bits, tolerance 1e-24, for H.
 
 use super::grid::{CollocCase, HCase, Meta};
@@ -320,11 +321,13 @@ fn case_of(k: Kernel, x: &[f64]) -> Case {
 /// are measured at, at a fraction of the cost of 384 bits.
 pub const HUNT_BITS: u32 = 128;
 
-/// The closed form at `bits` (no verification of its own beyond the H entry points'): for the
-/// collocation integral the multiple-precision route on the placed vertices with the normal
-/// of their own plane (a placed triangle's f64 normal is perpendicular to it only to
-/// rounding), as the f64 route under test takes it
-/// ([`crate::collocation::Triangle::from_vertices`]); for H, [`crate::kernels::h`].
+/// The reference at `bits` (no verification of its own beyond the H entry points'): for the
+/// collocation integral Lambert's point-to-polygon formula ([`super::lambert`]: a few
+/// arctangents per edge of the clipped polygon, sharing no code with the analytic routes but
+/// the clip) on the placed vertices with the normal of their own plane at `bits` (a placed
+/// triangle's f64 normal is perpendicular to it only to rounding; the f64 route under test
+/// takes the vertices' own plane too, [`crate::collocation::Triangle::from_vertices`]); for
+/// H, the closed form [`crate::kernels::h`].
 pub fn reference_at(k: Kernel, c: &Case, bits: u32) -> Option<Float> {
     let _p = Precision::set(bits);
     match (k, c) {
@@ -332,7 +335,8 @@ pub fn reference_at(k: Kernel, c: &Case, bits: u32) -> Option<Float> {
             let tri =
                 crate::collocation::Triangle::<Float>::from_vertices(cc.tri.map(|v| lift(&v)))
                     .ok()?;
-            crate::collocation::integral(&lift(&cc.p), &lift(&cc.np), &tri).ok()
+            let np = unit(&lift::<Float>(&cc.np))?;
+            Some(super::lambert::lambert(&lift(&cc.p), &np, &tri.n, &tri.v))
         }
         (Kernel::H { m, n, p }, Case::H(h)) => {
             let f = |v: f64| <Float as Real>::from_f64(v);
@@ -357,12 +361,15 @@ pub const COLLOC_AGREE_LOG2: i32 = -90;
 
 /// The hunt's reference, verified the mpmath way (Ziv's strategy): for H,
 /// [`crate::kernels::h`] at [`HUNT_BITS`], which evaluates at P and P + 32, P + 64, … bits
-/// until two agree to 4 ulps of P (see `kernels::scale`); for the collocation integral, whose
-/// multiple-precision route picks no guard bits of its own where the geometry cancels (the
-/// height of p over a plane 10⁸ diameters away, the clip), the same here: the closed form at
-/// b = [`COLLOC_START_BITS`] and at b + 32, accepted when they agree to
+/// until two agree to 4 ulps of P (see `kernels::scale`); for the collocation integral,
+/// Lambert's formula, which picks no guard bits of its own where the geometry cancels (its
+/// edge terms near Δ's plane and far from Δ, the height of p over a plane 10⁸ diameters away,
+/// the clip), the same here: at b = [`COLLOC_START_BITS`] and at b + 32, accepted when they agree to
 /// 2^[`COLLOC_AGREE_LOG2`] relative, else again at b + 64, b + 128, … up to
-/// [`MAX_HUNT_BITS`]; the wider value is returned. (Before, every reference was the closed form at 384 bits,
+/// [`MAX_HUNT_BITS`]; the wider value is returned. (The collocation reference was the closed
+/// form through the H kernels until Lambert's formula, some hundred times cheaper, took its
+/// place; the closed form became the independent check of the worst find. Before that, every
+/// reference was the closed form at 384 bits,
 /// verified for H at 416 — and inside that again by each table's own entry point: 0.01–0.1 s
 /// each for the recursion kernels, most of it in building the Li₂/Cl₂ series tables anew
 /// at each point's precision.)
@@ -498,20 +505,18 @@ pub fn hunt(k: Kernel, budget: usize, seed: u64) -> Hunt {
     }
 }
 
-/// Lambert's point-to-polygon formula at the current precision (the collocation integral's
-/// independent check, [`super::lambert`]).
-fn lambert(c: &CollocCase) -> Float {
+/// The collocation integral's closed form at the current precision (the multiple-precision
+/// route of [`crate::collocation::integral`], through the H kernels): the independent check
+/// of a collocation find, whose reference is Lambert's formula.
+fn closed_form(c: &CollocCase) -> Option<Float> {
     let v: Vec<V3<Float>> = c.tri.iter().map(lift).collect();
-    let p = lift::<Float>(&c.p);
-    let np = unit(&lift::<Float>(&c.np)).expect("unit normal");
-    let nq = crate::collocation::Triangle::<Float>::from_vertices([
+    let t = crate::collocation::Triangle::<Float>::from_vertices([
         v[0].clone(),
         v[1].clone(),
         v[2].clone(),
     ])
-    .expect("a triangle")
-    .n;
-    super::lambert::lambert(&p, &np, &nq, &[v[0].clone(), v[1].clone(), v[2].clone()])
+    .ok()?;
+    crate::collocation::integral(&lift(&c.p), &lift(&c.np), &t).ok()
 }
 
 /// The precision of the semi-analytic quadrature of H_{m,n,p} at `h`: 128 bits plus what its
@@ -550,8 +555,13 @@ pub fn independent_check(k: Kernel, f: &Find) -> (String, f64) {
     match (k, &c) {
         (Kernel::Colloc, Case::Colloc(cc)) => {
             let _q = Precision::set(512);
-            let l = lambert(cc);
-            ("Lambert's formula at 512 bits".into(), digits(&l))
+            match closed_form(cc) {
+                Some(v) => (
+                    "the closed form (84) at 512 bits".into(),
+                    digits(&Float::with_val(methods::REF_BITS, &v)),
+                ),
+                None => ("the closed form (84) at 512 bits: no value".into(), 0.0),
+            }
         }
         (Kernel::H { m, n, p }, Case::H(h)) => {
             let bits = quadrature_bits(n, h.y, h.b);

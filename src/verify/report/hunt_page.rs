@@ -4,8 +4,9 @@
 //! --seed S` prints the same worst and its route's worst), the input sensitivity and the
 //! bound max(1e-14, 4× sensitivity), and whether the find is within it. The budgets are fixed
 //! (so the page is reproducible, not cut short by the machine's load), chosen for a few
-//! minutes of one core: the collocation integral costs ~3 ms per evaluation (its reference at
-//! 128 and 160 bits, and 15 more where the sensitivity is measured), the H kernels 0.1–4 ms
+//! minutes of one core: the collocation integral costs ~1 ms per evaluation (its reference,
+//! Lambert's formula, at 128 and 160 bits, and 15 more where the sensitivity is measured),
+//! the H kernels 0.1–4 ms
 //! (their references at 128 bits plus guard bits, verified at a second precision), and the
 //! independent check of an H kernel's worst find, the semi-analytic quadrature, up to a
 //! minute; the longer hunts are `radcol hunt --kernel K`.
@@ -22,7 +23,7 @@ pub const SEED: u64 = 1;
 /// (which `radcol report --quick` and tests/report.rs write) keeps 4 per H kernel: at 20, the
 /// independent quadrature checks of the finds' references took minutes of the test suite.
 pub fn budgets(quick: bool) -> (usize, usize) {
-    if quick { (200, 4) } else { (1500, 100) }
+    if quick { (2000, 4) } else { (100_000, 100) }
 }
 
 fn row(md: &mut String, k: &str, route: &str, f: &Find, budget: usize, secs: Option<f64>) {
@@ -91,15 +92,17 @@ pub fn write_page_with(
          and heights, positions relative to edges, vertices and tips, the point's normal; for the \
          collocation integral the triangle, point and normal also rotated in Δ's plane or in 3-D, \
          scaled and shifted) for the inputs that maximise the f64 route's relative error against \
-         the closed form in multiple precision of the same binary inputs (128 bits plus guard bits, \
-         verified at a second precision): random starts (a fifth of the budget), \
+         a multiple-precision value of the same binary inputs (128 bits plus guard bits, verified \
+         at a second precision: the closed form for H, Lambert's point-to-polygon formula for the \
+         collocation integral): random starts (a fifth of the budget), \
          then a local search from the worst eight. A find counts only above the bound \
          max(1e-14, 4× its input sensitivity), the sensitivity being the summed relative change of \
          that value under one ulp of each input, measured where the error exceeds 1e-14 \
          (0 below). The strict hunt of CI (tests/hunt.rs) runs the collocation integral at budget \
-         400 on three seeds; this page runs {bc} evaluations for the collocation integral and {bh} \
+         10000 on four seeds; this page runs {bc} evaluations for the collocation integral and {bh} \
          for each H kernel, seed {SEED}. Each worst find's reference is checked by an independent \
-         route (Lambert's formula at 512 bits; the semi-analytic quadrature for H).\n"
+         route (the collocation integral's closed form through the H kernels at 512 bits; the \
+         semi-analytic quadrature for H).\n"
     )
     .ok();
     writeln!(

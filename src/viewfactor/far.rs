@@ -102,42 +102,51 @@ pub const ERROR_FACTOR: f64 = 4.0;
 /// The order's constant: n = ⌈ORDER_K / ln ρ⌉ + 1.
 pub const ORDER_K: f64 = 19.0;
 
-/// The collapsed rule on the unit triangle: (s, s·t, weight) for p = v₀ + s e₁ + st e₂,
-/// weights summing to ½ (the triangle's area in (s, t·s)), padded with zero-weight points at
-/// the centroid to a multiple of 8.
-struct Rule {
-    s: Vec<f64>,
-    u: Vec<f64>,
-    w: Vec<f64>,
-}
-
-fn rules() -> &'static [Rule] {
-    static RULES: OnceLock<Vec<Rule>> = OnceLock::new();
+/// The Gauss–Legendre rules on [0, 1] of orders 0..=[`MAX_ORDER`] (nodes, weights summing
+/// to 1).
+fn rules01() -> &'static [Vec<(f64, f64)>] {
+    static RULES: OnceLock<Vec<Vec<(f64, f64)>>> = OnceLock::new();
     RULES.get_or_init(|| {
         (0..=MAX_ORDER)
             .map(|n| {
-                let (mut s, mut u, mut w) = (Vec::new(), Vec::new(), Vec::new());
-                if n > 0 {
-                    let g = gauss_legendre::<f64>(n);
-                    for (xs, ws) in g {
-                        let ss = 0.5 * (1.0 + xs);
-                        for (xt, wt) in g {
-                            let t = 0.5 * (1.0 + xt);
-                            s.push(ss);
-                            u.push(ss * t);
-                            w.push(0.25 * ws * wt * ss);
-                        }
-                    }
+                if n == 0 {
+                    return Vec::new();
                 }
-                while s.len() % 8 != 0 || s.is_empty() {
-                    s.push(2.0 / 3.0);
-                    u.push(1.0 / 3.0);
-                    w.push(0.0);
-                }
-                Rule { s, u, w }
+                gauss_legendre::<f64>(n)
+                    .iter()
+                    .map(|(x, w)| (0.5 * (1.0 + x), 0.5 * w))
+                    .collect()
             })
             .collect()
     })
+}
+
+/// sinh(ORDER_K/(n − 1)) for n = 0..=[`MAX_ORDER`] (infinite below 2): the order n suffices
+/// for h = 2δ/L where h ≥ the n-th threshold (ln ρ = asinh h ≥ ORDER_K/(n − 1)).
+fn thresholds() -> &'static [f64] {
+    static T: OnceLock<Vec<f64>> = OnceLock::new();
+    T.get_or_init(|| {
+        (0..=MAX_ORDER)
+            .map(|n| {
+                if n < 2 {
+                    f64::INFINITY
+                } else {
+                    (ORDER_K / (n - 1) as f64).sinh()
+                }
+            })
+            .collect()
+    })
+}
+
+/// The least order ≥ 3 whose threshold h reaches (the order of a segment of length L at
+/// distance δ from the receiver, h = 2δ/L), None beyond [`MAX_ORDER`].
+#[inline]
+fn order_h(h: f64) -> Option<usize> {
+    if !(h > 0.0) {
+        return None;
+    }
+    let t = thresholds();
+    (3..=MAX_ORDER).find(|&n| h >= t[n])
 }
 
 /// Distance from point p to the convex planar polygon poly (unit normal n) when p projects
@@ -193,16 +202,10 @@ fn diameter(v: &[V3<f64>]) -> f64 {
 /// receiver (module docs), None beyond [`MAX_ORDER`].
 pub fn order(delta: f64, diam: f64) -> Option<usize> {
     let h = 2.0 * delta / diam;
-    if !(h > 0.0 && h.is_finite()) {
+    if !h.is_finite() {
         return None;
     }
-    let rho = h + (1.0 + h * h).sqrt();
-    let n = (ORDER_K / rho.ln()).ceil() + 1.0;
-    if n <= MAX_ORDER as f64 {
-        Some((n as usize).max(3))
-    } else {
-        None
-    }
+    order_h(h)
 }
 
 /// Deepest split of an emitter triangle into four ([`plans`]).
@@ -210,13 +213,19 @@ pub const MAX_DEPTH: u32 = 6;
 
 /// One triangle of the emitter's rule: a triangle in the (s, u) coordinates of the emitter's
 /// fan triangle `root` (p = v₀ + s e₁ + u e₂, the fan triangle being (0, 0), (1, 0), (1, 1)),
-/// and its order. The vertices are dyadic (midpoints of midpoints), exact in f64.
+/// its vertex 0 the apex of its collapsed rule (the vertex opposite its shortest edge), `n`
+/// the order along the lines from the apex, `ht` = 2δ/ℓ (ℓ the shortest edge's length, δ the
+/// piece's distance from the receiver; the order across, at the line σ from the apex, is that
+/// of h = ht/σ) and `points` its rule's points. The vertices are dyadic (midpoints of
+/// midpoints), exact in f64.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Piece {
     pub root: usize,
     pub s: [f64; 3],
     pub u: [f64; 3],
     pub n: usize,
+    pub ht: f64,
+    pub points: usize,
 }
 
 /// Which side to integrate over, and the pieces of its rule.
@@ -231,13 +240,43 @@ pub struct Plan {
 impl Plan {
     /// The rule's points (padded to lane groups).
     pub fn points(&self) -> usize {
-        self.pieces.iter().map(|p| cost(p.n)).sum()
+        self.pieces.iter().map(|p| p.points).sum()
     }
 }
 
-/// Points of the order-n rule, padded to a multiple of 8.
-fn cost(n: usize) -> usize {
-    (n * n).div_ceil(8).max(1) * 8
+/// The orders across of the collapsed rule of order `n` along with `ht` = 2δ/ℓ (module docs,
+/// "the rule"), one per node σ_i from the apex: the order of h = ht/σ_i.
+#[inline]
+fn orders_across(n: usize, ht: f64) -> impl Iterator<Item = (f64, f64, usize)> {
+    rules01()[n].iter().map(move |&(x, w)| {
+        // ht/σ ≥ ht ≥ 2δ/diam: never above the order along (n)
+        let nt = order_h(ht / x).map_or(n, |m| m.min(n));
+        (x, w, nt)
+    })
+}
+
+/// A piece for the triangle (s, u) (3-D vertices v) at distance `delta` from the receiver:
+/// turned so that vertex 0 faces the shortest edge, None when too close for [`MAX_ORDER`].
+fn leaf(root: usize, s: [f64; 3], u: [f64; 3], v: &[V3<f64>; 3], delta: f64) -> Option<Piece> {
+    let len = |a: usize, b: usize| norm(&sub(&v[a], &v[b]));
+    // the edge opposite vertex k
+    let opp = [len(1, 2), len(2, 0), len(0, 1)];
+    let k = (0..3)
+        .min_by(|&i, &j| opp[i].total_cmp(&opp[j]))
+        .unwrap_or(0);
+    let diam = opp.iter().fold(0.0f64, |m, &x| m.max(x));
+    let n = order(delta, diam)?;
+    let ht = 2.0 * delta / opp[k];
+    let rot = |x: [f64; 3]| [x[k], x[(k + 1) % 3], x[(k + 2) % 3]];
+    let pts: usize = orders_across(n, ht).map(|(_, _, nt)| nt).sum();
+    Some(Piece {
+        root,
+        s: rot(s),
+        u: rot(u),
+        n,
+        ht,
+        points: pts.div_ceil(8).max(1) * 8,
+    })
 }
 
 /// The pieces of fan triangle `root` (v₀, e₁, e₂) of an emitter (unit normal ne) against the
@@ -263,9 +302,14 @@ fn refine(
     };
     let v = [at(s[0], u[0]), at(s[1], u[1]), at(s[2], u[2])];
     let diam = diameter(&v);
-    let n0 = order(delta, diam);
-    let lower = || order(delta + diam, 0.5 * diam).map_or(usize::MAX, |n| 4 * cost(n));
-    if depth < MAX_DEPTH && 4.0 * delta < diam && n0.is_none_or(|n| lower() < cost(n)) {
+    let p0 = leaf(root, s, u, &v, delta);
+    let cost0 = p0.map(|p| p.points);
+    // the halves are similar to the triangle at half its size: at most δ + D away
+    let lower = || {
+        let half = v.map(|x| x.map(|c| 0.5 * c));
+        leaf(root, s, u, &half, delta + diam).map_or(usize::MAX, |p| 4 * p.points)
+    };
+    if depth < MAX_DEPTH && 4.0 * delta < diam && cost0.is_none_or(|c| lower() < c) {
         let mid = |a: usize, b: usize| (0.5 * (s[a] + s[b]), 0.5 * (u[a] + u[b]));
         let (m01, m12, m20) = (mid(0, 1), mid(1, 2), mid(2, 0));
         let kids = [
@@ -277,17 +321,18 @@ fn refine(
         let kd = kids.map(|k| {
             let kv = k.map(|(s, u)| at(s, u));
             let d = distance(&kv, ne, r, nr);
-            (d, order(d, diameter(&kv)))
+            let st = (k.map(|x| x.0), k.map(|x| x.1));
+            (d, leaf(root, st.0, st.1, &kv, d).map(|p| p.points))
         });
-        let kid_cost: Option<usize> = kd.iter().map(|k| k.1.map(cost)).sum();
-        if n0.is_none() || kid_cost.is_none_or(|c| c < cost(n0.unwrap_or(0))) {
+        let kid_cost: Option<usize> = kd.iter().map(|k| k.1).sum();
+        if cost0.is_none() || kid_cost.is_none_or(|c| c < cost0.unwrap_or(0)) {
             let start = out.len();
             for (k, (d, _)) in kids.iter().zip(kd) {
                 let st = (k.map(|x| x.0), k.map(|x| x.1));
                 if !refine(tri, root, st, d, r, (ne, nr), depth + 1, out) {
                     out.truncate(start);
-                    return n0.is_some_and(|n| {
-                        out.push(Piece { root, s, u, n });
+                    return p0.is_some_and(|p| {
+                        out.push(p);
                         true
                     });
                 }
@@ -295,8 +340,8 @@ fn refine(
             return true;
         }
     }
-    n0.is_some_and(|n| {
-        out.push(Piece { root, s, u, n });
+    p0.is_some_and(|p| {
+        out.push(p);
         true
     })
 }
@@ -379,11 +424,71 @@ impl<L: Lanes> PointKernel<L> for EdgeOnPoints<'_> {
     }
 }
 
+/// The points of a piece's collapsed rule in its own (σ, σ·τ) coordinates, σ from the apex
+/// (vertex 0): the order-n rule in σ and at each σ_i the rule of [`orders_across`] in τ,
+/// weight w_i σ_i w_j (the weights sum to ½, the unit triangle's area), a lane group at
+/// a time, the last one padded with zero-weight points at the centroid.
+struct PiecePoints {
+    along: &'static [(f64, f64)],
+    ht: f64,
+    n: usize,
+    i: usize,
+    j: usize,
+    across: &'static [(f64, f64)],
+}
+
+impl PiecePoints {
+    fn new(pc: &Piece) -> Self {
+        PiecePoints {
+            along: &rules01()[pc.n],
+            ht: pc.ht,
+            n: pc.n,
+            i: 0,
+            j: 0,
+            across: &[],
+        }
+    }
+
+    /// The next `k` points into (s, u, w); false when none was left.
+    #[inline(always)]
+    fn fill(&mut self, k: usize, s: &mut [f64; 8], u: &mut [f64; 8], w: &mut [f64; 8]) -> bool {
+        let rules = rules01();
+        let mut l = 0;
+        while l < k {
+            if self.j == self.across.len() {
+                if self.i == self.along.len() {
+                    break;
+                }
+                let x = self.along[self.i].0;
+                let nt = order_h(self.ht / x).map_or(self.n, |m| m.min(self.n));
+                self.across = &rules[nt];
+                self.j = 0;
+                self.i += 1;
+            }
+            let (x, wx) = self.along[self.i - 1];
+            let (t, wt) = self.across[self.j];
+            s[l] = x;
+            u[l] = x * t;
+            w[l] = wx * wt * x;
+            self.j += 1;
+            l += 1;
+        }
+        if l == 0 {
+            return false;
+        }
+        for m in l..k {
+            s[m] = 2.0 / 3.0;
+            u[m] = 1.0 / 3.0;
+            w[m] = 0.0;
+        }
+        true
+    }
+}
+
 /// Σ over a piece's rule of w·f(s, u) and w·g(s, u), (f, g) = `kernel` at the root
 /// coordinates, times the piece's Jacobian in them.
 #[inline(always)]
 fn piece_sum<L: Lanes>(pc: &Piece, mut kernel: impl PointKernel<L>) -> (f64, f64) {
-    let rule = &rules()[pc.n];
     let (ds1, ds2) = (L::splat(pc.s[1] - pc.s[0]), L::splat(pc.s[2] - pc.s[1]));
     let (du1, du2) = (L::splat(pc.u[1] - pc.u[0]), L::splat(pc.u[2] - pc.u[1]));
     let det = ((pc.s[1] - pc.s[0]) * (pc.u[2] - pc.u[1])
@@ -391,17 +496,17 @@ fn piece_sum<L: Lanes>(pc: &Piece, mut kernel: impl PointKernel<L>) -> (f64, f64
         .abs();
     let (s0, u0) = (L::splat(pc.s[0]), L::splat(pc.u[0]));
     let (mut acc, mut sc) = (L::splat(0.0), L::splat(0.0));
-    let mut i = 0;
-    while i < rule.s.len() {
-        let s = L::load(&rule.s[i..]);
-        let u = L::load(&rule.u[i..]);
-        let w = L::load(&rule.w[i..]);
+    let mut pts = PiecePoints::new(pc);
+    let (mut bs, mut bu, mut bw) = ([0.0; 8], [0.0; 8], [0.0; 8]);
+    while pts.fill(L::N, &mut bs, &mut bu, &mut bw) {
+        let s = L::load(&bs);
+        let u = L::load(&bu);
+        let w = L::load(&bw);
         let sr = s.fma(ds1, u.fma(ds2, s0));
         let ur = s.fma(du1, u.fma(du2, u0));
         let (v, sv) = kernel.at(sr, ur);
         acc = w.fma(v, acc);
         sc = w.fma(sv, sc);
-        i += L::N;
     }
     (det * acc.sum(), det * sc.sum())
 }

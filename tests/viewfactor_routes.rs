@@ -202,6 +202,14 @@ fn edge_on_kernel_stays_within_its_estimate() {
         for p in far::plans(&ca, &pa.n, &cb, &pb.n).into_iter().flatten() {
             let (xp, ep) = far::exchange(&ca, &cb, &p);
             plain_ok |= ep <= 1e-13 * xp.abs();
+            // the f64 cosine factor's kernel: its estimate covers its error here too
+            let (xq, eq, _) = far::exchange_fast(&ca, &cb, &p);
+            assert!(
+                (xq - x).abs() <= eq,
+                "{a:?} {b:?} {p:?}: fast kernel error {:e} above its estimate {:e}",
+                (xq - x).abs() / x.abs(),
+                eq / x.abs()
+            );
             let (xe, ee) = far::exchange_edge_on(&ca, &cb, &p);
             let e = (xe - x).abs();
             tried += 1;
@@ -261,8 +269,10 @@ fn split_rules_stay_within_their_estimate() {
         let x = at_300_bits(&a, &b);
         for p in &plans {
             split += 1;
+            let (xq, eq, _) = far::exchange_fast(&ca, &cb, p);
             for (xf, ef) in [
                 far::exchange(&ca, &cb, p),
+                (xq, eq),
                 far::exchange_edge_on(&ca, &cb, p),
             ] {
                 let e = (xf - x).abs();

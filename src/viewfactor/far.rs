@@ -87,7 +87,7 @@
 //!   order in |R|/distance in either form): such pairs still go to MPFR.
 
 use super::dd::{self, Dd};
-use super::lanes::{Lanes, S1, atan2_pos};
+use super::lanes::{Lanes, S1, atan_ratio, atan2_pos, within_atan_ratio_range};
 use crate::geometry::{V3, cross, dot, norm, sub};
 use crate::quadrature::gauss::gauss_legendre;
 use std::f64::consts::PI;
@@ -389,12 +389,12 @@ pub fn plans(a: &[V3<f64>], na: &V3<f64>, b: &[V3<f64>], nb: &V3<f64>) -> [Optio
 /// `target_feature` context, and every lane operation in it becomes a call (the edge-on
 /// kernel, whose closure was too large to inline, ran about 55× slower per point that way).
 trait PointKernel<L> {
-    fn at(&mut self, s: L, u: L) -> (L, L);
+    fn at(&mut self, s: L, u: L) -> (L, L, L);
 }
 
-impl<L, F: FnMut(L, L) -> (L, L)> PointKernel<L> for F {
+impl<L, F: FnMut(L, L) -> (L, L, L)> PointKernel<L> for F {
     #[inline(always)]
-    fn at(&mut self, s: L, u: L) -> (L, L) {
+    fn at(&mut self, s: L, u: L) -> (L, L, L) {
         self(s, u)
     }
 }
@@ -413,14 +413,15 @@ struct EdgeOnPoints<'a> {
 
 impl<L: Lanes> PointKernel<L> for EdgeOnPoints<'_> {
     #[inline(always)]
-    fn at(&mut self, s: L, u: L) -> (L, L) {
+    fn at(&mut self, s: L, u: L) -> (L, L, L) {
         let p: [L; 3] = std::array::from_fn(|c| {
             s.fma(
                 L::splat(self.e1[c]),
                 u.fma(L::splat(self.e2[c]), L::splat(self.v0[c])),
             )
         });
-        group_edge_on(&p, (s, u), self.r, self.e, self.co, self.hco, self.ne_nr)
+        let (v, sv) = group_edge_on(&p, (s, u), self.r, self.e, self.co, self.hco, self.ne_nr);
+        (v, sv, L::splat(0.0))
     }
 }
 
@@ -485,17 +486,17 @@ impl PiecePoints {
     }
 }
 
-/// Σ over a piece's rule of w·f(s, u) and w·g(s, u), (f, g) = `kernel` at the root
-/// coordinates, times the piece's Jacobian in them.
+/// Σ over a piece's rule of w·f(s, u), w·g(s, u) and w·h(s, u), (f, g, h) = `kernel` at the
+/// root coordinates, times the piece's Jacobian in them.
 #[inline(always)]
-fn piece_sum<L: Lanes>(pc: &Piece, mut kernel: impl PointKernel<L>) -> (f64, f64) {
+fn piece_sum<L: Lanes>(pc: &Piece, mut kernel: impl PointKernel<L>) -> (f64, f64, f64) {
     let (ds1, ds2) = (L::splat(pc.s[1] - pc.s[0]), L::splat(pc.s[2] - pc.s[1]));
     let (du1, du2) = (L::splat(pc.u[1] - pc.u[0]), L::splat(pc.u[2] - pc.u[1]));
     let det = ((pc.s[1] - pc.s[0]) * (pc.u[2] - pc.u[1])
         - (pc.s[2] - pc.s[1]) * (pc.u[1] - pc.u[0]))
         .abs();
     let (s0, u0) = (L::splat(pc.s[0]), L::splat(pc.u[0]));
-    let (mut acc, mut sc) = (L::splat(0.0), L::splat(0.0));
+    let (mut acc, mut sc, mut sa) = (L::splat(0.0), L::splat(0.0), L::splat(0.0));
     let mut pts = PiecePoints::new(pc);
     let (mut bs, mut bu, mut bw) = ([0.0; 8], [0.0; 8], [0.0; 8]);
     while pts.fill(L::N, &mut bs, &mut bu, &mut bw) {
@@ -504,11 +505,12 @@ fn piece_sum<L: Lanes>(pc: &Piece, mut kernel: impl PointKernel<L>) -> (f64, f64
         let w = L::load(&bw);
         let sr = s.fma(ds1, u.fma(ds2, s0));
         let ur = s.fma(du1, u.fma(du2, u0));
-        let (v, sv) = kernel.at(sr, ur);
+        let (v, sv, av) = kernel.at(sr, ur);
         acc = w.fma(v, acc);
         sc = w.fma(sv, sc);
+        sa = w.fma(av, sa);
     }
-    (det * acc.sum(), det * sc.sum())
+    (det * acc.sum(), det * sc.sum(), det * sa.sum())
 }
 
 /// Point-to-polygon view factor (Lambert), p with unit normal np, B wholly in front (one
@@ -559,10 +561,18 @@ fn affine_dd<L: Lanes>(c: &Coef, s: L, u: L) -> L {
     t2.add(lo.add(f1.add(f2).add(e1.add(e2))))
 }
 
-/// Σ over one lane group of points (p = v₀ + s e₁ + u e₂) of Σ_k θ_k⟨n, c_k⟩/|c_k| and of
-/// its error terms |θ_k⟨n, c_k⟩/|c_k||.
+/// Σ over one lane group of points (p = v₀ + s e₁ + u e₂) of Σ_k θ_k⟨n, c_k⟩/|c_k|, of
+/// its error terms |θ_k⟨n, c_k⟩/|c_k||, and (FAST: ⟨n, c_k⟩ from the f64 coefficients, module
+/// docs) of θ_k/|c_k| (|α_k| + s|β_k| + u|γ_k|), else 0.
 #[inline(always)]
-fn group<L: Lanes>(p: &[L; 3], s: L, u: L, r: &[V3<f64>], e: &[V3<f64>], co: &[Coef]) -> (L, L) {
+fn group<L: Lanes, const FAST: bool>(
+    p: &[L; 3],
+    s: L,
+    u: L,
+    r: &[V3<f64>],
+    e: &[V3<f64>],
+    co: &[Coef],
+) -> (L, L, L) {
     let m = r.len();
     let rel = |q: &V3<f64>| {
         [
@@ -574,7 +584,7 @@ fn group<L: Lanes>(p: &[L; 3], s: L, u: L, r: &[V3<f64>], e: &[V3<f64>], co: &[C
     let zero = L::splat(0.0);
     let first = rel(&r[0]);
     let mut r0 = first;
-    let (mut v, mut sc) = (zero, zero);
+    let (mut v, mut sc, mut sa) = (zero, zero, zero);
     for k in 0..m {
         let r1 = if k + 1 < m { rel(&r[k + 1]) } else { first };
         let ek = &e[k];
@@ -584,21 +594,43 @@ fn group<L: Lanes>(p: &[L; 3], s: L, u: L, r: &[V3<f64>], e: &[V3<f64>], co: &[C
         let cz = r0[0].mul(ey).sub(r0[1].mul(ex));
         let cn = cx.fma(cx, cy.fma(cy, cz.mul(cz))).sqrt();
         let d = r0[0].fma(r1[0], r0[1].fma(r1[1], r0[2].mul(r1[2])));
-        let th = atan2_pos(cn, d);
-        let nc = affine_dd(&co[k], s, u);
-        // θ/|c| (0 where c = 0: p on the line of the edge, outside it, θ = 0)
-        let q = cn.gt_select(zero, th.div(cn), zero);
+        // θ/|c| (0 where c = 0: p on the line of the edge, outside it, θ = 0); one division
+        // where every lane's angle is below atan 0.66
+        let q = if cn.le_all(L::splat(0.66).mul(d)) && within_atan_ratio_range(d) {
+            atan_ratio(cn, d)
+        } else {
+            let th = atan2_pos(cn, d);
+            cn.gt_select(zero, th.div(cn), zero)
+        };
+        let c = &co[k];
+        let nc = if FAST {
+            s.fma(L::splat(c.nb.0), u.fma(L::splat(c.ng.0), L::splat(c.a.0)))
+        } else {
+            affine_dd(c, s, u)
+        };
         let t = q.mul(nc);
         v = v.add(t);
         sc = sc.add(t.abs());
+        if FAST {
+            let mag = s.fma(
+                L::splat(c.nb.0.abs()),
+                u.fma(L::splat(c.ng.0.abs()), L::splat(c.a.0.abs())),
+            );
+            sa = q.fma(mag, sa);
+        }
         r0 = r1;
     }
-    (v, sc)
+    (v, sc, sa)
 }
 
-/// ∫_E Σ_k θ_k⟨n, c_k⟩/|c_k| dE by the pieces' rules, and the same of the terms' magnitudes.
+/// ∫_E Σ_k θ_k⟨n, c_k⟩/|c_k| dE by the pieces' rules, the same of the terms' magnitudes, and
+/// (FAST) of the cosine factors' rounding bounds ([`group`]).
 #[inline(always)]
-fn integrate<L: Lanes>(em: &[V3<f64>], r: &[V3<f64>], pieces: &[Piece]) -> (f64, f64) {
+fn integrate<L: Lanes, const FAST: bool>(
+    em: &[V3<f64>],
+    r: &[V3<f64>],
+    pieces: &[Piece],
+) -> (f64, f64, f64) {
     let m = r.len();
     let mut ebuf = [[0.0; 3]; 16];
     let mut cbuf = [Coef::default(); 16];
@@ -621,7 +653,7 @@ fn integrate<L: Lanes>(em: &[V3<f64>], r: &[V3<f64>], pieces: &[Piece]) -> (f64,
         area = std::array::from_fn(|i| area[i] + c[i]);
     }
     let inv_n = 1.0 / norm(&area.map(|x| x.hi));
-    let (mut tot, mut sct) = (0.0, 0.0);
+    let (mut tot, mut sct, mut sat) = (0.0, 0.0, 0.0);
     for k in 1..em.len() - 1 {
         let mine = pieces.iter().filter(|p| p.root == k);
         if mine.clone().next().is_none() {
@@ -649,24 +681,32 @@ fn integrate<L: Lanes>(em: &[V3<f64>], r: &[V3<f64>], pieces: &[Piece]) -> (f64,
         }
         let jac = norm(&cross(&e1, &e2));
         for pc in mine {
-            let (v, sv) = piece_sum::<L>(pc, |s: L, u: L| {
+            let (v, sv, av) = piece_sum::<L>(pc, |s: L, u: L| {
                 let p: [L; 3] = std::array::from_fn(|c| {
                     s.fma(L::splat(e1[c]), u.fma(L::splat(e2[c]), L::splat(v0[c])))
                 });
-                group(&p, s, u, r, e, co)
+                group::<L, FAST>(&p, s, u, r, e, co)
             });
             tot += jac * v;
             sct += jac * sv;
+            sat += jac * av;
         }
     }
-    (tot, sct)
+    (tot, sct, sat)
 }
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
-fn integrate_avx2(em: &[V3<f64>], r: &[V3<f64>], pieces: &[Piece]) -> (f64, f64) {
+fn integrate_avx2(em: &[V3<f64>], r: &[V3<f64>], pieces: &[Piece]) -> (f64, f64, f64) {
     use super::lanes::{S4, Two};
-    integrate::<Two<S4>>(em, r, pieces)
+    integrate::<Two<S4>, false>(em, r, pieces)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn integrate_fast_avx2(em: &[V3<f64>], r: &[V3<f64>], pieces: &[Piece]) -> (f64, f64, f64) {
+    use super::lanes::{S4, Two};
+    integrate::<Two<S4>, true>(em, r, pieces)
 }
 
 /// A_A F_AB for clipped polygons a, b (normals facing each other) by the plan's side and
@@ -676,13 +716,26 @@ pub fn exchange(a: &[V3<f64>], b: &[V3<f64>], p: &Plan) -> (f64, f64) {
     let avx2: Option<Avx2Integrator> = Some(integrate_avx2);
     #[cfg(not(target_arch = "x86_64"))]
     let avx2: Option<Avx2Integrator> = None;
-    run_plan(a, b, p, integrate::<S1>, avx2)
+    let (x, e, _) = run_plan(a, b, p, integrate::<S1, false>, avx2);
+    (x, e)
 }
 
-/// An integrator over a plan's pieces (emitter, receiver, pieces) → (value, magnitudes).
-type Integrator = fn(&[V3<f64>], &[V3<f64>], &[Piece]) -> (f64, f64);
+/// [`exchange`] with the cosine factor ⟨n, c_k⟩ from the f64 coefficients (module docs, "the
+/// f64 cosine factor"): A_A F_AB, its error estimate, and the part of that estimate that
+/// [`exchange`] would have too (the rounding of the sum, without the cosine factors').
+pub fn exchange_fast(a: &[V3<f64>], b: &[V3<f64>], p: &Plan) -> (f64, f64, f64) {
+    #[cfg(target_arch = "x86_64")]
+    let avx2: Option<Avx2Integrator> = Some(integrate_fast_avx2);
+    #[cfg(not(target_arch = "x86_64"))]
+    let avx2: Option<Avx2Integrator> = None;
+    run_plan(a, b, p, integrate::<S1, true>, avx2)
+}
+
+/// An integrator over a plan's pieces (emitter, receiver, pieces) → (value, magnitudes,
+/// cosine factors' rounding bounds).
+type Integrator = fn(&[V3<f64>], &[V3<f64>], &[Piece]) -> (f64, f64, f64);
 /// The same, compiled for AVX2 and FMA (callable only where the CPU has them).
-type Avx2Integrator = unsafe fn(&[V3<f64>], &[V3<f64>], &[Piece]) -> (f64, f64);
+type Avx2Integrator = unsafe fn(&[V3<f64>], &[V3<f64>], &[Piece]) -> (f64, f64, f64);
 
 /// A_A F_AB and its error estimate by one kernel on the plan's side: the AVX2 build where
 /// the CPU has AVX2 and FMA, else the one-lane build.
@@ -692,7 +745,7 @@ fn run_plan(
     p: &Plan,
     portable: Integrator,
     avx2: Option<Avx2Integrator>,
-) -> (f64, f64) {
+) -> (f64, f64, f64) {
     let (em, r) = if p.over_a { (a, b) } else { (b, a) };
     let fast = avx2.filter(|_| {
         #[cfg(target_arch = "x86_64")]
@@ -705,15 +758,13 @@ fn run_plan(
             false
         }
     });
-    let (v, s) = match fast {
+    let (v, s, sa) = match fast {
         // SAFETY: the CPU has AVX2 and FMA (checked just above)
         Some(f) => unsafe { f(em, r, &p.pieces) },
         None => portable(em, r, &p.pieces),
     };
-    (
-        -v / (2.0 * PI),
-        ERROR_FACTOR * f64::EPSILON * s / (2.0 * PI),
-    )
+    let k = ERROR_FACTOR * f64::EPSILON / (2.0 * PI);
+    (-v / (2.0 * PI), k * (s + sa), k * s)
 }
 
 /// Per receiver edge k over one fan triangle, for the edge-on kernel: 2a_k = ⟨n_R, c_k⟩
@@ -847,7 +898,11 @@ fn group_edge_on<L: Lanes>(
 /// The edge-on kernel's ∫_E Σ_k θ_k⟨n_E, c_k⟩/|c_k| dE by the pieces' rules, and the same of
 /// its terms' magnitudes.
 #[inline(always)]
-fn integrate_edge_on<L: Lanes>(em: &[V3<f64>], r: &[V3<f64>], pieces: &[Piece]) -> (f64, f64) {
+fn integrate_edge_on<L: Lanes>(
+    em: &[V3<f64>],
+    r: &[V3<f64>],
+    pieces: &[Piece],
+) -> (f64, f64, f64) {
     let m = r.len();
     let mut ebuf = [[0.0; 3]; 16];
     let mut cbuf = [EdgeOn::default(); 16];
@@ -933,17 +988,17 @@ fn integrate_edge_on<L: Lanes>(em: &[V3<f64>], r: &[V3<f64>], pieces: &[Piece]) 
                 hco: &hco,
                 ne_nr,
             };
-            let (v, sv) = piece_sum::<L>(pc, kernel);
+            let (v, sv, _) = piece_sum::<L>(pc, kernel);
             tot += jac * v;
             sct += jac * sv;
         }
     }
-    (tot, sct)
+    (tot, sct, 0.0)
 }
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
-fn integrate_edge_on_avx2(em: &[V3<f64>], r: &[V3<f64>], pieces: &[Piece]) -> (f64, f64) {
+fn integrate_edge_on_avx2(em: &[V3<f64>], r: &[V3<f64>], pieces: &[Piece]) -> (f64, f64, f64) {
     use super::lanes::{S4, Two};
     integrate_edge_on::<Two<S4>>(em, r, pieces)
 }
@@ -954,7 +1009,8 @@ pub fn exchange_edge_on(a: &[V3<f64>], b: &[V3<f64>], p: &Plan) -> (f64, f64) {
     let avx2: Option<Avx2Integrator> = Some(integrate_edge_on_avx2);
     #[cfg(not(target_arch = "x86_64"))]
     let avx2: Option<Avx2Integrator> = None;
-    run_plan(a, b, p, integrate_edge_on::<S1>, avx2)
+    let (x, e, _) = run_plan(a, b, p, integrate_edge_on::<S1>, avx2);
+    (x, e)
 }
 
 /// The far route of [`super::view_factors`] for clipped polygons a, b (normals na, nb facing
@@ -964,9 +1020,20 @@ pub fn exchange_edge_on(a: &[V3<f64>], b: &[V3<f64>], p: &Plan) -> (f64, f64) {
 /// edge-on kernel ([`exchange_edge_on`]) on each side.
 pub fn route(a: &[V3<f64>], na: &V3<f64>, b: &[V3<f64>], nb: &V3<f64>) -> Option<(f64, f64)> {
     let plans = plans(a, na, b, nb);
-    let ok = |(x, e): (f64, f64)| (e <= super::F64_TOLERANCE * x.abs()).then_some((x, e));
+    let pass = |x: f64, e: f64| e <= super::F64_TOLERANCE * x.abs();
+    let ok = |(x, e): (f64, f64)| pass(x, e).then_some((x, e));
     let sides = || plans.iter().flatten();
     sides()
-        .find_map(|p| ok(exchange(a, b, p)))
+        .find_map(|p| {
+            let (x, e, e_sum) = exchange_fast(a, b, p);
+            if pass(x, e) {
+                Some((x, e))
+            } else if pass(x, e_sum) {
+                // the cosine factors' rounding failed the gate: their double-double form
+                ok(exchange(a, b, p))
+            } else {
+                None
+            }
+        })
         .or_else(|| sides().find_map(|p| ok(exchange_edge_on(a, b, p))))
 }

@@ -39,6 +39,8 @@ pub trait Lanes: Copy {
     fn min(self, o: Self) -> Self;
     /// lane-wise `if self > o { a } else { b }`
     fn gt_select(self, o: Self, a: Self, b: Self) -> Self;
+    /// self ≤ o in every lane (false where a lane is NaN)
+    fn le_all(self, o: Self) -> bool;
     /// x = 2^k · m with m ∈ [√½, √2): (k as f64, m), for positive normal x.
     fn frexp_sqrt2(self) -> (Self, Self);
     fn sum(self) -> f64;
@@ -100,6 +102,10 @@ impl Lanes for S1 {
     #[inline(always)]
     fn gt_select(self, o: Self, a: Self, b: Self) -> Self {
         if self.0 > o.0 { a } else { b }
+    }
+    #[inline(always)]
+    fn le_all(self, o: Self) -> bool {
+        self.0 <= o.0
     }
     #[inline(always)]
     fn frexp_sqrt2(self) -> (Self, Self) {
@@ -199,6 +205,10 @@ mod x86 {
                     _mm256_cmp_pd::<_CMP_GT_OQ>(self.0, o.0),
                 ))
             }
+        }
+        #[inline(always)]
+        fn le_all(self, o: Self) -> bool {
+            unsafe { _mm256_movemask_pd(_mm256_cmp_pd::<_CMP_LE_OQ>(self.0, o.0)) == 0xf }
         }
         #[inline(always)]
         fn frexp_sqrt2(self) -> (Self, Self) {
@@ -318,6 +328,41 @@ pub fn atan2_pos<L: Lanes>(y: L, x: L) -> L {
     zero.gt_select(x, L::splat(PI).sub(th).add(L::splat(4.0 * PIO4_LO)), th)
 }
 
+/// Whether every lane of x is in the range of [`atan_ratio`]: `[1e-25, 1e25]`.
+#[inline(always)]
+pub fn within_atan_ratio_range<L: Lanes>(x: L) -> bool {
+    L::splat(1e-25).le_all(x) && x.le_all(L::splat(1e25))
+}
+
+/// atan(y/x)/y (1/x at y = 0) for 0 ≤ y ≤ 0.66 x, x in `[1e-25, 1e25]` (the caller checks
+/// both), with one division: Cephes' atan t = t + t z P(z)/Q(z) (z = t², the same rational
+/// as [`atan2_pos`]) made homogeneous in X = y², Y = x² (z P/Q = X P̃/Q̃, P̃ = Y⁴ P(X/Y),
+/// Q̃ = Y⁵ Q(X/Y)), so atan(y/x)/y = (Q̃ + X P̃)/(x Q̃). Every coefficient of P̃ has one sign
+/// and every one of Q̃ the other, so neither sum cancels, and X P̃/Q̃ ∈ [−0.11, 0]; the range
+/// keeps x Q̃ ~ x¹¹ finite and normal.
+#[inline(always)]
+pub fn atan_ratio<L: Lanes>(y: L, x: L) -> L {
+    let xx = y.mul(y);
+    let y1 = x.mul(x);
+    let y2 = y1.mul(y1);
+    let y3 = y2.mul(y1);
+    let y4 = y2.mul(y2);
+    let y5 = y4.mul(y1);
+    let c = |k: f64, yk: L| yk.mul(L::splat(k));
+    let p = xx
+        .fma(L::splat(AP[0]), c(AP[1], y1))
+        .fma(xx, c(AP[2], y2))
+        .fma(xx, c(AP[3], y3))
+        .fma(xx, c(AP[4], y4));
+    let q = xx
+        .add(c(AQ[0], y1))
+        .fma(xx, c(AQ[1], y2))
+        .fma(xx, c(AQ[2], y3))
+        .fma(xx, c(AQ[3], y4))
+        .fma(xx, c(AQ[4], y5));
+    xx.fma(p, q).div(x.mul(q))
+}
+
 /// [`ln`] and [`atan2_pos`] on four values through the lanes the kernel uses on this CPU
 /// (four-wide with AVX2 and FMA, else one at a time): for tests against the standard library.
 pub fn ln_atan2_4(x: [f64; 4], y: [f64; 4], xa: [f64; 4]) -> ([f64; 4], [f64; 4]) {
@@ -407,6 +452,10 @@ impl<L: Lanes> Lanes for Two<L> {
             self.0.gt_select(o.0, a.0, b.0),
             self.1.gt_select(o.1, a.1, b.1),
         )
+    }
+    #[inline(always)]
+    fn le_all(self, o: Self) -> bool {
+        self.0.le_all(o.0) && self.1.le_all(o.1)
     }
     #[inline(always)]
     fn frexp_sqrt2(self) -> (Self, Self) {

@@ -480,6 +480,32 @@ fn lane_ln_and_atan2_match_the_standard_library() {
     );
 }
 
+/// `lanes::atan2_ratio` (atan2(y, x)/y with one division, the far route's θ_k/|c_k|) against
+/// the standard library's atan2 divided by y, over every quadrant and both reductions.
+#[test]
+fn atan2_ratio_matches_std() {
+    let mut rng = radcol::verify::rng::SplitMix64::new(0xa7a2);
+    let mut worst: f64 = 0.0;
+    let mut seen = 0;
+    for _ in 0..20_000 {
+        let scale = rng.log_range(1e-12, 1e12);
+        let y: [f64; 4] = std::array::from_fn(|_| scale * rng.log_range(1e-6, 1e3));
+        let x: [f64; 4] = std::array::from_fn(|_| scale * rng.range(-1.0, 1.0) * rng.log_range(1e-6, 1e3));
+        let q = viewfactor::lanes::atan2_ratio_4(y, x);
+        if q[0].is_nan() {
+            continue;
+        }
+        seen += 1;
+        for k in 0..4 {
+            let want = y[k].atan2(x[k]) / y[k];
+            worst = worst.max((q[k] - want).abs() / want.abs() / f64::EPSILON);
+        }
+    }
+    assert!(seen > 10_000, "{seen} groups in range");
+    assert!(worst <= 4.0, "atan2_ratio: {worst} ε");
+    assert!(worst > 0.0, "no rounding seen: not a comparison");
+}
+
 /// The f64 route (Gauss along edges, the closed form for touching edges, Lambert or MPFR
 /// where its error scale asks) against the closed form for every edge pair at 300 bits, on
 /// random triangles and quadrilaterals in random orientations, from 0.05 to 20 sizes apart.

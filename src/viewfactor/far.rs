@@ -87,7 +87,7 @@
 //!   order in |R|/distance in either form): such pairs still go to MPFR.
 
 use super::dd::{self, Dd};
-use super::lanes::{Lanes, S1, atan_ratio, atan2_pos, within_atan_ratio_range};
+use super::lanes::{Lanes, S1, atan2_pos, atan2_ratio, atan2_ratio_in_range};
 use crate::geometry::{V3, cross, dot, norm, sub};
 use crate::quadrature::gauss::gauss_legendre;
 use std::f64::consts::PI;
@@ -164,8 +164,69 @@ fn point_face_distance(p: &V3<f64>, poly: &[V3<f64>], n: &V3<f64>) -> Option<f64
 }
 
 /// The distance between two convex planar polygons that do not cross (each wholly in front
-/// of the other): the least edge-to-edge distance and vertex-to-face distance.
+/// of the other): the least edge-to-edge distance and vertex-to-face distance. An edge pair
+/// whose midpoints are farther apart than the distance found so far plus their half-lengths
+/// cannot be closer (nor a vertex farther from the other's plane), so it is skipped; the edge
+/// pair with the closest such bound is measured first.
 pub fn distance(a: &[V3<f64>], na: &V3<f64>, b: &[V3<f64>], nb: &V3<f64>) -> f64 {
+    const K: usize = 8;
+    if a.len() > K || b.len() > K {
+        return distance_all(a, na, b, nb);
+    }
+    let mid = |p: &[V3<f64>]| -> [(V3<f64>, f64); K] {
+        std::array::from_fn(|i| {
+            if i >= p.len() {
+                return ([0.0; 3], 0.0);
+            }
+            let (p0, p1) = (&p[i], &p[(i + 1) % p.len()]);
+            let m = std::array::from_fn(|c| 0.5 * (p0[c] + p1[c]));
+            (m, 0.5 * norm(&sub(p1, p0)))
+        })
+    };
+    let (ma, mb) = (mid(a), mid(b));
+    // |m_i − m_j| − h_i − h_j ≤ the edges' distance
+    let bound = |i: usize, j: usize| norm(&sub(&ma[i].0, &mb[j].0)) - ma[i].1 - mb[j].1;
+    let edge_pair = |i: usize, j: usize| {
+        let (a0, a1) = (&a[i], &a[(i + 1) % a.len()]);
+        let (b0, b1) = (&b[j], &b[(j + 1) % b.len()]);
+        super::contour::segment_distance(a0, a1, b0, b1)
+    };
+    let mut first = (0, 0, f64::INFINITY);
+    for i in 0..a.len() {
+        for j in 0..b.len() {
+            let lb = bound(i, j);
+            if lb < first.2 {
+                first = (i, j, lb);
+            }
+        }
+    }
+    let mut d = edge_pair(first.0, first.1);
+    for i in 0..a.len() {
+        for j in 0..b.len() {
+            if (i, j) != (first.0, first.1) && bound(i, j) < d {
+                d = d.min(edge_pair(i, j));
+            }
+        }
+    }
+    for p in a {
+        if dot(&sub(p, &b[0]), nb).abs() < d {
+            if let Some(x) = point_face_distance(p, b, nb) {
+                d = d.min(x);
+            }
+        }
+    }
+    for q in b {
+        if dot(&sub(q, &a[0]), na).abs() < d {
+            if let Some(x) = point_face_distance(q, a, na) {
+                d = d.min(x);
+            }
+        }
+    }
+    d
+}
+
+/// [`distance`] measuring every edge pair and vertex.
+fn distance_all(a: &[V3<f64>], na: &V3<f64>, b: &[V3<f64>], nb: &V3<f64>) -> f64 {
     let mut d = f64::INFINITY;
     for i in 0..a.len() {
         let (a0, a1) = (&a[i], &a[(i + 1) % a.len()]);
@@ -392,10 +453,27 @@ trait PointKernel<L> {
     fn at(&mut self, s: L, u: L) -> (L, L, L);
 }
 
-impl<L, F: FnMut(L, L) -> (L, L, L)> PointKernel<L> for F {
+/// The plain kernels' points ([`group`]): p = v₀ + s e₁ + u e₂ on one fan triangle of the
+/// emitter.
+struct PlainPoints<'a, const FAST: bool> {
+    e1: V3<f64>,
+    e2: V3<f64>,
+    v0: &'a V3<f64>,
+    r: &'a [V3<f64>],
+    e: &'a [V3<f64>],
+    co: &'a [Coef],
+}
+
+impl<L: Lanes, const FAST: bool> PointKernel<L> for PlainPoints<'_, FAST> {
     #[inline(always)]
     fn at(&mut self, s: L, u: L) -> (L, L, L) {
-        self(s, u)
+        let p: [L; 3] = std::array::from_fn(|c| {
+            s.fma(
+                L::splat(self.e1[c]),
+                u.fma(L::splat(self.e2[c]), L::splat(self.v0[c])),
+            )
+        });
+        group::<L, FAST>(&p, s, u, self.r, self.e, self.co)
     }
 }
 
@@ -574,19 +652,16 @@ fn group<L: Lanes, const FAST: bool>(
     co: &[Coef],
 ) -> (L, L, L) {
     let m = r.len();
-    let rel = |q: &V3<f64>| {
-        [
-            L::splat(q[0]).sub(p[0]),
-            L::splat(q[1]).sub(p[1]),
-            L::splat(q[2]).sub(p[2]),
-        ]
-    };
     let zero = L::splat(0.0);
-    let first = rel(&r[0]);
+    let first = rel_lanes(&r[0], p);
     let mut r0 = first;
     let (mut v, mut sc, mut sa) = (zero, zero, zero);
     for k in 0..m {
-        let r1 = if k + 1 < m { rel(&r[k + 1]) } else { first };
+        let r1 = if k + 1 < m {
+            rel_lanes(&r[k + 1], p)
+        } else {
+            first
+        };
         let ek = &e[k];
         let (ex, ey, ez) = (L::splat(ek[0]), L::splat(ek[1]), L::splat(ek[2]));
         let cx = r0[1].mul(ez).sub(r0[2].mul(ey));
@@ -594,10 +669,10 @@ fn group<L: Lanes, const FAST: bool>(
         let cz = r0[0].mul(ey).sub(r0[1].mul(ex));
         let cn = cx.fma(cx, cy.fma(cy, cz.mul(cz))).sqrt();
         let d = r0[0].fma(r1[0], r0[1].fma(r1[1], r0[2].mul(r1[2])));
-        // θ/|c| (0 where c = 0: p on the line of the edge, outside it, θ = 0); one division
-        // where every lane's angle is below atan 0.66
-        let q = if cn.le_all(L::splat(0.66).mul(d)) && within_atan_ratio_range(d) {
-            atan_ratio(cn, d)
+        // θ/|c| (0 where c = 0: p on the line of the edge, outside it, θ = 0); with one
+        // division where every lane is in atan2_ratio's range
+        let q = if atan2_ratio_in_range(cn, d) {
+            atan2_ratio(cn, d)
         } else {
             let th = atan2_pos(cn, d);
             cn.gt_select(zero, th.div(cn), zero)
@@ -681,12 +756,15 @@ fn integrate<L: Lanes, const FAST: bool>(
         }
         let jac = norm(&cross(&e1, &e2));
         for pc in mine {
-            let (v, sv, av) = piece_sum::<L>(pc, |s: L, u: L| {
-                let p: [L; 3] = std::array::from_fn(|c| {
-                    s.fma(L::splat(e1[c]), u.fma(L::splat(e2[c]), L::splat(v0[c])))
-                });
-                group::<L, FAST>(&p, s, u, r, e, co)
-            });
+            let kernel = PlainPoints::<FAST> {
+                e1,
+                e2,
+                v0,
+                r,
+                e,
+                co,
+            };
+            let (v, sv, av) = piece_sum::<L>(pc, kernel);
             tot += jac * v;
             sct += jac * sv;
             sat += jac * av;

@@ -328,39 +328,99 @@ pub fn atan2_pos<L: Lanes>(y: L, x: L) -> L {
     zero.gt_select(x, L::splat(PI).sub(th).add(L::splat(4.0 * PIO4_LO)), th)
 }
 
-/// Whether every lane of x is in the range of [`atan_ratio`]: `[1e-25, 1e25]`.
+/// Whether every lane of (y, x) is in the range of [`atan2_ratio`]: b = max(y, |x|) in
+/// `[1e-20, 1e20]` and y ≥ 1e-60 b (so y > 0).
 #[inline(always)]
-pub fn within_atan_ratio_range<L: Lanes>(x: L) -> bool {
-    L::splat(1e-25).le_all(x) && x.le_all(L::splat(1e25))
+pub fn atan2_ratio_in_range<L: Lanes>(y: L, x: L) -> bool {
+    let b = y.max(x.abs());
+    L::splat(1e-20).le_all(b) && b.le_all(L::splat(1e20)) && b.mul(L::splat(1e-60)).le_all(y)
 }
 
-/// atan(y/x)/y (1/x at y = 0) for 0 ≤ y ≤ 0.66 x, x in `[1e-25, 1e25]` (the caller checks
-/// both), with one division: Cephes' atan t = t + t z P(z)/Q(z) (z = t², the same rational
-/// as [`atan2_pos`]) made homogeneous in X = y², Y = x² (z P/Q = X P̃/Q̃, P̃ = Y⁴ P(X/Y),
-/// Q̃ = Y⁵ Q(X/Y)), so atan(y/x)/y = (Q̃ + X P̃)/(x Q̃). Every coefficient of P̃ has one sign
-/// and every one of Q̃ the other, so neither sum cancels, and X P̃/Q̃ ∈ [−0.11, 0]; the range
-/// keeps x Q̃ ~ x¹¹ finite and normal.
+/// atan2(y, x)/y for y > 0 (any x) with one division, in the range of
+/// [`atan2_ratio_in_range`] (the caller checks it). The reduction of [`atan2_pos`]
+/// (a = min(y, |x|), b = max(y, |x|); t = a/b, or past 0.66 atan t = π/4 + atan w,
+/// w = (a − b)/(a + b)) with w = u/v, and Cephes' atan w = w + w z P(z)/Q(z) (z = w²) made
+/// homogeneous in U = u², V = v² (z P/Q = U P̃/Q̃, P̃ = V⁴ P(U/V), Q̃ = V⁵ Q(U/V)): with
+/// N = Q̃ + U P̃, atan t = c + u N/(v Q̃) (c = 0 or π/4), θ = K ± atan t (K = 0, π/2 or π by
+/// the quadrant), so θ/y = (K v Q̃ ± (c v Q̃ + u N))/(y v Q̃). The coefficients of P̃ share one
+/// sign and those of Q̃ the other (neither sum cancels), U P̃/Q̃ ∈ [−0.11, 0], and every
+/// combination of the constants adds terms of at most the size of the result; the range
+/// keeps y v Q̃ ~ y v¹¹ finite and normal.
 #[inline(always)]
-pub fn atan_ratio<L: Lanes>(y: L, x: L) -> L {
-    let xx = y.mul(y);
-    let y1 = x.mul(x);
-    let y2 = y1.mul(y1);
-    let y3 = y2.mul(y1);
-    let y4 = y2.mul(y2);
-    let y5 = y4.mul(y1);
-    let c = |k: f64, yk: L| yk.mul(L::splat(k));
-    let p = xx
-        .fma(L::splat(AP[0]), c(AP[1], y1))
-        .fma(xx, c(AP[2], y2))
-        .fma(xx, c(AP[3], y3))
-        .fma(xx, c(AP[4], y4));
-    let q = xx
-        .add(c(AQ[0], y1))
-        .fma(xx, c(AQ[1], y2))
-        .fma(xx, c(AQ[2], y3))
-        .fma(xx, c(AQ[3], y4))
-        .fma(xx, c(AQ[4], y5));
-    xx.fma(p, q).div(x.mul(q))
+pub fn atan2_ratio<L: Lanes>(y: L, x: L) -> L {
+    let zero = L::splat(0.0);
+    let one = L::splat(1.0);
+    let ax = x.abs();
+    let a = y.min(ax);
+    let b = y.max(ax);
+    let big = L::splat(0.66).mul(b);
+    let u = a.gt_select(big, a.sub(b), a);
+    let v = a.gt_select(big, a.add(b), b);
+    let c = a.gt_select(big, L::splat(FRAC_PI_4), zero);
+    let uu = u.mul(u);
+    let v1 = v.mul(v);
+    let v2 = v1.mul(v1);
+    let v3 = v2.mul(v1);
+    let v4 = v2.mul(v2);
+    let v5 = v4.mul(v1);
+    // no closure here: one the compiler does not inline runs outside the AVX2 context
+    let p = uu
+        .fma(L::splat(AP[0]), v1.mul(L::splat(AP[1])))
+        .fma(uu, v2.mul(L::splat(AP[2])))
+        .fma(uu, v3.mul(L::splat(AP[3])))
+        .fma(uu, v4.mul(L::splat(AP[4])));
+    let q = uu
+        .add(v1.mul(L::splat(AQ[0])))
+        .fma(uu, v2.mul(L::splat(AQ[1])))
+        .fma(uu, v3.mul(L::splat(AQ[2])))
+        .fma(uu, v4.mul(L::splat(AQ[3])))
+        .fma(uu, v5.mul(L::splat(AQ[4])));
+    let n = uu.fma(p, q);
+    let vq = v.mul(q);
+    // atan t · v Q̃
+    let at = c.fma(vq, u.mul(n));
+    // θ = K + σ atan t: y ≤ |x|, x > 0: atan t; y > |x|: π/2 ∓ atan t; y ≤ |x|, x < 0: π − atan t
+    let steep = y.gt_select(ax, one, zero);
+    let back = zero.gt_select(x, one, zero);
+    let k = steep.gt_select(
+        zero,
+        L::splat(FRAC_PI_2),
+        back.gt_select(zero, L::splat(PI), zero),
+    );
+    // σ = −1 where exactly one of steep, back
+    let sigma = one.sub(L::splat(2.0).mul(steep.sub(back).abs()));
+    k.fma(vq, sigma.mul(at)).div(y.mul(vq))
+}
+
+/// [`atan2_ratio`] on four values through the lanes the kernel uses on this CPU (as
+/// [`ln_atan2_4`]), NaN where a value is outside its range: for tests against the standard
+/// library.
+pub fn atan2_ratio_4(y: [f64; 4], x: [f64; 4]) -> [f64; 4] {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma") {
+        // SAFETY: the CPU has AVX2 and FMA (checked just above)
+        return unsafe { atan2_ratio_avx2(y, x) };
+    }
+    std::array::from_fn(|k| {
+        let (yk, xk) = (S1(y[k]), S1(x[k]));
+        if atan2_ratio_in_range(yk, xk) {
+            atan2_ratio(yk, xk).0
+        } else {
+            f64::NAN
+        }
+    })
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn atan2_ratio_avx2(y: [f64; 4], x: [f64; 4]) -> [f64; 4] {
+    let (ys, xs) = (S4::load(&y), S4::load(&x));
+    if !atan2_ratio_in_range(ys, xs) {
+        return [f64::NAN; 4];
+    }
+    let mut o = [0.0; 4];
+    atan2_ratio(ys, xs).store(&mut o);
+    o
 }
 
 /// [`ln`] and [`atan2_pos`] on four values through the lanes the kernel uses on this CPU

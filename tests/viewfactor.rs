@@ -490,7 +490,8 @@ fn atan2_ratio_matches_std() {
     for _ in 0..20_000 {
         let scale = rng.log_range(1e-12, 1e12);
         let y: [f64; 4] = std::array::from_fn(|_| scale * rng.log_range(1e-6, 1e3));
-        let x: [f64; 4] = std::array::from_fn(|_| scale * rng.range(-1.0, 1.0) * rng.log_range(1e-6, 1e3));
+        let x: [f64; 4] =
+            std::array::from_fn(|_| scale * rng.range(-1.0, 1.0) * rng.log_range(1e-6, 1e3));
         let q = viewfactor::lanes::atan2_ratio_4(y, x);
         if q[0].is_nan() {
             continue;

@@ -13,22 +13,32 @@
 //! edge vector E_k (it equals R_k × R_{k+1}): R_k and R_{k+1} are nearly parallel when R is far,
 //! and their cross product would lose the digits that R_k × E_k keeps.
 //!
-//! - **The rule.** A collapsed Gauss product rule of order n per direction on each triangle
-//!   (v₀, v_k, v_{k+1}) of E's fan, p = v₀ + s(v_k − v₀) + st(v_{k+1} − v_k), weight ∝ s; the
-//!   points go through the kernel eight at a time ([`super::lanes`], two AVX2 registers).
+//! - **The rule.** A collapsed Gauss rule on each triangle of E's rule (a triangle of E's fan
+//!   (v₀, v_k, v_{k+1}), or a piece of one, see below) from its apex P₀, the vertex facing its
+//!   shortest edge: p = P₀ + σ(P₁ − P₀) + στ(P₂ − P₁), weight ∝ σ, order n along σ (the lines
+//!   from the apex) and at each node σ_i its own order n_i ≤ n along τ (the segment across,
+//!   of length σ_i ℓ, ℓ = |P₂ − P₁|); the points go through the kernel eight at a time
+//!   ([`super::lanes`], two AVX2 registers).
 //! - **The order, from the true distance δ between E and R.** F_{dE→R} is analytic in p except
 //!   at R's boundary (c_k = 0 with θ_k = π, or |R_k|² = 0, continued to complex p; the terms
 //!   θ_k c_k/|c_k| are analytic through c_k = 0 where θ_k = 0). The product rule's error is
 //!   at most the sum of the errors of the 1-D rules along the segments of the rule's lines
-//!   in E (the s-lines from v₀, the t-lines across), each of length ≤ D, E's diameter; along
-//!   a segment at distance ≥ δ from every singular point the 1-D Gauss rule converges at the
-//!   Bernstein-ellipse rate ρ = h + (1 + h²)^{1/2}, h = 2δ/D (the spheroid argument of
-//!   [`super::contour`]: a point q at distance δ from a segment of length L has
-//!   |q − p₀| + |q − p₁| ≥ (L² + 4δ²)^{1/2}). The order is n = ⌈[`ORDER_K`]/ln ρ⌉ + 1
-//!   (ρ^{−2(n−1)} ≤ e^{−2·ORDER_K}); the side with fewer points is tried first, the other
+//!   in E (the σ-lines from the apex, each of length ≤ D, the triangle's diameter, and the
+//!   τ-segment at each node σ_i, of length σ_i ℓ); along a segment of length L at distance
+//!   ≥ δ from every singular point the 1-D Gauss rule converges at the Bernstein-ellipse rate
+//!   ρ = h + (1 + h²)^{1/2}, h = 2δ/L (the spheroid argument of [`super::contour`]: a point q
+//!   at distance δ from a segment of length L has |q − p₀| + |q − p₁| ≥ (L² + 4δ²)^{1/2}).
+//!   The order is n = ⌈[`ORDER_K`]/ln ρ⌉ + 1 (ρ^{−2(n−1)} ≤ e^{−2·ORDER_K}), with L = D along
+//!   σ and L = σ_i ℓ across. The order across used to be the one along (one product rule of
+//!   n² points); following the segment's length, with the apex facing the shortest edge, the
+//!   bench's 52 far pairs take 101 points on average instead of 252 (the sum over the nodes
+//!   of the orders across, padded to lane groups), at the same bound on every segment. The
+//!   side with fewer points is tried first, the other
 //!   when the first one's estimate is too large. δ is the distance of
 //!   the two convex polygons: the least of the edge-to-edge distances and the distances of
-//!   each one's vertices to the other where they project inside it.
+//!   each one's vertices to the other where they project inside it (an edge pair is measured
+//!   only where |m_i − m_j| − h_i − h_j, m the edges' midpoints and h their half-lengths, is
+//!   below the distance found so far).
 //! - **Pieces** ([`plans`]). Where R is close to E (δ below a quarter of a fan triangle's
 //!   diameter D), the order n ~ ORDER_K·D/(2δ) is needed only near the closest point: the
 //!   triangle is split into four at its edges' midpoints (exact in the fan triangle's (s, u),
@@ -39,9 +49,10 @@
 //!   order ≤ [`MAX_ORDER`]: in `tests/viewfactor_routes.rs`'s 400 random pairs, 2 that took
 //!   MPFR now stay in f64. Measured: splitting below half the diameter cut the closest bench
 //!   pairs' points by 30–45 % (1528 → 1096, 2032 → 1208), but the four distances of every
-//!   split looked at (about 0.4 µs each) cost as much as that saved, hence the quarter: no
-//!   triangle of the bench's random set is split at it, and the planning costs those pairs
-//!   2.6 % more instructions than the one-rule route did (callgrind).
+//!   split looked at (about 0.4 µs each) cost as much as that saved, hence the quarter (these
+//!   counts are of the product rule of n² points, before the orders across; with them, one
+//!   of the bench's 52 far pairs is split on the side tried first). A piece's cost in the
+//!   comparison is its rule's points with the orders across.
 //! - **The cosine factor in double-double.** ⟨n, c_k⟩ is what cancels where R is seen nearly
 //!   edge-on from E (or lies near E's plane): it is the triple product det(n, R_k, E_k), and
 //!   rounding R_k, E_k or n to f64 changes it by about ε|R_k||E_k|, far more than its value.
@@ -51,6 +62,20 @@
 //!   evaluated at each point with the products' and sums' rounding errors added back. Every
 //!   other factor of a term (θ_k from |c_k| and R_k·R_{k+1}, |c_k|) is then computed with a
 //!   relative error of a few ε.
+//! - **The f64 cosine factor** ([`exchange_fast`], the first kernel [`route`] tries). The
+//!   double-double evaluation of ⟨n, c_k⟩ costs about a quarter of a point's operations and
+//!   matters only where the factor cancels. The first kernel takes α_k + sβ'_k + uγ'_k from
+//!   the coefficients' high parts (two FMAs), whose error is at most about
+//!   1.5ε(|α_k| + s|β'_k| + u|γ'_k|) (the dropped low parts, ε/2 of each, and two roundings),
+//!   and adds θ_k/|c_k| (|α_k| + s|β'_k| + u|γ'_k|) to each point's magnitudes, so its
+//!   estimate is [`ERROR_FACTOR`]·ε·Σ w (|t| + θ_k/|c_k| Σ|coefficient terms|)/(2π). Where
+//!   only that added part fails the gate (the factor cancels), the double-double kernel
+//!   ([`exchange`]) runs on the same side; measured on `tests/viewfactor_routes.rs`'s 400
+//!   pairs: the same 330 pairs stay on the far route, error ≤ 0.15 of the estimate.
+//! - **θ_k/|c_k| with one division** ([`super::lanes::atan2_ratio`]): atan2 (two divisions,
+//!   [`super::lanes::atan2_pos`]) and the quotient (a third) become one quotient of
+//!   homogeneous polynomials, where every lane of the group is in its range (else the two
+//!   steps as before).
 //! - **The error estimate.** With every term t = θ_k⟨n, c_k⟩/|c_k| accurate to a few ε
 //!   relative, the rounding error of the sum is bounded by about ε Σ w|t| (the sum's own
 //!   cancellation, which is large where R nearly touches E's plane), and the estimate is
@@ -62,8 +87,8 @@
 //!   integrand's size on the Bernstein ellipse); the 300-bit comparisons measure both: with
 //!   ORDER_K = 15.5 the 400-pair test fails (truncation shows above the estimate), with 17 it
 //!   passes; 19 leaves a margin of e⁻⁴ on the truncation.
-//! - **The edge-on kernel** ([`exchange_edge_on`], tried by [`route`] when the plain kernel's
-//!   estimate fails on both sides). Where p lies near R's plane (relative to its distance
+//! - **The edge-on kernel** ([`exchange_edge_on`], tried by [`route`] when the plain kernels'
+//!   estimates fail on both sides). Where p lies near R's plane (relative to its distance
 //!   from R), or R near E's plane, every unit normal c_k/|c_k| is nearly ±n_R and the terms
 //!   are ±θ_k of size 1 adding up to almost 0 (the planar angles of R's projection seen from
 //!   p's foot add up to 0 outside it); f64 θ_k then costs ε·Σθ_k. The edge-on kernel splits
@@ -142,7 +167,8 @@ fn thresholds() -> &'static [f64] {
 /// distance δ from the receiver, h = 2δ/L), None beyond [`MAX_ORDER`].
 #[inline]
 fn order_h(h: f64) -> Option<usize> {
-    if !(h > 0.0) {
+    // NaN fails too
+    if h.partial_cmp(&0.0) != Some(std::cmp::Ordering::Greater) {
         return None;
     }
     let t = thresholds();
@@ -209,17 +235,17 @@ pub fn distance(a: &[V3<f64>], na: &V3<f64>, b: &[V3<f64>], nb: &V3<f64>) -> f64
         }
     }
     for p in a {
-        if dot(&sub(p, &b[0]), nb).abs() < d {
-            if let Some(x) = point_face_distance(p, b, nb) {
-                d = d.min(x);
-            }
+        if dot(&sub(p, &b[0]), nb).abs() < d
+            && let Some(x) = point_face_distance(p, b, nb)
+        {
+            d = d.min(x);
         }
     }
     for q in b {
-        if dot(&sub(q, &a[0]), na).abs() < d {
-            if let Some(x) = point_face_distance(q, a, na) {
-                d = d.min(x);
-            }
+        if dot(&sub(q, &a[0]), na).abs() < d
+            && let Some(x) = point_face_distance(q, a, na)
+        {
+            d = d.min(x);
         }
     }
     d
@@ -976,11 +1002,7 @@ fn group_edge_on<L: Lanes>(
 /// The edge-on kernel's ∫_E Σ_k θ_k⟨n_E, c_k⟩/|c_k| dE by the pieces' rules, and the same of
 /// its terms' magnitudes.
 #[inline(always)]
-fn integrate_edge_on<L: Lanes>(
-    em: &[V3<f64>],
-    r: &[V3<f64>],
-    pieces: &[Piece],
-) -> (f64, f64, f64) {
+fn integrate_edge_on<L: Lanes>(em: &[V3<f64>], r: &[V3<f64>], pieces: &[Piece]) -> (f64, f64, f64) {
     let m = r.len();
     let mut ebuf = [[0.0; 3]; 16];
     let mut cbuf = [EdgeOn::default(); 16];
@@ -1094,8 +1116,10 @@ pub fn exchange_edge_on(a: &[V3<f64>], b: &[V3<f64>], p: &Plan) -> (f64, f64) {
 /// The far route of [`super::view_factors`] for clipped polygons a, b (normals na, nb facing
 /// each other): A_A F_AB and its error estimate from the first attempt whose estimate is at
 /// most [`super::F64_TOLERANCE`] of its value, None when none is. The attempts, in order:
-/// the plain kernel ([`exchange`]) on each side of [`plans`] (the cheaper first), then the
-/// edge-on kernel ([`exchange_edge_on`]) on each side.
+/// on each side of [`plans`] (the cheaper first) the kernel with the f64 cosine factor
+/// ([`exchange_fast`]), and where only its cosine factors' bound fails the gate the
+/// double-double one ([`exchange`]); then the edge-on kernel ([`exchange_edge_on`]) on each
+/// side.
 pub fn route(a: &[V3<f64>], na: &V3<f64>, b: &[V3<f64>], nb: &V3<f64>) -> Option<(f64, f64)> {
     let plans = plans(a, na, b, nb);
     let pass = |x: f64, e: f64| e <= super::F64_TOLERANCE * x.abs();

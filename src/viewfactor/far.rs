@@ -13,22 +13,32 @@
 //! edge vector E_k (it equals R_k × R_{k+1}): R_k and R_{k+1} are nearly parallel when R is far,
 //! and their cross product would lose the digits that R_k × E_k keeps.
 //!
-//! - **The rule.** A collapsed Gauss product rule of order n per direction on each triangle
-//!   (v₀, v_k, v_{k+1}) of E's fan, p = v₀ + s(v_k − v₀) + st(v_{k+1} − v_k), weight ∝ s; the
-//!   points go through the kernel eight at a time ([`super::lanes`], two AVX2 registers).
+//! - **The rule.** A collapsed Gauss rule on each triangle of E's rule (a triangle of E's fan
+//!   (v₀, v_k, v_{k+1}), or a piece of one, see below) from its apex P₀, the vertex facing its
+//!   shortest edge: p = P₀ + σ(P₁ − P₀) + στ(P₂ − P₁), weight ∝ σ, order n along σ (the lines
+//!   from the apex) and at each node σ_i its own order n_i ≤ n along τ (the segment across,
+//!   of length σ_i ℓ, ℓ = |P₂ − P₁|); the points go through the kernel eight at a time
+//!   ([`super::lanes`], two AVX2 registers).
 //! - **The order, from the true distance δ between E and R.** F_{dE→R} is analytic in p except
 //!   at R's boundary (c_k = 0 with θ_k = π, or |R_k|² = 0, continued to complex p; the terms
 //!   θ_k c_k/|c_k| are analytic through c_k = 0 where θ_k = 0). The product rule's error is
 //!   at most the sum of the errors of the 1-D rules along the segments of the rule's lines
-//!   in E (the s-lines from v₀, the t-lines across), each of length ≤ D, E's diameter; along
-//!   a segment at distance ≥ δ from every singular point the 1-D Gauss rule converges at the
-//!   Bernstein-ellipse rate ρ = h + (1 + h²)^{1/2}, h = 2δ/D (the spheroid argument of
-//!   [`super::contour`]: a point q at distance δ from a segment of length L has
-//!   |q − p₀| + |q − p₁| ≥ (L² + 4δ²)^{1/2}). The order is n = ⌈[`ORDER_K`]/ln ρ⌉ + 1
-//!   (ρ^{−2(n−1)} ≤ e^{−2·ORDER_K}); the side with fewer points is tried first, the other
+//!   in E (the σ-lines from the apex, each of length ≤ D, the triangle's diameter, and the
+//!   τ-segment at each node σ_i, of length σ_i ℓ); along a segment of length L at distance
+//!   ≥ δ from every singular point the 1-D Gauss rule converges at the Bernstein-ellipse rate
+//!   ρ = h + (1 + h²)^{1/2}, h = 2δ/L (the spheroid argument of [`super::contour`]: a point q
+//!   at distance δ from a segment of length L has |q − p₀| + |q − p₁| ≥ (L² + 4δ²)^{1/2}).
+//!   The order is n = ⌈[`ORDER_K`]/ln ρ⌉ + 1 (ρ^{−2(n−1)} ≤ e^{−2·ORDER_K}), with L = D along
+//!   σ and L = σ_i ℓ across. The order across used to be the one along (one product rule of
+//!   n² points); following the segment's length, with the apex facing the shortest edge, the
+//!   bench's 52 far pairs take 101 points on average instead of 252 (the sum over the nodes
+//!   of the orders across, padded to lane groups), at the same bound on every segment. The
+//!   side with fewer points is tried first, the other
 //!   when the first one's estimate is too large. δ is the distance of
 //!   the two convex polygons: the least of the edge-to-edge distances and the distances of
-//!   each one's vertices to the other where they project inside it.
+//!   each one's vertices to the other where they project inside it (an edge pair is measured
+//!   only where |m_i − m_j| − h_i − h_j, m the edges' midpoints and h their half-lengths, is
+//!   below the distance found so far).
 //! - **Pieces** ([`plans`]). Where R is close to E (δ below a quarter of a fan triangle's
 //!   diameter D), the order n ~ ORDER_K·D/(2δ) is needed only near the closest point: the
 //!   triangle is split into four at its edges' midpoints (exact in the fan triangle's (s, u),
@@ -39,9 +49,10 @@
 //!   order ≤ [`MAX_ORDER`]: in `tests/viewfactor_routes.rs`'s 400 random pairs, 2 that took
 //!   MPFR now stay in f64. Measured: splitting below half the diameter cut the closest bench
 //!   pairs' points by 30–45 % (1528 → 1096, 2032 → 1208), but the four distances of every
-//!   split looked at (about 0.4 µs each) cost as much as that saved, hence the quarter: no
-//!   triangle of the bench's random set is split at it, and the planning costs those pairs
-//!   2.6 % more instructions than the one-rule route did (callgrind).
+//!   split looked at (about 0.4 µs each) cost as much as that saved, hence the quarter (these
+//!   counts are of the product rule of n² points, before the orders across; with them, one
+//!   of the bench's 52 far pairs is split on the side tried first). A piece's cost in the
+//!   comparison is its rule's points with the orders across.
 //! - **The cosine factor in double-double.** ⟨n, c_k⟩ is what cancels where R is seen nearly
 //!   edge-on from E (or lies near E's plane): it is the triple product det(n, R_k, E_k), and
 //!   rounding R_k, E_k or n to f64 changes it by about ε|R_k||E_k|, far more than its value.
@@ -51,6 +62,20 @@
 //!   evaluated at each point with the products' and sums' rounding errors added back. Every
 //!   other factor of a term (θ_k from |c_k| and R_k·R_{k+1}, |c_k|) is then computed with a
 //!   relative error of a few ε.
+//! - **The f64 cosine factor** ([`exchange_fast`], the first kernel [`route`] tries). The
+//!   double-double evaluation of ⟨n, c_k⟩ costs about a quarter of a point's operations and
+//!   matters only where the factor cancels. The first kernel takes α_k + sβ'_k + uγ'_k from
+//!   the coefficients' high parts (two FMAs), whose error is at most about
+//!   1.5ε(|α_k| + s|β'_k| + u|γ'_k|) (the dropped low parts, ε/2 of each, and two roundings),
+//!   and adds θ_k/|c_k| (|α_k| + s|β'_k| + u|γ'_k|) to each point's magnitudes, so its
+//!   estimate is [`ERROR_FACTOR`]·ε·Σ w (|t| + θ_k/|c_k| Σ|coefficient terms|)/(2π). Where
+//!   only that added part fails the gate (the factor cancels), the double-double kernel
+//!   ([`exchange`]) runs on the same side; measured on `tests/viewfactor_routes.rs`'s 400
+//!   pairs: the same 330 pairs stay on the far route, error ≤ 0.15 of the estimate.
+//! - **θ_k/|c_k| with one division** ([`super::lanes::atan2_ratio`]): atan2 (two divisions,
+//!   [`super::lanes::atan2_pos`]) and the quotient (a third) become one quotient of
+//!   homogeneous polynomials, where every lane of the group is in its range (else the two
+//!   steps as before).
 //! - **The error estimate.** With every term t = θ_k⟨n, c_k⟩/|c_k| accurate to a few ε
 //!   relative, the rounding error of the sum is bounded by about ε Σ w|t| (the sum's own
 //!   cancellation, which is large where R nearly touches E's plane), and the estimate is
@@ -62,8 +87,8 @@
 //!   integrand's size on the Bernstein ellipse); the 300-bit comparisons measure both: with
 //!   ORDER_K = 15.5 the 400-pair test fails (truncation shows above the estimate), with 17 it
 //!   passes; 19 leaves a margin of e⁻⁴ on the truncation.
-//! - **The edge-on kernel** ([`exchange_edge_on`], tried by [`route`] when the plain kernel's
-//!   estimate fails on both sides). Where p lies near R's plane (relative to its distance
+//! - **The edge-on kernel** ([`exchange_edge_on`], tried by [`route`] when the plain kernels'
+//!   estimates fail on both sides). Where p lies near R's plane (relative to its distance
 //!   from R), or R near E's plane, every unit normal c_k/|c_k| is nearly ±n_R and the terms
 //!   are ±θ_k of size 1 adding up to almost 0 (the planar angles of R's projection seen from
 //!   p's foot add up to 0 outside it); f64 θ_k then costs ε·Σθ_k. The edge-on kernel splits
@@ -87,7 +112,7 @@
 //!   order in |R|/distance in either form): such pairs still go to MPFR.
 
 use super::dd::{self, Dd};
-use super::lanes::{Lanes, S1, atan2_pos};
+use super::lanes::{Lanes, S1, atan2_pos, atan2_ratio, atan2_ratio_in_range};
 use crate::geometry::{V3, cross, dot, norm, sub};
 use crate::quadrature::gauss::gauss_legendre;
 use std::f64::consts::PI;
@@ -102,42 +127,52 @@ pub const ERROR_FACTOR: f64 = 4.0;
 /// The order's constant: n = ⌈ORDER_K / ln ρ⌉ + 1.
 pub const ORDER_K: f64 = 19.0;
 
-/// The collapsed rule on the unit triangle: (s, s·t, weight) for p = v₀ + s e₁ + st e₂,
-/// weights summing to ½ (the triangle's area in (s, t·s)), padded with zero-weight points at
-/// the centroid to a multiple of 8.
-struct Rule {
-    s: Vec<f64>,
-    u: Vec<f64>,
-    w: Vec<f64>,
-}
-
-fn rules() -> &'static [Rule] {
-    static RULES: OnceLock<Vec<Rule>> = OnceLock::new();
+/// The Gauss–Legendre rules on [0, 1] of orders 0..=[`MAX_ORDER`] (nodes, weights summing
+/// to 1).
+fn rules01() -> &'static [Vec<(f64, f64)>] {
+    static RULES: OnceLock<Vec<Vec<(f64, f64)>>> = OnceLock::new();
     RULES.get_or_init(|| {
         (0..=MAX_ORDER)
             .map(|n| {
-                let (mut s, mut u, mut w) = (Vec::new(), Vec::new(), Vec::new());
-                if n > 0 {
-                    let g = gauss_legendre::<f64>(n);
-                    for (xs, ws) in g {
-                        let ss = 0.5 * (1.0 + xs);
-                        for (xt, wt) in g {
-                            let t = 0.5 * (1.0 + xt);
-                            s.push(ss);
-                            u.push(ss * t);
-                            w.push(0.25 * ws * wt * ss);
-                        }
-                    }
+                if n == 0 {
+                    return Vec::new();
                 }
-                while s.len() % 8 != 0 || s.is_empty() {
-                    s.push(2.0 / 3.0);
-                    u.push(1.0 / 3.0);
-                    w.push(0.0);
-                }
-                Rule { s, u, w }
+                gauss_legendre::<f64>(n)
+                    .iter()
+                    .map(|(x, w)| (0.5 * (1.0 + x), 0.5 * w))
+                    .collect()
             })
             .collect()
     })
+}
+
+/// sinh(ORDER_K/(n − 1)) for n = 0..=[`MAX_ORDER`] (infinite below 2): the order n suffices
+/// for h = 2δ/L where h ≥ the n-th threshold (ln ρ = asinh h ≥ ORDER_K/(n − 1)).
+fn thresholds() -> &'static [f64] {
+    static T: OnceLock<Vec<f64>> = OnceLock::new();
+    T.get_or_init(|| {
+        (0..=MAX_ORDER)
+            .map(|n| {
+                if n < 2 {
+                    f64::INFINITY
+                } else {
+                    (ORDER_K / (n - 1) as f64).sinh()
+                }
+            })
+            .collect()
+    })
+}
+
+/// The least order ≥ 3 whose threshold h reaches (the order of a segment of length L at
+/// distance δ from the receiver, h = 2δ/L), None beyond [`MAX_ORDER`].
+#[inline]
+fn order_h(h: f64) -> Option<usize> {
+    // NaN fails too
+    if h.partial_cmp(&0.0) != Some(std::cmp::Ordering::Greater) {
+        return None;
+    }
+    let t = thresholds();
+    (3..=MAX_ORDER).find(|&n| h >= t[n])
 }
 
 /// Distance from point p to the convex planar polygon poly (unit normal n) when p projects
@@ -155,8 +190,69 @@ fn point_face_distance(p: &V3<f64>, poly: &[V3<f64>], n: &V3<f64>) -> Option<f64
 }
 
 /// The distance between two convex planar polygons that do not cross (each wholly in front
-/// of the other): the least edge-to-edge distance and vertex-to-face distance.
+/// of the other): the least edge-to-edge distance and vertex-to-face distance. An edge pair
+/// whose midpoints are farther apart than the distance found so far plus their half-lengths
+/// cannot be closer (nor a vertex farther from the other's plane), so it is skipped; the edge
+/// pair with the closest such bound is measured first.
 pub fn distance(a: &[V3<f64>], na: &V3<f64>, b: &[V3<f64>], nb: &V3<f64>) -> f64 {
+    const K: usize = 8;
+    if a.len() > K || b.len() > K {
+        return distance_all(a, na, b, nb);
+    }
+    let mid = |p: &[V3<f64>]| -> [(V3<f64>, f64); K] {
+        std::array::from_fn(|i| {
+            if i >= p.len() {
+                return ([0.0; 3], 0.0);
+            }
+            let (p0, p1) = (&p[i], &p[(i + 1) % p.len()]);
+            let m = std::array::from_fn(|c| 0.5 * (p0[c] + p1[c]));
+            (m, 0.5 * norm(&sub(p1, p0)))
+        })
+    };
+    let (ma, mb) = (mid(a), mid(b));
+    // |m_i − m_j| − h_i − h_j ≤ the edges' distance
+    let bound = |i: usize, j: usize| norm(&sub(&ma[i].0, &mb[j].0)) - ma[i].1 - mb[j].1;
+    let edge_pair = |i: usize, j: usize| {
+        let (a0, a1) = (&a[i], &a[(i + 1) % a.len()]);
+        let (b0, b1) = (&b[j], &b[(j + 1) % b.len()]);
+        super::contour::segment_distance(a0, a1, b0, b1)
+    };
+    let mut first = (0, 0, f64::INFINITY);
+    for i in 0..a.len() {
+        for j in 0..b.len() {
+            let lb = bound(i, j);
+            if lb < first.2 {
+                first = (i, j, lb);
+            }
+        }
+    }
+    let mut d = edge_pair(first.0, first.1);
+    for i in 0..a.len() {
+        for j in 0..b.len() {
+            if (i, j) != (first.0, first.1) && bound(i, j) < d {
+                d = d.min(edge_pair(i, j));
+            }
+        }
+    }
+    for p in a {
+        if dot(&sub(p, &b[0]), nb).abs() < d
+            && let Some(x) = point_face_distance(p, b, nb)
+        {
+            d = d.min(x);
+        }
+    }
+    for q in b {
+        if dot(&sub(q, &a[0]), na).abs() < d
+            && let Some(x) = point_face_distance(q, a, na)
+        {
+            d = d.min(x);
+        }
+    }
+    d
+}
+
+/// [`distance`] measuring every edge pair and vertex.
+fn distance_all(a: &[V3<f64>], na: &V3<f64>, b: &[V3<f64>], nb: &V3<f64>) -> f64 {
     let mut d = f64::INFINITY;
     for i in 0..a.len() {
         let (a0, a1) = (&a[i], &a[(i + 1) % a.len()]);
@@ -193,16 +289,10 @@ fn diameter(v: &[V3<f64>]) -> f64 {
 /// receiver (module docs), None beyond [`MAX_ORDER`].
 pub fn order(delta: f64, diam: f64) -> Option<usize> {
     let h = 2.0 * delta / diam;
-    if !(h > 0.0 && h.is_finite()) {
+    if !h.is_finite() {
         return None;
     }
-    let rho = h + (1.0 + h * h).sqrt();
-    let n = (ORDER_K / rho.ln()).ceil() + 1.0;
-    if n <= MAX_ORDER as f64 {
-        Some((n as usize).max(3))
-    } else {
-        None
-    }
+    order_h(h)
 }
 
 /// Deepest split of an emitter triangle into four ([`plans`]).
@@ -210,13 +300,19 @@ pub const MAX_DEPTH: u32 = 6;
 
 /// One triangle of the emitter's rule: a triangle in the (s, u) coordinates of the emitter's
 /// fan triangle `root` (p = v₀ + s e₁ + u e₂, the fan triangle being (0, 0), (1, 0), (1, 1)),
-/// and its order. The vertices are dyadic (midpoints of midpoints), exact in f64.
+/// its vertex 0 the apex of its collapsed rule (the vertex opposite its shortest edge), `n`
+/// the order along the lines from the apex, `ht` = 2δ/ℓ (ℓ the shortest edge's length, δ the
+/// piece's distance from the receiver; the order across, at the line σ from the apex, is that
+/// of h = ht/σ) and `points` its rule's points. The vertices are dyadic (midpoints of
+/// midpoints), exact in f64.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Piece {
     pub root: usize,
     pub s: [f64; 3],
     pub u: [f64; 3],
     pub n: usize,
+    pub ht: f64,
+    pub points: usize,
 }
 
 /// Which side to integrate over, and the pieces of its rule.
@@ -231,13 +327,43 @@ pub struct Plan {
 impl Plan {
     /// The rule's points (padded to lane groups).
     pub fn points(&self) -> usize {
-        self.pieces.iter().map(|p| cost(p.n)).sum()
+        self.pieces.iter().map(|p| p.points).sum()
     }
 }
 
-/// Points of the order-n rule, padded to a multiple of 8.
-fn cost(n: usize) -> usize {
-    (n * n).div_ceil(8).max(1) * 8
+/// The orders across of the collapsed rule of order `n` along with `ht` = 2δ/ℓ (module docs,
+/// "the rule"), one per node σ_i from the apex: the order of h = ht/σ_i.
+#[inline]
+fn orders_across(n: usize, ht: f64) -> impl Iterator<Item = (f64, f64, usize)> {
+    rules01()[n].iter().map(move |&(x, w)| {
+        // ht/σ ≥ ht ≥ 2δ/diam: never above the order along (n)
+        let nt = order_h(ht / x).map_or(n, |m| m.min(n));
+        (x, w, nt)
+    })
+}
+
+/// A piece for the triangle (s, u) (3-D vertices v) at distance `delta` from the receiver:
+/// turned so that vertex 0 faces the shortest edge, None when too close for [`MAX_ORDER`].
+fn leaf(root: usize, s: [f64; 3], u: [f64; 3], v: &[V3<f64>; 3], delta: f64) -> Option<Piece> {
+    let len = |a: usize, b: usize| norm(&sub(&v[a], &v[b]));
+    // the edge opposite vertex k
+    let opp = [len(1, 2), len(2, 0), len(0, 1)];
+    let k = (0..3)
+        .min_by(|&i, &j| opp[i].total_cmp(&opp[j]))
+        .unwrap_or(0);
+    let diam = opp.iter().fold(0.0f64, |m, &x| m.max(x));
+    let n = order(delta, diam)?;
+    let ht = 2.0 * delta / opp[k];
+    let rot = |x: [f64; 3]| [x[k], x[(k + 1) % 3], x[(k + 2) % 3]];
+    let pts: usize = orders_across(n, ht).map(|(_, _, nt)| nt).sum();
+    Some(Piece {
+        root,
+        s: rot(s),
+        u: rot(u),
+        n,
+        ht,
+        points: pts.div_ceil(8).max(1) * 8,
+    })
 }
 
 /// The pieces of fan triangle `root` (v₀, e₁, e₂) of an emitter (unit normal ne) against the
@@ -263,9 +389,14 @@ fn refine(
     };
     let v = [at(s[0], u[0]), at(s[1], u[1]), at(s[2], u[2])];
     let diam = diameter(&v);
-    let n0 = order(delta, diam);
-    let lower = || order(delta + diam, 0.5 * diam).map_or(usize::MAX, |n| 4 * cost(n));
-    if depth < MAX_DEPTH && 4.0 * delta < diam && n0.is_none_or(|n| lower() < cost(n)) {
+    let p0 = leaf(root, s, u, &v, delta);
+    let cost0 = p0.map(|p| p.points);
+    // the halves are similar to the triangle at half its size: at most δ + D away
+    let lower = || {
+        let half = v.map(|x| x.map(|c| 0.5 * c));
+        leaf(root, s, u, &half, delta + diam).map_or(usize::MAX, |p| 4 * p.points)
+    };
+    if depth < MAX_DEPTH && 4.0 * delta < diam && cost0.is_none_or(|c| lower() < c) {
         let mid = |a: usize, b: usize| (0.5 * (s[a] + s[b]), 0.5 * (u[a] + u[b]));
         let (m01, m12, m20) = (mid(0, 1), mid(1, 2), mid(2, 0));
         let kids = [
@@ -277,17 +408,18 @@ fn refine(
         let kd = kids.map(|k| {
             let kv = k.map(|(s, u)| at(s, u));
             let d = distance(&kv, ne, r, nr);
-            (d, order(d, diameter(&kv)))
+            let st = (k.map(|x| x.0), k.map(|x| x.1));
+            (d, leaf(root, st.0, st.1, &kv, d).map(|p| p.points))
         });
-        let kid_cost: Option<usize> = kd.iter().map(|k| k.1.map(cost)).sum();
-        if n0.is_none() || kid_cost.is_none_or(|c| c < cost(n0.unwrap_or(0))) {
+        let kid_cost: Option<usize> = kd.iter().map(|k| k.1).sum();
+        if cost0.is_none() || kid_cost.is_none_or(|c| c < cost0.unwrap_or(0)) {
             let start = out.len();
             for (k, (d, _)) in kids.iter().zip(kd) {
                 let st = (k.map(|x| x.0), k.map(|x| x.1));
                 if !refine(tri, root, st, d, r, (ne, nr), depth + 1, out) {
                     out.truncate(start);
-                    return n0.is_some_and(|n| {
-                        out.push(Piece { root, s, u, n });
+                    return p0.is_some_and(|p| {
+                        out.push(p);
                         true
                     });
                 }
@@ -295,8 +427,8 @@ fn refine(
             return true;
         }
     }
-    n0.is_some_and(|n| {
-        out.push(Piece { root, s, u, n });
+    p0.is_some_and(|p| {
+        out.push(p);
         true
     })
 }
@@ -344,13 +476,30 @@ pub fn plans(a: &[V3<f64>], na: &V3<f64>, b: &[V3<f64>], nb: &V3<f64>) -> [Optio
 /// `target_feature` context, and every lane operation in it becomes a call (the edge-on
 /// kernel, whose closure was too large to inline, ran about 55× slower per point that way).
 trait PointKernel<L> {
-    fn at(&mut self, s: L, u: L) -> (L, L);
+    fn at(&mut self, s: L, u: L) -> (L, L, L);
 }
 
-impl<L, F: FnMut(L, L) -> (L, L)> PointKernel<L> for F {
+/// The plain kernels' points ([`group`]): p = v₀ + s e₁ + u e₂ on one fan triangle of the
+/// emitter.
+struct PlainPoints<'a, const FAST: bool> {
+    e1: V3<f64>,
+    e2: V3<f64>,
+    v0: &'a V3<f64>,
+    r: &'a [V3<f64>],
+    e: &'a [V3<f64>],
+    co: &'a [Coef],
+}
+
+impl<L: Lanes, const FAST: bool> PointKernel<L> for PlainPoints<'_, FAST> {
     #[inline(always)]
-    fn at(&mut self, s: L, u: L) -> (L, L) {
-        self(s, u)
+    fn at(&mut self, s: L, u: L) -> (L, L, L) {
+        let p: [L; 3] = std::array::from_fn(|c| {
+            s.fma(
+                L::splat(self.e1[c]),
+                u.fma(L::splat(self.e2[c]), L::splat(self.v0[c])),
+            )
+        });
+        group::<L, FAST>(&p, s, u, self.r, self.e, self.co)
     }
 }
 
@@ -368,42 +517,104 @@ struct EdgeOnPoints<'a> {
 
 impl<L: Lanes> PointKernel<L> for EdgeOnPoints<'_> {
     #[inline(always)]
-    fn at(&mut self, s: L, u: L) -> (L, L) {
+    fn at(&mut self, s: L, u: L) -> (L, L, L) {
         let p: [L; 3] = std::array::from_fn(|c| {
             s.fma(
                 L::splat(self.e1[c]),
                 u.fma(L::splat(self.e2[c]), L::splat(self.v0[c])),
             )
         });
-        group_edge_on(&p, (s, u), self.r, self.e, self.co, self.hco, self.ne_nr)
+        let (v, sv) = group_edge_on(&p, (s, u), self.r, self.e, self.co, self.hco, self.ne_nr);
+        (v, sv, L::splat(0.0))
     }
 }
 
-/// Σ over a piece's rule of w·f(s, u) and w·g(s, u), (f, g) = `kernel` at the root
-/// coordinates, times the piece's Jacobian in them.
+/// The points of a piece's collapsed rule in its own (σ, σ·τ) coordinates, σ from the apex
+/// (vertex 0): the order-n rule in σ and at each σ_i the rule of [`orders_across`] in τ,
+/// weight w_i σ_i w_j (the weights sum to ½, the unit triangle's area), a lane group at
+/// a time, the last one padded with zero-weight points at the centroid.
+struct PiecePoints {
+    along: &'static [(f64, f64)],
+    ht: f64,
+    n: usize,
+    i: usize,
+    j: usize,
+    across: &'static [(f64, f64)],
+}
+
+impl PiecePoints {
+    fn new(pc: &Piece) -> Self {
+        PiecePoints {
+            along: &rules01()[pc.n],
+            ht: pc.ht,
+            n: pc.n,
+            i: 0,
+            j: 0,
+            across: &[],
+        }
+    }
+
+    /// The next `k` points into (s, u, w); false when none was left.
+    #[inline(always)]
+    fn fill(&mut self, k: usize, s: &mut [f64; 8], u: &mut [f64; 8], w: &mut [f64; 8]) -> bool {
+        let rules = rules01();
+        let mut l = 0;
+        while l < k {
+            if self.j == self.across.len() {
+                if self.i == self.along.len() {
+                    break;
+                }
+                let x = self.along[self.i].0;
+                let nt = order_h(self.ht / x).map_or(self.n, |m| m.min(self.n));
+                self.across = &rules[nt];
+                self.j = 0;
+                self.i += 1;
+            }
+            let (x, wx) = self.along[self.i - 1];
+            let (t, wt) = self.across[self.j];
+            s[l] = x;
+            u[l] = x * t;
+            w[l] = wx * wt * x;
+            self.j += 1;
+            l += 1;
+        }
+        if l == 0 {
+            return false;
+        }
+        for m in l..k {
+            s[m] = 2.0 / 3.0;
+            u[m] = 1.0 / 3.0;
+            w[m] = 0.0;
+        }
+        true
+    }
+}
+
+/// Σ over a piece's rule of w·f(s, u), w·g(s, u) and w·h(s, u), (f, g, h) = `kernel` at the
+/// root coordinates, times the piece's Jacobian in them.
 #[inline(always)]
-fn piece_sum<L: Lanes>(pc: &Piece, mut kernel: impl PointKernel<L>) -> (f64, f64) {
-    let rule = &rules()[pc.n];
+fn piece_sum<L: Lanes>(pc: &Piece, mut kernel: impl PointKernel<L>) -> (f64, f64, f64) {
     let (ds1, ds2) = (L::splat(pc.s[1] - pc.s[0]), L::splat(pc.s[2] - pc.s[1]));
     let (du1, du2) = (L::splat(pc.u[1] - pc.u[0]), L::splat(pc.u[2] - pc.u[1]));
     let det = ((pc.s[1] - pc.s[0]) * (pc.u[2] - pc.u[1])
         - (pc.s[2] - pc.s[1]) * (pc.u[1] - pc.u[0]))
         .abs();
     let (s0, u0) = (L::splat(pc.s[0]), L::splat(pc.u[0]));
-    let (mut acc, mut sc) = (L::splat(0.0), L::splat(0.0));
-    let mut i = 0;
-    while i < rule.s.len() {
-        let s = L::load(&rule.s[i..]);
-        let u = L::load(&rule.u[i..]);
-        let w = L::load(&rule.w[i..]);
+    let (mut acc, mut sc, mut sa) = (L::splat(0.0), L::splat(0.0), L::splat(0.0));
+    let mut pts = PiecePoints::new(pc);
+    let (mut bs, mut bu, mut bw) = ([0.0; 8], [0.0; 8], [0.0; 8]);
+    while pts.fill(L::N, &mut bs, &mut bu, &mut bw) {
+        let s = L::load(&bs);
+        let u = L::load(&bu);
+        let w = L::load(&bw);
         let sr = s.fma(ds1, u.fma(ds2, s0));
         let ur = s.fma(du1, u.fma(du2, u0));
-        let (v, sv) = kernel.at(sr, ur);
+        let (v, sv, av) = kernel.at(sr, ur);
         acc = w.fma(v, acc);
         sc = w.fma(sv, sc);
-        i += L::N;
+        sa = w.fma(av, sa);
     }
-    (det * acc.sum(), det * sc.sum())
+    (det * acc.sum(), det * sc.sum(), det * sa.sum())
 }
 
 /// Point-to-polygon view factor (Lambert), p with unit normal np, B wholly in front (one
@@ -454,24 +665,29 @@ fn affine_dd<L: Lanes>(c: &Coef, s: L, u: L) -> L {
     t2.add(lo.add(f1.add(f2).add(e1.add(e2))))
 }
 
-/// Σ over one lane group of points (p = v₀ + s e₁ + u e₂) of Σ_k θ_k⟨n, c_k⟩/|c_k| and of
-/// its error terms |θ_k⟨n, c_k⟩/|c_k||.
+/// Σ over one lane group of points (p = v₀ + s e₁ + u e₂) of Σ_k θ_k⟨n, c_k⟩/|c_k|, of
+/// its error terms |θ_k⟨n, c_k⟩/|c_k||, and (FAST: ⟨n, c_k⟩ from the f64 coefficients, module
+/// docs) of θ_k/|c_k| (|α_k| + s|β_k| + u|γ_k|), else 0.
 #[inline(always)]
-fn group<L: Lanes>(p: &[L; 3], s: L, u: L, r: &[V3<f64>], e: &[V3<f64>], co: &[Coef]) -> (L, L) {
+fn group<L: Lanes, const FAST: bool>(
+    p: &[L; 3],
+    s: L,
+    u: L,
+    r: &[V3<f64>],
+    e: &[V3<f64>],
+    co: &[Coef],
+) -> (L, L, L) {
     let m = r.len();
-    let rel = |q: &V3<f64>| {
-        [
-            L::splat(q[0]).sub(p[0]),
-            L::splat(q[1]).sub(p[1]),
-            L::splat(q[2]).sub(p[2]),
-        ]
-    };
     let zero = L::splat(0.0);
-    let first = rel(&r[0]);
+    let first = rel_lanes(&r[0], p);
     let mut r0 = first;
-    let (mut v, mut sc) = (zero, zero);
+    let (mut v, mut sc, mut sa) = (zero, zero, zero);
     for k in 0..m {
-        let r1 = if k + 1 < m { rel(&r[k + 1]) } else { first };
+        let r1 = if k + 1 < m {
+            rel_lanes(&r[k + 1], p)
+        } else {
+            first
+        };
         let ek = &e[k];
         let (ex, ey, ez) = (L::splat(ek[0]), L::splat(ek[1]), L::splat(ek[2]));
         let cx = r0[1].mul(ez).sub(r0[2].mul(ey));
@@ -479,21 +695,43 @@ fn group<L: Lanes>(p: &[L; 3], s: L, u: L, r: &[V3<f64>], e: &[V3<f64>], co: &[C
         let cz = r0[0].mul(ey).sub(r0[1].mul(ex));
         let cn = cx.fma(cx, cy.fma(cy, cz.mul(cz))).sqrt();
         let d = r0[0].fma(r1[0], r0[1].fma(r1[1], r0[2].mul(r1[2])));
-        let th = atan2_pos(cn, d);
-        let nc = affine_dd(&co[k], s, u);
-        // θ/|c| (0 where c = 0: p on the line of the edge, outside it, θ = 0)
-        let q = cn.gt_select(zero, th.div(cn), zero);
+        // θ/|c| (0 where c = 0: p on the line of the edge, outside it, θ = 0); with one
+        // division where every lane is in atan2_ratio's range
+        let q = if atan2_ratio_in_range(cn, d) {
+            atan2_ratio(cn, d)
+        } else {
+            let th = atan2_pos(cn, d);
+            cn.gt_select(zero, th.div(cn), zero)
+        };
+        let c = &co[k];
+        let nc = if FAST {
+            s.fma(L::splat(c.nb.0), u.fma(L::splat(c.ng.0), L::splat(c.a.0)))
+        } else {
+            affine_dd(c, s, u)
+        };
         let t = q.mul(nc);
         v = v.add(t);
         sc = sc.add(t.abs());
+        if FAST {
+            let mag = s.fma(
+                L::splat(c.nb.0.abs()),
+                u.fma(L::splat(c.ng.0.abs()), L::splat(c.a.0.abs())),
+            );
+            sa = q.fma(mag, sa);
+        }
         r0 = r1;
     }
-    (v, sc)
+    (v, sc, sa)
 }
 
-/// ∫_E Σ_k θ_k⟨n, c_k⟩/|c_k| dE by the pieces' rules, and the same of the terms' magnitudes.
+/// ∫_E Σ_k θ_k⟨n, c_k⟩/|c_k| dE by the pieces' rules, the same of the terms' magnitudes, and
+/// (FAST) of the cosine factors' rounding bounds ([`group`]).
 #[inline(always)]
-fn integrate<L: Lanes>(em: &[V3<f64>], r: &[V3<f64>], pieces: &[Piece]) -> (f64, f64) {
+fn integrate<L: Lanes, const FAST: bool>(
+    em: &[V3<f64>],
+    r: &[V3<f64>],
+    pieces: &[Piece],
+) -> (f64, f64, f64) {
     let m = r.len();
     let mut ebuf = [[0.0; 3]; 16];
     let mut cbuf = [Coef::default(); 16];
@@ -516,7 +754,7 @@ fn integrate<L: Lanes>(em: &[V3<f64>], r: &[V3<f64>], pieces: &[Piece]) -> (f64,
         area = std::array::from_fn(|i| area[i] + c[i]);
     }
     let inv_n = 1.0 / norm(&area.map(|x| x.hi));
-    let (mut tot, mut sct) = (0.0, 0.0);
+    let (mut tot, mut sct, mut sat) = (0.0, 0.0, 0.0);
     for k in 1..em.len() - 1 {
         let mine = pieces.iter().filter(|p| p.root == k);
         if mine.clone().next().is_none() {
@@ -544,24 +782,35 @@ fn integrate<L: Lanes>(em: &[V3<f64>], r: &[V3<f64>], pieces: &[Piece]) -> (f64,
         }
         let jac = norm(&cross(&e1, &e2));
         for pc in mine {
-            let (v, sv) = piece_sum::<L>(pc, |s: L, u: L| {
-                let p: [L; 3] = std::array::from_fn(|c| {
-                    s.fma(L::splat(e1[c]), u.fma(L::splat(e2[c]), L::splat(v0[c])))
-                });
-                group(&p, s, u, r, e, co)
-            });
+            let kernel = PlainPoints::<FAST> {
+                e1,
+                e2,
+                v0,
+                r,
+                e,
+                co,
+            };
+            let (v, sv, av) = piece_sum::<L>(pc, kernel);
             tot += jac * v;
             sct += jac * sv;
+            sat += jac * av;
         }
     }
-    (tot, sct)
+    (tot, sct, sat)
 }
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
-fn integrate_avx2(em: &[V3<f64>], r: &[V3<f64>], pieces: &[Piece]) -> (f64, f64) {
+fn integrate_avx2(em: &[V3<f64>], r: &[V3<f64>], pieces: &[Piece]) -> (f64, f64, f64) {
     use super::lanes::{S4, Two};
-    integrate::<Two<S4>>(em, r, pieces)
+    integrate::<Two<S4>, false>(em, r, pieces)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn integrate_fast_avx2(em: &[V3<f64>], r: &[V3<f64>], pieces: &[Piece]) -> (f64, f64, f64) {
+    use super::lanes::{S4, Two};
+    integrate::<Two<S4>, true>(em, r, pieces)
 }
 
 /// A_A F_AB for clipped polygons a, b (normals facing each other) by the plan's side and
@@ -571,13 +820,26 @@ pub fn exchange(a: &[V3<f64>], b: &[V3<f64>], p: &Plan) -> (f64, f64) {
     let avx2: Option<Avx2Integrator> = Some(integrate_avx2);
     #[cfg(not(target_arch = "x86_64"))]
     let avx2: Option<Avx2Integrator> = None;
-    run_plan(a, b, p, integrate::<S1>, avx2)
+    let (x, e, _) = run_plan(a, b, p, integrate::<S1, false>, avx2);
+    (x, e)
 }
 
-/// An integrator over a plan's pieces (emitter, receiver, pieces) → (value, magnitudes).
-type Integrator = fn(&[V3<f64>], &[V3<f64>], &[Piece]) -> (f64, f64);
+/// [`exchange`] with the cosine factor ⟨n, c_k⟩ from the f64 coefficients (module docs, "the
+/// f64 cosine factor"): A_A F_AB, its error estimate, and the part of that estimate that
+/// [`exchange`] would have too (the rounding of the sum, without the cosine factors').
+pub fn exchange_fast(a: &[V3<f64>], b: &[V3<f64>], p: &Plan) -> (f64, f64, f64) {
+    #[cfg(target_arch = "x86_64")]
+    let avx2: Option<Avx2Integrator> = Some(integrate_fast_avx2);
+    #[cfg(not(target_arch = "x86_64"))]
+    let avx2: Option<Avx2Integrator> = None;
+    run_plan(a, b, p, integrate::<S1, true>, avx2)
+}
+
+/// An integrator over a plan's pieces (emitter, receiver, pieces) → (value, magnitudes,
+/// cosine factors' rounding bounds).
+type Integrator = fn(&[V3<f64>], &[V3<f64>], &[Piece]) -> (f64, f64, f64);
 /// The same, compiled for AVX2 and FMA (callable only where the CPU has them).
-type Avx2Integrator = unsafe fn(&[V3<f64>], &[V3<f64>], &[Piece]) -> (f64, f64);
+type Avx2Integrator = unsafe fn(&[V3<f64>], &[V3<f64>], &[Piece]) -> (f64, f64, f64);
 
 /// A_A F_AB and its error estimate by one kernel on the plan's side: the AVX2 build where
 /// the CPU has AVX2 and FMA, else the one-lane build.
@@ -587,7 +849,7 @@ fn run_plan(
     p: &Plan,
     portable: Integrator,
     avx2: Option<Avx2Integrator>,
-) -> (f64, f64) {
+) -> (f64, f64, f64) {
     let (em, r) = if p.over_a { (a, b) } else { (b, a) };
     let fast = avx2.filter(|_| {
         #[cfg(target_arch = "x86_64")]
@@ -600,15 +862,13 @@ fn run_plan(
             false
         }
     });
-    let (v, s) = match fast {
+    let (v, s, sa) = match fast {
         // SAFETY: the CPU has AVX2 and FMA (checked just above)
         Some(f) => unsafe { f(em, r, &p.pieces) },
         None => portable(em, r, &p.pieces),
     };
-    (
-        -v / (2.0 * PI),
-        ERROR_FACTOR * f64::EPSILON * s / (2.0 * PI),
-    )
+    let k = ERROR_FACTOR * f64::EPSILON / (2.0 * PI);
+    (-v / (2.0 * PI), k * (s + sa), k * s)
 }
 
 /// Per receiver edge k over one fan triangle, for the edge-on kernel: 2a_k = ⟨n_R, c_k⟩
@@ -742,7 +1002,7 @@ fn group_edge_on<L: Lanes>(
 /// The edge-on kernel's ∫_E Σ_k θ_k⟨n_E, c_k⟩/|c_k| dE by the pieces' rules, and the same of
 /// its terms' magnitudes.
 #[inline(always)]
-fn integrate_edge_on<L: Lanes>(em: &[V3<f64>], r: &[V3<f64>], pieces: &[Piece]) -> (f64, f64) {
+fn integrate_edge_on<L: Lanes>(em: &[V3<f64>], r: &[V3<f64>], pieces: &[Piece]) -> (f64, f64, f64) {
     let m = r.len();
     let mut ebuf = [[0.0; 3]; 16];
     let mut cbuf = [EdgeOn::default(); 16];
@@ -828,17 +1088,17 @@ fn integrate_edge_on<L: Lanes>(em: &[V3<f64>], r: &[V3<f64>], pieces: &[Piece]) 
                 hco: &hco,
                 ne_nr,
             };
-            let (v, sv) = piece_sum::<L>(pc, kernel);
+            let (v, sv, _) = piece_sum::<L>(pc, kernel);
             tot += jac * v;
             sct += jac * sv;
         }
     }
-    (tot, sct)
+    (tot, sct, 0.0)
 }
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
-fn integrate_edge_on_avx2(em: &[V3<f64>], r: &[V3<f64>], pieces: &[Piece]) -> (f64, f64) {
+fn integrate_edge_on_avx2(em: &[V3<f64>], r: &[V3<f64>], pieces: &[Piece]) -> (f64, f64, f64) {
     use super::lanes::{S4, Two};
     integrate_edge_on::<Two<S4>>(em, r, pieces)
 }
@@ -849,19 +1109,33 @@ pub fn exchange_edge_on(a: &[V3<f64>], b: &[V3<f64>], p: &Plan) -> (f64, f64) {
     let avx2: Option<Avx2Integrator> = Some(integrate_edge_on_avx2);
     #[cfg(not(target_arch = "x86_64"))]
     let avx2: Option<Avx2Integrator> = None;
-    run_plan(a, b, p, integrate_edge_on::<S1>, avx2)
+    let (x, e, _) = run_plan(a, b, p, integrate_edge_on::<S1>, avx2);
+    (x, e)
 }
 
 /// The far route of [`super::view_factors`] for clipped polygons a, b (normals na, nb facing
 /// each other): A_A F_AB and its error estimate from the first attempt whose estimate is at
 /// most [`super::F64_TOLERANCE`] of its value, None when none is. The attempts, in order:
-/// the plain kernel ([`exchange`]) on each side of [`plans`] (the cheaper first), then the
-/// edge-on kernel ([`exchange_edge_on`]) on each side.
+/// on each side of [`plans`] (the cheaper first) the kernel with the f64 cosine factor
+/// ([`exchange_fast`]), and where only its cosine factors' bound fails the gate the
+/// double-double one ([`exchange`]); then the edge-on kernel ([`exchange_edge_on`]) on each
+/// side.
 pub fn route(a: &[V3<f64>], na: &V3<f64>, b: &[V3<f64>], nb: &V3<f64>) -> Option<(f64, f64)> {
     let plans = plans(a, na, b, nb);
-    let ok = |(x, e): (f64, f64)| (e <= super::F64_TOLERANCE * x.abs()).then_some((x, e));
+    let pass = |x: f64, e: f64| e <= super::F64_TOLERANCE * x.abs();
+    let ok = |(x, e): (f64, f64)| pass(x, e).then_some((x, e));
     let sides = || plans.iter().flatten();
     sides()
-        .find_map(|p| ok(exchange(a, b, p)))
+        .find_map(|p| {
+            let (x, e, e_sum) = exchange_fast(a, b, p);
+            if pass(x, e) {
+                Some((x, e))
+            } else if pass(x, e_sum) {
+                // the cosine factors' rounding failed the gate: their double-double form
+                ok(exchange(a, b, p))
+            } else {
+                None
+            }
+        })
         .or_else(|| sides().find_map(|p| ok(exchange_edge_on(a, b, p))))
 }

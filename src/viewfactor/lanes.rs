@@ -39,6 +39,8 @@ pub trait Lanes: Copy {
     fn min(self, o: Self) -> Self;
     /// lane-wise `if self > o { a } else { b }`
     fn gt_select(self, o: Self, a: Self, b: Self) -> Self;
+    /// self ≤ o in every lane (false where a lane is NaN)
+    fn le_all(self, o: Self) -> bool;
     /// x = 2^k · m with m ∈ [√½, √2): (k as f64, m), for positive normal x.
     fn frexp_sqrt2(self) -> (Self, Self);
     fn sum(self) -> f64;
@@ -100,6 +102,10 @@ impl Lanes for S1 {
     #[inline(always)]
     fn gt_select(self, o: Self, a: Self, b: Self) -> Self {
         if self.0 > o.0 { a } else { b }
+    }
+    #[inline(always)]
+    fn le_all(self, o: Self) -> bool {
+        self.0 <= o.0
     }
     #[inline(always)]
     fn frexp_sqrt2(self) -> (Self, Self) {
@@ -199,6 +205,10 @@ mod x86 {
                     _mm256_cmp_pd::<_CMP_GT_OQ>(self.0, o.0),
                 ))
             }
+        }
+        #[inline(always)]
+        fn le_all(self, o: Self) -> bool {
+            unsafe { _mm256_movemask_pd(_mm256_cmp_pd::<_CMP_LE_OQ>(self.0, o.0)) == 0xf }
         }
         #[inline(always)]
         fn frexp_sqrt2(self) -> (Self, Self) {
@@ -318,6 +328,101 @@ pub fn atan2_pos<L: Lanes>(y: L, x: L) -> L {
     zero.gt_select(x, L::splat(PI).sub(th).add(L::splat(4.0 * PIO4_LO)), th)
 }
 
+/// Whether every lane of (y, x) is in the range of [`atan2_ratio`]: b = max(y, |x|) in
+/// `[1e-20, 1e20]` and y ≥ 1e-60 b (so y > 0).
+#[inline(always)]
+pub fn atan2_ratio_in_range<L: Lanes>(y: L, x: L) -> bool {
+    let b = y.max(x.abs());
+    L::splat(1e-20).le_all(b) && b.le_all(L::splat(1e20)) && b.mul(L::splat(1e-60)).le_all(y)
+}
+
+/// atan2(y, x)/y for y > 0 (any x) with one division, in the range of
+/// [`atan2_ratio_in_range`] (the caller checks it). The reduction of [`atan2_pos`]
+/// (a = min(y, |x|), b = max(y, |x|); t = a/b, or past 0.66 atan t = π/4 + atan w,
+/// w = (a − b)/(a + b)) with w = u/v, and Cephes' atan w = w + w z P(z)/Q(z) (z = w²) made
+/// homogeneous in U = u², V = v² (z P/Q = U P̃/Q̃, P̃ = V⁴ P(U/V), Q̃ = V⁵ Q(U/V)): with
+/// N = Q̃ + U P̃, atan t = c + u N/(v Q̃) (c = 0 or π/4), θ = K ± atan t (K = 0, π/2 or π by
+/// the quadrant), so θ/y = (K v Q̃ ± (c v Q̃ + u N))/(y v Q̃). The coefficients of P̃ share one
+/// sign and those of Q̃ the other (neither sum cancels), U P̃/Q̃ ∈ [−0.11, 0], and every
+/// combination of the constants adds terms of at most the size of the result; the range
+/// keeps y v Q̃ ~ y v¹¹ finite and normal.
+#[inline(always)]
+pub fn atan2_ratio<L: Lanes>(y: L, x: L) -> L {
+    let zero = L::splat(0.0);
+    let one = L::splat(1.0);
+    let ax = x.abs();
+    let a = y.min(ax);
+    let b = y.max(ax);
+    let big = L::splat(0.66).mul(b);
+    let u = a.gt_select(big, a.sub(b), a);
+    let v = a.gt_select(big, a.add(b), b);
+    let c = a.gt_select(big, L::splat(FRAC_PI_4), zero);
+    let uu = u.mul(u);
+    let v1 = v.mul(v);
+    let v2 = v1.mul(v1);
+    let v3 = v2.mul(v1);
+    let v4 = v2.mul(v2);
+    let v5 = v4.mul(v1);
+    // no closure here: one the compiler does not inline runs outside the AVX2 context
+    let p = uu
+        .fma(L::splat(AP[0]), v1.mul(L::splat(AP[1])))
+        .fma(uu, v2.mul(L::splat(AP[2])))
+        .fma(uu, v3.mul(L::splat(AP[3])))
+        .fma(uu, v4.mul(L::splat(AP[4])));
+    let q = uu
+        .add(v1.mul(L::splat(AQ[0])))
+        .fma(uu, v2.mul(L::splat(AQ[1])))
+        .fma(uu, v3.mul(L::splat(AQ[2])))
+        .fma(uu, v4.mul(L::splat(AQ[3])))
+        .fma(uu, v5.mul(L::splat(AQ[4])));
+    let n = uu.fma(p, q);
+    let vq = v.mul(q);
+    // atan t · v Q̃
+    let at = c.fma(vq, u.mul(n));
+    // θ = K + σ atan t: y ≤ |x|, x > 0: atan t; y > |x|: π/2 ∓ atan t; y ≤ |x|, x < 0: π − atan t
+    let steep = y.gt_select(ax, one, zero);
+    let back = zero.gt_select(x, one, zero);
+    let k = steep.gt_select(
+        zero,
+        L::splat(FRAC_PI_2),
+        back.gt_select(zero, L::splat(PI), zero),
+    );
+    // σ = −1 where exactly one of steep, back
+    let sigma = one.sub(L::splat(2.0).mul(steep.sub(back).abs()));
+    k.fma(vq, sigma.mul(at)).div(y.mul(vq))
+}
+
+/// [`atan2_ratio`] on four values through the lanes the kernel uses on this CPU (as
+/// [`ln_atan2_4`]), NaN where a value is outside its range: for tests against the standard
+/// library.
+pub fn atan2_ratio_4(y: [f64; 4], x: [f64; 4]) -> [f64; 4] {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma") {
+        // SAFETY: the CPU has AVX2 and FMA (checked just above)
+        return unsafe { atan2_ratio_avx2(y, x) };
+    }
+    std::array::from_fn(|k| {
+        let (yk, xk) = (S1(y[k]), S1(x[k]));
+        if atan2_ratio_in_range(yk, xk) {
+            atan2_ratio(yk, xk).0
+        } else {
+            f64::NAN
+        }
+    })
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn atan2_ratio_avx2(y: [f64; 4], x: [f64; 4]) -> [f64; 4] {
+    let (ys, xs) = (S4::load(&y), S4::load(&x));
+    if !atan2_ratio_in_range(ys, xs) {
+        return [f64::NAN; 4];
+    }
+    let mut o = [0.0; 4];
+    atan2_ratio(ys, xs).store(&mut o);
+    o
+}
+
 /// [`ln`] and [`atan2_pos`] on four values through the lanes the kernel uses on this CPU
 /// (four-wide with AVX2 and FMA, else one at a time): for tests against the standard library.
 pub fn ln_atan2_4(x: [f64; 4], y: [f64; 4], xa: [f64; 4]) -> ([f64; 4], [f64; 4]) {
@@ -407,6 +512,10 @@ impl<L: Lanes> Lanes for Two<L> {
             self.0.gt_select(o.0, a.0, b.0),
             self.1.gt_select(o.1, a.1, b.1),
         )
+    }
+    #[inline(always)]
+    fn le_all(self, o: Self) -> bool {
+        self.0.le_all(o.0) && self.1.le_all(o.1)
     }
     #[inline(always)]
     fn frexp_sqrt2(self) -> (Self, Self) {

@@ -87,8 +87,9 @@ fn points() -> Vec<[f64; 5]> {
     pts
 }
 
-/// The polar route's tables (p = 4 to degree 4, p = 2 to degree 2) at `pts` against the
-/// 512-bit closed forms: (tables the route gave, worst relative error and where).
+/// The polar route's tables (p = 4 to degree 4, p = 2 to degree 2) and each of their values
+/// alone at `pts` against the 512-bit closed forms: (tables the route gave, worst relative
+/// error and where).
 fn against_512_bits(pts: &[[f64; 5]]) -> (usize, (f64, String)) {
     let mut worst = (0.0f64, String::new());
     let mut count = 0;
@@ -104,6 +105,20 @@ fn against_512_bits(pts: &[[f64; 5]]) -> (usize, (f64, String)) {
                 let e = (Float::with_val(512, *g - w) / w).to_f64().abs();
                 if e > worst.0 || e.is_nan() {
                     worst = (e, format!("p {p} slot {i} at {q:?}"));
+                }
+            }
+            // and each value alone (`polar::integrate_one`, the per-value entry points' route)
+            for d in 0..=deg {
+                for n in 0..=d {
+                    let m = d - n;
+                    let i = radcol::kernels::table::idx(m, n);
+                    let one = polar::integrate_one(&qq, p, m, n).expect("as the table");
+                    let e = (Float::with_val(512, one - &want[i]) / &want[i])
+                        .to_f64()
+                        .abs();
+                    if e > worst.0 || e.is_nan() {
+                        worst = (e, format!("p {p} ({m}, {n}) alone at {q:?}"));
+                    }
                 }
             }
         }
@@ -154,6 +169,73 @@ fn outside_split_within_1e_14_of_512_bits() {
     assert!(worst.0 <= 1e-14, "worst {:.2e}: {}", worst.0, worst.1);
     eprintln!(
         "outside: {count} tables, worst {:.2e}: {}",
+        worst.0, worst.1
+    );
+}
+
+/// Thin flat triangles (b/a = 1e-2…1e-7) with the foot inside and z small against the
+/// distance to the triangle's ends: the points where the split integrates only the part
+/// within a few local widths (or heights) of the foot in polar form and the two pieces
+/// beyond by Gauss rules graded in ln|ξ − x|. Feet uniform in the triangle, near the
+/// bottom edge or the hypotenuse (1e-9…1e-1 widths), near the apex, z = 1e-14…1e-1 times
+/// the local width; plus the slowest inside points of `benches/h_cost.rs`. The same 512-bit
+/// closed forms and bound.
+#[test]
+fn thin_split_within_1e_14_of_512_bits() {
+    let mut rng = SplitMix64::new(0x5b17);
+    let mut pts = vec![
+        [
+            1.4410924149479373e-1,
+            2.1414678165785405e-5,
+            5.368683009291936e-2,
+            5.5882290178167005e-6,
+            2.0540798622019644e-6,
+        ],
+        [
+            3.1243807084454994e-1,
+            3.183545547045436e-5,
+            2.8199810250827795e-1,
+            8.185623907438227e-6,
+            1.33991349129939e-5,
+        ],
+        [
+            4.0882057825799506e-1,
+            8.11823424896573e-7,
+            2.7732176966136535e-1,
+            1.4140740756897798e-7,
+            2.542272830889246e-9,
+        ],
+        [
+            3.3095537703437417e-1,
+            4.012824976502761e-7,
+            2.530948958033861e-1,
+            2.9515320196349956e-7,
+            8.080177990879605e-13,
+        ],
+    ];
+    for k in 0..64 {
+        let a = 10f64.powf(-1.0 + 2.0 * rng.uniform());
+        let theta = 10f64.powf(-7.0 + 5.0 * rng.uniform());
+        let b = theta * a;
+        let x = a * match k % 4 {
+            3 => 10f64.powf(-4.0 * rng.uniform()),
+            _ => 0.05 + 0.9 * rng.uniform(),
+        };
+        let w = theta * x;
+        let d = 10f64.powf(-9.0 + 8.0 * rng.uniform());
+        let y = match k % 4 {
+            1 => d * w,
+            2 => w * (1.0 - d),
+            _ => w * rng.uniform(),
+        };
+        let z = 10f64.powf(-14.0 + 13.0 * rng.uniform()) * w;
+        pts.push([a, b, x, y, z]);
+    }
+    let (count, worst) = against_512_bits(&pts);
+    assert!(count >= 120, "the route applied to only {count} tables");
+    assert!(worst.0 <= 1e-14, "worst {:.2e}: {}", worst.0, worst.1);
+    eprintln!(
+        "thin split: {count} tables, worst {:.2e}: {}",
         worst.0, worst.1
     );
 }

@@ -32,7 +32,11 @@
 //!   Each subtraction takes away at most a fraction α²·O(λ) ≤ 0.1 of the first term. The σ
 //!   expansion of ξ^m has mixed signs only where u < 0, and then |u| ≤ x (Q is in Δ, ξ_Q ≥ 0), so
 //!   its terms are at most 2^m times the value where the weight sits (σ ≲ 1/4 for r ≥ 4z).
-//! - r < 4z: Gauss–Legendre in σ with ξ = (1 − σ)x + σξ_Q formed from non-negative terms.
+//! - 2z ≤ r < 4z: the same closed forms where the σ-expansion's condition number
+//!   Σ|terms|/Σ terms is ≤ 2 (`COND_NEAR`; α ≤ ½, the subtractions take away at most about
+//!   half of their first terms: against 40-digit quadrature within 8.6e-16 on random rays);
+//!   else, and at r < 2z:
+//! - Gauss–Legendre in σ with ξ = (1 − σ)x + σξ_Q formed from non-negative terms.
 //!   The integrand's poles are at σ = ±iz/r, |z/r| > ¼; the order comes from the Bernstein
 //!   ellipse through the pole (`pole_order`: ρ^(−2n) ≤ 1e-20, plus nodes for the
 //!   polynomial weight), on [0, 1], or on [0, ¼] and [¼, 1] where one panel would need more
@@ -46,8 +50,22 @@
 //! [asinh(t₁/s), asinh(t₂/s)] is cut into panels of half-length ≤ 1.25 with a 20-point Gauss
 //! rule each: Bernstein parameter 2.86 (ellipse through ±iπ/2), error ≲ 2.7⁻⁴⁰ ≈ 6e-18 times
 //! the integrand's size on the ρ = 2.7 ellipse, where h·I·dt/dτ is at most ~9 times its
-//! real-axis size (1/|cosh τ| at Im τ = 1.46). This is the geometric grading towards the foot of the
+//! real-axis size (1/|cosh τ| at Im τ = 1.46). A shorter panel (an edge whose τ range is
+//! short) takes fewer nodes, for the same bound on the ellipse of the same imaginary
+//! semi-axis 1.46 (`tau_order`: 6–19 nodes below half-length 1.1). This is the geometric grading towards the foot of the
 //! perpendicular from F that the edge terms need: the panel count grows like ln(len/s).
+//!
+//! # Thin triangles: the polar part and the pieces beyond
+//!
+//! On a thin flat triangle (b ≤ a/16) with F inside, the long edges' τ ranges are
+//! ~2 ln(len/s) each, ~400 τ nodes of closed-form rays for s ~1e-5 of a length 0.1. There the
+//! split covers only the part |ξ − x| ≤ W, W = 8·max(θx, z) (θx the local width): a
+//! quadrilateral (or a triangle at the apex) whose edges are the long edges' stretches
+//! within W and the cuts ξ = x ∓ W. The pieces beyond, where P is ≥ 8 local widths or
+//! heights away, take a tensor Gauss rule (`far_piece`): η = θξ·t, t ∈ [0, 1] inside, and
+//! outside u = ln(|ξ − x|/W) in panels of length ≤ 2 whose orders come from the distance of
+//! the integrand's singularities (all within √((1 + 4θ²)θ²x² + z²) of x) in u, as in the
+//! needle route of [`super::needle`]. Every term is positive.
 //!
 //! # Foot outside Δ: the radial moments
 //!
@@ -84,8 +102,10 @@
 //!   not the 15 of a degree-4 table: on the radial Gauss nodes one product instead of 15, on
 //!   the closed-form rays one expansion of ≤ 9 terms instead of 15 of up to 25 (2–3× on the
 //!   worst tables of `benches/h_cost.rs`). The nodes are the table's, and so are the
-//!   products, term for term, except that a ray outside Δ takes its closed-form moments
-//!   where this one output's σ-expansion is within `COND_MAX` (the table asks it of all).
+//!   products, term for term, except that a ray outside Δ (or one at 2z ≤ r < 4z inside)
+//!   takes its closed-form moments where this one output's σ-expansion is within `COND_MAX`
+//!   (`COND_NEAR`) (the table asks it of all), and that the pieces beyond a thin
+//!   triangle's polar part multiply ξ^m once per outer node.
 //! - sinh τ and cosh τ come from one expm1(|τ|) (e^|τ| ≥ 1 keeps its digits in
 //!   expm1 + 1; from expm1(τ) at τ < 0 the reciprocal lost them: 1.8e-13 in tests/polar.rs).
 //! - [`cost`] estimates the work before it is done (τ nodes, with short rays weighted as
@@ -95,12 +115,12 @@
 //!   here, ~3 µs) and the shifted-moment panels of [`super::farfield`] (P just outside an
 //!   edge at small z: up to 64 panels, ~60 µs, against two short edges here).
 //!
-//! What stays expensive: a thin triangle with F inside it, near both long edges (h and z
-//! ~1e-6 of a length 0.1): each long edge's τ range is ~2 ln(len/s) ≈ 20, ~400 τ nodes, and
-//! its rays within 4z of F take σ rules (~40 µs on a loaded machine). The τ rule itself is
-//! at its bound (the cuts lie on Im τ = ±π/2 at every Re τ, so longer panels gain ≤ 16 %);
-//! what would cut it is a different split of such a needle: the polar split on the part
-//! within a few local widths of F only, and the needle route's graded panels beyond.
+//! What stays expensive: a thin triangle with F inside it near both long edges at a height
+//! z comparable to the width (rays within 2z of F take σ rules of 20–40 nodes), and F
+//! outside at a distance d comparable to the edges (rays shorter than 8d take σ rules).
+//! The τ rule itself is at its bound (the cuts lie on Im τ = ±π/2 at every Re τ, so longer
+//! panels gain ≤ 16 %). Tall thin triangles (a ≪ b) still take the split on the whole
+//! triangle.
 
 use super::edges::Edges;
 use super::query::Query;
@@ -161,22 +181,25 @@ pub fn integrate_one(q: &Query<f64>, p: u32, m: u32, n: u32) -> Option<f64> {
 /// An a-priori cost of [`integrate`] at `q` in closed-form rays, or `None` where the split
 /// does not apply: cheap (three asinh pairs per call), for the callers that choose between
 /// this route and another. It counts the τ nodes along the edges (`tau_panels`), and each
-/// node whose ray is short (r < 4z with the foot inside, r < 8√c outside: the rays that take
+/// node whose ray is short (r < 2z with the foot inside, r < 8√c outside: the rays that take
 /// Gauss panels in σ, 20–50 nodes) as [`GAUSS_RAY_COST`] closed-form rays: the share of such
 /// nodes on an edge is estimated as the share of its τ range within that radius of the
-/// foot of the perpendicular (the nodes are spread about evenly in τ).
+/// foot of the perpendicular (the nodes are spread about evenly in τ). On a thin triangle
+/// split into a polar part and pieces beyond, it counts the polar part's edges and the
+/// pieces' tensor nodes at `FAR_NODE_COST` each.
 pub fn cost(q: &Query<f64>) -> Option<usize> {
     let e = Edges::new(q);
     // per edge: τ nodes, and the τ range where rays are shorter than `rmax`
-    let count_edges = |edges: &Edges<f64>, c: f64, rmax: f64| {
+    let count_edges = |edges: &[super::edges::Edge<f64>], c: f64, rmax: f64| {
         let mut total = 0.0;
-        for ed in edges.edges.iter().filter(|ed| ed.h != 0.0) {
+        for ed in edges.iter().filter(|ed| ed.h != 0.0) {
             let s = (ed.h * ed.h + c).sqrt();
             let (ta, tb) = ((ed.t1 / s).asinh(), (ed.t2 / s).asinh());
             if tb.is_nan() || ta.is_nan() || tb <= ta {
                 continue;
             }
-            let nodes = ((tb - ta) / (2.0 * TAU_HALF)).ceil().max(1.0) * N_T as f64;
+            let panels = ((tb - ta) / (2.0 * TAU_HALF)).ceil().max(1.0);
+            let nodes = panels * tau_order((tb - ta) / (2.0 * panels)) as f64;
             let tmax2 = rmax * rmax - ed.h * ed.h;
             let short = if tmax2 > 0.0 {
                 let tg = (tmax2.sqrt() / s).asinh();
@@ -186,11 +209,31 @@ pub fn cost(q: &Query<f64>) -> Option<usize> {
             };
             total += nodes * (1.0 + short * (GAUSS_RAY_COST - 1.0));
         }
-        total.ceil() as usize
+        total
     };
     if applies(q, &e) {
-        return Some(count_edges(&e, q.z * q.z, RHO_CLOSED * q.z));
+        let plan = inside_plan(q, &e);
+        let mut total = count_edges(&plan.edges[..plan.n_edges], q.z * q.z, RHO_NEAR * q.z);
+        for fp in plan.far.iter().flatten() {
+            far_panels(q, fp, 4, |_, _, nr, nt| {
+                total += (nr * nt) as f64 * FAR_NODE_COST;
+            });
+        }
+        return Some(total.ceil() as usize);
     }
+    let (fx, fy, _, _, c) = outside_foot(q)?;
+    let ep = Edges::new(&Query::new(q.a, q.b, fx, fy, 0.0));
+    Some(count_edges(&ep.edges, c, S_CLOSED * c.sqrt()).ceil() as usize)
+}
+
+/// What one node of [`far_piece`] costs in closed-form rays, for [`cost`] (a division and a
+/// few products, against a closed-form ray's two or three elementary functions).
+const FAR_NODE_COST: f64 = 1.0 / 16.0;
+
+/// The split about Δ's nearest point F' = (fx, fy) to the foot F outside Δ: (fx, fy, dx, dy,
+/// c) with (dx, dy) = F' − F and c = |F' − F|² + z², or `None` where [`outside`] does not
+/// apply (z not finite or negative, c beyond `[MIN_OUTSIDE_C, f64::MAX]`).
+fn outside_foot(q: &Query<f64>) -> Option<(f64, f64, f64, f64, f64)> {
     if !(q.z >= 0.0 && q.z.is_finite()) {
         return None;
     }
@@ -200,8 +243,7 @@ pub fn cost(q: &Query<f64>) -> Option<usize> {
     if !(MIN_OUTSIDE_C..=f64::MAX).contains(&c) {
         return None;
     }
-    let ep = Edges::new(&Query::new(q.a, q.b, fx, fy, 0.0));
-    Some(count_edges(&ep, c, S_CLOSED * c.sqrt()))
+    Some((fx, fy, dx, dy, c))
 }
 
 /// What one ray by Gauss in σ costs in closed-form rays, for [`cost`] (measured roughly: a
@@ -254,7 +296,8 @@ fn integrate_split(q: &Query<f64>, p: u32, sel: Sel) -> Option<Vec<f64>> {
     let mut tmp = vec![0.0; len];
     // summed per τ panel, then over panels
     let mut pan = vec![0.0; len];
-    for ed in &e.edges {
+    let plan = inside_plan(q, &e);
+    for ed in &plan.edges[..plan.n_edges] {
         let h = ed.h;
         if h == 0.0 {
             // a degenerate sub-triangle: F on this edge's line
@@ -278,7 +321,229 @@ fn integrate_split(q: &Query<f64>, p: u32, sel: Sel) -> Option<Vec<f64>> {
             },
         );
     }
+    for fp in plan.far.iter().flatten() {
+        far_piece(q, p, sel, fp, &mut acc, &mut pan);
+    }
     Some(acc)
+}
+
+/// Thin flat triangles (b ≤ `SPLIT_THETA`·a) with F inside: the polar split covers the part
+/// |ξ − x| ≤ W only, W = `SPLIT_K`·max(θx, z) (θ = b/a, θx the width at F), and the two
+/// pieces beyond ([`far_piece`]) take a tensor Gauss rule graded in ln|ξ − x|.
+const SPLIT_THETA: f64 = 1.0 / 16.0;
+/// The half-width of the polar part in local widths (or heights z), see [`SPLIT_THETA`].
+const SPLIT_K: f64 = 8.0;
+/// Largest panel length in u = ln(e/e₀) of [`far_piece`] (a factor e² in e).
+const FAR_LEN: f64 = 2.0;
+
+/// One piece of a thin triangle beyond the polar part: ξ = x + side·e, e ∈ `[e0, e1]`.
+#[derive(Clone, Copy, Debug)]
+struct FarPiece {
+    side: f64,
+    e0: f64,
+    e1: f64,
+}
+
+/// The polygon about F that an inside split integrates in polar form (its edges in the frame
+/// of [`Edges`]: the triangle's three, or the part |ξ − x| ≤ W of a thin one with its two
+/// cuts) and the pieces beyond it.
+struct InsidePlan {
+    edges: [super::edges::Edge<f64>; 4],
+    n_edges: usize,
+    far: [Option<FarPiece>; 2],
+}
+
+/// The plan of an inside split at `q` (F in the closed triangle, `e` its edges).
+fn inside_plan(q: &Query<f64>, e: &Edges<f64>) -> InsidePlan {
+    let [bottom, vertical, hyp] = e.edges.clone();
+    let whole = InsidePlan {
+        edges: [bottom.clone(), vertical.clone(), hyp.clone(), hyp.clone()],
+        n_edges: 3,
+        far: [None, None],
+    };
+    let (a, b, x, y, z) = (q.a, q.b, q.x, q.y, q.z);
+    if b.is_nan() || b > SPLIT_THETA * a {
+        return whole;
+    }
+    let theta = b / a;
+    let w = SPLIT_K * (theta * x).max(z);
+    let left = x > 2.0 * w;
+    let right = a - x > 2.0 * w;
+    if !(left || right) || w.is_nan() || w <= 0.0 {
+        return whole;
+    }
+    let il = 1.0 / a.hypot(b);
+    // the cuts ξl = x − hl, ξr = x + hr with hl, hr formed from the rounded cut abscissae
+    // (x − ξl is exact, ξl ∈ (x/2, x); ξr − x is exact or off by eps·w), so that the polar
+    // part and the pieces share their boundary
+    let xl = x - w;
+    let hl = x - xl;
+    let xr = x + w;
+    let hr = xr - x;
+    let top = |xi: f64| theta * xi;
+    let mut edges = [bottom.clone(), vertical.clone(), hyp.clone(), hyp.clone()];
+    let mut n = 0;
+    let mut bot = bottom;
+    if left {
+        bot.t1 = -hl;
+    }
+    if right {
+        bot.t2 = hr;
+    }
+    edges[n] = bot;
+    n += 1;
+    if right {
+        edges[n] = super::edges::Edge {
+            h: hr,
+            t1: -y,
+            t2: top(xr) - y,
+            len: top(xr),
+            ..vertical
+        };
+    } else {
+        edges[n] = vertical;
+    }
+    n += 1;
+    let mut hy = hyp;
+    // t along the hypotenuse (τ = −(a, b)/l) at its point above ξ = x + d: −(a·d + b·(θξ − y))/l
+    if right {
+        hy.t1 = -(a * hr + b * (top(xr) - y)) * il;
+    }
+    if left {
+        hy.t2 = (a * hl - b * (top(xl) - y)) * il;
+    }
+    edges[n] = hy;
+    n += 1;
+    if left {
+        edges[n] = super::edges::Edge {
+            nu_u: -1.0,
+            nu_v: 0.0,
+            tau_u: 0.0,
+            tau_v: -1.0,
+            h: hl,
+            t1: y - top(xl),
+            t2: y,
+            len: top(xl),
+        };
+        n += 1;
+    }
+    InsidePlan {
+        edges,
+        n_edges: n,
+        far: [
+            left.then_some(FarPiece {
+                side: -1.0,
+                e0: hl,
+                e1: x,
+            }),
+            right.then_some(FarPiece {
+                side: 1.0,
+                e0: hr,
+                e1: a - x,
+            }),
+        ],
+    }
+}
+
+/// The panels of a [`FarPiece`] of a thin flat triangle at `q`: `f(ua, len, nr, nt)` for
+/// each, in u = ln(e/e₀) from 0 to ln(e₁/e₀), with its outer and inner Gauss orders.
+///
+/// With η = θξ·t, t ∈ [0, 1], the integrand's singularities in ξ (for t in [0, 1]) are the
+/// roots ξ± of (ξ − x)² + (tθξ − y)² + z² = 0, ξ± − x = (tθy − t²θ²x ± i√((tθx − y)² +
+/// z²(1 + t²θ²)))/(1 + t²θ²), all within ρ_max = √((1 + 4θ²)θ²x² + z²) of x (0 ≤ y ≤ θx);
+/// in u they lie at Re u ≤ ln(ρ_max/e₀) = −c₀ < 0. A panel `[ua, ua + len]` has them at
+/// r = (ua + c₀)/len lengths or more; its outer order is the needle route's for that
+/// ratio (`order_for_ratio(r)`, at least 10, plus the weight's nodes) and its inner order
+/// that of the box's distance from P over its width (as the needle route's).
+fn far_panels(q: &Query<f64>, fp: &FarPiece, deg: u32, mut f: impl FnMut(f64, f64, usize, usize)) {
+    use crate::quadrature::gauss::order_for_ratio;
+    let theta = q.b / q.a;
+    let (x, z2) = (q.x, q.z * q.z);
+    let tx = theta * x;
+    let rho_max = ((1.0 + 4.0 * theta * theta) * tx * tx + z2).sqrt();
+    let c0 = (fp.e0 / rho_max).ln();
+    let ut = (fp.e1 / fp.e0).ln();
+    let extra = if deg == 0 {
+        0
+    } else {
+        deg.div_ceil(2) as usize + 1
+    };
+    let mut ua = 0.0;
+    while ua < ut {
+        let len = FAR_LEN.min(ut - ua);
+        let r = (ua + c0) / len;
+        let nr = order_for_ratio(r).max(10) + extra;
+        let ea = fp.e0 * ua.exp();
+        let eb = fp.e0 * (ua + len).exp();
+        let wmax = theta * if fp.side > 0.0 { x + eb } else { x - ea };
+        let d = (ea * ea + z2).sqrt();
+        let ratio = d / wmax;
+        let nt = if ratio > 1e15 {
+            1
+        } else {
+            (order_for_ratio(ratio) + 1).clamp(1, 20)
+        } + extra;
+        f(ua, len, nr, nt);
+        ua += len;
+    }
+}
+
+/// v^k for k ≤ 4 by products.
+#[inline]
+fn pow_small(v: f64, k: u32) -> f64 {
+    match k {
+        0 => 1.0,
+        1 => v,
+        2 => v * v,
+        3 => v * v * v,
+        _ => {
+            let v2 = v * v;
+            v2 * v2
+        }
+    }
+}
+
+/// The integral of `sel`'s weights over one [`FarPiece`] of a thin flat triangle into `acc`
+/// (`pan` scratch): Gauss in u = ln(e/e₀) on the panels of [`far_panels`] (e = e₀·e^u, so that
+/// the piece starts exactly at the polar part's cut), and in t for η = θξ·t. Every term is
+/// positive.
+fn far_piece(q: &Query<f64>, p: u32, sel: Sel, fp: &FarPiece, acc: &mut [f64], pan: &mut [f64]) {
+    let theta = q.b / q.a;
+    let (x, y, z2) = (q.x, q.y, q.z * q.z);
+    far_panels(q, fp, sel.degree(), |ua, len, nr, nt| {
+        let inner = gauss_legendre::<f64>(nt);
+        pan.iter_mut().for_each(|o| *o = 0.0);
+        for &(xs, ws) in gauss_legendre::<f64>(nr) {
+            let e = fp.e0 * (ua + (1.0 + xs) * 0.5 * len).exp();
+            let xi = x + fp.side * e;
+            let wid = theta * xi;
+            let jac = ws * 0.5 * len * e * wid * 0.5;
+            let e2z2 = e * e + z2;
+            if let Sel::One(m, n) = sel {
+                // ξ^m once per outer node, η^n per inner node
+                let jm = jac * pow_small(xi, m);
+                let mut sum = 0.0;
+                for &(xt, wt) in inner {
+                    let eta = wid * (1.0 + xt) * 0.5;
+                    let dw = eta - y;
+                    let d = e2z2 + dw * dw;
+                    sum += wt * pow_small(eta, n) / if p == 2 { d } else { d * d };
+                }
+                pan[0] += jm * sum;
+                continue;
+            }
+            for &(xt, wt) in inner {
+                let eta = wid * (1.0 + xt) * 0.5;
+                let dw = eta - y;
+                let d = e2z2 + dw * dw;
+                let k = jac * wt / if p == 2 { d } else { d * d };
+                add_monomials(pan, k, xi, eta, sel);
+            }
+        }
+        for (a, b) in acc.iter_mut().zip(pan.iter()) {
+            *a += b;
+        }
+    });
 }
 
 /// The t integral along one edge line of a polar split, from t1 to t2: t = s·sinh τ (s the
@@ -300,10 +565,11 @@ fn tau_panels(
     }
     let panels = ((tb - ta) / (2.0 * TAU_HALF)).ceil().max(1.0) as usize;
     let half = (tb - ta) / (2.0 * panels as f64);
+    let rule = gauss_legendre::<f64>(tau_order(half));
     for k in 0..panels {
         let mid = ta + half * (2 * k + 1) as f64;
         pan.iter_mut().for_each(|o| *o = 0.0);
-        for &(x, w) in gauss_legendre::<f64>(N_T) {
+        for &(x, w) in rule {
             let tau = mid + half * x;
             // sinh and cosh from one expm1 of |τ| (e = e^|τ| ≥ 1, so that e = em + 1 keeps
             // its digits; at τ < 0 it would lose them): sinh|τ| = em(em + 2)/(2e), no
@@ -318,6 +584,30 @@ fn tau_panels(
         }
     }
 }
+
+/// Gauss order of a τ panel of half-length `half` ≤ [`TAU_HALF`]: [`N_T`] on the longest
+/// panels, fewer on shorter ones (an edge whose τ range is short: a short edge, or one far
+/// from P's foot compared with its length). The bound of the module comment, taken on the
+/// ellipse whose imaginary semi-axis is that of the ρ = 2.7 ellipse of a full panel
+/// (`TAU_IM` = 1.46, inside the cuts at ±π/2, where h·I·dt/dτ is at most ~9 times its
+/// real-axis size): its parameter ρ' solves half·(ρ' − 1/ρ')/2 = `TAU_IM`, and the order
+/// takes ρ'^(−2n) ≤ 2.7⁻⁴⁰/2 (the shorter panel's ellipse reaches ≤ 1.3 further beyond its
+/// ends in Re τ, where the integrand, ≲ e^(−|τ|) times a polynomial, grows by ≤ e^1.3 < 4:
+/// the factor 2 and the extra node cover it).
+fn tau_order(half: f64) -> usize {
+    let k = TAU_IM / half;
+    let rho = k + (k * k + 1.0).sqrt();
+    let n = (TAU_LOG_TOL / (2.0 * rho.ln())).ceil() as usize + 1;
+    n.clamp(TAU_MIN_ORDER, N_T)
+}
+
+/// Imaginary semi-axis of the Bernstein ellipse of a full τ panel (half-length
+/// [`TAU_HALF`], ρ = 2.7): 1.25·(2.7 − 1/2.7)/2.
+const TAU_IM: f64 = 1.4561;
+/// −ln(2.7⁻⁴⁰/2): the error factor a full panel's 20-point rule reaches, with the factor 2.
+const TAU_LOG_TOL: f64 = 40.424;
+/// Least Gauss order of a τ panel.
+const TAU_MIN_ORDER: usize = 6;
 
 /// I_{m,n} = ∫₀¹ σ ξ^m η^n / (σ²r² + z²)^{p/2} dσ for m + n ≤ deg into `out`.
 #[allow(clippy::too_many_arguments)]
@@ -335,10 +625,27 @@ fn radial(
 ) {
     if r2 >= RHO_CLOSED * RHO_CLOSED * z2 {
         radial_closed(x, y, u, v, r2, z, p, sel, out);
-    } else {
-        radial_gauss(x, y, u, v, r2, z2, p, sel, out);
+        return;
     }
+    // 2z ≤ r < 4z: the closed-form moments where the σ-expansion is well conditioned
+    if r2 >= RHO_NEAR * RHO_NEAR * z2 {
+        let m = closed_moments(r2, z, p, sel.degree() as usize);
+        if expand(x, y, u, v, &m, sel, out) <= COND_NEAR {
+            return;
+        }
+    }
+    radial_gauss(x, y, u, v, r2, z2, p, sel, out);
 }
+
+/// r/z at and above which a ray with the foot inside takes the closed-form moments where
+/// its σ-expansion's condition number is at most [`COND_NEAR`] (between `RHO_NEAR` and
+/// [`RHO_CLOSED`]: α = z/r ≤ ½, where the recurrences' subtractions take away at most
+/// about half of their first terms; against 40-digit quadrature the moments of 800 random
+/// rays with r/z in `[2, 3]` were within 8.6e-16, at `[4, 8]` within 5.9e-16).
+const RHO_NEAR: f64 = 2.0;
+/// Largest condition number Σ|terms| / Σ terms of the σ-expansion ([`expand`]) that a ray
+/// with 2z ≤ r < 4z accepts (beside a thin triangle's foot, |u|, |v| ≤ r ≪ x: ~1).
+const COND_NEAR: f64 = 2.0;
 
 /// [`radial`] by Gauss in σ (r < 4z: the poles ±iz/r are beyond |σ| = ¼), on the panels of
 /// `sigma_panels`.
@@ -454,35 +761,13 @@ fn radial_closed(
     sel: Sel,
     out: &mut [f64],
 ) {
-    let r = r2.sqrt();
-    let al = z / r;
-    let al2 = al * al;
-    let lam = (1.0 / al2).ln_1p();
-    let at = (1.0 / al).atan();
-    let ir2 = 1.0 / r2;
-    // p = 2 moments
-    let mut m2 = [0.0f64; 5];
-    m2[0] = lam * ir2 / 2.0;
-    m2[1] = (1.0 - al * at) * ir2;
-    for k in 2..5 {
-        m2[k] = ir2 / k as f64 - al2 * m2[k - 2];
-    }
-    let m = if p == 2 {
-        m2
-    } else {
-        let mut m4 = [0.0f64; 5];
-        m4[0] = 1.0 / (2.0 * z * z * (r2 + z * z));
-        m4[1] = (at - al / (1.0 + al2)) / (2.0 * r2 * r * z);
-        for k in 2..5 {
-            m4[k] = m2[k - 2] * ir2 - al2 * m4[k - 2];
-        }
-        m4
-    };
+    let deg = sel.degree() as usize;
+    let m = closed_moments(r2, z, p, deg);
     if let Sel::One(mm, n) = sel {
         out[0] = one_moment(x, u, mm, y, v, n, &m);
         return;
     }
-    let deg = sel.degree();
+    let deg = deg as u32;
     // coefficients of (x + σu)^i and (y + σv)^j in σ
     let px = binom_pows(x, u, deg);
     let py = binom_pows(y, v, deg);
@@ -498,6 +783,43 @@ fn radial_closed(
             }
             out[idx(mm, n)] = sum;
         }
+    }
+}
+
+/// The radial moments M_k = ∫₀¹ σ^{k+1}/(σ²r² + z²)^{p/2} dσ, k ≤ deg, in closed form (see
+/// the module comment; r ≥ 2z).
+fn closed_moments(r2: f64, z: f64, p: u32, deg: usize) -> [f64; 5] {
+    let r = r2.sqrt();
+    let al = z / r;
+    let al2 = al * al;
+    let at = (1.0 / al).atan();
+    let ir2 = 1.0 / r2;
+    // p = 2 moments, as many as the outputs need (M^{(4)}_k takes M^{(2)}_{k−2}): at p = 4
+    // and degree ≤ 1 none, and no logarithm
+    let n2 = if p == 2 {
+        deg + 1
+    } else {
+        deg.saturating_sub(1)
+    };
+    let mut m2 = [0.0f64; 5];
+    if n2 > 0 {
+        let lam = (1.0 / al2).ln_1p();
+        m2[0] = lam * ir2 / 2.0;
+        m2[1] = (1.0 - al * at) * ir2;
+        for k in 2..n2 {
+            m2[k] = ir2 / k as f64 - al2 * m2[k - 2];
+        }
+    }
+    if p == 2 {
+        m2
+    } else {
+        let mut m4 = [0.0f64; 5];
+        m4[0] = 1.0 / (2.0 * z * z * (r2 + z * z));
+        m4[1] = (at - al / (1.0 + al2)) / (2.0 * r2 * r * z);
+        for k in 2..=deg {
+            m4[k] = m2[k - 2] * ir2 - al2 * m4[k - 2];
+        }
+        m4
     }
 }
 
@@ -575,15 +897,10 @@ pub fn outside(q: &Query<f64>, e: &Edges<f64>, p: u32, deg: u32) -> Option<Vec<f
 
 /// [`outside`] for the outputs of `sel`.
 fn outside_sel(q: &Query<f64>, e: &Edges<f64>, p: u32, sel: Sel) -> Option<Vec<f64>> {
-    if !(q.z >= 0.0 && q.z.is_finite()) || e.edges.iter().all(|ed| ed.h >= 0.0) {
+    if e.edges.iter().all(|ed| ed.h >= 0.0) {
         return None;
     }
-    let (fx, fy) = nearest(q);
-    let (dx, dy) = (fx - q.x, fy - q.y);
-    let c = dx * dx + dy * dy + q.z * q.z;
-    if !(MIN_OUTSIDE_C..=f64::MAX).contains(&c) {
-        return None;
-    }
+    let (fx, fy, dx, dy, c) = outside_foot(q)?;
     count(1);
     let qp = Query::new(q.a, q.b, fx, fy, 0.0);
     let ep = Edges::new(&qp);

@@ -7,7 +7,8 @@
 //! an edge or the vertex (0,0)) and outside it (1e-12…1e-1 beyond each edge and by each
 //! vertex, a quarter of them at z = 0), on triangles of aspect b/a from 1 down to 1e-4 and
 //! a/b from 1 down to 1e-4, heights z = 10^U(−14, 0.5)·diameter; every H_{m,n,4} with
-//! m + n ≤ 4 and H_{m,n,2} with m + n ≤ 2, bound 1e-14 relative (measured worst 1.5e-15).
+//! m + n ≤ 4 and H_{m,n,2} with m + n ≤ 2, bound 1e-14 relative (measured worst 3.0e-15
+//! with the τ orders by panel length, 1.5e-15 before).
 
 use radcol::kernels::{self, Query, polar};
 use radcol::precision::{Precision, Real};

@@ -17,11 +17,11 @@ use super::h2::{
 use super::panels::Weights;
 use super::query::{Form, HError, Moments, Query};
 use super::recursion::{
-    F64_TOL, NEAR_BUDGET, Need, Order, edge_moments_from, estimated_loss_bits,
+    Estimate, F64_TOL, NEAR_BUDGET, Need, Order, edge_moments_from, estimated_loss_bits,
     f64_error_estimates_from, fallback_bits, h4_table_closed, h4_table_from, relative_estimate,
     via_mp, worst_relative,
 };
-use super::table::{idx, table_outs};
+use super::table::{idx, table_len, table_outs};
 use super::{needle, paper, polar, scale, stable};
 use crate::precision::{Real, Rounded, with_guard_bits};
 
@@ -340,10 +340,12 @@ fn h4_one<R: Real>(q: &Query<R>, m: u32, n: u32) -> R {
     let l0 = em.each_ref().map(|m| m.l[0]);
     let (h2, mag0, logs) = moments2_closed_parts(&e, &qf, &l0);
     let (h00, mag00) = stable::h00_and_magnitude_with(&e, &qf, Some(&l0));
+    // the edges' part of the estimate once, for the chain and (where the chain's estimate
+    // is above ONE_TOL) the whole table alike
+    let est = Estimate::new(&qf, &e, &em, mag0, &h2, Some(&logs));
     let estimate = |need: Need| {
         let h4 = h4_table_from(&qf, deg, Order::XiFirst, &h2, &em, h00, need);
-        let (_, e4) =
-            f64_error_estimates_from(&qf, &e, &em, mag0, mag00, &h2, &h4, deg, need, Some(&logs));
+        let e4 = est.e4(&h2, &h4, mag00, deg, need);
         (h4, e4)
     };
     let (h4, e4) = estimate(Need::Chain(m, n));
@@ -355,7 +357,8 @@ fn h4_one<R: Real>(q: &Query<R>, m: u32, n: u32) -> R {
     }
     let table_fails = || {
         let (h4, e4) = estimate(Need::All);
-        worst_relative(&h4, &e4) > F64_TOL
+        let len = table_len(deg);
+        worst_relative(&h4[..len], &e4[..len]) > F64_TOL
     };
     if rel > ONE_TOL && table_fails() {
         if let Some(v) = polar::integrate_one(&qf, 4, m, n) {
@@ -481,7 +484,8 @@ fn h4_table_at<R: Real>(q: &Query<R>, deg: u32) -> Vec<R> {
         let h4 = h4_table_from(&qf, deg, Order::XiFirst, &h2, &em, h00, Need::All);
         let (_, e4) =
             f64_error_estimates_from(&qf, &e, &em, mag0, mag00, &h2, &h4, deg, Need::All, None);
-        let rel = worst_relative(&h4, &e4);
+        let len = table_len(deg);
+        let rel = worst_relative(&h4[..len], &e4[..len]);
         if rel > F64_TOL {
             if let Some(v) = polar::integrate(&qf, 4, deg) {
                 return v.into_iter().map(R::from_f64).collect();
@@ -491,7 +495,7 @@ fn h4_table_at<R: Real>(q: &Query<R>, deg: u32) -> Vec<R> {
             }
             return via_mp(q, fallback_bits(rel), mp);
         }
-        return h4.into_iter().map(R::from_f64).collect();
+        return h4[..len].iter().map(|&v| R::from_f64(v)).collect();
     }
     // multiple precision: the geometric guard bits, or what the f64 error estimate says the
     // closed forms lose here, whichever is more

@@ -164,7 +164,7 @@ pub fn moments2_closed_mag<R: Real>(e: &Edges<R>, q: &Query<R>) -> (Vec<R>, R) {
         line_a(&(ed.h.sqr() + &z2).sqrt(), ed)
     });
     let (v, mag, _) = moments2_closed_parts(e, q, &l0);
-    (v, mag)
+    (v.into(), mag)
 }
 
 /// Each edge's λ(t₁), λ(t₂) of `log_moments` (λ = ln(D/ℓ²), ℓ² = a² + b²; 0 where D = 0).
@@ -172,12 +172,13 @@ pub type EdgeLogs<R> = [[R; 2]; 3];
 
 /// [`moments2_closed_mag`] given each edge's [`line_a`] at s = √(h² + z²) (the recursion's
 /// L₀, [`super::recursion::EdgeMoments`]), and returning the edges' logarithms too (which
-/// the error estimate reuses).
+/// the error estimate reuses). An array, not a vector: the per-value entry points allocate
+/// nothing.
 pub fn moments2_closed_parts<R: Real>(
     e: &Edges<R>,
     q: &Query<R>,
     l0: &[R; 3],
-) -> (Vec<R>, R, EdgeLogs<R>) {
+) -> ([R; 6], R, EdgeLogs<R>) {
     let (h, mag0) = h002_closed_mag(e, q);
     let z2 = q.z.sqr();
     let ell2 = q.a.sqr() + q.b.sqr();
@@ -200,7 +201,7 @@ pub fn moments2_closed_parts<R: Real>(
     let j20 = (ssum.clone() + &k).ldexp(-1);
     let j02 = (ssum - k).ldexp(-1);
     let (x, y) = (&q.x, &q.y);
-    let v = vec![
+    let v = [
         h.clone(),
         x.clone() * &h + &j10,
         y.clone() * &h + &j01,

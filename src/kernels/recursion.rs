@@ -217,10 +217,18 @@ pub fn h4_table_closed<R: Real>(q: &Query<R>, deg: u32, order: Order) -> Vec<R> 
 pub fn h4_table_closed_with<R: Real>(q: &Query<R>, deg: u32, order: Order, h2: &[R]) -> Vec<R> {
     let edges = Edges::new(q);
     let em = edge_moments_from(&edges, q);
-    h4_table_from(q, deg, order, h2, &em, stable::h00(&edges, q), Need::All)
+    let h4 = h4_table_from(q, deg, order, h2, &em, stable::h00(&edges, q), Need::All);
+    h4.into_iter().take(table_len(deg)).collect()
 }
 
-/// [`h4_table_closed_with`] from the edge data and H_{0,0,4} already at hand.
+/// The length of the degree-4 table, [`table_len`]`(4)`: the fixed size of the tables of
+/// [`h4_table_from`] and [`f64_error_estimates_from`] (arrays, not vectors: the per-value
+/// entry points then allocate nothing, where five vectors were ~1100 of a closed-form
+/// value's ~11 700 instructions).
+pub const TABLE4: usize = 15;
+
+/// [`h4_table_closed_with`] from the edge data and H_{0,0,4} already at hand, in an array
+/// of [`TABLE4`] slots whose first [`table_len`]`(deg)` hold the table (the rest 0).
 pub fn h4_table_from<R: Real>(
     q: &Query<R>,
     deg: u32,
@@ -229,10 +237,10 @@ pub fn h4_table_from<R: Real>(
     em: &[EdgeMoments<R>; 3],
     h00: R,
     need: Need,
-) -> Vec<R> {
+) -> [R; TABLE4] {
     assert!(deg <= 4, "h4_table: degree {deg} > 4");
     debug_assert!(need == Need::All || order == Order::XiFirst);
-    let mut h4 = vec![R::zero(); table_len(deg)];
+    let mut h4: [R; TABLE4] = std::array::from_fn(|_| R::zero());
     h4[0] = h00;
     match order {
         Order::XiFirst => {
@@ -314,7 +322,8 @@ pub fn f64_error_estimates(
     let em = edge_moments_from(&e, q);
     let mag0 = super::h2::h002_closed_mag(&e, q).1;
     let mag00 = stable::h00_and_magnitude(&e, q).1;
-    f64_error_estimates_from(q, &e, &em, mag0, mag00, h2, h4, deg, Need::All, None)
+    let (e2, e4) = f64_error_estimates_from(q, &e, &em, mag0, mag00, h2, h4, deg, Need::All, None);
+    (e2.to_vec(), e4[..table_len(deg)].to_vec())
 }
 
 /// [`f64_error_estimates`] from the edge data at hand: `mag0` the magnitude of H_{0,0,2}'s
@@ -332,7 +341,21 @@ pub fn f64_error_estimates_from(
     deg: u32,
     need: Need,
     logs: Option<&super::h2::EdgeLogs<f64>>,
-) -> (Vec<f64>, Vec<f64>) {
+) -> ([f64; 6], [f64; TABLE4]) {
+    let est = Estimate::new(q, e, em, mag0, h2, logs);
+    let e4 = est.e4(h2, h4, mag00, deg, need);
+    (est.e2, e4)
+}
+
+/// [`Estimate::new`].
+fn estimate_setup(
+    q: &Query<f64>,
+    e: &Edges<f64>,
+    em: &[EdgeMoments<f64>; 3],
+    mag0: f64,
+    h2: &[f64],
+    logs: Option<&super::h2::EdgeLogs<f64>>,
+) -> Estimate {
     let (x, y, z) = (q.x, q.y, q.z);
     let z2 = z * z;
     let ell = q.a.hypot(q.b);
@@ -341,17 +364,17 @@ pub fn f64_error_estimates_from(
     let mut j01m = 0.0;
     let mut j11m = 0.0;
     let mut km = 0.0;
-    let mut ml = Vec::with_capacity(3);
+    let mut ml = [[0.0; 4]; 3];
     for (ei, (ed, emi)) in e.edges.iter().zip(em).enumerate() {
         let ha = ed.h.abs();
         let s2 = ha * ha + z2;
         let (l0, l1) = (emi.l[0].abs(), emi.l[1].abs());
-        ml.push([
+        ml[ei] = [
             l0,
             l1,
             ed.len + s2 * l0,
             (ed.len * (ed.t1 + ed.t2)).abs() / 2.0 + s2 * l1,
-        ]);
+        ];
         let d1 = s2 + ed.t1 * ed.t1;
         let d2 = s2 + ed.t2 * ed.t2;
         // |λ| + 1 at each end (the closed forms' own logarithms where the caller has them)
@@ -383,7 +406,7 @@ pub fn f64_error_estimates_from(
     let ej02 = ej20;
     let (ax, ay) = (x.abs(), y.abs());
     let hh = h2[0].abs();
-    let e2 = vec![
+    let e2 = [
         eh,
         ax * eh + ej10 + 2.0 * U * (ax * hh + h2[1].abs()),
         ay * eh + ej01 + 2.0 * U * (ay * hh + h2[2].abs()),
@@ -398,14 +421,57 @@ pub fn f64_error_estimates_from(
     };
     let apu: [[[f64; 4]; 4]; 3] = std::array::from_fn(|k| abs_pows(em[k].foot.0, em[k].tau.0));
     let apv: [[[f64; 4]; 4]; 3] = std::array::from_fn(|k| abs_pows(em[k].foot.1, em[k].tau.1));
-    let bound = |i: u32, j: u32, k: usize| -> f64 {
+    let nu = std::array::from_fn(|k| (em[k].nu.0.abs(), em[k].nu.1.abs()));
+    let est = Estimate {
+        e2,
+        ml,
+        apu,
+        apv,
+        nu,
+        ax,
+        ay,
+    };
+    est
+}
+
+/// What [`f64_error_estimates_from`] derives from the edges before the recursion's entries:
+/// the p = 2 estimates and the magnitudes of the boundary integrals' parts, so that a second
+/// pass over other entries ([`Estimate::e4`] with another [`Need`]) does not derive them
+/// again.
+pub struct Estimate {
+    /// The estimates of H_{m,n,2}, m + n ≤ 2 (order of [`idx`]).
+    pub e2: [f64; 6],
+    ml: [[f64; 4]; 3],
+    apu: [[[f64; 4]; 4]; 3],
+    apv: [[[f64; 4]; 4]; 3],
+    nu: [(f64, f64); 3],
+    ax: f64,
+    ay: f64,
+}
+
+impl Estimate {
+    /// [`f64_error_estimates_from`]'s setup alone (its arguments but the H_{m,n,4} ones).
+    pub fn new(
+        q: &Query<f64>,
+        e: &Edges<f64>,
+        em: &[EdgeMoments<f64>; 3],
+        mag0: f64,
+        h2: &[f64],
+        logs: Option<&super::h2::EdgeLogs<f64>>,
+    ) -> Self {
+        estimate_setup(q, e, em, mag0, h2, logs)
+    }
+
+    /// 2u Σ_edges |ν_k| Σ |c_a c_b| mag(L_{a+b}): the magnitude bound of L^ξ_{i,j} (k = 0)
+    /// or L^η_{i,j} (k = 1).
+    fn bound(&self, i: u32, j: u32, k: usize) -> f64 {
         let mut sum = 0.0;
-        for (ei, (ed, m)) in em.iter().zip(&ml).enumerate() {
-            let nu = if k == 0 { ed.nu.0.abs() } else { ed.nu.1.abs() };
+        for (ei, m) in self.ml.iter().enumerate() {
+            let nu = if k == 0 { self.nu[ei].0 } else { self.nu[ei].1 };
             if nu == 0.0 {
                 continue;
             }
-            let (pu, pv) = (&apu[ei][i as usize], &apv[ei][j as usize]);
+            let (pu, pv) = (&self.apu[ei][i as usize], &self.apv[ei][j as usize]);
             let mut s = 0.0;
             for (a, ca) in pu.iter().enumerate().take(i as usize + 1) {
                 for (b, cb) in pv.iter().enumerate().take(j as usize + 1) {
@@ -415,36 +481,42 @@ pub fn f64_error_estimates_from(
             sum += nu * s;
         }
         2.0 * U * sum
-    };
-    let mut e4 = vec![0.0; table_len(deg)];
-    // H_{0,0,4}: its outside edge sum can cancel (beside a small-angle vertex)
-    e4[0] = 4.0 * U * h4[0].abs().max(mag00);
-    let get2 = |m: u32, n: u32| (e2[idx(m, n)], h2[idx(m, n)].abs());
-    for n in 1..=deg {
-        if !need.has(0, n) {
-            continue;
-        }
-        let prev = e4[idx(0, n - 1)];
-        let (ee2, v2) = if n >= 2 { get2(0, n - 2) } else { (0.0, 0.0) };
-        let c = (n - 1) as f64;
-        e4[idx(0, n)] = ay * prev
-            + (c * ee2 + bound(0, n - 1, 1)) / 2.0
-            + U * (ay * h4[idx(0, n - 1)].abs() + c * v2 + h4[idx(0, n)].abs());
     }
-    for m in 1..=deg {
-        for n in 0..=deg - m {
-            if !need.has(m, n) {
+
+    /// The estimates of the H_{m,n,4} entries `need` asks for (m + n ≤ deg; the others 0),
+    /// given the values `h2`, `h4` and H_{0,0,4}'s edge magnitude `mag00`.
+    pub fn e4(&self, h2: &[f64], h4: &[f64], mag00: f64, deg: u32, need: Need) -> [f64; TABLE4] {
+        let (e2, ax, ay) = (&self.e2, self.ax, self.ay);
+        let mut e4 = [0.0; TABLE4];
+        // H_{0,0,4}: its outside edge sum can cancel (beside a small-angle vertex)
+        e4[0] = 4.0 * U * h4[0].abs().max(mag00);
+        let get2 = |m: u32, n: u32| (e2[idx(m, n)], h2[idx(m, n)].abs());
+        for n in 1..=deg {
+            if !need.has(0, n) {
                 continue;
             }
-            let prev = e4[idx(m - 1, n)];
-            let (ee2, v2) = if m >= 2 { get2(m - 2, n) } else { (0.0, 0.0) };
-            let c = (m - 1) as f64;
-            e4[idx(m, n)] = ax * prev
-                + (c * ee2 + bound(m - 1, n, 0)) / 2.0
-                + U * (ax * h4[idx(m - 1, n)].abs() + c * v2 + h4[idx(m, n)].abs());
+            let prev = e4[idx(0, n - 1)];
+            let (ee2, v2) = if n >= 2 { get2(0, n - 2) } else { (0.0, 0.0) };
+            let c = (n - 1) as f64;
+            e4[idx(0, n)] = ay * prev
+                + (c * ee2 + self.bound(0, n - 1, 1)) / 2.0
+                + U * (ay * h4[idx(0, n - 1)].abs() + c * v2 + h4[idx(0, n)].abs());
         }
+        for m in 1..=deg {
+            for n in 0..=deg - m {
+                if !need.has(m, n) {
+                    continue;
+                }
+                let prev = e4[idx(m - 1, n)];
+                let (ee2, v2) = if m >= 2 { get2(m - 2, n) } else { (0.0, 0.0) };
+                let c = (m - 1) as f64;
+                e4[idx(m, n)] = ax * prev
+                    + (c * ee2 + self.bound(m - 1, n, 0)) / 2.0
+                    + U * (ax * h4[idx(m - 1, n)].abs() + c * v2 + h4[idx(m, n)].abs());
+            }
+        }
+        e4
     }
-    (e2, e4)
 }
 
 /// Largest relative error estimate over a table.

@@ -422,7 +422,7 @@ fn estimate_setup(
     let apu: [[[f64; 4]; 4]; 3] = std::array::from_fn(|k| abs_pows(em[k].foot.0, em[k].tau.0));
     let apv: [[[f64; 4]; 4]; 3] = std::array::from_fn(|k| abs_pows(em[k].foot.1, em[k].tau.1));
     let nu = std::array::from_fn(|k| (em[k].nu.0.abs(), em[k].nu.1.abs()));
-    let est = Estimate {
+    Estimate {
         e2,
         ml,
         apu,
@@ -430,8 +430,7 @@ fn estimate_setup(
         nu,
         ax,
         ay,
-    };
-    est
+    }
 }
 
 /// What [`f64_error_estimates_from`] derives from the edges before the recursion's entries:

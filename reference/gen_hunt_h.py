@@ -53,6 +53,12 @@ FINDS = [
     ("issue 11: b/a = 0.121 by the apex (0,0), needle route", 0, 1, 4,
      2590.5675238314448, 314.2141220924937, 1.1384323207497168e-7, 1.4670646349337584e-7,
      8.290899299822775e-7),
+    ("hostile: within 1e-160 of the vertex (0,0), outside, z = 0 (subnormal squares)", 0, 0, 2,
+     1.0, 0.5, 0.0, 1e-160, 0.0),
+    ("hostile: within 1e-160 of the vertex (0,0), outside, z = 0 (subnormal squares), eta", 0, 1, 2,
+     1.0, 0.5, 0.0, 1e-160, 0.0),
+    ("hostile: within 1e-160 of the vertex (0,0), outside, z = 0 (subnormal squares), xi", 1, 0, 2,
+     1.0, 0.5, 0.0, 1e-160, 0.0),
     # open (issue 11, not fixed yet: radcol 1.27e-14, bound 1e-14); not in tests/hunt_finds.rs
     ("seed 202: tall triangle, P just above the bottom edge's middle", 1, 3, 4,
      7901.954154190755, 70664.84108192433, 3950.977077096456, 1.4646873037614587e-10,

@@ -513,7 +513,7 @@ fn hunter_finds_beside_needle_tips_within_bound() {
 /// (what, (m, n, p), [a, b, x, y, z], mpmath's value from reference/gen_hunt_h.py)
 type HFind = (&'static str, (u32, u32, u32), [f64; 5], &'static str);
 
-const H_FINDS: [HFind; 6] = [
+const H_FINDS: [HFind; 9] = [
     (
         "budget 3000, seed 11: needle of aspect 1e11, P over its middle",
         (0, 0, 2),
@@ -585,6 +585,24 @@ const H_FINDS: [HFind; 6] = [
             8.290899299822775e-7,
         ],
         "8250.7257090984829920993836486943424",
+    ),
+    (
+        "hostile: 1e-160 from the vertex (0,0), outside, z = 0 (subnormal squares: ∞·0 in the edge integral, 3.7e-7 in the logarithms)",
+        (0, 0, 2),
+        [1.0, 0.5, 0.0, 1e-160, 0.0],
+        "171.04107818440564904040630603987206",
+    ),
+    (
+        "hostile: 1e-160 from the vertex (0,0), outside, z = 0, η",
+        (0, 1, 2),
+        [1.0, 0.5, 0.0, 1e-160, 0.0],
+        "0.11157177565710487788314754515491725",
+    ),
+    (
+        "hostile: 1e-160 from the vertex (0,0), outside, z = 0, ξ",
+        (1, 0, 2),
+        [1.0, 0.5, 0.0, 1e-160, 0.0],
+        "0.4636476090008061162142562314612144",
     ),
 ];
 

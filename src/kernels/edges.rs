@@ -39,7 +39,7 @@ impl<R: Real> Edges<R> {
         // once from it (with 1/ℓ rounded first they carried up to 2 ulps, and a degree-3
         // coefficient τ_η³ of the recursion's boundary integrals 6: beside the right angle of
         // a tall triangle, where the hypotenuse's ∮ η³ν_ξ/D cancels the vertical edge's by
-        // 36, H_{1,3,4} was off by 1.5e-14; see `hyp_h`)
+        // 36, H_{1,3,4} was off by 1.5e-14; see [`Query::hyp_h`])
         let il = R::recip_hypot(a, b);
         let m = |v: R| R::mul_hi_lo(&v, &il);
         let bottom = Edge {
@@ -67,7 +67,7 @@ impl<R: Real> Edges<R> {
             nu_v: m(a.clone()),
             tau_u: -m(a.clone()),
             tau_v: -m(b.clone()),
-            h: hyp_h_with(q, &il),
+            h: q.hyp_h_with(&il),
             t1: -m(a.clone() * (a.clone() - x) + b.clone() * (b.clone() - y)),
             t2: m(a.clone() * x + b.clone() * y),
             len: l,
@@ -98,18 +98,6 @@ impl<R: Real> Edges<R> {
     }
 }
 
-/// The signed distance h = (b x − a y)/√(a² + b²) from P to the hypotenuse's line (> 0 on
-/// the triangle's side), as [`Edges::new`] computes it: [`Real::mul_sub`] (one rounding
-/// where the products cancel) times 1/ℓ as [`Real::recip_hypot`]. The inside test
-/// [`Query::in_closed_triangle`] uses this too, so that the two agree in sign.
-pub fn hyp_h<R: Real>(q: &Query<R>) -> R {
-    hyp_h_with(q, &R::recip_hypot(&q.a, &q.b))
-}
-
-fn hyp_h_with<R: Real>(q: &Query<R>, il: &(R, R)) -> R {
-    R::mul_hi_lo(&R::mul_sub(&q.b, &q.x, &q.a, &q.y), il)
-}
-
 /// atan(w)/w without 0/0: atan is accurate to a few ulps *relative* for every w, so the
 /// quotient is too; only where w² is below the unit roundoff is the series 1 − w²/3 used
 /// (its next term, w⁴/5, is then below eps²).
@@ -136,10 +124,16 @@ pub fn upper_angle<R: Real>(y: &R, x: &R) -> R {
 
 /// ∫_{t₁}^{t₂} dt / (s² + t²) for an edge, without subtracting two arctangents:
 /// (1/s)·atan2(s·len, s² + t₁t₂); finite (len/(t₁t₂)) when s = 0 and P's foot is off the edge.
+/// With w = s·len/c ≥ 1 it is atan(w)/s: len/c alone overflows where c = s² + t₁t₂ is
+/// subnormal (P within ~1e-154 of an edge's end at z = 0: len/c·atanc(w) was ∞·0, and
+/// H_{1,0,2} NaN, beside the vertex (0, 0) of a unit triangle, tests/hostile.rs).
 pub fn line_a<R: Real>(s: &R, e: &Edge<R>) -> R {
     let c = s.sqr() + e.t1.clone() * &e.t2;
     if c > R::zero() {
         let w = s.clone() * &e.len / &c;
+        if w >= R::one() {
+            return w.atan() / s;
+        }
         e.len.clone() / c * atanc(&w)
     } else {
         // the foot of the perpendicular lies on the edge: s > 0 here (validated input)
@@ -390,8 +384,8 @@ impl<R: Real> Edges<R> {
         WedgePair {
             cp: x.clone(),
             ch: hyp.t2.clone(),
-            sp: (bottom.h.sqr() + &z2).sqrt(),
-            sh: (hyp.h.sqr() + &z2).sqrt(),
+            sp: bottom.h.hypot(z),
+            sh: hyp.h.hypot(z),
             rho2: x.sqr() + y.sqr() + z2,
             // x − (ax + by)/L = b·(x·b/(L + a) − y)/L
             delta: b.clone() * (x.clone() * b / &lpa - y) / l,
@@ -413,8 +407,8 @@ impl<R: Real> Edges<R> {
         WedgePair {
             cp: dy.clone(),
             ch: -hyp.t1.clone(),
-            sp: (dx.sqr() + &z2).sqrt(),
-            sh: (hyp.h.sqr() + &z2).sqrt(),
+            sp: dx.hypot(z),
+            sh: hyp.h.hypot(z),
             rho2: dx.sqr() + dy.sqr() + z2,
             // (b − y) − (a(a − x) + b(b − y))/L = a·((b − y)·a/(L + b) − (a − x))/L
             delta: a.clone() * (dy * a / &lpb - dx) / l,

@@ -139,7 +139,6 @@ fn ln_ratio<R: Real>(u: &R, v: &R) -> R {
 
 /// [`h002_closed`] and the sum of the magnitudes of its terms (for error estimates).
 pub fn h002_closed_mag<R: Real>(e: &Edges<R>, q: &Query<R>) -> (R, R) {
-    let z2 = q.z.sqr();
     let ell = q.a.hypot(&q.b);
     let omega = e.subtended_angle(q);
     let mut sum = R::zero();
@@ -159,7 +158,7 @@ pub fn h002_closed_mag<R: Real>(e: &Edges<R>, q: &Query<R>) -> (R, R) {
             return None;
         }
         let ha = ed.h.abs();
-        let s = (ha.sqr() + &z2).sqrt();
+        let s = ha.hypot(&q.z);
         let sp = s.clone() + &ha;
         let dphi = (ha.clone() * &ed.len).atan2(&(ha.sqr() + ed.t1.clone() * &ed.t2));
         Some((ha, s, sp, dphi))
@@ -236,10 +235,9 @@ pub fn moments2_closed<R: Real>(q: &Query<R>) -> Vec<R> {
 /// [`moments2_closed`] from the edge geometry at hand, with the magnitude of H_{0,0,2}'s terms
 /// ([`h002_closed_mag`], for the error estimates).
 pub fn moments2_closed_mag<R: Real>(e: &Edges<R>, q: &Query<R>) -> (Vec<R>, R) {
-    let z2 = q.z.sqr();
     let l0: [R; 3] = std::array::from_fn(|i| {
         let ed = &e.edges[i];
-        line_a(&(ed.h.sqr() + &z2).sqrt(), ed)
+        line_a(&ed.h.hypot(&q.z), ed)
     });
     let (v, mag, _) = moments2_closed_parts(e, q, &l0);
     (v.into(), mag)
@@ -263,7 +261,7 @@ pub fn moments2_closed_parts<R: Real>(
     let (mut j10, mut j01, mut j11, mut k) = (R::zero(), R::zero(), R::zero(), R::zero());
     let mut logs: EdgeLogs<R> = std::array::from_fn(|_| [R::zero(), R::zero()]);
     for ((ed, l0), lg) in e.edges.iter().zip(l0).zip(&mut logs) {
-        let s = (ed.h.sqr() + &z2).sqrt();
+        let s = ed.h.hypot(&q.z);
         let (m0, m1, l) = log_moments(ed, &s, &ell2, l0);
         *lg = l;
         let iu = ed.h.clone() * &ed.nu_u * &m0 + ed.tau_u.clone() * &m1;

@@ -142,12 +142,25 @@ impl<R: Real> Query<R> {
         Ok(())
     }
 
+    /// The signed distance h = (b x − a y)/√(a² + b²) from P to the hypotenuse's line (> 0 on
+    /// the triangle's side), as [`super::edges::Edges::new`] computes it: [`Real::mul_sub`]
+    /// (one rounding where the products cancel) times 1/ℓ as [`Real::recip_hypot`]. The
+    /// inside test [`Query::in_closed_triangle`] uses this too, so that the two agree in sign.
+    pub fn hyp_h(&self) -> R {
+        self.hyp_h_with(&R::recip_hypot(&self.a, &self.b))
+    }
+
+    /// [`Query::hyp_h`] with 1/ℓ given (as [`Real::recip_hypot`] returns it).
+    pub fn hyp_h_with(&self, il: &(R, R)) -> R {
+        R::mul_hi_lo(&R::mul_sub(&self.b, &self.x, &self.a, &self.y), il)
+    }
+
     /// (x, y) ∈ closed Δ, decided from the signs of the three signed edge distances h, each
-    /// computed as [`super::edges::Edges::new`] computes it (y, a − x and [`super::edges::hyp_h`]),
+    /// computed as [`super::edges::Edges::new`] computes it (y, a − x and [`Query::hyp_h`]),
     /// so that the two always agree.
     pub fn in_closed_triangle(&self) -> bool {
         let (a, x, y) = (&self.a, &self.x, &self.y);
-        let h_hyp = super::edges::hyp_h(self);
+        let h_hyp = self.hyp_h();
         *y >= R::zero() && a.clone() - x >= R::zero() && h_hyp >= R::zero()
     }
 }

@@ -52,7 +52,7 @@ pub fn h00_and_magnitude_with<R: Real>(
             if !e.h.is_zero() {
                 let a = match l0 {
                     Some(l) => l[i].clone(),
-                    None => line_a(&(e.h.sqr() + &z2).sqrt(), e),
+                    None => line_a(&e.h.hypot(&q.z), e),
                 };
                 sum += e.h.clone() * a;
             }
@@ -169,7 +169,7 @@ pub fn edge_e<R: Real>(e: &Edge<R>, z: &R, z2: &R) -> R {
 pub fn moments_about_p<R: Real>(edges: &Edges<R>, q: &Query<R>) -> (R, R, R) {
     let z2 = q.z.sqr();
     let [bottom, vertical, hyp] = &edges.edges;
-    let a_of = |e: &Edge<R>| line_a(&(e.h.sqr() + &z2).sqrt(), e);
+    let a_of = |e: &Edge<R>| line_a(&e.h.hypot(&q.z), e);
     let b_of = |e: &Edge<R>| line_b(&(e.h.sqr() + &z2), e);
     let (a_bot, a_vert, a_hyp) = (a_of(bottom), a_of(vertical), a_of(hyp));
     let l = &hyp.len;

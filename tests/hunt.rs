@@ -93,9 +93,47 @@ fn h134_quadrature_agrees_beside_a_needle_with_its_guard_bits() {
         let q = Query::new(f(a), f(b), f(x), f(y), f(z));
         radcol::kernels::h(1, 3, 4, &q, radcol::kernels::Form::Stable).unwrap()
     };
-    let bits = hunt::quadrature_bits(3, y, b);
+    let bits = hunt::quadrature_bits(3, [a, b, x, y, z]);
     let (e_closed, e_quad) = (rel(&closed), rel(&quad(bits)));
     eprintln!("closed {e_closed:.1e}, quadrature at {bits} bits {e_quad:.1e}");
     assert!(e_closed < 1e-26, "closed form {e_closed:e}");
     assert!(e_quad < 1e-26, "quadrature at {bits} bits: {e_quad:e}");
+}
+
+/// The hunt page's H_0_4_4 worst find (docs/hunt.md before: its independent check agreed with
+/// the reference to 15 digits only): a needle a = 0.0165, b = 5.4e-12, P over its middle at
+/// z = 8.0e-5. The independent value is mpmath's (reference/gen_hunt_h.py's `h`: the inner
+/// η-integral in closed form, the outer by `mpmath.quad`) at 100 and at 140 digits, agreeing
+/// to 40 digits: 9.021019481179764795145346580386302446902e-47 (at 60 digits that route is
+/// itself off by 1.8e-17: its inner closed form cancels as the quadrature's does). The
+/// semi-analytic quadrature at `hunt::quadrature_bits` agrees with it; at the 154 bits of the
+/// former rule (|y|/b only) it agreed to 15 digits, each power of η losing log₂(w/b) bits.
+#[test]
+fn h044_quadrature_agrees_over_a_needle_with_its_guard_bits() {
+    use radcol::kernels::Query;
+    use radcol::precision::{Precision, Real};
+    use radcol::verify::hquad::h_semi_analytic;
+    use rug::Float;
+    let v = [
+        0.01652208106873459,
+        5.414896147048473e-12,
+        0.008261040534367454,
+        2.7076859418679654e-12,
+        0.00007974416338767558,
+    ];
+    let mpmath = Float::with_val(
+        256,
+        Float::parse("9.021019481179764795145346580386302446902e-47").unwrap(),
+    );
+    let bits = hunt::quadrature_bits(4, v);
+    let quad = {
+        let _g = Precision::set(bits);
+        let f = |x: f64| <Float as Real>::from_f64(x);
+        let q = Query::new(f(v[0]), f(v[1]), f(v[2]), f(v[3]), f(v[4]));
+        h_semi_analytic(0, 4, &q, &f(1e-24)).unwrap().value
+    };
+    let _g = Precision::set(256);
+    let e = ((quad - &mpmath).abs() / &mpmath).to_f64();
+    eprintln!("quadrature at {bits} bits: {e:.1e} from mpmath");
+    assert!(e < 1e-26, "quadrature at {bits} bits: {e:e}");
 }

@@ -519,15 +519,21 @@ fn closed_form(c: &CollocCase) -> Option<Float> {
     crate::collocation::integral(&lift(&c.p), &lift(&c.np), &t).ok()
 }
 
-/// The precision of the semi-analytic quadrature of H_{m,n,p} at `h`: 128 bits plus what its
-/// integrand loses. The inner η-integral is expanded in v = η − y,
+/// The precision of the semi-analytic quadrature of H_{m,n,p} at `[a, b, x, y, z]`: 128 bits
+/// plus what its integrand loses. The inner η-integral is expanded in v = η − y,
 /// η^n = Σ_k C(n,k) y^{n−k} v^k, and each ∫ v^k/(w² + v²)^{p/2} dv over the range
-/// [−y, bξ/a − y] is a difference of antiderivatives at its two ends: beside a thin triangle
-/// with |y| ≫ b each of the n + 1 factors |y|/b costs its bits (H_{1,3,4} at b = 7.3e-4,
-/// y = 6.0e5: 30 bits each, 120 of 128 — the quadrature agreed with the closed form and with
-/// mpmath to 2 digits there; with these guard bits, to 30).
-pub fn quadrature_bits(n: u32, y: f64, b: f64) -> u32 {
-    let ratio = (2.0 + y.abs() / b).log2().ceil();
+/// [−y, bξ/a − y] (w² = (ξ − x)² + z²) is a difference of antiderivatives at its two ends:
+/// beside a thin triangle each of the n + 1 factors of |y|/b costs its bits (H_{1,3,4} at
+/// b = 7.3e-4, y = 6.0e5: 30 bits each, 120 of 128 — the quadrature agreed with the closed
+/// form and with mpmath to 2 digits there; with these guard bits, to 30), and so does each
+/// factor of w/b, the antiderivatives being ~v while the integral is ~v^{k+1}/w^k: over a
+/// needle of b = 5.4e-12 at z = 8e-5 (w/b ≥ 1.5e7, up to a/b = 3e9 along it) H_{0,4,4} at
+/// 154 bits agreed with the closed form to 15 digits only. Hence the ratio
+/// (|y| + z + |x| + a)/b, w's bound over Δ against the η-range.
+pub fn quadrature_bits(n: u32, [a, b, x, y, z]: [f64; 5]) -> u32 {
+    let ratio = (2.0 + (y.abs() + z.abs() + x.abs() + a.abs()) / b)
+        .log2()
+        .ceil();
     let lost = if ratio.is_finite() {
         ((n + 1) as f64 * ratio).min(4096.0) as u32
     } else {
@@ -564,7 +570,7 @@ pub fn independent_check(k: Kernel, f: &Find) -> (String, f64) {
             }
         }
         (Kernel::H { m, n, p }, Case::H(h)) => {
-            let bits = quadrature_bits(n, h.y, h.b);
+            let bits = quadrature_bits(n, [h.a, h.b, h.x, h.y, h.z]);
             let _q = Precision::set(bits);
             let f = |v: f64| <Float as Real>::from_f64(v);
             let q = crate::kernels::Query::new(f(h.a), f(h.b), f(h.x), f(h.y), f(h.z));

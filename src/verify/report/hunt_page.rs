@@ -19,6 +19,10 @@ use std::time::Instant;
 /// The seed of the page's hunts.
 pub const SEED: u64 = 1;
 
+/// Digits to which an independent route must confirm a find's reference (f64 values are
+/// graded to 1e-14; 20 digits leaves the reference's own error below 1e-6 of that).
+const CHECK_DIGITS: f64 = 20.0;
+
 /// Evaluations per kernel: (collocation, each H kernel), full and `--quick`. The quick page
 /// (which `radcol report --quick` and tests/report.rs write) keeps 4 per H kernel: at 20, the
 /// independent quadrature checks of the finds' references took minutes of the test suite.
@@ -112,6 +116,7 @@ pub fn write_page_with(
     .ok();
     writeln!(md, "|---|---|---|---|---|---|---|---|---|").ok();
     let mut checks = String::new();
+    let mut unchecked = 0usize;
     let mut above = 0;
     let mut evals = 0;
     for &k in kernels {
@@ -127,7 +132,15 @@ pub fn write_page_with(
             continue;
         };
         let (how, digits) = hunt::independent_check(k, w);
-        writeln!(checks, "| {name} | {how} | {digits:.0} |").ok();
+        // a reference known to fewer than CHECK_DIGITS digits cannot grade an f64 value to
+        // 1e-14 with room to spare: say so rather than print the number alone
+        let mark = if digits < CHECK_DIGITS {
+            unchecked += 1;
+            " (**not confirmed**)"
+        } else {
+            ""
+        };
+        writeln!(checks, "| {name} | {how} | {digits:.0}{mark} |").ok();
         if w.rel > hunt::SCORE_FLOOR.max(4.0 * w.sensitivity) {
             above += 1;
         }
@@ -156,6 +169,11 @@ pub fn write_page_with(
     .ok();
     writeln!(md, "|---|---|---|").ok();
     md.push_str(&checks);
+    writeln!(
+        md,
+        "\n{unchecked} reference(s) not confirmed to {CHECK_DIGITS} digits by the independent route."
+    )
+    .ok();
     let page = dir.join("hunt.md");
     std::fs::write(&page, md).map_err(|e| format!("cannot write {}: {e}", page.display()))?;
     Ok("hunt.md".into())

@@ -38,7 +38,20 @@
 //!   between vertices 0.5 away, was off the integrand's line g = 0 by ε·0.5, a constant offset
 //!   of g on the cells; clip points are now recomputed from P*'s foot on their edge's line,
 //!   moving only along the edge (a first version that moved them across too put a sliver
-//!   7e-13 wide off by 2.5e-7: the last case).
+//!   7e-13 wide off by 2.5e-7: the fourth last case);
+//! - the kernel-based star with P* inside a sliver 2.5e-9 wide that the tangent plane leaves
+//!   of a needle 1.2e-4 wide, 2.9e-6 from the sliver's 8.6e-4-rad vertex, z = 3.2e-6 (1.42e-9
+//!   against a bound of 1.0e-14): its parts, moved onto that vertex, are two of angle ~π/2
+//!   whose difference is the sliver (the star's measured condition 2.4e6); the graded cells
+//!   now take a star whose condition exceeds 16;
+//! - beside a corner that the tangent plane cuts off a fat triangle 0.5 from P* (P* just
+//!   below the base, z = 2.1e-9): the tails (2.46e-12 against 1.0e-14), which cancelled only
+//!   by 4 but bounded the wedge of the corner's vertex by rays the two edges computed in their
+//!   own frames, ε apart, against a density there 3400 times I (the tails now come first only
+//!   where that condition is small too), and the graded cells (1.37e-12 against 3.0e-13),
+//!   whose frame was the local one about the vertex nearest p, 0.3 away, with rounded
+//!   differences (coordinates, g and the clip edge's ends now from the input coordinates);
+//!   the last case guards the tails' new ⟨w, n_p⟩ at an edge's ends where p is high.
 //!
 //! The seeds name the hunts that found them. The expected values are
 //! Lambert's point-to-polygon formula at 512 bits (`verify::lambert`, which uses no H function
@@ -54,7 +67,7 @@ mod sensitivity;
 
 type Case = (&'static str, [f64; 3], [f64; 3], [[f64; 3]; 3]);
 
-const FINDS: [Case; 23] = [
+const FINDS: [Case; 27] = [
     (
         "tip of a 3.6e-8 needle, tilted normal (the note's find)",
         [
@@ -447,6 +460,78 @@ const FINDS: [Case; 23] = [
             [0.0, 0.0, 0.0],
             [1.0, 0.0, 0.0],
             [0.5425434409466229, 1.194920923177523e-08, 0.0],
+        ],
+    ),
+    (
+        "star: P* inside a sliver 2.5e-9 wide that the tangent plane leaves of a needle 1.2e-4 wide, 2.9e-6 from its 8.6e-4-rad vertex, z = 3.2e-6 (1.42e-9 before, bound 1.0e-14)",
+        [
+            0.5000000000167099,
+            1.5858537249594224e-11,
+            3.2358122878133e-06,
+        ],
+        [
+            0.0008568407959469355,
+            -0.9999993280528233,
+            -0.0007808442559541711,
+        ],
+        [
+            [0.0, 0.0, 0.0],
+            [1.0, 0.0, 0.0],
+            [0.4711274914350878, 0.00011883266629630699, 0.0],
+        ],
+    ),
+    (
+        "tail: P* 7.9e-5 below the base of a fat triangle whose corner at (1, 0) the tangent plane cuts off, z = 2.1e-9 (2.46e-12 before, bound 1.0e-14)",
+        [
+            0.49997692595228654,
+            -7.889733967965287e-05,
+            2.094751874934001e-09,
+        ],
+        [
+            6.363944775680722e-05,
+            -0.13364306520895042,
+            -0.9910295288595476,
+        ],
+        [
+            [0.0, 0.0, 0.0],
+            [1.0, 0.0, 0.0],
+            [0.7778330934656956, 0.09752562071510422, 0.0],
+        ],
+    ),
+    (
+        "graded: as the last, n_p slightly different (1.37e-12 before, bound 3.0e-13)",
+        [
+            0.49997692598185045,
+            -7.889723859151505e-05,
+            2.0971078559343734e-09,
+        ],
+        [
+            2.1610513423714318e-05,
+            -0.13351329690183383,
+            -0.991047021630855,
+        ],
+        [
+            [0.0, 0.0, 0.0],
+            [1.0, 0.0, 0.0],
+            [0.7778330934656956, 0.09752562071510422, 0.0],
+        ],
+    ),
+    (
+        "CI's hunt (budget 10000, seed 3) against a first version of the tails' ⟨w, n_p⟩ from the ends' g: P* 1e-12 beside a vertex, p 1.15 above, where g + zγ cancels from ~1 to 3e-13 (1.43e-3)",
+        [
+            1.0000000000009568,
+            -2.908969113723342e-13,
+            1.147758763231131,
+        ],
+        [
+            0.21318854892324984,
+            -0.29413250654791534,
+            -0.9316848776275376,
+        ],
+        [
+            [0.0, 0.0, 0.0],
+            [1.0, 0.0, 0.0],
+            [0.7714829928177311, 0.06955235789556835, 0.0],
         ],
     ),
 ];

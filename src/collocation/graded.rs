@@ -35,6 +35,17 @@
 //! the node's own coordinates relative to P*, and z is the caller's double-double height. The
 //! roundings are then those of coordinates relative to P* or to a vertex of Δ, i.e. the
 //! integral's own sensitivity to its inputs at the ulp level, plus a few ε.
+//!
+//! The vertices' coordinates come from the input coordinates, not from the local frame (the
+//! differences from Δ's vertex nearest p are rounded by ε times their size, and that vertex
+//! may be far from the visible polygon): u = ⟨v − p, τ⟩ + z⟨n_q, τ⟩ and g = ⟨v − p, n_p⟩ in
+//! double-double, v a determinant about the axis line, whose ends, when the axis is the clip
+//! edge, are interpolated between the input vertices. A clip point is recomputed from P*'s
+//! foot on its edge only where it is nearer P* than the edge's vertices; else the split's
+//! interpolation from the nearer vertex, with those g, is the more accurate. Where the
+//! tangent plane cuts off a corner 0.5 from P* as a sliver 2e-6 high, the local frame's
+//! roundings put its far vertex off by 9e-19 across and the recomputed clip point off by ε·0.5
+//! along its edge: 1.4e-12 of I, now 2e-15.
 
 use crate::geometry::{V3, add, cross, dot, norm, scale, sub};
 use crate::quadrature::gauss::gauss_legendre;
@@ -206,7 +217,10 @@ fn pieces(
     // the coordinates the determinants take: the input coordinates for an edge of Δ (the
     // local ones, differences from a vertex, are rounded by ε|Δ| across a needle far from
     // that vertex; the determinant takes differences exactly, and that of p along n̂ is P*'s
-    // own), the local ones for the clip edge
+    // own), for the clip edge too: its ends interpolated between Δ's input vertices, then
+    // every cross-coordinate a determinant of input coordinates about the line through them
+    // (the local vertices, rounded differences from the vertex nearest p, put a sliver's far
+    // vertex, 0.5 from P* and 2e-6 from the clip line, off by 9e-19 across: 1.4e-12 of I)
     let (pg, vg) = global;
     let (va, vb, pc, vc) = match on_edge_of {
         Some(m) => {
@@ -223,7 +237,10 @@ fn pieces(
             };
             (vg[i], vg[j], *pg, *vg)
         }
-        None => (poly[axis], poly[(axis + 1) % n], *foot, *vl),
+        None => {
+            let pgl = clip_like(vg, g, n)?;
+            (pgl[axis], pgl[(axis + 1) % n], *pg, *vg)
+        }
     };
     let e = sub(&vb, &va);
     let len = norm(&e);
@@ -239,9 +256,17 @@ fn pieces(
     // in the (u, v) plane as the vertices were in space: a clip point's v is then interpolated
     // between two accurate v's
     let across = |q: &V3<f64>| super::dd::det_relative(q, &va, &vb, nq) / len;
-    let fu = dot(foot, &tau);
     let fv = across(&pc);
-    let tri_uv = [0, 1, 2].map(|k| [dot(&vl[k], &tau) - fu, across(&vc[k]), 0.0]);
+    // u = ⟨v − P*, τ⟩ = ⟨v − p, τ⟩ + z⟨n_q, τ⟩, from the input coordinates too (the local
+    // differences would shift each vertex along the axis by ε|v − o|)
+    let zt = z * dot(nq, &tau);
+    let tri_uv = [0, 1, 2].map(|k| {
+        [
+            super::dd::dot_relative(&vg[k], pg, &tau) + zt,
+            across(&vc[k]),
+            0.0,
+        ]
+    });
     // a clip point interpolated between two of Δ's vertices is off the line ⟨q − p, n_p⟩ = 0
     // by ε times their distance from P*, and the integrand's g, from coordinates relative to
     // P*, vanishes on that line, not at the point: where the clip passes close by P* (a
@@ -266,6 +291,16 @@ fn pieces(
             let (i, j) = ((zeros[0] + 1) % 3, (zeros[0] + 2) % 3);
             let (a, b) = (&tri_uv[i], &tri_uv[j]);
             let x = clip_point(pg, vg, vl, (i, j), (&tau, &nu), nq, m, zg, fv, q);
+            // the interpolated point is within ε of its distance from the nearer vertex (the
+            // split interpolates from the end with the smaller |g|), the recomputed crossing
+            // within ε of its distance from P*: the nearer anchor wins (a sliver cut off a
+            // corner 0.5 from P*, X 4e-4 from the corner's vertex: the crossing from P*'s foot
+            // put X off the clip line by ε·0.5 against a sliver 2e-6 wide, 1.4e-12 of I)
+            let near_v = (q.0 - a[0])
+                .hypot(q.1 - a[1])
+                .min((q.0 - b[0]).hypot(q.1 - b[1]));
+            let from_p = q.0.hypot(q.1 - fv);
+            let x = x.filter(|_| from_p < near_v);
             x.map_or(q, |x| {
                 // the crossing's position along the segment, the segment's own line across it
                 // (a clip point across a sliver must stay on the sliver's edge as its
@@ -415,11 +450,20 @@ fn integral_opts(
     let o = v[k0];
     let pl = sub(p, &o);
     let vl = [sub(&v[0], &o), sub(&v[1], &o), sub(&v[2], &o)];
-    let poly = super::clip_front(&pl, np, &vl);
+    // ⟨q − p, n_p⟩ at Δ's vertices from the input coordinates in double-double: the clip
+    // interpolates with these values, and the local differences q − o, p − o carry ε|q − o|
+    // each (o the vertex nearest p, 0.3 from a corner that the clip leaves as a sliver 2e-6
+    // high: its clip point, 4e-4 from the corner's vertex, interpolated with g off by
+    // ε·0.3|n_p∥| against g = 2.7e-7 there, moved across the sliver by 1.5e-11 of its height)
+    let g = [0, 1, 2].map(|k| super::dd::dot_relative(&v[k], p, np));
+    let poly = if g.iter().all(|gi| *gi >= 0.0) {
+        vl.to_vec()
+    } else {
+        crate::geometry::polygon::split(&vl, &g, &0.0).1
+    };
     if poly.len() < 3 {
         return Some((0.0, 0, 0));
     }
-    let g = vl.map(|q| dot(&sub(&q, &pl), np));
     let foot = sub(&pl, &scale(nq, &z));
     let (pcs, tau, nu) = pieces((p, v), &vl, &g, &poly, &foot, nq, (np, z))?;
     let gamma = dot(nq, np);

@@ -33,6 +33,13 @@
 //!   P* outside at a quarter diameter or more with p low (z ≤ d/8) goes to the graded cells
 //!   too, whatever Δ's shape (a tilted n_p can clip Δ to a corner far smaller than d, where
 //!   the altitude split lost ε|Δ|/d and more).
+//!   The tails come first beside a polygon where the graded cells apply only when their
+//!   condition with the edges' ends is small too (`tail`: each edge bounds its wedge by rays
+//!   it computes in its own frame, and beside a sliver seen nearly along the clip line that
+//!   lost 2.5e-12 at a cancellation of 4). The star measures its own condition (its parts'
+//!   magnitudes over their sum); above `STAR_MAX_COND` (16) the graded cells are taken when
+//!   within their budget: P* inside a sliver far narrower than z around it (2.5e-9 wide,
+//!   z = 3.2e-6: 2.4e6, and 1.4e-9 lost), where no global shape measure of Δ fires.
 //!   [`integral_route`] says which route a value took.
 //!
 //! Everything is generic over [`Real`], so the f64 path can be rerun at 256 bits.
@@ -384,6 +391,15 @@ mod dd {
         let m = |x: D, y: f64| mul(x, D(y, 0.0));
         add(add(m(c[0], n[0]), m(c[1], n[1])), m(c[2], n[2])).0
     }
+    /// ⟨q − p, n⟩ (n given in f64) in double-double from the input coordinates, rounded once:
+    /// within a few ε of its own value however far q and p are from the origin or from each
+    /// other (a plain f64 dot product, or one of rounded differences from a local origin,
+    /// carries ε|q − p||n|).
+    pub fn dot_relative(q: &[f64; 3], p: &[f64; 3], n: &[f64; 3]) -> f64 {
+        let d = diff(q, p);
+        let m = |x: D, y: f64| mul(x, D(y, 0.0));
+        add(add(m(d[0], n[0]), m(d[1], n[1])), m(d[2], n[2])).0
+    }
     /// (v₁ − v₀) × (v₂ − v₀) in double-double from the input coordinates, rounded once to
     /// f64 (each component to within a few ε of its exact value).
     pub fn area_vector(v0: &[f64; 3], v1: &[f64; 3], v2: &[f64; 3]) -> [f64; 3] {
@@ -589,7 +605,17 @@ fn integral_impl<R: Real>(
     match star::plan(p, &np, tri, &z) {
         star::Plan::Empty => return Ok((R::zero(), Route::Zero)),
         star::Plan::Star(segs, off, _) => {
-            return star::integral(&segs, &off, &np, &tri.n, &z).map(|v| (v, Route::Star));
+            let (v, cond) = star::integral(&segs, &off, &np, &tri.n, &z)?;
+            // in f64, a star whose parts cancel (P* inside a sliver far narrower than z
+            // around it: 2.4e6, and 1.4e-9 lost) gives way to the graded cells, a sum of
+            // positive terms, when they are within their budget
+            if R::FIXED
+                && cond > STAR_MAX_COND
+                && let Some(g) = graded_f64(p, &np, tri, &z)
+            {
+                return Ok((R::from_f64(g), Route::Graded));
+            }
+            return Ok((v, Route::Star));
         }
         star::Plan::Split => {}
     }
@@ -666,7 +692,12 @@ fn near_plane<R: Real>(p: &V3<R>, np: &V3<R>, tri: &Triangle<R>, z: &R) -> Optio
             None
         }
     };
-    let Some((v, cancel)) = tail::integral(&segs, inside, &npf, &t.n, zf) else {
+    let Some(tail::Tails {
+        value: v,
+        cancel,
+        cond,
+    }) = tail::integral(&segs, inside, &npf, &t.n, zf)
+    else {
         return graded();
     };
     // G ≥ 0 on the visible polygon, so a negative sum is a cancellation the measure missed
@@ -696,13 +727,25 @@ fn near_plane<R: Real>(p: &V3<R>, np: &V3<R>, tri: &Triangle<R>, z: &R) -> Optio
     } else {
         limit
     };
-    if cancel <= first {
+    if cancel <= first && (first == limit || cond <= first) {
         return Some((v, Route::Tail));
     }
     if let Some(g) = graded() {
         return Some(g);
     }
     (cancel <= limit).then_some((v, Route::Tail))
+}
+
+/// The largest condition of the f64 star ([`star::integral`]: its parts' magnitudes
+/// over their sum) at which it is taken without trying the graded cells: the kernels give
+/// each moment to a few ε, so the star then loses at most ~10⁻¹⁴.
+const STAR_MAX_COND: f64 = 16.0;
+
+/// The graded cells of [`graded`] on the f64 values of a generic input.
+fn graded_f64<R: Real>(p: &V3<R>, np: &V3<R>, tri: &Triangle<R>, z: &R) -> Option<f64> {
+    let f = |v: &V3<R>| [v[0].to_f64(), v[1].to_f64(), v[2].to_f64()];
+    let v = [f(&tri.v[0]), f(&tri.v[1]), f(&tri.v[2])];
+    graded::integral(&f(p), &f(np), &v, &f(&tri.n), z.to_f64())
 }
 
 /// Twice the area of a triangle (f64).

@@ -27,6 +27,15 @@
 //! outside, and no kernel calls; this star remains the route where that one cancels (z large
 //! against P*'s distances) and the route of every multiple-precision evaluation.
 //!
+//! [`integral`] also measures the route's condition, Σ over the parts of
+//! |α J₁₀| + |β J₀₁| + |zγ J₀₀| over the sum: the kernels give each moment to a few ε, so ε
+//! times it bounds the error. It is large where P* lies inside a polygon far narrower than z
+//! around it (a sliver 2.5e-9 wide that the clip leaves of a needle, z = 3.2e-6, the centre
+//! moved onto the sliver's 8.6e-4-rad vertex: two parts of angle ~π/2 whose difference is the
+//! sliver, condition 2.4e6, 1.4e-9 lost), a shape that no global measure of Δ or of the
+//! visible polygon sees; there the f64 caller takes the graded cells. On the clip edge
+//! β = ⟨τ, n_p⟩ = 0 exactly (τ ⊥ n_p∥ and τ ⊥ n̂) and is taken so, not as its rounding.
+//!
 //! The parts are visited by [`for_each_part`], shared by [`integral`] (moments of degree ≤ 1)
 //! and `linear::lambda_moments` (degree ≤ 2, `linear::second::about_p2`).
 
@@ -46,6 +55,14 @@ pub(super) struct Seg<R> {
     /// The edge's ends along τ, measured from the foot of P* on its line (t₁ < t₂).
     pub(super) t1: R,
     pub(super) t2: R,
+    /// ⟨w, n_p⟩ (w = q − P*, in Δ's plane) at the ends t₁ and t₂: g(q) + zγ from the
+    /// double-double g at a vertex of Δ, zγ exactly at a clip point (g = 0 there). The edge
+    /// tails integrate ⟨w, n_p⟩ along the edge from its nearer end instead of as α l + β t
+    /// (see `super::tail`).
+    pub(super) wm: [R; 2],
+    /// The tangent-plane clip line (⟨q − p, n_p⟩ = 0 on it): τ ⊥ n_p exactly, so ⟨τ, n_p⟩ is
+    /// taken as 0, not as its rounding (see the module docs).
+    pub(super) clip: bool,
 }
 
 /// P*'s signed distance to the line through v_i, v_j (counter-clockwise about n̂).
@@ -143,6 +160,22 @@ pub(super) fn edges<R: Real>(p: &V3<R>, np: &V3<R>, tri: &Triangle<R>, z: &R) ->
     if g.iter().all(|gi| *gi <= R::zero()) {
         return Edges::Empty;
     }
+    // ⟨w, n_p⟩ = g + zγ at the vertices and at clip points (g = 0), for the tails, with the
+    // magnitude its rounding is relative to (|g| + |zγ|)
+    let zgamma = z.clone() * dot(&tri.n, np);
+    let wm_vertex: Vec<(R, R)> = (0..3)
+        .map(|k| {
+            let gk = if R::FIXED {
+                let f = |v: &V3<R>| [v[0].to_f64(), v[1].to_f64(), v[2].to_f64()];
+                R::from_f64(super::dd::dot_relative(&f(&v[k]), &f(p), &f(np)))
+            } else {
+                g[k].clone()
+            };
+            let size = gk.abs() + zgamma.abs();
+            (gk + &zgamma, size)
+        })
+        .collect();
+    let wm_clip = (zgamma.clone(), zgamma.abs());
     let clipped = g.iter().any(|gi| *gi < R::zero());
     let mut clip = None;
     if clipped {
@@ -179,12 +212,46 @@ pub(super) fn edges<R: Real>(p: &V3<R>, np: &V3<R>, tri: &Triangle<R>, z: &R) ->
         }
         let (lo, hi) = (lo.expect("set"), hi.expect("set"));
         if hi > lo {
+            // an end moved by the clip is a clip point, else Δ's vertex; ⟨w, n_p⟩ there from
+            // that point's g or as −a⟨n, n_p⟩ + t⟨τ, n_p⟩, whichever sums smaller terms: the
+            // first where the end is far from P* against its g (a corner seen from 0.5 away,
+            // g = 2.7e-7 there), the second where it is near P* with p high (g + zγ, each ~1,
+            // cancelled to 3e-13 beside a vertex with z = 1.1)
+            let (an, bt) = (dot(n, np), dot(tau, np));
+            let pick = |t: &R, end: &(R, R)| {
+                let (x, y) = (-(a.clone() * &an), t.clone() * &bt);
+                if x.abs() + y.abs() < end.1 {
+                    x + y
+                } else {
+                    end.0.clone()
+                }
+            };
+            let wm = [
+                pick(
+                    &lo,
+                    if lo == ends[k].0 {
+                        &wm_vertex[k]
+                    } else {
+                        &wm_clip
+                    },
+                ),
+                pick(
+                    &hi,
+                    if hi == ends[k].1 {
+                        &wm_vertex[(k + 1) % 3]
+                    } else {
+                        &wm_clip
+                    },
+                ),
+            ];
             segs.push(Seg {
                 n: n.clone(),
                 tau: tau.clone(),
                 a: a.clone(),
                 t1: lo,
                 t2: hi,
+                wm,
+                clip: false,
             });
         }
     }
@@ -203,6 +270,8 @@ pub(super) fn edges<R: Real>(p: &V3<R>, np: &V3<R>, tri: &Triangle<R>, z: &R) ->
                 a: ac,
                 t1: lo,
                 t2: hi,
+                wm: [wm_clip.0.clone(), wm_clip.0.clone()],
+                clip: true,
             });
         }
     }
@@ -328,6 +397,8 @@ pub(super) struct Part<R> {
     pub query: Query<R>,
     /// +1 (counter-clockwise about n̂) or −1.
     pub positive: bool,
+    /// A part of the clip edge: ⟨e₂, n_p⟩ = 0 exactly.
+    pub clip: bool,
 }
 
 /// Visit the signed parts of the star of `segs` (see the module docs); what [`integral`] and
@@ -369,30 +440,44 @@ pub(super) fn for_each_part<R: Real, E>(
                 e2,
                 query,
                 positive: outer == (pos == forward),
+                clip: s.clip,
             })?;
         }
     }
     Ok(())
 }
 
-/// ∫ G over the polygon of `segs` (p at height z above P*, n_p unit, n_q = tri.n).
+/// ∫ G over the polygon of `segs` (p at height z above P*, n_p unit, n_q = tri.n), and its
+/// condition: Σ over the parts of |α J₁₀| + |β J₀₁| + |zγ J₀₀|, over
+/// the sum's magnitude (∞ for a zero sum). The kernels give each moment to a few ε of
+/// itself, so ε times this bounds the route's error; where P* lies inside a polygon far
+/// narrower than z around it, the parts are O(1) and their sum is not.
 pub(super) fn integral<R: Real>(
     segs: &[Seg<R>],
     off: &V3<R>,
     np: &V3<R>,
     nq: &V3<R>,
     z: &R,
-) -> Result<R, CollocationError> {
+) -> Result<(R, f64), CollocationError> {
     let gamma = dot(nq, np);
     let mut sum = R::zero();
+    let mut mag = 0.0;
     for_each_part(segs, off, z, |part| {
         // a sliver part below f64's range contributes nothing (see the helper)
         let Some(j) = super::about_p_unless_negligible(&part.query)? else {
             return Ok(());
         };
         let alpha = dot(&part.e1, np);
-        let beta = dot(&part.e2, np);
-        let k0 = super::piece_kernel(&alpha, &beta, &(gamma.clone() * z), &j.h10, &j.h01, &j.h00);
+        let beta = if part.clip {
+            R::zero()
+        } else {
+            dot(&part.e2, np)
+        };
+        let zg = gamma.clone() * z;
+        let k0 = super::piece_kernel(&alpha, &beta, &zg, &j.h10, &j.h01, &j.h00);
+        mag += (alpha.clone() * &j.h10).to_f64().abs()
+            + (beta.clone() * &j.h01).to_f64().abs()
+            + (zg * &j.h00).to_f64().abs();
         if part.positive {
             sum += k0;
         } else {
@@ -400,5 +485,7 @@ pub(super) fn integral<R: Real>(
         }
         Ok::<(), CollocationError>(())
     })?;
-    Ok(sum * z)
+    let s = sum.to_f64().abs();
+    let cond = if s > 0.0 { mag / s } else { f64::INFINITY };
+    Ok((sum * z, cond))
 }

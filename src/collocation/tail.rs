@@ -37,13 +37,28 @@
 //! t = ±i h, lie at Im s = ±π/2 whatever l, z: panels of length 3/2 with 14 nodes converge to
 //! 2⁻⁵⁶), panels added until the remaining density, which decays like e^{−2s}, is negligible.
 //!
+//! In that Gauss rule the density's factor ⟨w, n_p⟩ = α l + β u (w = q − P* on the edge) is
+//! taken from the nearer end of the edge, ⟨w, n_p⟩(end) + β (u − u_end), with the end's value
+//! from its own g (g + zγ, g in double-double from the input coordinates; zγ at a clip point,
+//! where g = 0) or as α l + β u_end, whichever sums smaller terms: seen from far along an
+//! edge whose ends lie near the clip line, α l and β u are ~|n_p∥| |w| each and ⟨w, n_p⟩ ~ g,
+//! far smaller (a corner cut off a fat triangle 0.5 from P*: terms 0.025, value 1e-5). On the
+//! clip edge β = ⟨τ, n_p⟩ = 0 exactly and is taken so.
+//!
 //! P* on the boundary (some a = 0, the others > 0): W is the sum of the wedges themselves,
 //! each by the stable differences of its closed form (π/4)(α sinθ + β(1 − cosθ)) − (γ/2)θ.
 //!
 //! The route is taken when it is accurate, which the caller measures: [`integral`] returns
 //! the value with the ratio (|W| + Σ|T_e|)/|I|, the cancellation factor of the sum; the
 //! caller accepts it up to [`MAX_CANCELLATION`] (z ≳ the distances makes the tails O(1) and
-//! the kernel-based routes are then the accurate ones).
+//! the kernel-based routes are then the accurate ones). It returns too the condition with
+//! the edges' ends: each edge bounds its wedge by the ray through its ends, computed in its
+//! own frame as t with an error ε|t|, so adjacent edges disagree on that ray by ~ε l|t|/ρ²,
+//! and the sum moves by the tail's density there times ε|t| (Σ over the ends of
+//! |density · t|, added to the magnitudes). Where P* sees a sliver nearly along the clip line
+//! the density at the sliver's far vertex is far larger than I: the tails cancelled only by
+//! 4 but lost 2.5e-12 that way (the condition 3400); beside a polygon where the graded cells
+//! apply, the tails come first only when this condition is small too.
 
 use super::star::Seg;
 use crate::geometry::{V3, dot};
@@ -80,20 +95,24 @@ fn tail2(l: f64, u: f64, z: f64, al: f64, be: f64, ga: f64) -> f64 {
     al * ta + be * tb - ga * tg
 }
 
-/// The tail density along the edge at u ≥ 0 (the integrand of [`tail2`]'s u-integral, ×2).
-fn density2(l: f64, u: f64, z: f64, al: f64, be: f64, ga: f64) -> f64 {
+/// The tail density along the edge at u ≥ 0 (the integrand of [`tail2`]'s u-integral, ×2),
+/// with `wm` = ⟨w, n_p⟩ = α l + β u at the point.
+fn density2(l: f64, u: f64, z: f64, wm: f64, ga: f64) -> f64 {
     let r2 = l * l + u * u;
     let rho = r2.sqrt();
     let q = r2 + z * z;
-    l / r2 * ((al * l + be * u) / rho * ((z / rho).atan() + z * rho / q) - ga * z * z / q)
+    l / r2 * (wm / rho * ((z / rho).atan() + z * rho / q) - ga * z * z / q)
 }
 
 /// 2 × the tail over u ∈ [u1, u2], 0 < u1 < u2: a difference of [`tail2`] when the near end
-/// is close to the foot (cancellation ≤ 2), else Gauss in s = ln u (module docs).
-fn tail2_between(l: f64, u1: f64, u2: f64, z: f64, al: f64, be: f64, ga: f64) -> f64 {
+/// is close to the foot (cancellation ≤ 2), else Gauss in s = ln u (module docs), with
+/// ⟨w, n_p⟩ taken from the nearer end (`wm` its values at u1, u2; see the module docs).
+#[allow(clippy::too_many_arguments)]
+fn tail2_between(l: f64, u1: f64, u2: f64, z: f64, al: f64, be: f64, ga: f64, wm: [f64; 2]) -> f64 {
     if u1 <= 0.5 * u2.min(l) {
         return tail2(l, u2, z, al, be, ga) - tail2(l, u1, z, al, be, ga);
     }
+    let du = u2 - u1;
     const PANEL: f64 = 1.5;
     let rule = gauss_legendre::<f64>(14);
     // s = ln(u/u₁) ∈ [0, ln(u₂/u₁)], u = u₁ + u₁ expm1(s): exact ends however narrow the
@@ -108,8 +127,14 @@ fn tail2_between(l: f64, u1: f64, u2: f64, z: f64, al: f64, be: f64, ga: f64) ->
         let mut part = 0.0;
         let mut part_abs = 0.0;
         for (x, w) in rule {
-            let u = u1 + u1 * (c + r * x).exp_m1();
-            let g = density2(l, u, z, al, be, ga) * u;
+            let off = u1 * (c + r * x).exp_m1();
+            let u = u1 + off;
+            let wm = if off <= 0.5 * du {
+                wm[0] + be * off
+            } else {
+                wm[1] - be * (du - off)
+            };
+            let g = density2(l, u, z, wm, ga) * u;
             part += w * g;
             part_abs += w * g.abs();
         }
@@ -140,15 +165,26 @@ fn wedge2_between(l: f64, u1: f64, u2: f64, al: f64, be: f64, ga: f64) -> f64 {
     2.0 * FRAC_PI_4 * (al * dsin + be * dcos) - ga * dth
 }
 
+/// What [`integral`] found.
+pub(super) struct Tails {
+    pub(super) value: f64,
+    /// (|W| + Σ|T_e|)/|I|: the cancellation of the sum.
+    pub(super) cancel: f64,
+    /// `cancel` with the ends' share added (Σ over the edges' ends of |density × t|, over
+    /// |I|): ε times it bounds the error of the wedges' rays, which adjacent edges compute
+    /// each in their own frame (see the module docs).
+    pub(super) cond: f64,
+}
+
 /// The integral from the edges of [`super::star::edges`] (relative to P*, n_p unit, n_q the
-/// triangle's normal, z > 0): `(value, cancellation factor)`, or None when no edge is usable.
+/// triangle's normal, z > 0), or None when no edge is usable.
 pub(super) fn integral(
     segs: &[Seg<f64>],
     inside: bool,
     np: &V3<f64>,
     nq: &V3<f64>,
     z: f64,
-) -> Option<(f64, f64)> {
+) -> Option<Tails> {
     let ga = dot(nq, np);
     let strict = inside && segs.iter().all(|s| s.a > 0.0);
     let boundary = inside && !strict;
@@ -158,6 +194,7 @@ pub(super) fn integral(
         0.0
     };
     let (mut t2sum, mut mag) = (0.0, w2.abs());
+    let mut ends = 0.0;
     for s in segs {
         if s.a == 0.0 {
             continue;
@@ -166,16 +203,16 @@ pub(super) fn integral(
         let sign = s.a.signum();
         // e₁ from P* towards the foot F = P* − a n
         let al = -sign * dot(&s.n, np);
-        let bt = dot(&s.tau, np);
+        let bt = if s.clip { 0.0 } else { dot(&s.tau, np) };
         let (t1, t2) = (s.t1, s.t2);
         let (tail, wedge) = if t1 >= 0.0 {
             (
-                tail2_between_or_foot(l, t1, t2, z, al, bt, ga),
+                tail2_between_or_foot(l, t1, t2, z, al, bt, ga, s.wm),
                 boundary.then(|| wedge2_between(l, t1, t2, al, bt, ga)),
             )
         } else if t2 <= 0.0 {
             (
-                tail2_between_or_foot(l, -t2, -t1, z, al, -bt, ga),
+                tail2_between_or_foot(l, -t2, -t1, z, al, -bt, ga, [s.wm[1], s.wm[0]]),
                 boundary.then(|| wedge2_between(l, -t2, -t1, al, -bt, ga)),
             )
         } else {
@@ -186,6 +223,14 @@ pub(super) fn integral(
         };
         t2sum += sign * tail;
         mag += tail.abs();
+        // the ends' share of the condition: each end's t carries ε|t|, which moves the ray
+        // bounding this edge's wedge against the neighbour's by ~ε l|t|/ρ² and the sum by
+        // the density there times ε|t|
+        for (t, wm) in [(t1, s.wm[0]), (t2, s.wm[1])] {
+            if t != 0.0 {
+                ends += (density2(l, t.abs(), z, wm, ga) * t).abs();
+            }
+        }
         if let Some(wv) = wedge {
             w2 += sign * wv;
             mag += wv.abs();
@@ -196,18 +241,32 @@ pub(super) fn integral(
     if !value.is_finite() {
         return None;
     }
-    let cancel = if v2 == 0.0 {
-        f64::INFINITY
+    let (cancel, cond) = if v2 == 0.0 {
+        (f64::INFINITY, f64::INFINITY)
     } else {
-        mag / v2.abs()
+        (mag / v2.abs(), (mag + ends) / v2.abs())
     };
-    Some((value, cancel))
+    Some(Tails {
+        value,
+        cancel,
+        cond,
+    })
 }
 
-fn tail2_between_or_foot(l: f64, u1: f64, u2: f64, z: f64, al: f64, be: f64, ga: f64) -> f64 {
+#[allow(clippy::too_many_arguments)]
+fn tail2_between_or_foot(
+    l: f64,
+    u1: f64,
+    u2: f64,
+    z: f64,
+    al: f64,
+    be: f64,
+    ga: f64,
+    wm: [f64; 2],
+) -> f64 {
     if u1 == 0.0 {
         tail2(l, u2, z, al, be, ga)
     } else {
-        tail2_between(l, u1, u2, z, al, be, ga)
+        tail2_between(l, u1, u2, z, al, be, ga, wm)
     }
 }

@@ -51,7 +51,12 @@
 //!   where that condition is small too), and the graded cells (1.37e-12 against 3.0e-13),
 //!   whose frame was the local one about the vertex nearest p, 0.3 away, with rounded
 //!   differences (coordinates, g and the clip edge's ends now from the input coordinates);
-//!   the last case guards the tails' new ⟨w, n_p⟩ at an edge's ends where p is high.
+//!   the second last case guards the tails' new ⟨w, n_p⟩ at an edge's ends where p is high;
+//! - the graded cells 4.4e-7 from the vertex where the clip edge meets Δ's base (budget
+//!   30000, seed 32, found once the tails gave way to the cells by their condition: 5.0e-10,
+//!   3.7e-10 with the cells before this change): P* equally near both edges, the cells took the
+//!   clip edge as axis, in whose frame the base is a line through vertices 0.5 away rounded by
+//!   ε across, and the clip point on it sat 8e-17 off g = 0; a tie now goes to Δ's edge.
 //!
 //! The seeds name the hunts that found them. The expected values are
 //! Lambert's point-to-polygon formula at 512 bits (`verify::lambert`, which uses no H function
@@ -67,7 +72,7 @@ mod sensitivity;
 
 type Case = (&'static str, [f64; 3], [f64; 3], [[f64; 3]; 3]);
 
-const FINDS: [Case; 27] = [
+const FINDS: [Case; 28] = [
     (
         "tip of a 3.6e-8 needle, tilted normal (the note's find)",
         [
@@ -532,6 +537,24 @@ const FINDS: [Case; 27] = [
             [0.0, 0.0, 0.0],
             [1.0, 0.0, 0.0],
             [0.7714829928177311, 0.06955235789556835, 0.0],
+        ],
+    ),
+    (
+        "budget 30000, seed 32 (once the tails gave way to the graded cells by their condition): graded, P* 4.4e-7 from the vertex where the clip edge meets the base, z = 1.7e-8, the axis the clip edge by a tie (5.0e-10, bound 1.0e-14)",
+        [
+            0.5000000704354115,
+            -4.2313255403496653e-07,
+            1.703401978865327e-08,
+        ],
+        [
+            0.03238974087266426,
+            -0.04993489886960286,
+            -0.9982271337531775,
+        ],
+        [
+            [0.0, 0.0, 0.0],
+            [1.0, 0.0, 0.0],
+            [0.20822043899763726, 0.44282889194145175, 0.0],
         ],
     ),
 ];

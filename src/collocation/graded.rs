@@ -183,8 +183,19 @@ fn pieces(
             dot(&e, &e)
         })
         .fold(0.0, f64::max);
-    let (mut best, mut axis) = (f64::INFINITY, 0);
-    for i in 0..n {
+    // the polygon's barycentric coordinates, split as the vertices were: which of its edges
+    // lie on Δ's edges (a coordinate 0 at both ends)
+    let bary = clip_like(
+        &[[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
+        g,
+        poly.len(),
+    )?;
+    let on_delta = |i: usize| {
+        let (ba, bb) = (&bary[i], &bary[(i + 1) % n]);
+        (0..3).any(|m| ba[m] == 0.0 && bb[m] == 0.0)
+    };
+    let mut dists = vec![f64::INFINITY; n];
+    for (i, di) in dists.iter_mut().enumerate() {
         let a = sub(&poly[i], foot);
         let e = sub(&poly[(i + 1) % n], &poly[i]);
         let l2 = dot(&e, &e);
@@ -193,24 +204,27 @@ fn pieces(
         }
         let t = (-dot(&a, &e) / l2).clamp(0.0, 1.0);
         let r = add(&a, &scale(&e, &t));
-        let dist = norm(&sub(&r, &scale(nq, &dot(&r, nq))));
-        if dist < best {
-            best = dist;
-            axis = i;
-        }
+        *di = norm(&sub(&r, &scale(nq, &dot(&r, nq))));
     }
-    if !best.is_finite() {
-        return None;
+    let nearest = |delta_only: bool| {
+        (0..n)
+            .filter(|&i| dists[i].is_finite() && (!delta_only || on_delta(i)))
+            .min_by(|&i, &j| dists[i].total_cmp(&dists[j]))
+    };
+    let mut axis = nearest(false)?;
+    // a tie (P* nearest to the vertex that the clip edge shares with an edge of Δ) goes to
+    // Δ's edge: its line is exact in the input coordinates, while in the clip edge's frame Δ's
+    // edge is a line through vertices 0.5 away, each rounded by ε|v| across, and the clip
+    // point on it, 4e-7 from P*, sat 8e-17 off the integrand's line g = 0 (5e-10 of I)
+    if !on_delta(axis)
+        && let Some(k) = nearest(true)
+        && dists[k] <= dists[axis] * (1.0 + 1e-6)
+    {
+        axis = k;
     }
     // the axis line: through the two vertices of Δ whose edge the axis edge lies on (the
     // clip points are rounded off their edges by ε|V|, which rotates a line through them), or
-    // the clip edge's own ends; the polygon's barycentric coordinates, split as the vertices
-    // were, tell which
-    let bary = clip_like(
-        &[[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
-        g,
-        poly.len(),
-    )?;
+    // the clip edge's own ends
     let (ba, bb) = (&bary[axis], &bary[(axis + 1) % n]);
     let on_edge_of = (0..3).find(|&m| ba[m] == 0.0 && bb[m] == 0.0);
     // (the axis line's ends, the point whose projection along n_q is P*, Δ's vertices) in

@@ -727,7 +727,7 @@ fn near_plane<R: Real>(p: &V3<R>, np: &V3<R>, tri: &Triangle<R>, z: &R) -> Optio
     } else {
         limit
     };
-    if cancel <= first && (first == limit || cond <= first) {
+    if cancel <= first && (first == limit || cond <= tail::MAX_CONDITION_FIRST) {
         return Some((v, Route::Tail));
     }
     if let Some(g) = graded() {

@@ -76,6 +76,14 @@ pub(super) const MAX_CANCELLATION: f64 = 128.0;
 /// graded cells of `super::graded` are tried: its rounding error is then a few ε.
 pub(super) const MAX_CANCELLATION_FIRST: f64 = 4.0;
 
+/// Beside a polygon where the graded cells apply, the largest condition with the edges' ends
+/// ([`Tails::cond`]) at which the route is still taken before them (with a cancellation of at
+/// most [`MAX_CANCELLATION_FIRST`]): ε times it bounds the rays' share of the error, ~10⁻¹⁴
+/// here. The cells are not better everywhere: beside a fat corner 4e-7 from P* (z = 1.7e-8,
+/// the clip line 3e-7 from P*) they lost 5e-10 where the tails, at a condition of 4.2, lost
+/// 3e-15.
+pub(super) const MAX_CONDITION_FIRST: f64 = 32.0;
+
 /// The same bound where p is not low over Δ (z > diam/16 and z > d/8): there the
 /// kernel-based routes lose little, and the route is taken only when it cancels by at most 8.
 pub(super) const MAX_CANCELLATION_HIGH: f64 = 8.0;

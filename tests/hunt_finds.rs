@@ -56,7 +56,11 @@
 //!   30000, seed 32, found once the tails gave way to the cells by their condition: 5.0e-10,
 //!   3.7e-10 with the cells before this change): P* equally near both edges, the cells took the
 //!   clip edge as axis, in whose frame the base is a line through vertices 0.5 away rounded by
-//!   ε across, and the clip point on it sat 8e-17 off g = 0; a tie now goes to Δ's edge.
+//!   ε across, and the clip point on it sat 8e-17 off g = 0; a tie now goes to Δ's edge;
+//! - the star 1e-8 outside a 3.9° vertex with p 1.2e-8 above (the same hunt, and main's:
+//!   1.74e-14 against 1.0e-14): the tails cancelled by 27, the star's parts by 6.6 only but its
+//!   kernels lost 1.7e-14; P* outside with the tails rejected now tries the graded cells
+//!   before the star (8e-16).
 //!
 //! The seeds name the hunts that found them. The expected values are
 //! Lambert's point-to-polygon formula at 512 bits (`verify::lambert`, which uses no H function
@@ -72,7 +76,7 @@ mod sensitivity;
 
 type Case = (&'static str, [f64; 3], [f64; 3], [[f64; 3]; 3]);
 
-const FINDS: [Case; 28] = [
+const FINDS: [Case; 29] = [
     (
         "tip of a 3.6e-8 needle, tilted normal (the note's find)",
         [
@@ -555,6 +559,24 @@ const FINDS: [Case; 28] = [
             [0.0, 0.0, 0.0],
             [1.0, 0.0, 0.0],
             [0.20822043899763726, 0.44282889194145175, 0.0],
+        ],
+    ),
+    (
+        "budget 30000, seed 32 (also on main): star, P* 1e-8 outside a 3.9° vertex, p 1.2e-8 above, n_p within 3e-8 of the normal (1.74e-14, bound 1.0e-14)",
+        [
+            2.3521813783311693e-09,
+            1.0721827113705414e-08,
+            1.2038557765597634e-08,
+        ],
+        [
+            -2.9889931461354044e-08,
+            6.942548330579734e-09,
+            -0.9999999999999996,
+        ],
+        [
+            [0.0, 0.0, 0.0],
+            [1.0, 0.0, 0.0],
+            [0.9603402607350003, 0.06574780695082069, 0.0],
         ],
     ),
 ];

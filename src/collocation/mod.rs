@@ -39,7 +39,9 @@
 //!   lost 2.5e-12 at a cancellation of 4). The star measures its own condition (its parts'
 //!   magnitudes over their sum); above `STAR_MAX_COND` (16) the graded cells are taken when
 //!   within their budget: P* inside a sliver far narrower than z around it (2.5e-9 wide,
-//!   z = 3.2e-6: 2.4e6, and 1.4e-9 lost), where no global shape measure of Δ fires.
+//!   z = 3.2e-6: 2.4e6, and 1.4e-9 lost), where no global shape measure of Δ fires. P* outside
+//!   with the tails rejected tries the graded cells before the star too (beside a 3.9°
+//!   vertex with z ≈ d the star lost 1.7e-14 in its kernels at a condition of 6.6 only).
 //!   [`integral_route`] says which route a value took.
 //!
 //! Everything is generic over [`Real`], so the f64 path can be rerun at 256 bits.
@@ -733,7 +735,16 @@ fn near_plane<R: Real>(p: &V3<R>, np: &V3<R>, tri: &Triangle<R>, z: &R) -> Optio
     if let Some(g) = graded() {
         return Some(g);
     }
-    (cancel <= limit).then_some((v, Route::Tail))
+    if cancel <= limit {
+        return Some((v, Route::Tail));
+    }
+    // P* outside with the tails cancelling: the graded cells before the star (P* 1e-8 outside
+    // a 3.9° vertex with p 1.2e-8 above: the tails cancelled by 27, the star, whose parts
+    // cancel by 6.6 only, lost 1.7e-14 in its kernels, the cells 8e-16)
+    if !inside && !use_graded {
+        return graded::integral(&pf, &npf, &t.v, &t.n, zf).map(|v| (v, Route::Graded));
+    }
+    None
 }
 
 /// The largest condition of the f64 star ([`star::integral`]: its parts' magnitudes

@@ -103,7 +103,25 @@ mod sensitivity;
 
 type Case = (&'static str, [f64; 3], [f64; 3], [[f64; 3]; 3]);
 
-const FINDS: [Case; 29] = [
+const FINDS: [Case; 30] = [
+    (
+        "hunt page, budget 100000, seed 1: tails, P* 5.5e-4 from the part of a fat triangle a tilted n_p leaves, z = 5.5e-4 (cancellation 48, condition with the ends 171: 2.61e-13 before, bound 1.4e-14)",
+        [
+            0.49980947078633475,
+            -0.00027797831014762044,
+            0.0005502037715489513,
+        ],
+        [
+            0.07918654571343924,
+            -0.9155996196637436,
+            -0.39421672649645567,
+        ],
+        [
+            [0.0, 0.0, 0.0],
+            [1.0, 0.0, 0.0],
+            [0.3554086201810101, 0.1579157870997745, 0.0],
+        ],
+    ),
     (
         "tip of a 3.6e-8 needle, tilted normal (the note's find)",
         [

@@ -729,6 +729,16 @@ fn near_plane<R: Real>(p: &V3<R>, np: &V3<R>, tri: &Triangle<R>, z: &R) -> Optio
     } else {
         limit
     };
+    // P* outside within 8z of the polygon (the graded cells' threshold), the tails' ends
+    // carrying their rounding into a density far above I (their condition with the ends
+    // above MAX_CONDITION_FIRST): the graded cells, a sum of positive terms, and the star
+    // behind them (which loses only (d/z)² here, and has its own condition test). The hunt
+    // page's seed 1 at budget 10⁵: P* 5.5e-4 from the visible part of a fat triangle at
+    // z = 5.5e-4, n_p tilted 23°: the tails cancelled by 48, their condition 171, and they
+    // lost 2.6e-13
+    if !inside && d < 8.0 * zf && cond > tail::MAX_CONDITION_FIRST {
+        return graded::integral(&pf, &npf, &t.v, &t.n, zf).map(|v| (v, Route::Graded));
+    }
     if cancel <= first && (first == limit || cond <= tail::MAX_CONDITION_FIRST) {
         return Some((v, Route::Tail));
     }

@@ -193,13 +193,7 @@ pub fn refine<R: Real>(
         && mag.to_f64() > EDGE_KAPPA * h.h00.to_f64().abs()
     {
         if let Some(t) = polar_if_cheap(q, 2) {
-            let g = |m, n| R::from_f64(t[idx(m, n)]);
-            return Moments {
-                h00: g(0, 0),
-                h10: g(1, 0),
-                h01: g(0, 1),
-                h11: g(1, 1),
-            };
+            return bilinear_from(&t, None);
         }
         let mut acc = [R::zero(), R::zero(), R::zero(), R::zero()];
         if panels::integrate(q, 4, Weights::Bilinear, PIECE_RATIO, SHIFT_BUDGET, &mut acc) {
@@ -207,13 +201,7 @@ pub fn refine<R: Real>(
             return Moments { h00, h10, h01, h11 };
         }
         if let Some(t) = polar_beyond_budget(q, 2) {
-            let g = |m, n| R::from_f64(t[idx(m, n)]);
-            return Moments {
-                h00: g(0, 0),
-                h10: g(1, 0),
-                h01: g(0, 1),
-                h11: g(1, 1),
-            };
+            return bilinear_from(&t, None);
         }
     }
     let f = |v: &R| v.to_f64().abs();
@@ -226,26 +214,14 @@ pub fn refine<R: Real>(
         return h;
     }
     if let Some(t) = polar_if_cheap(q, 2) {
-        let g = |m, n| R::from_f64(t[idx(m, n)]);
-        return Moments {
-            h00: h.h00,
-            h10: g(1, 0),
-            h01: g(0, 1),
-            h11: g(1, 1),
-        };
+        return bilinear_from(&t, Some(h.h00));
     }
     let mut acc = [R::zero(), R::zero(), R::zero(), R::zero()];
     if !panels::integrate(q, 4, Weights::Bilinear, PIECE_RATIO, SHIFT_BUDGET, &mut acc) {
         let Some(t) = polar_beyond_budget(q, 2) else {
             return h;
         };
-        let g = |m, n| R::from_f64(t[idx(m, n)]);
-        return Moments {
-            h00: h.h00,
-            h10: g(1, 0),
-            h01: g(0, 1),
-            h11: g(1, 1),
-        };
+        return bilinear_from(&t, Some(h.h00));
     }
     let [_, h10, h01, h11] = acc;
     // H_{0,0} needs no shift: the closed form's value stays
@@ -262,6 +238,18 @@ pub fn refine<R: Real>(
 /// per unit), and at 480 it took 43 µs where the panels took 117 µs (H_{1,0,4} beside a vertex,
 /// the same loaded machine); at 600 it is about the panels' 64-panel budget at its cheapest.
 const REFINE_POLAR_COST: usize = 600;
+
+/// H_{0,0}, H_{1,0}, H_{0,1}, H_{1,1} from a polar table of degree ≥ 2 (order of
+/// [`idx`]), with H_{0,0} given instead where the closed form's value stays.
+fn bilinear_from<R: Real>(t: &[f64], h00: Option<R>) -> Moments<R> {
+    let g = |m, n| R::from_f64(t[idx(m, n)]);
+    Moments {
+        h00: h00.unwrap_or_else(|| g(0, 0)),
+        h10: g(1, 0),
+        h01: g(0, 1),
+        h11: g(1, 1),
+    }
+}
 
 /// The table of degree `deg` (p = 4) by the polar split of [`super::polar`], in f64, where it
 /// applies and takes at most `REFINE_POLAR_COST` in its [`super::polar::cost`]: [`refine`] and

@@ -348,92 +348,6 @@ pub fn f64_error_estimates_from(
     (est.e2, e4)
 }
 
-/// [`Estimate::new`].
-fn estimate_setup(
-    q: &Query<f64>,
-    e: &Edges<f64>,
-    em: &[EdgeMoments<f64>; 3],
-    mag0: f64,
-    h2: &[f64],
-    logs: Option<&super::h2::EdgeLogs<f64>>,
-) -> Estimate {
-    let (x, y, z) = (q.x, q.y, q.z);
-    let z2 = z * z;
-    let ell = q.a.hypot(q.b);
-    let ell2 = ell * ell;
-    let mut j10m = 0.0;
-    let mut j01m = 0.0;
-    let mut j11m = 0.0;
-    let mut km = 0.0;
-    let mut ml = [[0.0; 4]; 3];
-    for (ei, (ed, emi)) in e.edges.iter().zip(em).enumerate() {
-        let ha = ed.h.abs();
-        let s2 = ha * ha + z2;
-        let (l0, l1) = (emi.l[0].abs(), emi.l[1].abs());
-        ml[ei] = [
-            l0,
-            l1,
-            ed.len + s2 * l0,
-            (ed.len * (ed.t1 + ed.t2)).abs() / 2.0 + s2 * l1,
-        ];
-        let d1 = s2 + ed.t1 * ed.t1;
-        let d2 = s2 + ed.t2 * ed.t2;
-        // |λ| + 1 at each end (the closed forms' own logarithms where the caller has them)
-        let lam = |d: f64, end: usize| {
-            if d == 0.0 {
-                0.0
-            } else {
-                match logs {
-                    Some(l) => l[ei][end].abs() + 1.0,
-                    None => (d / ell2).ln().abs() + 1.0,
-                }
-            }
-        };
-        let (lam1, lam2) = (lam(d1, 0), lam(d2, 1));
-        let m0 = ed.t2.abs() * lam2 + ed.t1.abs() * lam1 + 2.0 * ed.len + 2.0 * s2 * l0;
-        let m1 = (d2 * lam2 + d1 * lam1 + (ed.len * (ed.t1 + ed.t2)).abs()) / 2.0;
-        let iu = ha * ed.nu_u.abs() * m0 + ed.tau_u.abs() * m1;
-        let iv = ha * ed.nu_v.abs() * m0 + ed.tau_v.abs() * m1;
-        j10m += ed.nu_u.abs() * m0;
-        j01m += ed.nu_v.abs() * m0;
-        j11m += ed.nu_v.abs() * iu;
-        km += ed.nu_u.abs() * iu + ed.nu_v.abs() * iv;
-    }
-    let eh = 3.0 * U * mag0;
-    let (ej10, ej01, ej11, ek) = (2.0 * U * j10m, 2.0 * U * j01m, 2.0 * U * j11m, 2.0 * U * km);
-    let area = q.a * q.b / 2.0;
-    let es = U * (area + z2 * h2[0].abs()) + z2 * eh;
-    let ej20 = (es + ek) / 2.0;
-    let ej02 = ej20;
-    let (ax, ay) = (x.abs(), y.abs());
-    let hh = h2[0].abs();
-    let e2 = [
-        eh,
-        ax * eh + ej10 + 2.0 * U * (ax * hh + h2[1].abs()),
-        ay * eh + ej01 + 2.0 * U * (ay * hh + h2[2].abs()),
-        ax * ax * eh + 2.0 * ax * ej10 + ej20 + 2.0 * U * (ax * ax * hh + h2[3].abs()),
-        ax * ay * eh + ax * ej01 + ay * ej10 + ej11 + 2.0 * U * (ax * ay * hh + h2[4].abs()),
-        ay * ay * eh + 2.0 * ay * ej01 + ej02 + 2.0 * U * (ay * ay * hh + h2[5].abs()),
-    ];
-    // boundary integrals: 8u Σ |ν| Σ_k |c_k| mag(L_k)
-    // |coefficients| of ξ^i, η^j along each edge: lin_pow of |foot|, |τ|
-    let abs_pows = |c: f64, d: f64| -> [[f64; 4]; 4] {
-        std::array::from_fn(|k| lin_pow(&c.abs(), &d.abs(), k as u32))
-    };
-    let apu: [[[f64; 4]; 4]; 3] = std::array::from_fn(|k| abs_pows(em[k].foot.0, em[k].tau.0));
-    let apv: [[[f64; 4]; 4]; 3] = std::array::from_fn(|k| abs_pows(em[k].foot.1, em[k].tau.1));
-    let nu = std::array::from_fn(|k| (em[k].nu.0.abs(), em[k].nu.1.abs()));
-    Estimate {
-        e2,
-        ml,
-        apu,
-        apv,
-        nu,
-        ax,
-        ay,
-    }
-}
-
 /// What [`f64_error_estimates_from`] derives from the edges before the recursion's entries:
 /// the p = 2 estimates and the magnitudes of the boundary integrals' parts, so that a second
 /// pass over other entries ([`Estimate::e4`] with another [`Need`]) does not derive them
@@ -459,7 +373,81 @@ impl Estimate {
         h2: &[f64],
         logs: Option<&super::h2::EdgeLogs<f64>>,
     ) -> Self {
-        estimate_setup(q, e, em, mag0, h2, logs)
+        let (x, y, z) = (q.x, q.y, q.z);
+        let z2 = z * z;
+        let ell = q.a.hypot(q.b);
+        let ell2 = ell * ell;
+        let mut j10m = 0.0;
+        let mut j01m = 0.0;
+        let mut j11m = 0.0;
+        let mut km = 0.0;
+        let mut ml = [[0.0; 4]; 3];
+        for (ei, (ed, emi)) in e.edges.iter().zip(em).enumerate() {
+            let ha = ed.h.abs();
+            let s2 = ha * ha + z2;
+            let (l0, l1) = (emi.l[0].abs(), emi.l[1].abs());
+            ml[ei] = [
+                l0,
+                l1,
+                ed.len + s2 * l0,
+                (ed.len * (ed.t1 + ed.t2)).abs() / 2.0 + s2 * l1,
+            ];
+            let d1 = s2 + ed.t1 * ed.t1;
+            let d2 = s2 + ed.t2 * ed.t2;
+            // |λ| + 1 at each end (the closed forms' own logarithms where the caller has them)
+            let lam = |d: f64, end: usize| {
+                if d == 0.0 {
+                    0.0
+                } else {
+                    match logs {
+                        Some(l) => l[ei][end].abs() + 1.0,
+                        None => (d / ell2).ln().abs() + 1.0,
+                    }
+                }
+            };
+            let (lam1, lam2) = (lam(d1, 0), lam(d2, 1));
+            let m0 = ed.t2.abs() * lam2 + ed.t1.abs() * lam1 + 2.0 * ed.len + 2.0 * s2 * l0;
+            let m1 = (d2 * lam2 + d1 * lam1 + (ed.len * (ed.t1 + ed.t2)).abs()) / 2.0;
+            let iu = ha * ed.nu_u.abs() * m0 + ed.tau_u.abs() * m1;
+            let iv = ha * ed.nu_v.abs() * m0 + ed.tau_v.abs() * m1;
+            j10m += ed.nu_u.abs() * m0;
+            j01m += ed.nu_v.abs() * m0;
+            j11m += ed.nu_v.abs() * iu;
+            km += ed.nu_u.abs() * iu + ed.nu_v.abs() * iv;
+        }
+        let eh = 3.0 * U * mag0;
+        let (ej10, ej01, ej11, ek) = (2.0 * U * j10m, 2.0 * U * j01m, 2.0 * U * j11m, 2.0 * U * km);
+        let area = q.a * q.b / 2.0;
+        let es = U * (area + z2 * h2[0].abs()) + z2 * eh;
+        let ej20 = (es + ek) / 2.0;
+        let ej02 = ej20;
+        let (ax, ay) = (x.abs(), y.abs());
+        let hh = h2[0].abs();
+        let e2 = [
+            eh,
+            ax * eh + ej10 + 2.0 * U * (ax * hh + h2[1].abs()),
+            ay * eh + ej01 + 2.0 * U * (ay * hh + h2[2].abs()),
+            ax * ax * eh + 2.0 * ax * ej10 + ej20 + 2.0 * U * (ax * ax * hh + h2[3].abs()),
+            ax * ay * eh + ax * ej01 + ay * ej10 + ej11 + 2.0 * U * (ax * ay * hh + h2[4].abs()),
+            ay * ay * eh + 2.0 * ay * ej01 + ej02 + 2.0 * U * (ay * ay * hh + h2[5].abs()),
+        ];
+        // boundary integrals: 8u Σ |ν| Σ_k |c_k| mag(L_k)
+        // |coefficients| of ξ^i, η^j along each edge: lin_pow of |foot|, |τ|
+        let abs_pows = |c: f64, d: f64| -> [[f64; 4]; 4] {
+            std::array::from_fn(|k| lin_pow(&c.abs(), &d.abs(), k as u32))
+        };
+        let apu: [[[f64; 4]; 4]; 3] = std::array::from_fn(|k| abs_pows(em[k].foot.0, em[k].tau.0));
+        let apv: [[[f64; 4]; 4]; 3] = std::array::from_fn(|k| abs_pows(em[k].foot.1, em[k].tau.1));
+        let nu = std::array::from_fn(|k| (em[k].nu.0.abs(), em[k].nu.1.abs()));
+        Estimate {
+            e2,
+            ml,
+            apu,
+            apv,
+            nu,
+            ax,
+            ay,
+        }
     }
 
     /// 2u Σ_edges |ν_k| Σ |c_a c_b| mag(L_{a+b}): the magnitude bound of L^ξ_{i,j} (k = 0)

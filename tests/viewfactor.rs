@@ -507,6 +507,73 @@ fn atan2_ratio_matches_std() {
     assert!(worst > 0.0, "no rounding seen: not a comparison");
 }
 
+/// `lanes::half_angle_ratio` (θ/|R₀ × R₁| from tan(θ/2) and a polynomial, the far route's
+/// θ_k/|c_k| where every lane's edge subtends at most 67°) against MPFR at 160 bits:
+/// atan2(|R₀ × R₁|, R₀·R₁)/|R₀ × R₁| from the exact inputs (an independent atan2). Vectors at
+/// scales 1e-12…1e12, angles from 1e-9 rad to beyond the range (those lanes must come back NaN,
+/// so that the kernel takes its other path).
+#[test]
+fn half_angle_ratio_matches_mpfr() {
+    use rug::Float;
+    let mut rng = radcol::verify::rng::SplitMix64::new(0x4a1f);
+    let (mut worst, mut seen, mut beyond): (f64, usize, usize) = (0.0, 0, 0);
+    let reference = |r0: &[f64; 3], r1: &[f64; 3]| -> f64 {
+        let f = |x: f64| Float::with_val(160, x);
+        let (a, b) = (r0.map(f), r1.map(f));
+        let c = [
+            Float::with_val(160, &a[1] * &b[2]) - Float::with_val(160, &a[2] * &b[1]),
+            Float::with_val(160, &a[2] * &b[0]) - Float::with_val(160, &a[0] * &b[2]),
+            Float::with_val(160, &a[0] * &b[1]) - Float::with_val(160, &a[1] * &b[0]),
+        ];
+        let cn = (Float::with_val(160, &c[0] * &c[0])
+            + Float::with_val(160, &c[1] * &c[1])
+            + Float::with_val(160, &c[2] * &c[2]))
+        .sqrt();
+        let d = Float::with_val(160, &a[0] * &b[0])
+            + Float::with_val(160, &a[1] * &b[1])
+            + Float::with_val(160, &a[2] * &b[2]);
+        (cn.clone().atan2(&d) / cn).to_f64()
+    };
+    for _ in 0..5000 {
+        let scale = rng.log_range(1e-12, 1e12);
+        let mut r0 = [[0.0; 3]; 4];
+        let mut r1 = [[0.0; 3]; 4];
+        for k in 0..4 {
+            let u = rng.dir();
+            // a direction at angle θ from u, θ log-uniform in 1e-9…1.4 rad (80°)
+            let th = rng.log_range(1e-9, 1.4);
+            let w = rng.dir();
+            let wu: f64 = (0..3).map(|i| w[i] * u[i]).sum();
+            let p: [f64; 3] = std::array::from_fn(|i| w[i] - wu * u[i]);
+            let pn = p.iter().map(|x| x * x).sum::<f64>().sqrt();
+            let v: [f64; 3] = std::array::from_fn(|i| th.cos() * u[i] + th.sin() * p[i] / pn);
+            let (l0, l1) = (
+                scale * rng.log_range(0.1, 10.0),
+                scale * rng.log_range(0.1, 10.0),
+            );
+            r0[k] = u.map(|x| l0 * x);
+            r1[k] = v.map(|x| l1 * x);
+        }
+        let q = viewfactor::lanes::half_angle_ratio_4(r0, r1);
+        if q[0].is_nan() {
+            assert!(q.iter().all(|x| x.is_nan()), "{q:?}");
+            beyond += 1;
+            continue;
+        }
+        seen += 1;
+        for k in 0..4 {
+            let want = reference(&r0[k], &r1[k]);
+            worst = worst.max((q[k] - want).abs() / want.abs() / f64::EPSILON);
+        }
+    }
+    assert!(
+        seen > 1000 && beyond > 100,
+        "{seen} groups in range, {beyond} beyond"
+    );
+    assert!(worst <= 4.0, "half_angle_ratio: {worst} ε");
+    assert!(worst > 0.0, "no rounding seen: not a comparison");
+}
+
 /// The f64 route (Gauss along edges, the closed form for touching edges, Lambert or MPFR
 /// where its error scale asks) against the closed form for every edge pair at 300 bits, on
 /// random triangles and quadrilaterals in random orientations, from 0.05 to 20 sizes apart.

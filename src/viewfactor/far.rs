@@ -72,10 +72,20 @@
 //!   only that added part fails the gate (the factor cancels), the double-double kernel
 //!   ([`exchange`]) runs on the same side; measured on `tests/viewfactor_routes.rs`'s 400
 //!   pairs: the same 330 pairs stay on the far route, error ≤ 0.15 of the estimate.
-//! - **θ_k/|c_k| with one division** ([`super::lanes::atan2_ratio`]): atan2 (two divisions,
-//!   [`super::lanes::atan2_pos`]) and the quotient (a third) become one quotient of
-//!   homogeneous polynomials, where every lane of the group is in its range (else the two
-//!   steps as before).
+//! - **θ_k/|c_k| from the half angle** ([`super::lanes::half_angle_ratio`]): with
+//!   S = |R_k||R_{k+1}| + R_k·R_{k+1}, tan(θ_k/2) = |c_k|/S and θ_k/|c_k| = 2g(z)/S,
+//!   z = |c_k|²/S², g(z) = atan(√z)/√z a polynomial of degree 14 (0.52 ulp,
+//!   `reference/gen_atan_half.py`): one division, no atan2 and no square root of |c_k|²
+//!   (|R_k| is one per vertex), where every lane's edge subtends at most 67°. Measured by
+//!   callgrind on a product rule of 64 and 256 points: 174 → 140 instructions per point. On
+//!   the bench's 52 far pairs 15 % of the (lane group, edge) pairs are beyond 67° and take
+//!   [`super::lanes::atan2_ratio`]: atan2 (two divisions, [`super::lanes::atan2_pos`]) and
+//!   the quotient (a third) as one quotient of homogeneous polynomials, where every lane is
+//!   in its range (else the two steps).
+//! - **The rule's points** come from iterators over the rules (no index checks), and the
+//!   orders across from one search that goes on where the last node's stopped (the nodes
+//!   ascend, so the orders only grow): with the half angle, 140 → 110 instructions per point,
+//!   and the plans' share of a far pair 9.2k → 6.2k instructions.
 //! - **The error estimate.** With every term t = θ_k⟨n, c_k⟩/|c_k| accurate to a few ε
 //!   relative, the rounding error of the sum is bounded by about ε Σ w|t| (the sum's own
 //!   cancellation, which is large where R nearly touches E's plane), and the estimate is
@@ -112,7 +122,9 @@
 //!   order in |R|/distance in either form): such pairs still go to MPFR.
 
 use super::dd::{self, Dd};
-use super::lanes::{Lanes, S1, atan2_pos, atan2_ratio, atan2_ratio_in_range};
+use super::lanes::{
+    HALF_ZMAX, Lanes, S1, atan2_pos, atan2_ratio, atan2_ratio_in_range, half_angle_ratio,
+};
 use crate::geometry::{V3, cross, dot, norm, sub};
 use crate::quadrature::gauss::gauss_legendre;
 use std::f64::consts::PI;
@@ -127,8 +139,8 @@ pub const ERROR_FACTOR: f64 = 4.0;
 /// The order's constant: n = ⌈ORDER_K / ln ρ⌉ + 1.
 pub const ORDER_K: f64 = 19.0;
 
-/// The Gauss–Legendre rules on [0, 1] of orders 0..=[`MAX_ORDER`] (nodes, weights summing
-/// to 1).
+/// The Gauss–Legendre rules on [0, 1] of orders 0..=[`MAX_ORDER`] (nodes ascending, weights
+/// summing to 1).
 fn rules01() -> &'static [Vec<(f64, f64)>] {
     static RULES: OnceLock<Vec<Vec<(f64, f64)>>> = OnceLock::new();
     RULES.get_or_init(|| {
@@ -137,10 +149,12 @@ fn rules01() -> &'static [Vec<(f64, f64)>] {
                 if n == 0 {
                     return Vec::new();
                 }
-                gauss_legendre::<f64>(n)
+                let mut r: Vec<(f64, f64)> = gauss_legendre::<f64>(n)
                     .iter()
                     .map(|(x, w)| (0.5 * (1.0 + x), 0.5 * w))
-                    .collect()
+                    .collect();
+                r.sort_by(|a, b| a.0.total_cmp(&b.0));
+                r
             })
             .collect()
     })
@@ -182,7 +196,15 @@ fn point_face_distance(p: &V3<f64>, poly: &[V3<f64>], n: &V3<f64>) -> Option<f64
     for i in 0..k {
         let e = sub(&poly[(i + 1) % k], &poly[i]);
         let w = sub(p, &poly[i]);
-        if dot(&cross(&e, &w), n) < 0.0 {
+        // ⟨e × w, n⟩ in plain products: a wrong sign near the boundary only swaps this
+        // distance for the edges' (equal there to rounding), and the fused cross product
+        // costs a call per FMA outside the AVX2 kernels
+        let c = [
+            e[1] * w[2] - e[2] * w[1],
+            e[2] * w[0] - e[0] * w[2],
+            e[0] * w[1] - e[1] * w[0],
+        ];
+        if dot(&c, n) < 0.0 {
             return None;
         }
     }
@@ -331,13 +353,28 @@ impl Plan {
     }
 }
 
-/// The orders across of the collapsed rule of order `n` along with `ht` = 2δ/ℓ (module docs,
-/// "the rule"), one per node σ_i from the apex: the order of h = ht/σ_i.
+/// The order across at the next node σ of a collapsed rule of order `n` along, h = ht/σ
+/// (module docs, "the rule"): the least m ≥ 3 whose threshold h reaches, at most n (ht/σ ≥
+/// ht ≥ 2δ/diam: never above the order along), as `order_h` but from the order `m` of the
+/// node before. The nodes ascend, so h descends and the order only grows: each node's search
+/// starts where the last one stopped.
+#[inline(always)]
+fn next_order_across(m: &mut usize, n: usize, h: f64) -> usize {
+    let t = thresholds();
+    // NaN (incomparable) runs to n, as in order_h
+    while *m < n && h.partial_cmp(&t[*m]).is_none_or(|o| o.is_lt()) {
+        *m += 1;
+    }
+    *m
+}
+
+/// The orders across of the collapsed rule of order `n` along with `ht` = 2δ/ℓ, one per
+/// node σ_i from the apex: the order of h = ht/σ_i ([`next_order_across`]).
 #[inline]
 fn orders_across(n: usize, ht: f64) -> impl Iterator<Item = (f64, f64, usize)> {
+    let mut m = 3;
     rules01()[n].iter().map(move |&(x, w)| {
-        // ht/σ ≥ ht ≥ 2δ/diam: never above the order along (n)
-        let nt = order_h(ht / x).map_or(n, |m| m.min(n));
+        let nt = next_order_across(&mut m, n, ht / x);
         (x, w, nt)
     })
 }
@@ -534,49 +571,46 @@ impl<L: Lanes> PointKernel<L> for EdgeOnPoints<'_> {
 /// weight w_i σ_i w_j (the weights sum to ½, the unit triangle's area), a lane group at
 /// a time, the last one padded with zero-weight points at the centroid.
 struct PiecePoints {
-    along: &'static [(f64, f64)],
+    along: std::slice::Iter<'static, (f64, f64)>,
     ht: f64,
     n: usize,
-    i: usize,
-    j: usize,
-    across: &'static [(f64, f64)],
+    m: usize,
+    // the node σ_i along and its weight, and the rule across at it
+    x: f64,
+    wx: f64,
+    across: std::slice::Iter<'static, (f64, f64)>,
 }
 
 impl PiecePoints {
     fn new(pc: &Piece) -> Self {
         PiecePoints {
-            along: &rules01()[pc.n],
+            along: rules01()[pc.n].iter(),
             ht: pc.ht,
             n: pc.n,
-            i: 0,
-            j: 0,
-            across: &[],
+            m: 3,
+            x: 0.0,
+            wx: 0.0,
+            across: [].iter(),
         }
     }
 
-    /// The next `k` points into (s, u, w); false when none was left.
+    /// The next `k` (≤ 8) points into (s, u, w); false when none was left.
     #[inline(always)]
     fn fill(&mut self, k: usize, s: &mut [f64; 8], u: &mut [f64; 8], w: &mut [f64; 8]) -> bool {
-        let rules = rules01();
         let mut l = 0;
         while l < k {
-            if self.j == self.across.len() {
-                if self.i == self.along.len() {
-                    break;
-                }
-                let x = self.along[self.i].0;
-                let nt = order_h(self.ht / x).map_or(self.n, |m| m.min(self.n));
-                self.across = &rules[nt];
-                self.j = 0;
-                self.i += 1;
+            if let Some(&(t, wt)) = self.across.next() {
+                s[l] = self.x;
+                u[l] = self.x * t;
+                w[l] = self.wx * wt * self.x;
+                l += 1;
+            } else if let Some(&(x, wx)) = self.along.next() {
+                let nt = next_order_across(&mut self.m, self.n, self.ht / x);
+                (self.x, self.wx) = (x, wx);
+                self.across = rules01()[nt].iter();
+            } else {
+                break;
             }
-            let (x, wx) = self.along[self.i - 1];
-            let (t, wt) = self.across[self.j];
-            s[l] = x;
-            u[l] = x * t;
-            w[l] = wx * wt * x;
-            self.j += 1;
-            l += 1;
         }
         if l == 0 {
             return false;
@@ -679,29 +713,41 @@ fn group<L: Lanes, const FAST: bool>(
 ) -> (L, L, L) {
     let m = r.len();
     let zero = L::splat(0.0);
+    let norm = |r: &[L; 3]| r[0].fma(r[0], r[1].fma(r[1], r[2].mul(r[2]))).sqrt();
     let first = rel_lanes(&r[0], p);
-    let mut r0 = first;
+    let first_n = norm(&first);
+    let (mut r0, mut n0) = (first, first_n);
     let (mut v, mut sc, mut sa) = (zero, zero, zero);
     for k in 0..m {
-        let r1 = if k + 1 < m {
-            rel_lanes(&r[k + 1], p)
+        let (r1, n1) = if k + 1 < m {
+            let r1 = rel_lanes(&r[k + 1], p);
+            (r1, norm(&r1))
         } else {
-            first
+            (first, first_n)
         };
         let ek = &e[k];
         let (ex, ey, ez) = (L::splat(ek[0]), L::splat(ek[1]), L::splat(ek[2]));
         let cx = r0[1].mul(ez).sub(r0[2].mul(ey));
         let cy = r0[2].mul(ex).sub(r0[0].mul(ez));
         let cz = r0[0].mul(ey).sub(r0[1].mul(ex));
-        let cn = cx.fma(cx, cy.fma(cy, cz.mul(cz))).sqrt();
+        let c2 = cx.fma(cx, cy.fma(cy, cz.mul(cz)));
         let d = r0[0].fma(r1[0], r0[1].fma(r1[1], r0[2].mul(r1[2])));
-        // θ/|c| (0 where c = 0: p on the line of the edge, outside it, θ = 0); with one
-        // division where every lane is in atan2_ratio's range
-        let q = if atan2_ratio_in_range(cn, d) {
-            atan2_ratio(cn, d)
+        // θ/|c|: from the half angle where every lane's edge subtends at most 67°
+        // (no atan2, no square root of |c|²); else with one division where every lane is
+        // in atan2_ratio's range, else atan2 and the quotient (0 where c = 0: p on the line
+        // of the edge, outside it, θ = 0)
+        let inv_s = L::splat(1.0).div(n0.fma(n1, d));
+        let z = c2.mul(inv_s).mul(inv_s);
+        let q = if z.le_all(L::splat(HALF_ZMAX)) {
+            half_angle_ratio(inv_s, z)
         } else {
-            let th = atan2_pos(cn, d);
-            cn.gt_select(zero, th.div(cn), zero)
+            let cn = c2.sqrt();
+            if atan2_ratio_in_range(cn, d) {
+                atan2_ratio(cn, d)
+            } else {
+                let th = atan2_pos(cn, d);
+                cn.gt_select(zero, th.div(cn), zero)
+            }
         };
         let c = &co[k];
         let nc = if FAST {
@@ -719,7 +765,7 @@ fn group<L: Lanes, const FAST: bool>(
             );
             sa = q.fma(mag, sa);
         }
-        r0 = r1;
+        (r0, n0) = (r1, n1);
     }
     (v, sc, sa)
 }

@@ -392,6 +392,89 @@ pub fn atan2_ratio<L: Lanes>(y: L, x: L) -> L {
     k.fma(vq, sigma.mul(at)).div(y.mul(vq))
 }
 
+/// Largest z = tan²(θ/2) of [`half_angle_ratio`]: tan(θ/2) ≤ 0.66, θ ≤ 67°.
+pub const HALF_ZMAX: f64 = 0.4356;
+
+/// g(z) = atan(√z)/√z on [0, [`HALF_ZMAX`]]: the degree-14 polynomial interpolating g at the
+/// Chebyshev points at 50 digits, from `reference/gen_atan_half.py`, which checks its Horner
+/// evaluation (fused multiply-adds) against g at 50 digits on 20 000 doubles: worst 0.52 ulp.
+const HALF_G: [f64; 15] = [
+    1.0,
+    -0.3333333333333167,
+    0.19999999999714313,
+    -0.14285714266227398,
+    0.11111110412189663,
+    -0.09090893923275513,
+    0.07692091597471803,
+    -0.06664539513942584,
+    0.058674032618830585,
+    -0.05186579143800126,
+    0.04472553859941307,
+    -0.03536577649160276,
+    0.023067126957886853,
+    -0.010517443118812884,
+    0.002414822043865017,
+];
+
+/// θ/|c| for the angle θ between R₀ and R₁, |c| = |R₀ × R₁|, from the half angle, with no
+/// atan2 and no square root of |c|²: with S = |R₀||R₁| + R₀·R₁ (= |R₀||R₁|(1 + cos θ), no
+/// cancellation for θ < π), tan(θ/2) = |c|/S, so θ/|c| = 2 atan(τ)/(τ S) = 2 g(z)/S with
+/// z = τ² = |c|²/S². Takes `inv_s` = 1/S and z; valid where z ≤ [`HALF_ZMAX`] in every lane
+/// (the caller checks it; NaN, from S = 0 at θ = π, fails the check). Every step is a few
+/// ε relative: S and |c|² to a few ε for θ ≤ 67° (1 + cos θ ≥ 1.39), z g′(z)/g(z) ≤ 0.13,
+/// and g itself to 0.52 ulp.
+#[inline(always)]
+pub fn half_angle_ratio<L: Lanes>(inv_s: L, z: L) -> L {
+    let mut g = L::splat(HALF_G[14]);
+    for &c in HALF_G[..14].iter().rev() {
+        g = g.fma(z, L::splat(c));
+    }
+    L::splat(2.0).mul(inv_s).mul(g)
+}
+
+/// [`half_angle_ratio`] from R₀, R₁ on four values through the lanes the kernel uses on this
+/// CPU, NaN where a lane is outside its range: for tests against the standard library.
+pub fn half_angle_ratio_4(r0: [[f64; 3]; 4], r1: [[f64; 3]; 4]) -> [f64; 4] {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma") {
+        // SAFETY: the CPU has AVX2 and FMA (checked just above)
+        return unsafe { half_angle_ratio_avx2(r0, r1) };
+    }
+    std::array::from_fn(|k| {
+        half_angle_from::<S1>(r0[k].map(S1), r1[k].map(S1)).map_or(f64::NAN, |x| x.0)
+    })
+}
+
+/// θ/|c| from R₀ and R₁ by [`half_angle_ratio`], None unless every lane is in its range.
+#[inline(always)]
+fn half_angle_from<L: Lanes>(r0: [L; 3], r1: [L; 3]) -> Option<L> {
+    let cx = r0[1].mul(r1[2]).sub(r0[2].mul(r1[1]));
+    let cy = r0[2].mul(r1[0]).sub(r0[0].mul(r1[2]));
+    let cz = r0[0].mul(r1[1]).sub(r0[1].mul(r1[0]));
+    let c2 = cx.fma(cx, cy.fma(cy, cz.mul(cz)));
+    let n0 = r0[0].fma(r0[0], r0[1].fma(r0[1], r0[2].mul(r0[2]))).sqrt();
+    let n1 = r1[0].fma(r1[0], r1[1].fma(r1[1], r1[2].mul(r1[2]))).sqrt();
+    let d = r0[0].fma(r1[0], r0[1].fma(r1[1], r0[2].mul(r1[2])));
+    let inv_s = L::splat(1.0).div(n0.fma(n1, d));
+    let z = c2.mul(inv_s).mul(inv_s);
+    z.le_all(L::splat(HALF_ZMAX))
+        .then(|| half_angle_ratio(inv_s, z))
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn half_angle_ratio_avx2(r0: [[f64; 3]; 4], r1: [[f64; 3]; 4]) -> [f64; 4] {
+    let lanes = |r: &[[f64; 3]; 4]| -> [S4; 3] {
+        std::array::from_fn(|c| S4::load(&[r[0][c], r[1][c], r[2][c], r[3][c]]))
+    };
+    let Some(q) = half_angle_from(lanes(&r0), lanes(&r1)) else {
+        return [f64::NAN; 4];
+    };
+    let mut o = [0.0; 4];
+    q.store(&mut o);
+    o
+}
+
 /// [`atan2_ratio`] on four values through the lanes the kernel uses on this CPU (as
 /// [`ln_atan2_4`]), NaN where a value is outside its range: for tests against the standard
 /// library.

@@ -51,11 +51,15 @@
 //! shift) brought the second to 1.2e-15.
 //!
 //! Every weight ξ^m η^n (and D^{−p/2}, θs) is ≥ 0, so the panel sums do not cancel; what is
-//! left is the accuracy of the node coordinates. s − s_P and w − w_P are formed from the
-//! exact split of s_P, w_P into two f64 (TwoSum of b − y, a − x in the tall frame), so that
-//! a node near P is known to eps·|node − P|; ξ and η are taken from whichever end of the
-//! triangle they are measured from accurately (s and w themselves in the flat frame; a − w or
-//! x − (w − w_P), b − s or y − (s − s_P) in the tall one).
+//! left is the summation and the accuracy of the node coordinates. Each panel is summed on
+//! its own and the panel totals are added with TwoSum compensation (`PanelSum`): the far τ
+//! panels' terms are below half an ulp of the running total, and added to it node by node
+//! they were lost, all of the same sign (H_{0,0,4} 1.2e-14 low by the apex of a needle
+//! 1.2·10¹¹ long at z = 290, P 0.5 outside the bottom edge; now 5.9e-16). s − s_P and
+//! w − w_P are formed from the exact split of s_P, w_P into two f64 (TwoSum of b − y, a − x
+//! in the tall frame), so that a node near P is known to eps·|node − P|; ξ and η are taken
+//! from whichever end of the triangle they are measured from accurately (s and w themselves
+//! in the flat frame; a − w or x − (w − w_P), b − s or y − (s − s_P) in the tall one).
 //!
 //! The route applies (returns a value) only where every panel lies at least its own width
 //! away from P; beside the needle within a local width, or over it at a height below that,
@@ -362,8 +366,9 @@ fn integrate_impl(q: &Query<f64>, p: u32, w: Kind, dry: bool) -> Option<Vec<f64>
     let f = ps.0.clamp(0.0, l);
     // s − s_P at s = f, exactly up to one rounding
     let o = (f - ps.0) - ps.1;
-    let mut acc = vec![0.0; w.slots()];
-    debug_assert!(w.slots() <= 15);
+    let slots = w.slots();
+    debug_assert!(slots <= 15);
+    let mut sum = PanelSum::default();
     let mut outer: Vec<(f64, f64, f64)> = Vec::with_capacity(64);
     for upper in [true, false] {
         let extent = if upper { l - f } else { f };
@@ -408,7 +413,7 @@ fn integrate_impl(q: &Query<f64>, p: u32, w: Kind, dry: bool) -> Option<Vec<f64>
                 let e = (1.0 + xs) * 0.5 * l0;
                 outer.push((s_at(e), o + sgn * e, ws * 0.5 * l0));
             }
-            fr.add_nodes(&outer, nt, &mut acc);
+            sum.add_panel(&fr, &outer, nt, slots);
         }
         if l0 >= extent {
             continue;
@@ -462,7 +467,7 @@ fn integrate_impl(q: &Query<f64>, p: u32, w: Kind, dry: bool) -> Option<Vec<f64>
                     let e = (lt + (1.0 + xs) * 0.5 * ht).exp();
                     outer.push((s_at(e), o + sgn * e, ws * 0.5 * ht * e));
                 }
-                fr.add_nodes(&outer, nt, &mut acc);
+                sum.add_panel(&fr, &outer, nt, slots);
                 ta = tb;
                 placed = true;
                 break;
@@ -472,8 +477,41 @@ fn integrate_impl(q: &Query<f64>, p: u32, w: Kind, dry: bool) -> Option<Vec<f64>
             }
         }
     }
-    if !dry {
-        CALLS.with(|c| c.set(c.get() + 1));
+    if dry {
+        return Some(Vec::new());
     }
-    Some(acc)
+    CALLS.with(|c| c.set(c.get() + 1));
+    Some(sum.total(slots))
+}
+
+/// The route's sum over its panels: each panel summed on its own (its terms are of like
+/// size, within the factor e⁴ of one τ panel and the Gauss weights), the panel totals
+/// accumulated with TwoSum compensation.
+///
+/// Summed into one running total node by node, the far τ panels' terms fall below half an
+/// ulp of the total and are lost, all with the same sign: from the apex of a needle at
+/// θ = 0.083 (P at z = 290 by the apex, L = 1.2·10¹¹) the ten τ panels out to the tip add
+/// over a thousand terms, and H_{0,0,4} came out 1.2e-14 low (3.75e-15 before p = 4 had two
+/// nodes more per panel: smaller terms, more of them lost).
+#[derive(Default)]
+struct PanelSum {
+    hi: [f64; 15],
+    lo: [f64; 15],
+    part: [f64; 15],
+}
+
+impl PanelSum {
+    fn add_panel(&mut self, fr: &Frame, outer: &[(f64, f64, f64)], nt: usize, slots: usize) {
+        self.part[..slots].fill(0.0);
+        fr.add_nodes(outer, nt, &mut self.part[..slots]);
+        for i in 0..slots {
+            let (s, e) = two_sum(self.hi[i], self.part[i]);
+            self.hi[i] = s;
+            self.lo[i] += e;
+        }
+    }
+
+    fn total(&self, slots: usize) -> Vec<f64> {
+        (0..slots).map(|i| self.hi[i] + self.lo[i]).collect()
+    }
 }

@@ -8,8 +8,14 @@
 //! solved for H_{m,n}. The base H_{0,0,4} is [`super::stable::h00`], the p = 2 terms come from
 //! [`super::h2`] (m + n ≤ 2 is all the recursion needs), and the boundary integrals are in closed
 //! form: on each edge (ξ, η) = foot + t τ is linear in t, so ξ^i η^j is a polynomial of degree
-//! i + j ≤ 3 in t, integrated against 1/(s² + t²) through
-//! L₀ = [`line_a`], L₁ = ½ [`line_b`], L₂ = len − s² L₀, L₃ = ½ len (t₁+t₂) − s² L₁.
+//! i + j ≤ 3 in t, P(t) = Σ p_k t^k, integrated against 1/(s² + t²) through
+//! L₀ = [`line_a`] and L₁ = ½ [`line_b`]: P = Q·(s² + t²) + R with Q = p₃t + p₂, so that
+//! ∫ P/(s²+t²) = (p₀ − s²p₂) L₀ + (p₁ − s²p₃) L₁ + ∫ Q dt. The polynomial part ∫ Q dt is
+//! formed from the edge's exact vertex differences Δ = len·τ and midpoint M (Q's value at
+//! the midpoint times len; see [`edge_integral`]), not as p₂ len + p₃ ½len(t₁+t₂) from the
+//! rounded p_k, τ and t: on a tall triangle's two long edges, whose ∮ η³ν_ξ/D cancel by
+//! ~100 when P is by the short edge's middle, the hypotenuse's part was off by 6 ulps that
+//! way (τ_η³ and ½len(t₁+t₂), each a few), and H_{1,3,4} by 1.27e-14; now 1 ulp and 5e-16.
 //! On the standard triangle ν_ξ is 0 (bottom), 1 (vertical), −b/ℓ (hypotenuse) and ν_η is −1,
 //! 0, a/ℓ.
 //!
@@ -69,13 +75,18 @@ pub enum Order {
 }
 
 /// The per-edge data the boundary integrals need: foot of P (absolute coordinates), direction,
-/// normal, the moments L_k = ∫ t^k/(s²+t²) dt, k ≤ 3, and the coefficients of ξ^i and η^j
-/// (i, j ≤ 3) as polynomials in t along the edge (`pu[i]`, `pv[j]`, from `lin_pow`).
+/// normal, the moments L_k = ∫ t^k/(s²+t²) dt, k ≤ 1, s² = h² + z², the edge's end-to-end
+/// difference Δ = len·τ and midpoint M (both exact: ±a, ±b or 0, and halves of vertex
+/// coordinates), and the coefficients of ξ^i and η^j (i, j ≤ 3) as polynomials in t along
+/// the edge (`pu[i]`, `pv[j]`, from `lin_pow`).
 pub struct EdgeMoments<R> {
     pub foot: (R, R),
     pub tau: (R, R),
     pub nu: (R, R),
-    pub l: [R; 4],
+    pub l: [R; 2],
+    pub s2: R,
+    pub delta: (R, R),
+    pub mid: (R, R),
     pub pu: [[R; 4]; 4],
     pub pv: [[R; 4]; 4],
 }
@@ -106,8 +117,13 @@ fn edge_moment<R: Real>(e: &Edges<R>, q: &Query<R>, z2: &R, i: usize) -> EdgeMom
         let s = s2.sqrt();
         let l0 = line_a(&s, ed);
         let l1 = line_b(&s2, ed).ldexp(-1);
-        let l2 = ed.len.clone() - s2.clone() * &l0;
-        let l3 = (ed.len.clone() * (ed.t1.clone() + &ed.t2)).ldexp(-1) - s2 * &l1;
+        let (a2, b2) = (q.a.ldexp(-1), q.b.ldexp(-1));
+        // (Δ, M): bottom (0,0) → (a,0), vertical (a,0) → (a,b), hypotenuse (a,b) → (0,0)
+        let (delta, mid) = match i {
+            0 => ((q.a.clone(), R::zero()), (a2, R::zero())),
+            1 => ((R::zero(), q.b.clone()), (q.a.clone(), b2)),
+            _ => ((-q.a.clone(), -q.b.clone()), (a2, b2)),
+        };
         let foot = match i {
             0 => (q.x.clone(), R::zero()),   // bottom: η = 0
             1 => (q.a.clone(), q.y.clone()), // vertical: ξ = a
@@ -123,7 +139,10 @@ fn edge_moment<R: Real>(e: &Edges<R>, q: &Query<R>, z2: &R, i: usize) -> EdgeMom
             foot,
             tau: (ed.tau_u.clone(), ed.tau_v.clone()),
             nu: (ed.nu_u.clone(), ed.nu_v.clone()),
-            l: [l0, l1, l2, l3],
+            l: [l0, l1],
+            s2,
+            delta,
+            mid,
             pu,
             pv,
         }
@@ -146,20 +165,54 @@ fn lin_pow<R: Real>(c: &R, d: &R, i: u32) -> [R; 4] {
     p
 }
 
-/// ∫ ξ^i η^j / (s² + t²) dt along one edge (i + j ≤ 3).
+/// ∫ ξ^i η^j / (s² + t²) dt along one edge (i + j ≤ 3): (p₀ − s²p₂) L₀ + (p₁ − s²p₃) L₁
+/// plus the polynomial part ∫ Q dt = len·Q(t_M) (module docs).
+///
+/// With ξ^i η^j a product of linear factors f_k + g_k t (f the foot's coordinate, g τ's; the
+/// first factor, which carries M, is one of ξ's where i ≥ j, else one of η's),
+/// len·g_k = Δ_k and f_k + g_k t_M = M_k, so that for degree 2 len·Q = g₁Δ₂ and for degree 3
+/// len·Q(t_M) = M₁g₂Δ₃ + f₂g₁Δ₃ + f₃g₁Δ₂: one rounded direction component per term, the
+/// rest exact or the foot's (one rounding).
 pub fn edge_integral<R: Real>(em: &EdgeMoments<R>, i: u32, j: u32) -> R {
     assert!(i + j <= 3, "edge_integral: degree {} > 3", i + j);
     let (pu, pv) = (&em.pu[i as usize], &em.pv[j as usize]);
-    let mut sum = R::zero();
+    let d = (i + j) as usize;
+    let mut p: [R; 4] = std::array::from_fn(|_| R::zero());
     for (a, ca) in pu.iter().enumerate().take(i as usize + 1) {
         if ca.is_zero() {
             continue;
         }
         for (b, cb) in pv.iter().enumerate().take(j as usize + 1) {
-            sum += ca.clone() * cb * &em.l[a + b];
+            p[a + b] += ca.clone() * cb;
         }
     }
-    sum
+    let [l0, l1] = &em.l;
+    if d < 2 {
+        return p[0].clone() * l0 + p[1].clone() * l1;
+    }
+    let s2 = &em.s2;
+    let rem = (p[0].clone() - s2.clone() * &p[2]) * l0 + (p[1].clone() - s2.clone() * &p[3]) * l1;
+    rem + poly_part(em, i, j)
+}
+
+/// len·Q(t_M) of [`edge_integral`] (2 ≤ i + j ≤ 3).
+fn poly_part<R: Real>(em: &EdgeMoments<R>, i: u32, j: u32) -> R {
+    let ((gu, gv), (fu, fv)) = (&em.tau, &em.foot);
+    let ((du, dv), (mu, mv)) = (&em.delta, &em.mid);
+    match (i, j) {
+        (2, 0) => gu.clone() * du,
+        (1, 1) => gu.clone() * dv,
+        (0, 2) => gv.clone() * dv,
+        // factors u u u: M_u g_u Δ_u + 2 f_u g_u Δ_u
+        (3, 0) => gu.clone() * du * (mu.clone() + fu.clone().ldexp(1)),
+        // u u v: M_u g_u Δ_v + f_u g_u Δ_v + f_v g_u Δ_u
+        (2, 1) => gu.clone() * ((mu.clone() + fu) * dv + fv.clone() * du),
+        // v v u (mirrored): M_v g_v Δ_u + f_v g_v Δ_u + f_u g_v Δ_v
+        (1, 2) => gv.clone() * ((mv.clone() + fv) * du + fu.clone() * dv),
+        // v v v
+        (0, 3) => gv.clone() * dv * (mv.clone() + fv.clone().ldexp(1)),
+        _ => unreachable!("poly_part: degree {} not 2 or 3", i + j),
+    }
 }
 
 /// L^ξ_{i,j} = ∮ ξ^i η^j ν_ξ / D dl (closed form).

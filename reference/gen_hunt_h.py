@@ -59,10 +59,15 @@ FINDS = [
      1.0, 0.5, 0.0, 1e-160, 0.0),
     ("hostile: within 1e-160 of the vertex (0,0), outside, z = 0 (subnormal squares), xi", 1, 0, 2,
      1.0, 0.5, 0.0, 1e-160, 0.0),
-    # open (issue 11, not fixed yet: radcol 1.27e-14, bound 1e-14); not in tests/hunt_finds.rs
-    ("seed 202: tall triangle, P just above the bottom edge's middle", 1, 3, 4,
+    ("issue 11: b/a = 0.083 by the apex (0,0), z = 290, needle route", 0, 0, 4,
+     120527007860.34518, 10014396181.304346, 0.24732570677990184, -0.5086271112565685,
+     289.88378222942504),
+    ("issue 11, seed 202: tall triangle, P just above the bottom edge's middle", 1, 3, 4,
      7901.954154190755, 70664.84108192433, 3950.977077096456, 1.4646873037614587e-10,
      1.010572716638916),
+    ("issue 11: tall triangle 3.1e12 long, P just below the bottom edge's middle", 1, 3, 4,
+     345920708588.5364, 3122292250747.141, 172960353571.3111, -2791.974637500508,
+     161375.47192371314),
 ]
 
 

@@ -87,7 +87,16 @@
 //!   at z = 8.3e-7; issue 11: 1.21e-14 and 1.05e-14): the τ panels' Gauss orders took the
 //!   outer poles at s_P ± iρ, but on the ray w = θts they lie at
 //!   (s_P + θt·w_P ± i·…)/(1 + θ²t²), up to ~θρ towards the panel, and D⁻²'s poles are
-//!   double; the orders now see the rays' poles and add 2 nodes for p = 4 (`kernels::needle`).
+//!   double; the orders now see the rays' poles and add 2 nodes for p = 4 (`kernels::needle`);
+//! - H_{0,0,4} by the apex of a needle 1.2e11 long (b/a = 0.083, z = 290, P 0.5 outside the
+//!   bottom edge; issue 11: 1.21e-14, 3.75e-15 without those 2 nodes): added node by node to
+//!   one running total, the far τ panels' terms fell below half its ulp and were lost, all
+//!   low; each panel is now summed on its own and the totals with TwoSum (5.9e-16);
+//! - H_{1,3,4} by the middle of a tall triangle's short edge (b/a = 8.9 and 9.0, P 2e-15 and
+//!   9e-10 b off the edge at z = 1.4e-5 and 5.2e-8 b; seed 202 and issue 11: 1.27e-14 and
+//!   1.23e-14): the long edges' ∮ η³ν_ξ/D cancel by ~100, and the hypotenuse's carried 6
+//!   ulps from τ_η³ and ½len(t₁+t₂); the boundary integrals' polynomial part is now formed
+//!   from the edges' exact Δ and midpoints (`kernels::recursion`; 5.0e-16 and 1.4e-15).
 //!
 //! The seeds name the hunts that found them. The collocation finds' expected values are
 //! Lambert's point-to-polygon formula at 512 bits (`verify::lambert`, which uses no H function
@@ -661,7 +670,7 @@ fn hunter_finds_beside_needle_tips_within_bound() {
 /// (what, (m, n, p), [a, b, x, y, z], mpmath's value from reference/gen_hunt_h.py)
 type HFind = (&'static str, (u32, u32, u32), [f64; 5], &'static str);
 
-const H_FINDS: [HFind; 9] = [
+const H_FINDS: [HFind; 12] = [
     (
         "budget 3000, seed 11: needle of aspect 1e11, P over its middle",
         (0, 0, 2),
@@ -733,6 +742,42 @@ const H_FINDS: [HFind; 9] = [
             8.290899299822775e-7,
         ],
         "8250.7257090984829920993836486943424",
+    ),
+    (
+        "issue 11: b/a = 0.083 by the apex (0,0), z = 290, needle route",
+        (0, 0, 4),
+        [
+            120527007860.34518,
+            10014396181.304346,
+            0.24732570677990184,
+            -0.5086271112565685,
+            289.88378222942504,
+        ],
+        "0.00000049385159533423865123486479067823384",
+    ),
+    (
+        "issue 11, seed 202: tall triangle, P just above the bottom edge's middle",
+        (1, 3, 4),
+        [
+            7901.954154190755,
+            70664.84108192433,
+            3950.977077096456,
+            1.4646873037614587e-10,
+            1.010572716638916,
+        ],
+        "90312803.612732261331455639759581543",
+    ),
+    (
+        "issue 11: tall triangle 3.1e12 long, P just below the bottom edge's middle",
+        (1, 3, 4),
+        [
+            345920708588.5364,
+            3122292250747.141,
+            172960353571.3111,
+            -2791.974637500508,
+            161375.47192371314,
+        ],
+        "173645901975522347707622.40943237374",
     ),
     (
         "hostile: 1e-160 from the vertex (0,0), outside, z = 0 (subnormal squares: ∞·0 in the edge integral, 3.7e-7 in the logarithms)",

@@ -133,6 +133,8 @@ fn main() {
     let k2: Vec<(u32, u32)> = vec![(1, 0), (0, 1), (2, 0), (1, 1), (0, 2)];
     let mut st4 = vec![Stat::default(); k4.len()];
     let mut st2 = vec![Stat::default(); k2.len()];
+    // the recursion's base H_{0,0,4} (stable::h00, unrefined) against its share e4[0]
+    let mut st00 = Stat::default();
     let mut total = 0usize;
     let mut js: [(f64, String); 6] = std::array::from_fn(|_| (0.0, String::new()));
     let mut jhist = [[0usize; 8]; 5];
@@ -204,6 +206,18 @@ fn main() {
             let (h00, mag00) = stable::h00_and_magnitude_with(&e, &q, Some(&l0));
             let est = Estimate::new(&q, &e, &em, mag0, &h2, Some(&logs));
             let h4all = h4_table_from(&q, 4, Order::XiFirst, &h2, &em, h00, Need::All);
+            if h00.is_finite() && h00 != 0.0 {
+                let e00 = est.e4(&h2, &h4all, mag00, 0, Need::All)[0];
+                st00.reached += 1;
+                record(
+                    &mut st00,
+                    rel(h00, &ref4[0]),
+                    e00 / h00.abs(),
+                    false,
+                    &label,
+                    nworst,
+                );
+            }
             for (s, &(m, n)) in st4.iter_mut().zip(&k4) {
                 let deg = m + n;
                 let h4 = h4_table_from(&q, deg, Order::XiFirst, &h2, &em, h00, Need::All);
@@ -250,6 +264,7 @@ fn main() {
             println!("    ratio {r:.3e} err {err:.3e} est {est:.3e}  {l}");
         }
     };
+    show("H_0_0_4*".into(), &st00);
     for (s, &(m, n)) in st4.iter().zip(&k4) {
         show(format!("H_{m}_{n}_4"), s);
     }

@@ -14,7 +14,8 @@
 //! 200), plus as many needles from the small-angle tip, the grid's families and N hunt starts.
 //! `AUDIT_WORST=k` lists the k highest ratios per kernel (among estimates above ONE_TOL / 2);
 //! `AUDIT_BENCH=1` with `N = 64`, `SEED = 49239` (0xc057) takes the cost benches' queries alone.
-//! `estimate_audit pt a b x y z` breaks one point down instead (see [`point`]).
+//! `estimate_audit pt a b x y z` breaks one point down instead (see [`point`]), `estimate_audit
+//! j01 a b x y z` splits J₀₁'s error into its sums' rounding and its terms' (see [`j01`]).
 
 use radcol::kernels::edges::Edges;
 use radcol::kernels::farfield::{self, Route};
@@ -81,6 +82,14 @@ fn main() {
             .map(|s| s.parse().expect("a number"))
             .collect();
         point(&Query::new(v[0], v[1], v[2], v[3], v[4]));
+        return;
+    }
+    if args.get(1).map(String::as_str) == Some("j01") {
+        let v: Vec<f64> = args[2..7]
+            .iter()
+            .map(|s| s.parse().expect("a number"))
+            .collect();
+        j01(&Query::new(v[0], v[1], v[2], v[3], v[4]));
         return;
     }
     let per: usize = args.get(1).and_then(|s| s.parse().ok()).unwrap_or(200);
@@ -485,4 +494,61 @@ fn jstat(
             js[k] = (*v, label.to_string());
         }
     }
+}
+
+/// J₀₁ = ½ Σ ν_v m₀ at one point (`estimate_audit j01 a b x y z`): as h2.rs computes it in
+/// f64, and with the same f64 terms (t·λ, 2len, 2s²L₀, each one rounding) summed exactly,
+/// against the 256-bit J₀₁ = H_{0,1,2} − y H_{0,0,2}: whether its error is the sums' rounding
+/// (which compensated sums would remove) or the terms' own.
+pub fn j01(q0: &Query<f64>) {
+    let q = scale::f64_query(q0);
+    let (_, ref2) = reference(&q);
+    let e = Edges::new(&q);
+    let em = edge_moments_from(&e, &q);
+    let ell2 = q.a * q.a + q.b * q.b;
+    let _g = Precision::set(512);
+    let mut plain = 0.0f64;
+    let mut exact = Float::with_val(512, 0);
+    let mut exact_terms = Float::with_val(512, 0);
+    let mut mag = 0.0;
+    for (ed, m) in e.edges.iter().zip(&em) {
+        let s = ed.h.hypot(q.z);
+        let s2 = s * s;
+        let d1 = s2 + ed.t1 * ed.t1;
+        let d2 = s2 + ed.t2 * ed.t2;
+        let lam = |d: f64| if d == 0.0 { 0.0 } else { (d / ell2).ln() };
+        let (l1, l2) = (lam(d1), lam(d2));
+        let l0 = m.l[0];
+        let terms = [ed.t2 * l2, -(ed.t1 * l1), -2.0 * ed.len, 2.0 * (s2 * l0)];
+        let m0 = ed.t2 * l2 - ed.t1 * l1 - 2.0 * ed.len + 2.0 * (s2 * l0);
+        plain += ed.nu_v * m0;
+        let mut sm = Float::with_val(512, 0);
+        for t in terms {
+            sm += t;
+        }
+        exact += Float::with_val(512, ed.nu_v) * &sm;
+        // the terms from unrounded products (only λ, s², L₀ rounded)
+        let mut st = Float::with_val(512, ed.t2) * l2;
+        st -= Float::with_val(512, ed.t1) * l1;
+        st -= 2.0 * ed.len;
+        st += Float::with_val(512, s2) * l0 * 2.0;
+        exact_terms += Float::with_val(512, ed.nu_v) * st;
+        mag += ed.nu_v.abs() * terms.iter().map(|t| t.abs()).sum::<f64>();
+    }
+    let want = {
+        let mut w = Float::with_val(512, &ref2[2]);
+        w -= Float::with_val(512, q.y) * &ref2[0];
+        w * 2.0
+    };
+    let u = f64::EPSILON / 2.0 * mag;
+    let d = |v: Float| -> f64 {
+        let r: Float = v - &want;
+        r.to_f64() / u
+    };
+    println!(
+        "Σν_v m0 = {plain:.6e}, magnitude {mag:.3e}; errors in U·magnitude: plain {:.3}, exact sums of the rounded terms {:.3}, exact products too {:.3}",
+        d(Float::with_val(512, plain)),
+        d(exact),
+        d(exact_terms)
+    );
 }

@@ -60,7 +60,14 @@
 //! - the star 1e-8 outside a 3.9° vertex with p 1.2e-8 above (the same hunt, and main's:
 //!   1.74e-14 against 1.0e-14): the tails cancelled by 27, the star's parts by 6.6 only but its
 //!   kernels lost 1.7e-14; P* outside with the tails rejected now tries the graded cells
-//!   before the star (8e-16).
+//!   before the star (8e-16);
+//! - the edge tails 4.2e-5 beside the long edge of a sliver 1.3e-6 high at z = 6.5e-13, with
+//!   n_p within 1.2e-8 of −n_q so that the tangent plane clips the sliver 3.5e-5 along (issue
+//!   11's hunt at budget 10⁶, seed 41: 8.71e-14 against a bound of 1.4e-14): the edges' tails
+//!   cancelled by 1.5 only, but each long edge's two halves about its foot (~8e-17, opposite
+//!   signs) and the α, β, γ parts of each half (~2e-16) by 374 in all, which the measure of
+//!   |T_e| per edge did not see; the tails' condition now counts every term, and the graded
+//!   cells take it (1e-16).
 //!
 //!
 //! And the H kernels' finds (`radcol hunt --kernel H_m_n_p`, `H_FINDS`), against mpmath
@@ -103,7 +110,25 @@ mod sensitivity;
 
 type Case = (&'static str, [f64; 3], [f64; 3], [[f64; 3]; 3]);
 
-const FINDS: [Case; 30] = [
+const FINDS: [Case; 31] = [
+    (
+        "issue 11, budget 10⁶, seed 41: tails, P* 4.2e-5 beside the long edge of a sliver 1.3e-6 high, z = 6.5e-13, n_p within 1.2e-8 of −n_q, the tangent plane clipping it 3.5e-5 along (cancellation 1.5 between the edges, but the halves of the two long edges about their feet and the α, β, γ parts of each cancelled by 374: 8.71e-14 before, bound 1.4e-14)",
+        [
+            0.9194391035662381,
+            -4.212650902892334e-05,
+            6.503176495055246e-13,
+        ],
+        [
+            -7.423534746870037e-09,
+            -9.212865776393754e-09,
+            -0.9999999999999999,
+        ],
+        [
+            [0.0, 0.0, 0.0],
+            [1.0, 0.0, 0.0],
+            [0.8401061535558426, 1.3078133575431589e-06, 0.0],
+        ],
+    ),
     (
         "hunt page, budget 100000, seed 1: tails, P* 5.5e-4 from the part of a fat triangle a tilted n_p leaves, z = 5.5e-4 (cancellation 48, condition with the ends 171: 2.61e-13 before, bound 1.4e-14)",
         [

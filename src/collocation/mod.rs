@@ -34,9 +34,13 @@
 //!   too, whatever Δ's shape (a tilted n_p can clip Δ to a corner far smaller than d, where
 //!   the altitude split lost ε|Δ|/d and more).
 //!   The tails come first beside a polygon where the graded cells apply only when their
-//!   condition with the edges' ends is small too (`tail`: each edge bounds its wedge by rays
-//!   it computes in its own frame, and beside a sliver seen nearly along the clip line that
-//!   lost 2.5e-12 at a cancellation of 4). The star measures its own condition (its parts'
+//!   condition, of every term and of the edges' ends, is small too (`tail`: each edge bounds
+//!   its wedge by rays it computes in its own frame, and beside a sliver seen nearly along the
+//!   clip line that lost 2.5e-12 at a cancellation of 4; an edge's halves about its foot and
+//!   the α, β, γ parts of each can cancel where the edges' tails do not: beside a sliver
+//!   1.3e-6 high that a nearly normal n_p clips at the scale of P*'s distance, 4.2e-5, they
+//!   cancelled by 374 against 1.5 between the edges, and lost 8.7e-14; the cells 1.2e-16).
+//!   The star measures its own condition (its parts'
 //!   magnitudes over their sum); above `STAR_MAX_COND` (16) the graded cells are taken when
 //!   within their budget: P* inside a sliver far narrower than z around it (2.5e-9 wide,
 //!   z = 3.2e-6: 2.4e6, and 1.4e-9 lost), where no global shape measure of Δ fires. P* outside
@@ -734,11 +738,16 @@ fn near_plane<R: Real>(p: &V3<R>, np: &V3<R>, tri: &Triangle<R>, z: &R) -> Optio
     // above MAX_CONDITION_FIRST): the graded cells, a sum of positive terms, and the star
     // behind them (which loses only (d/z)² here, and has its own condition test). The hunt
     // page's seed 1 at budget 10⁵: P* 5.5e-4 from the visible part of a fat triangle at
-    // z = 5.5e-4, n_p tilted 23°: the tails cancelled by 48, their condition 171, and they
-    // lost 2.6e-13
+    // z = 5.5e-4, n_p tilted 23°: the tails cancelled by 48, their condition 171 (with the
+    // ends, before the terms were counted), and they lost 2.6e-13
     if !inside && d < 8.0 * zf && cond > tail::MAX_CONDITION_FIRST {
         return graded::integral(&pf, &npf, &t.v, &t.n, zf).map(|v| (v, Route::Graded));
     }
+    // beside a thin Δ or with p low, the tails' condition counts every term, not |T_e| per
+    // edge: issue 11's seed 41 at 10⁶, P* 4.2e-5 beside the long edge of a sliver 1.3e-6 high
+    // at z = 6.5e-13, n_p within 1.2e-8 of −n_q clipping it 3.5e-5 along: the edges' tails
+    // cancelled by 1.5, their halves and α, β, γ parts by 374 (the condition), 8.7e-14 lost;
+    // the cells 1.2e-16
     if cancel <= first && (first == limit || cond <= tail::MAX_CONDITION_FIRST) {
         return Some((v, Route::Tail));
     }

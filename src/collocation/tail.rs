@@ -51,14 +51,26 @@
 //! The route is taken when it is accurate, which the caller measures: [`integral`] returns
 //! the value with the ratio (|W| + Σ|T_e|)/|I|, the cancellation factor of the sum; the
 //! caller accepts it up to [`MAX_CANCELLATION`] (z ≳ the distances makes the tails O(1) and
-//! the kernel-based routes are then the accurate ones). It returns too the condition with
-//! the edges' ends: each edge bounds its wedge by the ray through its ends, computed in its
-//! own frame as t with an error ε|t|, so adjacent edges disagree on that ray by ~ε l|t|/ρ²,
-//! and the sum moves by the tail's density there times ε|t| (Σ over the ends of
-//! |density · t|, added to the magnitudes). Where P* sees a sliver nearly along the clip line
-//! the density at the sliver's far vertex is far larger than I: the tails cancelled only by
-//! 4 but lost 2.5e-12 that way (the condition 3400); beside a polygon where the graded cells
-//! apply, the tails come first only when this condition is small too.
+//! the kernel-based routes are then the accurate ones). It returns too the condition, the
+//! rounding error's bound over ε|I|, in two parts. The terms: each closed form above is
+//! α·ta + β·tb − γ·tg with ta, tb, tg sums of positive factors, each to a few ε, an edge
+//! straddling its foot is two of them, and the Gauss density is ⟨w, n_p⟩'s part minus γ's;
+//! the magnitudes |α| ta + |β| tb + |γ| tg (and the density's |parts|) are summed, not the
+//! |T_e| of the cancellation factor, which hides what cancels inside an edge. The tails are
+//! integrals of G, signed beyond the clip line, over unbounded regions, and where that line
+//! passes at the scale of the distances from P* their terms cancel though the edges' tails do
+//! not: P* 4.2e-5 beside the long edge of a sliver 1.3e-6 high, z = 6.5e-13, n_p within
+//! 1.2e-8 of −n_q clipping it 3.5e-5 along (issue 11's hunt at 10⁶, seed 41): the tails
+//! cancelled by 1.5, each long edge's halves (~8e-17, of opposite signs) and their α, β, γ
+//! parts (~2e-16) by 374, and 8.7e-14 was lost. And the edges' ends: each edge bounds its
+//! wedge by the ray through its ends, computed in its own frame as t with an error ε|t|, so
+//! adjacent edges disagree on that ray by ~ε l|t|/ρ², and the sum moves by the tail's
+//! density there times ε|t| (Σ over the ends of |density · t|, added to the terms). Where P*
+//! sees a sliver nearly along the clip line the density at the sliver's far vertex is far
+//! larger than I: the tails cancelled only by 4 but lost 2.5e-12 that way (the condition
+//! 3400). Beside a polygon where the graded cells apply, the tails come first only when this
+//! condition is small too ([`MAX_CONDITION_FIRST`]): the graded cells, a sum of positive terms
+//! over the visible polygon only, took the sliver's find to 1.2e-16.
 
 use super::star::Seg;
 use crate::geometry::{V3, dot};
@@ -76,22 +88,24 @@ pub(super) const MAX_CANCELLATION: f64 = 128.0;
 /// graded cells of `super::graded` are tried: its rounding error is then a few ε.
 pub(super) const MAX_CANCELLATION_FIRST: f64 = 4.0;
 
-/// Beside a polygon where the graded cells apply, the largest condition with the edges' ends
-/// ([`Tails::cond`]) at which the route is still taken before them (with a cancellation of at
-/// most [`MAX_CANCELLATION_FIRST`]): ε times it bounds the rays' share of the error, ~10⁻¹⁴
+/// Beside a polygon where the graded cells apply, the largest condition of the terms and the
+/// edges' ends ([`Tails::cond`]) at which the route is still taken before them (with a
+/// cancellation of at most [`MAX_CANCELLATION_FIRST`]): ε times it bounds the error, ~10⁻¹⁴
 /// here. The cells are not better everywhere: beside a fat corner 4e-7 from P* (z = 1.7e-8,
-/// the clip line 3e-7 from P*) they lost 5e-10 where the tails, at a condition of 4.2, lost
-/// 3e-15.
+/// the clip line 3e-7 from P*) they lost 5e-10 where the tails, at a condition of 4.2 (the
+/// ends' share with |T_e| per edge, before the terms were counted), lost 3e-15.
 pub(super) const MAX_CONDITION_FIRST: f64 = 32.0;
 
 /// The same bound where p is not low over Δ (z > diam/16 and z > d/8): there the
 /// kernel-based routes lose little, and the route is taken only when it cancels by at most 8.
 pub(super) const MAX_CANCELLATION_HIGH: f64 = 8.0;
 
-/// 2 × the tail of the right triangle (P*, F, F + uτ) at distance l, u ≥ 0 (module docs).
-fn tail2(l: f64, u: f64, z: f64, al: f64, be: f64, ga: f64) -> f64 {
+/// 2 × the tail of the right triangle (P*, F, F + uτ) at distance l, u ≥ 0 (module docs),
+/// with the magnitude of its terms, |α| ta + |β| tb + |γ| tg (ta, tb, tg ≥ 0 are sums of
+/// positive terms, each to a few ε): ε times it bounds the value's rounding error.
+fn tail2(l: f64, u: f64, z: f64, al: f64, be: f64, ga: f64) -> (f64, f64) {
     if u == 0.0 {
-        return 0.0;
+        return (0.0, 0.0);
     }
     let rho = l.hypot(u);
     let h = l.hypot(z);
@@ -100,25 +114,40 @@ fn tail2(l: f64, u: f64, z: f64, al: f64, be: f64, ga: f64) -> f64 {
         + (l / rho) * (z * u * u / ((rho + l) * (l * rho + z * z))).atan();
     let tg =
         (u * z * z / ((h + l) * (h * l + u * u))).atan() + z * z / (h * (h + l)) * (u / h).atan();
-    al * ta + be * tb - ga * tg
+    (
+        al * ta + be * tb - ga * tg,
+        al.abs() * ta + be.abs() * tb + ga.abs() * tg,
+    )
 }
 
 /// The tail density along the edge at u ≥ 0 (the integrand of [`tail2`]'s u-integral, ×2),
-/// with `wm` = ⟨w, n_p⟩ = α l + β u at the point.
-fn density2(l: f64, u: f64, z: f64, wm: f64, ga: f64) -> f64 {
+/// with `wm` = ⟨w, n_p⟩ = α l + β u at the point, and the magnitude of its two terms.
+fn density2(l: f64, u: f64, z: f64, wm: f64, ga: f64) -> (f64, f64) {
     let r2 = l * l + u * u;
     let rho = r2.sqrt();
     let q = r2 + z * z;
-    l / r2 * (wm / rho * ((z / rho).atan() + z * rho / q) - ga * z * z / q)
+    let (m, g) = (wm / rho * ((z / rho).atan() + z * rho / q), ga * z * z / q);
+    (l / r2 * (m - g), l / r2 * (m.abs() + g.abs()))
 }
 
 /// 2 × the tail over u ∈ [u1, u2], 0 < u1 < u2: a difference of [`tail2`] when the near end
 /// is close to the foot (cancellation ≤ 2), else Gauss in s = ln u (module docs), with
-/// ⟨w, n_p⟩ taken from the nearer end (`wm` its values at u1, u2; see the module docs).
+/// ⟨w, n_p⟩ taken from the nearer end (`wm` its values at u1, u2; see the module docs); with
+/// the magnitude of its terms (as [`tail2`]).
 #[allow(clippy::too_many_arguments)]
-fn tail2_between(l: f64, u1: f64, u2: f64, z: f64, al: f64, be: f64, ga: f64, wm: [f64; 2]) -> f64 {
+fn tail2_between(
+    l: f64,
+    u1: f64,
+    u2: f64,
+    z: f64,
+    al: f64,
+    be: f64,
+    ga: f64,
+    wm: [f64; 2],
+) -> (f64, f64) {
     if u1 <= 0.5 * u2.min(l) {
-        return tail2(l, u2, z, al, be, ga) - tail2(l, u1, z, al, be, ga);
+        let ((v2, m2), (v1, m1)) = (tail2(l, u2, z, al, be, ga), tail2(l, u1, z, al, be, ga));
+        return (v2 - v1, m2 + m1);
     }
     let du = u2 - u1;
     const PANEL: f64 = 1.5;
@@ -127,13 +156,15 @@ fn tail2_between(l: f64, u1: f64, u2: f64, z: f64, al: f64, be: f64, ga: f64, wm
     // interval (ln u itself would shift them by |ln u|·ε, a large part of a narrow interval)
     let (s1, s2) = (0.0, ((u2 - u1) / u1).ln_1p());
     let scale = l.max(z);
-    let (mut sum, mut mass) = (0.0, 0.0);
+    // mass: Σ|density| (the stopping rule's scale); terms: the magnitude of its terms
+    let (mut sum, mut mass, mut terms) = (0.0, 0.0, 0.0);
     let mut lo = s1;
     while lo < s2 {
         let hi = (lo + PANEL).min(s2);
         let (c, r) = (0.5 * (lo + hi), 0.5 * (hi - lo));
         let mut part = 0.0;
         let mut part_abs = 0.0;
+        let mut part_terms = 0.0;
         for (x, w) in rule {
             let off = u1 * (c + r * x).exp_m1();
             let u = u1 + off;
@@ -142,35 +173,48 @@ fn tail2_between(l: f64, u1: f64, u2: f64, z: f64, al: f64, be: f64, ga: f64, wm
             } else {
                 wm[1] - be * (du - off)
             };
-            let g = density2(l, u, z, wm, ga) * u;
+            let (g, g_abs) = density2(l, u, z, wm, ga);
+            let g = g * u;
             part += w * g;
             part_abs += w * g.abs();
+            part_terms += w * g_abs * u;
         }
         sum += part * r;
         mass += part_abs * r;
+        terms += part_terms * r;
         // beyond the scale the density decays like e^{−2s}: the rest is below 2⁻⁶⁰ of it
         if u1 * lo.exp() > 4.0 * scale && part_abs * r < mass * 1e-18 {
             break;
         }
         lo = hi;
     }
-    sum
+    (sum, terms)
 }
 
-/// 2 × the wedge (P*, F, F + uτ) integrated to infinity, u ≥ 0.
-fn wedge2(l: f64, u: f64, al: f64, be: f64, ga: f64) -> f64 {
+/// 2 × the wedge (P*, F, F + uτ) integrated to infinity, u ≥ 0, with the magnitude of its
+/// terms (as [`tail2`]).
+fn wedge2(l: f64, u: f64, al: f64, be: f64, ga: f64) -> (f64, f64) {
     let rho = l.hypot(u);
-    2.0 * FRAC_PI_4 * (al * u / rho + be * u * u / (rho * (rho + l))) - ga * u.atan2(l)
+    let th = u.atan2(l);
+    (
+        2.0 * FRAC_PI_4 * (al * u / rho + be * u * u / (rho * (rho + l))) - ga * th,
+        2.0 * FRAC_PI_4 * (al.abs() * u / rho + be.abs() * u * u / (rho * (rho + l)))
+            + ga.abs() * th,
+    )
 }
 
-/// 2 × the wedge over u ∈ [u1, u2], 0 ≤ u1 < u2, by stable differences of sinθ, 1 − cosθ, θ.
-fn wedge2_between(l: f64, u1: f64, u2: f64, al: f64, be: f64, ga: f64) -> f64 {
+/// 2 × the wedge over u ∈ [u1, u2], 0 ≤ u1 < u2, by stable differences of sinθ, 1 − cosθ, θ,
+/// with the magnitude of its terms.
+fn wedge2_between(l: f64, u1: f64, u2: f64, al: f64, be: f64, ga: f64) -> (f64, f64) {
     let (r1, r2) = (l.hypot(u1), l.hypot(u2));
     let du = u2 - u1;
     let dsin = l * l * du * (u2 + u1) / ((u2 * r1 + u1 * r2) * r1 * r2);
     let dcos = l * (du * (u2 + u1) / (r1 + r2)) / (r1 * r2);
     let dth = (l * du).atan2(l * l + u1 * u2);
-    2.0 * FRAC_PI_4 * (al * dsin + be * dcos) - ga * dth
+    (
+        2.0 * FRAC_PI_4 * (al * dsin + be * dcos) - ga * dth,
+        2.0 * FRAC_PI_4 * (al.abs() * dsin + be.abs() * dcos) + ga.abs() * dth,
+    )
 }
 
 /// What [`integral`] found.
@@ -178,9 +222,10 @@ pub(super) struct Tails {
     pub(super) value: f64,
     /// (|W| + Σ|T_e|)/|I|: the cancellation of the sum.
     pub(super) cancel: f64,
-    /// `cancel` with the ends' share added (Σ over the edges' ends of |density × t|, over
-    /// |I|): ε times it bounds the error of the wedges' rays, which adjacent edges compute
-    /// each in their own frame (see the module docs).
+    /// (|W| + Σ the magnitudes of every closed form's and Gauss sum's terms + Σ over the
+    /// edges' ends of |density × t|)/|I|: ε times it bounds the rounding error of the terms and
+    /// of the wedges' rays, which adjacent edges compute each in their own frame (see the
+    /// module docs). At least `cancel`.
     pub(super) cond: f64,
 }
 
@@ -202,6 +247,10 @@ pub(super) fn integral(
         0.0
     };
     let (mut t2sum, mut mag) = (0.0, w2.abs());
+    // mag: |W| + Σ|T_e| (the cancellation of the sum); terms: |W| + the magnitudes of the
+    // terms of every closed form and Gauss sum (the halves of an edge about its foot, the
+    // α, β and γ parts of each), which round each to a few ε
+    let mut terms = mag;
     let mut ends = 0.0;
     for s in segs {
         if s.a == 0.0 {
@@ -213,7 +262,8 @@ pub(super) fn integral(
         let al = -sign * dot(&s.n, np);
         let bt = if s.clip { 0.0 } else { dot(&s.tau, np) };
         let (t1, t2) = (s.t1, s.t2);
-        let (tail, wedge) = if t1 >= 0.0 {
+        let add = |a: (f64, f64), b: (f64, f64)| (a.0 + b.0, a.1 + b.1);
+        let ((tail, tail_terms), wedge) = if t1 >= 0.0 {
             (
                 tail2_between_or_foot(l, t1, t2, z, al, bt, ga, s.wm),
                 boundary.then(|| wedge2_between(l, t1, t2, al, bt, ga)),
@@ -225,23 +275,25 @@ pub(super) fn integral(
             )
         } else {
             (
-                tail2(l, t2, z, al, bt, ga) + tail2(l, -t1, z, al, -bt, ga),
-                boundary.then(|| wedge2(l, t2, al, bt, ga) + wedge2(l, -t1, al, -bt, ga)),
+                add(tail2(l, t2, z, al, bt, ga), tail2(l, -t1, z, al, -bt, ga)),
+                boundary.then(|| add(wedge2(l, t2, al, bt, ga), wedge2(l, -t1, al, -bt, ga))),
             )
         };
         t2sum += sign * tail;
         mag += tail.abs();
+        terms += tail_terms;
         // the ends' share of the condition: each end's t carries ε|t|, which moves the ray
         // bounding this edge's wedge against the neighbour's by ~ε l|t|/ρ² and the sum by
         // the density there times ε|t|
         for (t, wm) in [(t1, s.wm[0]), (t2, s.wm[1])] {
             if t != 0.0 {
-                ends += (density2(l, t.abs(), z, wm, ga) * t).abs();
+                ends += (density2(l, t.abs(), z, wm, ga).0 * t).abs();
             }
         }
-        if let Some(wv) = wedge {
+        if let Some((wv, wv_terms)) = wedge {
             w2 += sign * wv;
             mag += wv.abs();
+            terms += wv_terms;
         }
     }
     let v2 = w2 - t2sum;
@@ -252,7 +304,7 @@ pub(super) fn integral(
     let (cancel, cond) = if v2 == 0.0 {
         (f64::INFINITY, f64::INFINITY)
     } else {
-        (mag / v2.abs(), (mag + ends) / v2.abs())
+        (mag / v2.abs(), (terms + ends) / v2.abs())
     };
     Some(Tails {
         value,
@@ -271,7 +323,7 @@ fn tail2_between_or_foot(
     be: f64,
     ga: f64,
     wm: [f64; 2],
-) -> f64 {
+) -> (f64, f64) {
     if u1 == 0.0 {
         tail2(l, u2, z, al, be, ga)
     } else {

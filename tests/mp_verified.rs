@@ -54,3 +54,34 @@ fn needle_table_at_53_64_and_100_bits_within_a_few_ulps_or_a_work_limit_error() 
         );
     }
 }
+
+/// A working precision at the work budget's edge must not fail for the Li₂/Cl₂ series tables'
+/// own guard bits (issue 11): H_{0,4,4} over a needle (a = 0.0165, b = 5.4e-12, P over its
+/// middle at z = 8e-5; the hunt page's find) answered "work limit reached" at 384 bits and
+/// above, though 53–300 bits worked: the evaluation at 1408 bits sat inside the cap of
+/// P + 1024, and π's hi/lo split for the tables asked for 1440. Independent value: mpmath at
+/// 100 and 140 digits (reference/gen_hunt_h.py, see tests/hunt.rs), 40 digits.
+#[test]
+fn h044_over_a_needle_at_384_to_1024_bits_is_not_a_work_limit() {
+    use radcol::kernels::Form;
+    use radcol::precision::Precision;
+    use radcol::validate::checked::h_mp;
+    let v = [
+        0.01652208106873459,
+        5.414896147048473e-12,
+        0.008261040534367454,
+        2.7076859418679654e-12,
+        0.00007974416338767558,
+    ];
+    let mpmath = Float::with_val(
+        256,
+        Float::parse("9.021019481179764795145346580386302446902e-47").unwrap(),
+    );
+    for bits in [384, 512, 1024] {
+        let _g = Precision::set(bits);
+        let q = v.map(|x| Float::with_val(bits, x));
+        let h = h_mp(0, 4, 4, q, Form::Stable).unwrap_or_else(|e| panic!("{bits} bits: {e}"));
+        let e = ((h - &mpmath).abs() / &mpmath).to_f64();
+        assert!(e < 1e-39, "{bits} bits: {e:e} from mpmath");
+    }
+}

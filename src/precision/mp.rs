@@ -49,6 +49,19 @@ impl Precision {
         let previous = BITS.with(|b| b.replace(bits));
         Precision { previous }
     }
+
+    /// [`Precision::set`] outside the [`WorkBudget`], for the series tables of
+    /// `special::li2::coeffs` only: they are built at a fixed offset from a working precision
+    /// that is itself under the budget (its own 32 guard bits, and π's hi/lo split at twice
+    /// it), so their cost stays bounded by the budget's, and counting them against it made a
+    /// working precision at the budget's edge fail that needed nothing more (H_{0,4,4} by a
+    /// needle at `--prec 384`: the evaluation at 1408 bits within a cap of 1408, π's split
+    /// asked for 1440; issue 11).
+    pub fn set_for_tables(bits: u32) -> Precision {
+        let bits = bits.clamp(2, 1 << 21);
+        let previous = BITS.with(|b| b.replace(bits));
+        Precision { previous }
+    }
 }
 
 /// A bound on the working precision of everything this thread computes until the guard drops:

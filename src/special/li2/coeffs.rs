@@ -159,7 +159,7 @@ pub fn build<R: Real>(bits: u32) -> Tables<R> {
     let n = n_li2.max(n_cl2);
 
     let (c, d, e) = {
-        let _g = Precision::set(bits + 32);
+        let _g = Precision::set_for_tables(bits + 32);
         // tangent numbers t[j−1] = T_j
         let mut t: Vec<R> = Vec::with_capacity(n);
         t.push(R::one());
@@ -199,7 +199,7 @@ pub fn build<R: Real>(bits: u32) -> Tables<R> {
     let (pi, pi_lo) = hi_lo(bits, |_| R::pi());
     let (two_pi, two_pi_lo) = hi_lo(bits, |_| R::pi().ldexp(1));
     let (zeta2, pi2_3, two_pi_3, ln2) = {
-        let _g = Precision::set(bits + 32);
+        let _g = Precision::set_for_tables(bits + 32);
         let p2 = R::pi().sqr();
         let z2 = p2.clone() / R::from_i64(6);
         let p23 = p2 / R::from_i64(3);
@@ -227,14 +227,14 @@ pub fn build<R: Real>(bits: u32) -> Tables<R> {
 
 /// A constant as hi + lo, hi rounded to `bits`, lo the rest rounded to `bits`.
 fn hi_lo<R: Real>(bits: u32, f: impl Fn(()) -> R) -> (R, R) {
-    let _g = Precision::set(2 * bits + 32);
+    let _g = Precision::set_for_tables(2 * bits + 32);
     let full = f(());
     let hi = {
-        let _g = Precision::set(bits);
+        let _g = Precision::set_for_tables(bits);
         round(&full)
     };
     let lo = full - &hi;
-    let _g = Precision::set(bits);
+    let _g = Precision::set_for_tables(bits);
     (hi, round(&lo))
 }
 
@@ -321,7 +321,9 @@ fn built<R: Real>(bits: u32) -> Rc<dyn Any> {
         return a;
     }
     let a: Rc<dyn Any> = {
-        let _g = Precision::set(bits);
+        // outside the work budget: a table built under it at a lowered precision would be
+        // cached under `bits` for good (Precision::set_for_tables)
+        let _g = Precision::set_for_tables(bits);
         Rc::new(build::<R>(bits))
     };
     CACHE.with(|c| c.borrow_mut().insert(key, a.clone()));

@@ -72,6 +72,9 @@ struct Stat {
     leave_ideal_keep: usize,
     /// leavers whose actual error is above F64_TOL (no estimate may keep them)
     leave_must: usize,
+    /// list the worst ratios at every estimate, not only above ONE_TOL / 2 (the base
+    /// H_{0,0,4}, whose share enters every estimate above it)
+    list_all: bool,
 }
 
 fn main() {
@@ -143,7 +146,10 @@ fn main() {
     let mut st4 = vec![Stat::default(); k4.len()];
     let mut st2 = vec![Stat::default(); k2.len()];
     // the recursion's base H_{0,0,4} (stable::h00, unrefined) against its share e4[0]
-    let mut st00 = Stat::default();
+    let mut st00 = Stat {
+        list_all: true,
+        ..Stat::default()
+    };
     let mut total = 0usize;
     let mut js: [(f64, String); 6] = std::array::from_fn(|_| (0.0, String::new()));
     let mut jhist = [[0usize; 8]; 5];
@@ -306,7 +312,7 @@ fn record(s: &mut Stat, err: f64, est: f64, leaves: bool, label: &str, nworst: u
     } else {
         s.worst_kept_err = s.worst_kept_err.max(err);
     }
-    if est > ONE_TOL / 2.0 {
+    if s.list_all || est > ONE_TOL / 2.0 {
         s.worst.push((r, err, est, label.to_string()));
     }
     s.worst.sort_by(|a, b| b.0.total_cmp(&a.0));

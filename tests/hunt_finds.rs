@@ -97,6 +97,11 @@
 //!   1.23e-14): the long edges' ∮ η³ν_ξ/D cancel by ~100, and the hypotenuse's carried 6
 //!   ulps from τ_η³ and ½len(t₁+t₂); the boundary integrals' polynomial part is now formed
 //!   from the edges' exact Δ and midpoints (`kernels::recursion`; 5.0e-16 and 1.4e-15).
+//! - H_{0,0,4}, H_{2,2,4} and H_{0,4,4} just outside the vertex (a, b) of a tall triangle at
+//!   z = 0, a = 8.6e13, b/a = 5.7 (budget 20000, seed 5: 9.57e-15, 9.99e-15, 9.90e-15): the
+//!   edge sum cancels only 6×, but the hypotenuse's term E (foot of the perpendicular off it,
+//!   min|t| = 1.96 s) was 26 ulps off: its θ_s/(s(s+|h|)) and \[W\] cancelled by 13; for
+//!   z < |h| it is now a series of non-negative terms (`kernels::stable`; 2.3e-16).
 //!
 //! The seeds name the hunts that found them. The collocation finds' expected values are
 //! Lambert's point-to-polygon formula at 512 bits (`verify::lambert`, which uses no H function
@@ -670,7 +675,7 @@ fn hunter_finds_beside_needle_tips_within_bound() {
 /// (what, (m, n, p), [a, b, x, y, z], mpmath's value from reference/gen_hunt_h.py)
 type HFind = (&'static str, (u32, u32, u32), [f64; 5], &'static str);
 
-const H_FINDS: [HFind; 12] = [
+const H_FINDS: [HFind; 15] = [
     (
         "budget 3000, seed 11: needle of aspect 1e11, P over its middle",
         (0, 0, 2),
@@ -797,6 +802,42 @@ const H_FINDS: [HFind; 12] = [
         [1.0, 0.5, 0.0, 1e-160, 0.0],
         "0.4636476090008061162142562314612144",
     ),
+    (
+        "issue 11, seed 5: just outside the vertex (a, b) at z = 0, scale 1e14",
+        (0, 0, 4),
+        [
+            85854489783407.89,
+            493239561483154.7,
+            86884461754888.4,
+            494613477373704.0,
+            0.0,
+        ],
+        "1.1060007490935318892211468147958286e-26",
+    ),
+    (
+        "issue 11, seed 5: just outside the vertex (a, b) at z = 0, scale 1e14, ξ²η²",
+        (2, 2, 4),
+        [
+            85854489783407.89,
+            493239561483154.7,
+            86884461754888.4,
+            494613477373704.0,
+            0.0,
+        ],
+        "19454652854923556969277700811207.445",
+    ),
+    (
+        "issue 11, seed 5: just outside the vertex (a, b) at z = 0, scale 1e14, η⁴",
+        (0, 4, 4),
+        [
+            85854489783407.89,
+            493239561483154.7,
+            86884461754888.4,
+            494613477373704.0,
+            0.0,
+        ],
+        "638051624245874963892267620821121.6",
+    ),
 ];
 
 #[test]
@@ -832,7 +873,13 @@ fn hunter_h_finds_within_bound_against_mpmath() {
             p: *p,
         };
         let sens = hunt::sensitivity(k, &case).expect("a value");
-        let bound = 1e-14f64.max(4.0 * sens);
+        // the seed-5 finds' input sensitivity (z = 0 at scale 1e14) allows 6e-13; their
+        // error was 1e-14 from one edge term's cancellation, and is held to 2e-15 here
+        let bound = if what.starts_with("issue 11, seed 5") {
+            2e-15
+        } else {
+            1e-14f64.max(4.0 * sens)
+        };
         // the multiple-precision closed form agrees with mpmath's quadrature (35 digits)
         let mp = {
             let f = |x: f64| <Float as Real>::from_f64(x);

@@ -173,7 +173,7 @@ fn odd_series<R: Real>(x: &R, c1: R, ratio: impl Fn(i64) -> R) -> R {
 }
 
 /// β − sin β, without cancellation for small β (β³/6 − β⁵/120 + …).
-fn x_minus_sin<R: Real>(x: &R) -> R {
+pub(crate) fn x_minus_sin<R: Real>(x: &R) -> R {
     if x.abs() > R::one() {
         return x.clone() - x.sin();
     }

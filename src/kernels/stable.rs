@@ -125,6 +125,9 @@ pub fn edge_e<R: Real>(e: &Edge<R>, z: &R, z2: &R) -> R {
         }
         return ha * sum;
     }
+    if R::FIXED && foot_off && *z < ha && ha.clone() * &s < e.t1.clone() * &e.t2 {
+        return edge_e_poisson(&ha, &s, z2, e);
+    }
     let theta_s = upper_angle(&(s.clone() * &e.len), &(s2.clone() + e.t1.clone() * &e.t2));
     if *z >= ha {
         let dphi = upper_angle(&(ha.clone() * &e.len), &(ha.sqr() + e.t1.clone() * &e.t2));
@@ -150,6 +153,46 @@ pub fn edge_e<R: Real>(e: &Edge<R>, z: &R, z2: &R) -> R {
         d.atan() / z2
     };
     theta_s / (s * sph) + w_part
+}
+
+/// [`edge_e`] for the foot of the perpendicular off the edge, z < |h| and t₁t₂ > |h|s, where
+/// the third form's θ_s/(s(s+|h|)) and \[W\] (< 0 there) cancel: by up to 14× at
+/// min|t| = 2s (z = 0, the series' threshold), 26 ulps measured on the hypotenuse beside the
+/// vertex (a, b) at z = 0 (the hunts' H_{2,2,4} find, seed 5), 54 in a scan at z ≈ |h|.
+///
+/// With t = |h|·cot ψ, E = ∫ sin²ψ dψ/(h² + z² sin²ψ) over [ψ₂, ψ₁], ψᵢ = atan(|h|/|tᵢ|);
+/// in x = 2ψ the denominator is ½(s+|h|)²(1 − 2r cos x + r²), r = (s−|h|)/(s+|h|) =
+/// z²/(s+|h|)² ≤ 0.172, and the Poisson kernel's series gives
+/// E = |h|/(s(s+|h|)²)·Σ_{m≥1} r^{m−1} B_m, B_m = ∫(1 − cos mx) dx ≥ 0: every term
+/// non-negative. Each B_m = 2(mθ − sin mθ)/m + (4/m)·sin mθ·sin² mσ, θ = ψ₁ − ψ₂ (one
+/// arctangent of the cross ratio), σ = (ψ₁ + ψ₂)/2; its second part is negative only where
+/// mθ > π, and then smaller than the first. At z = 0 (r = 0) one term:
+/// E = (θ − sin θ + 2 sin θ sin² σ)/(2h²).
+fn edge_e_poisson<R: Real>(ha: &R, s: &R, z2: &R, e: &Edge<R>) -> R {
+    let (ta, tb) = {
+        let (a1, a2) = (e.t1.abs(), e.t2.abs());
+        if a1 <= a2 { (a1, a2) } else { (a2, a1) }
+    };
+    let theta = (ha.clone() * &e.len / (ha.sqr() + e.t1.clone() * &e.t2)).atan();
+    let sigma = ((ha.clone() / &ta).atan() + (ha.clone() / &tb).atan()).ldexp(-1);
+    let sph = s.clone() + ha;
+    let r = z2.clone() / sph.sqr();
+    let eps = R::epsilon();
+    let bound = theta.ldexp(2); // B_m ≤ 2·Δx = 4θ
+    let mut sum = R::zero();
+    let mut rm = R::one(); // r^{m−1}
+    for m in 1..200i64 {
+        let fm = R::from_i64(m);
+        let mt = fm.clone() * &theta;
+        let ms = (fm.clone() * &sigma).sin();
+        let bm = (super::edges::x_minus_sin(&mt).ldexp(1) + (mt.sin() * ms.sqr()).ldexp(2)) / &fm;
+        sum += rm.clone() * bm;
+        rm *= &r;
+        if rm.clone() * &bound <= eps.clone() * &sum * R::from_f64(0.25) {
+            break;
+        }
+    }
+    ha.clone() / (s.clone() * sph.sqr()) * sum
 }
 
 /// J_{1,0}, J_{0,1}, J_{1,1}: the moments about P, as line integrals (see the module comment).

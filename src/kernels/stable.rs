@@ -125,7 +125,14 @@ pub fn edge_e<R: Real>(e: &Edge<R>, z: &R, z2: &R) -> R {
         }
         return ha * sum;
     }
-    if R::FIXED && foot_off && *z < ha && ha.clone() * &s < e.t1.clone() * &e.t2 {
+    // (at min|t| < s/2 the third form's [W] is small against θ_s/(s(s+|h|)), and kept: the
+    // series measured up to 6 ulps there, beside the vertex of an edge's extension)
+    if R::FIXED
+        && foot_off
+        && *z < ha
+        && s <= tmin.ldexp(1)
+        && ha.clone() * &s < e.t1.clone() * &e.t2
+    {
         return edge_e_poisson(&ha, &s, z2, e);
     }
     let theta_s = upper_angle(&(s.clone() * &e.len), &(s2.clone() + e.t1.clone() * &e.t2));

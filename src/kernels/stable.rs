@@ -127,11 +127,16 @@ pub fn edge_e<R: Real>(e: &Edge<R>, z: &R, z2: &R) -> R {
     }
     // (at min|t| < s/2 the third form's [W] is small against θ_s/(s(s+|h|)), and kept: the
     // series measured up to 6 ulps there, beside the vertex of an edge's extension)
+    // and only where the series is short (r ≤ POISSON_MAX_R: at most 6 terms, one at
+    // z = 0): each term costs three sines, and at r up to 0.172 the ~20 terms made the
+    // degree-0 assembly at n = 4096 cost 91 ns per pair instead of 53 (`radcol report --page
+    // performance`, same machine, quiet)
     if R::FIXED
         && foot_off
         && *z < ha
         && s <= tmin.ldexp(1)
         && ha.clone() * &s < e.t1.clone() * &e.t2
+        && z2.clone() <= (s.clone() + &ha).sqr() * R::from_f64(POISSON_MAX_R)
     {
         return edge_e_poisson(&ha, &s, z2, e);
     }
@@ -161,6 +166,10 @@ pub fn edge_e<R: Real>(e: &Edge<R>, z: &R, z2: &R) -> R {
     };
     theta_s / (s * sph) + w_part
 }
+
+/// Largest r = z²/(s+|h|)² at which [`edge_e`] takes [`edge_e_poisson`] (its terms fall by
+/// r each: ≤ 6 terms to ε).
+const POISSON_MAX_R: f64 = 1e-3;
 
 /// [`edge_e`] for the foot of the perpendicular off the edge, z < |h| and t₁t₂ > |h|s, where
 /// the third form's θ_s/(s(s+|h|)) and \[W\] (< 0 there) cancel: by up to 14× at

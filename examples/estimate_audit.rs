@@ -171,27 +171,7 @@ fn main() {
             q0.a, q0.b, q0.x, q0.y, q0.z
         );
         if r2 {
-            jstat(
-                &q,
-                &h2,
-                mag0,
-                &ref2,
-                &f64_error_estimates_from(
-                    &q,
-                    &e,
-                    &em,
-                    mag0,
-                    0.0,
-                    &h2,
-                    &[0.0],
-                    0,
-                    Need::All,
-                    Some(&logs),
-                )
-                .0,
-                &mut js,
-                &label,
-            );
+            // the p = 2 estimate once, for the J parts' statistics and the decision alike
             let (e2, _) = f64_error_estimates_from(
                 &q,
                 &e,
@@ -204,6 +184,7 @@ fn main() {
                 Need::All,
                 Some(&logs),
             );
+            jstat(&q, &h2, mag0, &ref2, &e2, &mut js, &label);
             let tw = worst_relative(&h2, &e2);
             for (s, &(m, n)) in st2.iter_mut().zip(&k2) {
                 let i = idx(m, n);

@@ -12,6 +12,7 @@
 //! semi-analytic quadrature, at `hunt::quadrature_bits`) agrees with mpmath beside a needle
 //! where at 128 bits it did not.
 
+mod common;
 use radcol::verify::hunt;
 use radcol::verify::methods::Kernel;
 
@@ -114,17 +115,8 @@ fn h044_quadrature_agrees_over_a_needle_with_its_guard_bits() {
     use radcol::precision::{Precision, Real};
     use radcol::verify::hquad::h_semi_analytic;
     use rug::Float;
-    let v = [
-        0.01652208106873459,
-        5.414896147048473e-12,
-        0.008261040534367454,
-        2.7076859418679654e-12,
-        0.00007974416338767558,
-    ];
-    let mpmath = Float::with_val(
-        256,
-        Float::parse("9.021019481179764795145346580386302446902e-47").unwrap(),
-    );
+    let v = common::H044_NEEDLE;
+    let mpmath = Float::with_val(256, Float::parse(common::H044_NEEDLE_MPMATH).unwrap());
     let bits = hunt::quadrature_bits(4, v);
     let quad = {
         let _g = Precision::set(bits);

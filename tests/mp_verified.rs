@@ -66,17 +66,8 @@ fn h044_over_a_needle_at_384_to_1024_bits_is_not_a_work_limit() {
     use radcol::kernels::Form;
     use radcol::precision::Precision;
     use radcol::validate::checked::h_mp;
-    let v = [
-        0.01652208106873459,
-        5.414896147048473e-12,
-        0.008261040534367454,
-        2.7076859418679654e-12,
-        0.00007974416338767558,
-    ];
-    let mpmath = Float::with_val(
-        256,
-        Float::parse("9.021019481179764795145346580386302446902e-47").unwrap(),
-    );
+    let v = common::H044_NEEDLE;
+    let mpmath = Float::with_val(256, Float::parse(common::H044_NEEDLE_MPMATH).unwrap());
     for bits in [384, 512, 1024] {
         let _g = Precision::set(bits);
         let q = v.map(|x| Float::with_val(bits, x));

@@ -122,9 +122,7 @@
 //!   order in |R|/distance in either form): such pairs still go to MPFR.
 
 use super::dd::{self, Dd};
-use super::lanes::{
-    HALF_ZMAX, Lanes, S1, atan2_pos, atan2_ratio, atan2_ratio_in_range, half_angle_ratio,
-};
+use super::lanes::{Lanes, S1, atan2_pos, atan2_ratio, atan2_ratio_in_range, half_angle_try};
 use crate::geometry::{V3, cross, dot, norm, sub};
 use crate::quadrature::gauss::gauss_legendre;
 use std::f64::consts::PI;
@@ -736,10 +734,8 @@ fn group<L: Lanes, const FAST: bool>(
         // (no atan2, no square root of |c|²); else with one division where every lane is
         // in atan2_ratio's range, else atan2 and the quotient (0 where c = 0: p on the line
         // of the edge, outside it, θ = 0)
-        let inv_s = L::splat(1.0).div(n0.fma(n1, d));
-        let z = c2.mul(inv_s).mul(inv_s);
-        let q = if z.le_all(L::splat(HALF_ZMAX)) {
-            half_angle_ratio(inv_s, z)
+        let q = if let Some(q) = half_angle_try(c2, n0, n1, d) {
+            q
         } else {
             let cn = c2.sqrt();
             if atan2_ratio_in_range(cn, d) {

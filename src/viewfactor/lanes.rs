@@ -445,7 +445,20 @@ pub fn half_angle_ratio_4(r0: [[f64; 3]; 4], r1: [[f64; 3]; 4]) -> [f64; 4] {
     })
 }
 
-/// θ/|c| from R₀ and R₁ by [`half_angle_ratio`], None unless every lane is in its range.
+/// θ/|c| by [`half_angle_ratio`] from |c|² = `c2`, |R₀| = `n0`, |R₁| = `n1` and R₀·R₁ = `d`
+/// (S = n0·n1 + d), None unless every lane is in its range (z ≤ [`HALF_ZMAX`]; NaN fails).
+#[inline(always)]
+pub fn half_angle_try<L: Lanes>(c2: L, n0: L, n1: L, d: L) -> Option<L> {
+    let inv_s = L::splat(1.0).div(n0.fma(n1, d));
+    let z = c2.mul(inv_s).mul(inv_s);
+    if z.le_all(L::splat(HALF_ZMAX)) {
+        Some(half_angle_ratio(inv_s, z))
+    } else {
+        None
+    }
+}
+
+/// θ/|c| from R₀ and R₁ by [`half_angle_try`] (c = R₀ × R₁).
 #[inline(always)]
 fn half_angle_from<L: Lanes>(r0: [L; 3], r1: [L; 3]) -> Option<L> {
     let cx = r0[1].mul(r1[2]).sub(r0[2].mul(r1[1]));
@@ -455,10 +468,7 @@ fn half_angle_from<L: Lanes>(r0: [L; 3], r1: [L; 3]) -> Option<L> {
     let n0 = r0[0].fma(r0[0], r0[1].fma(r0[1], r0[2].mul(r0[2]))).sqrt();
     let n1 = r1[0].fma(r1[0], r1[1].fma(r1[1], r1[2].mul(r1[2]))).sqrt();
     let d = r0[0].fma(r1[0], r0[1].fma(r1[1], r0[2].mul(r1[2])));
-    let inv_s = L::splat(1.0).div(n0.fma(n1, d));
-    let z = c2.mul(inv_s).mul(inv_s);
-    z.le_all(L::splat(HALF_ZMAX))
-        .then(|| half_angle_ratio(inv_s, z))
+    half_angle_try(c2, n0, n1, d)
 }
 
 #[cfg(target_arch = "x86_64")]

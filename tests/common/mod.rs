@@ -128,3 +128,16 @@ pub fn assert_tables_not_ragged(md: &str) {
         }
     }
 }
+
+/// The hunt page's H_0_4_4 needle point [a, b, x, y, z] (a = 0.0165, b = 5.4e-12, P over its
+/// middle at z = 8e-5) and its value from mpmath (reference/gen_hunt_h.py's `h`: the inner
+/// η-integral in closed form, the outer by `mpmath.quad`) at 100 and 140 digits, which agree
+/// to 40 digits.
+pub const H044_NEEDLE: [f64; 5] = [
+    0.01652208106873459,
+    5.414896147048473e-12,
+    0.008261040534367454,
+    2.7076859418679654e-12,
+    0.00007974416338767558,
+];
+pub const H044_NEEDLE_MPMATH: &str = "9.021019481179764795145346580386302446902e-47";
